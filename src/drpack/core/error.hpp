@@ -1,0 +1,31 @@
+#pragma once
+// drpack reports every refusal with one exception type that names what was wrong and why,
+// so the CLI can print it and exit non-zero without writing any output.
+#include <stdexcept>
+#include <string>
+
+namespace drpack {
+
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Bad user input: a config key, a command-line value or a file field.
+class InputError : public Error {
+ public:
+  InputError(const std::string& field, const std::string& reason)
+      : Error(field + ": " + reason), field_(field) {}
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string field_;
+};
+
+// A run that cannot go on: blow-up, instability, an unreachable target.
+class SimulationError : public Error {
+ public:
+  using Error::Error;
+};
+
+}  // namespace drpack

@@ -1,0 +1,361 @@
+#include "drpack/engine/system.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "drpack/core/error.hpp"
+#include "drpack/physics/contact_geometry.hpp"
+#include "drpack/physics/time_step.hpp"
+
+namespace drpack {
+
+namespace {
+
+// [lo, hi) of n items for thread t of nt: a fixed partition, so results depend only on nt.
+std::pair<std::size_t, std::size_t> chunk(std::size_t n, int t, int nt) {
+  return {n * t / nt, n * (t + 1) / nt};
+}
+
+}  // namespace
+
+void System::set_skin(double skin) {
+  if (!(skin > 0.0)) throw InputError("skin", fmt::format("must be positive, got {}", skin));
+  skin_ = skin;
+  lists_valid_ = false;
+}
+
+double System::critical_time_step() const {
+  TimeStepInputs in;
+  in.min_mass = particles.mass.empty() ? 0.0
+                                       : *std::min_element(particles.mass.begin(), particles.mass.end());
+  in.particle_particle = particle_law_.params();
+  in.has_walls = !walls.empty();
+  double dt = drpack::critical_time_step(in);
+  for (const Wall& w : walls)
+    dt = std::min(dt, contact_critical_time_step(w.law.params(), in.min_mass));
+  return dt;
+}
+
+void System::set_time_step(double dt) {
+  if (!(dt > 0.0) || !std::isfinite(dt))
+    throw InputError("time_step", fmt::format("must be a positive number of seconds, got {}", dt));
+  if (particles.size() > 0) {
+    const double limit = critical_time_step();
+    if (dt > limit)
+      throw InputError("time_step",
+                       fmt::format("{:.4g} s is above the stability limit {:.4g} s of the stiffest "
+                                   "and lightest contact; use at most {:.4g} s",
+                                   dt, limit, default_time_step_safety * limit));
+  }
+  dt_ = dt;
+}
+
+void System::set_time_step_from_safety(double safety) {
+  if (!(safety > 0.0 && safety <= 1.0))
+    throw InputError("time_step_safety", fmt::format("must be in (0, 1], got {}", safety));
+  set_time_step(safety * critical_time_step());
+}
+
+void System::step() {
+  kick(0.5 * dt_);
+  drift();
+  for (Wall& w : walls)
+    if (w.motion) w.motion->advance(w, time_ + dt_, dt_);
+  if (needs_rebuild()) rebuild_neighbors();
+  compute_forces();
+  kick(0.5 * dt_);
+  time_ += dt_;
+  ++steps_;
+}
+
+void System::kick(double half_dt) {
+  const std::size_t n = particles.size();
+  auto& v = particles.velocity;
+  auto& w = particles.angular_velocity;
+  const auto& f = particles.force;
+  const auto& t = particles.torque;
+  const auto& inv_m = particles.inv_mass;
+  const auto& inv_i = particles.inv_inertia;
+  const Vec3 g = gravity;
+  bool finite = true;
+#pragma omp parallel for schedule(static) reduction(&& : finite)
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] += (f[i] * inv_m[i] + g) * half_dt;
+    w[i] += t[i] * (inv_i[i] * half_dt);
+    finite = finite && is_finite(v[i]) && is_finite(w[i]);
+  }
+  if (!finite)
+    throw SimulationError(fmt::format(
+        "the run blew up at t = {:.6g} s (step {}): a velocity is not finite; reduce the time step",
+        time_, steps_));
+}
+
+void System::drift() {
+  const std::size_t n = particles.size();
+  auto& x = particles.position;
+  const auto& v = particles.velocity;
+  const bool track = position_at_build_.size() == n;
+  const Vec3* ref = position_at_build_.data();
+  double max_d2 = max_displacement2_;
+#pragma omp parallel for schedule(static) reduction(max : max_d2)
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] += v[i] * dt_;
+    if (track) max_d2 = std::max(max_d2, norm2(x[i] - ref[i]));
+  }
+  max_displacement2_ = max_d2;
+}
+
+bool System::needs_rebuild() const {
+  if (!lists_valid_ || pairs_.rows() != particles.size() || wall_contacts_.size() != walls.size())
+    return true;
+  const double d = std::sqrt(max_displacement2_);
+  if (2.0 * d > skin_) return true;
+  for (std::size_t w = 0; w < walls.size(); ++w)
+    if (d + std::fabs(walls[w].offset - wall_contacts_[w].offset_at_build) > skin_) return true;
+  return false;
+}
+
+void System::rebuild_neighbors() {
+  const std::size_t n = particles.size();
+  NeighborList fresh;
+  build_half_list(particles.position, particles.radius, skin_, fresh);
+  std::vector<Vec3> springs(fresh.pairs());
+  if (pairs_.rows() == n) {
+    // Carry the tangential history of every pair that is still listed.
+#pragma omp parallel for schedule(dynamic, 512)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t k = fresh.start[i]; k < fresh.start[i + 1]; ++k) {
+        const long old = pairs_.find(static_cast<std::uint32_t>(i), fresh.index[k]);
+        if (old >= 0) springs[k] = pair_spring_[old];
+      }
+  }
+  pairs_ = std::move(fresh);
+  pair_spring_ = std::move(springs);
+  rebuild_wall_candidates();
+  position_at_build_ = particles.position;
+  max_displacement2_ = 0.0;
+  lists_valid_ = true;
+  ++rebuilds_;
+}
+
+void System::rebuild_wall_candidates() {
+  const std::size_t n = particles.size();
+  wall_contacts_.resize(walls.size());
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const Wall& wall = walls[w];
+    WallContacts& old = wall_contacts_[w];
+    WallContacts fresh;
+    fresh.offset_at_build = wall.offset;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double gap = dot(wall.normal, particles.position[i]) - wall.offset;
+      if (gap < particles.radius[i] + skin_) fresh.candidates.push_back(static_cast<std::uint32_t>(i));
+    }
+    fresh.spring.assign(fresh.candidates.size(), Vec3{});
+    // Both lists are sorted: one merge carries the springs over.
+    std::size_t o = 0;
+    for (std::size_t c = 0; c < fresh.candidates.size(); ++c) {
+      while (o < old.candidates.size() && old.candidates[o] < fresh.candidates[c]) ++o;
+      if (o < old.candidates.size() && old.candidates[o] == fresh.candidates[c])
+        fresh.spring[c] = old.spring[o];
+    }
+    old = std::move(fresh);
+  }
+}
+
+void System::restore_contacts(NeighborList pairs, std::vector<Vec3> springs,
+                              std::vector<WallContacts> wall_contacts) {
+  pairs_ = std::move(pairs);
+  pair_spring_ = std::move(springs);
+  wall_contacts_ = std::move(wall_contacts);
+  position_at_build_ = particles.position;
+  max_displacement2_ = 0.0;
+  lists_valid_ = true;
+}
+
+void System::compute_forces() {
+  if (needs_rebuild()) rebuild_neighbors();
+  const int max_threads = omp_get_max_threads();
+  const std::size_t n = particles.size();
+  thread_force_.resize(max_threads);
+  thread_torque_.resize(max_threads);
+  thread_wall_force_.resize(max_threads);
+  thread_wall_contacts_.resize(max_threads);
+  thread_max_overlap_.assign(max_threads, 0.0);  // capacity kept: no allocation after the first
+  for (int t = 0; t < max_threads; ++t) {
+    thread_wall_force_[t].assign(walls.size(), Vec3{});
+    thread_wall_contacts_[t].assign(walls.size(), 0);
+  }
+  int used_threads = 1;
+#pragma omp parallel
+  {
+    const int t = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+#pragma omp single
+    used_threads = nt;
+    if (t > 0) {
+      thread_force_[t].assign(n, Vec3{});
+      thread_torque_[t].assign(n, Vec3{});
+    } else {
+      std::fill(particles.force.begin(), particles.force.end(), Vec3{});
+      std::fill(particles.torque.begin(), particles.torque.end(), Vec3{});
+    }
+#pragma omp barrier
+    pair_forces(t, nt);
+    wall_forces(t, nt);
+#pragma omp barrier
+    reduce_thread_buffers(nt);
+  }
+  double max_overlap = 0.0;
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    walls[w].force = {};
+    walls[w].contacts = 0;
+    for (int t = 0; t < used_threads; ++t) {
+      walls[w].force += thread_wall_force_[t][w];
+      walls[w].contacts += thread_wall_contacts_[t][w];
+    }
+  }
+  for (int t = 0; t < used_threads; ++t) max_overlap = std::max(max_overlap, thread_max_overlap_[t]);
+  if (max_overlap > limits.max_overlap_fraction)
+    throw SimulationError(fmt::format(
+        "the run blew up at t = {:.6g} s (step {}): an overlap reached {:.3g} of a radius (limit "
+        "{:.3g}); reduce the time step or the loading rate",
+        time_, steps_, max_overlap, limits.max_overlap_fraction));
+}
+
+void System::pair_forces(int t, int nt) {
+  Vec3* f = t == 0 ? particles.force.data() : thread_force_[t].data();
+  Vec3* tq = t == 0 ? particles.torque.data() : thread_torque_[t].data();
+  const Vec3* x = particles.position.data();
+  const Vec3* v = particles.velocity.data();
+  const Vec3* w = particles.angular_velocity.data();
+  const double* r = particles.radius.data();
+  const double* m = particles.mass.data();
+  const std::uint32_t* start = pairs_.start.data();
+  const std::uint32_t* index = pairs_.index.data();
+  Vec3* spring = pair_spring_.data();
+  const LinearSpringDashpot law = particle_law_;
+  double max_overlap = 0.0;
+  const auto [lo, hi] = chunk(particles.size(), t, nt);
+  for (std::size_t i = lo; i < hi; ++i) {
+    Vec3 fi{}, ti{};
+    const Vec3 xi = x[i];
+    const double ri = r[i];
+    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
+      const std::uint32_t j = index[k];
+      const double touch = ri + r[j];
+      if (norm2(x[j] - xi) >= touch * touch) {
+        spring[k] = {};  // the contact is open: its history goes
+        continue;
+      }
+      const ContactGeometry g = sphere_sphere(xi, ri, x[j], r[j]);
+      const Vec3 v_rel = contact_relative_velocity(g, v[i], w[i], v[j], w[j]);
+      const double sqrt_m_eff = std::sqrt(m[i] * m[j] / (m[i] + m[j]));
+      const ContactResult c = law.evaluate(g, v_rel, sqrt_m_eff, spring[k], dt_);
+      const Vec3 n_x_f = cross(g.normal, c.force);
+      fi += c.force;
+      ti += n_x_f * g.arm_i;
+      f[j] -= c.force;
+      tq[j] += n_x_f * g.arm_j;
+      max_overlap = std::max(max_overlap, g.overlap / std::min(ri, r[j]));
+    }
+    f[i] += fi;
+    tq[i] += ti;
+  }
+  thread_max_overlap_[t] = max_overlap;
+}
+
+void System::wall_forces(int t, int nt) {
+  Vec3* f = t == 0 ? particles.force.data() : thread_force_[t].data();
+  Vec3* tq = t == 0 ? particles.torque.data() : thread_torque_[t].data();
+  double max_overlap = thread_max_overlap_[t];
+  for (std::size_t wi = 0; wi < walls.size(); ++wi) {
+    const Wall& wall = walls[wi];
+    WallContacts& wc = wall_contacts_[wi];
+    const Vec3 wall_velocity = wall.normal * wall.velocity;
+    Vec3 wall_force{};
+    int contacts = 0;
+    const auto [lo, hi] = chunk(wc.candidates.size(), t, nt);
+    for (std::size_t c = lo; c < hi; ++c) {
+      const std::uint32_t i = wc.candidates[c];
+      const ContactGeometry g =
+          sphere_plane(particles.position[i], particles.radius[i], wall.normal, wall.offset);
+      if (g.overlap <= 0.0) {
+        wc.spring[c] = {};
+        continue;
+      }
+      const Vec3 v_rel = contact_relative_velocity(g, particles.velocity[i],
+                                                   particles.angular_velocity[i], wall_velocity, {});
+      const ContactResult res =
+          wall.law.evaluate(g, v_rel, std::sqrt(particles.mass[i]), wc.spring[c], dt_);
+      f[i] += res.force;
+      tq[i] += cross(g.normal, res.force) * g.arm_i;
+      wall_force -= res.force;
+      ++contacts;
+      max_overlap = std::max(max_overlap, g.overlap / particles.radius[i]);
+    }
+    thread_wall_force_[t][wi] = wall_force;
+    thread_wall_contacts_[t][wi] = contacts;
+  }
+  thread_max_overlap_[t] = max_overlap;
+}
+
+void System::reduce_thread_buffers(int nt) {
+  if (nt == 1) return;
+  const std::size_t n = particles.size();
+#pragma omp for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    for (int t = 1; t < nt; ++t) {
+      particles.force[i] += thread_force_[t][i];
+      particles.torque[i] += thread_torque_[t][i];
+    }
+}
+
+double System::kinetic_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    e += 0.5 * particles.mass[i] * norm2(particles.velocity[i]);
+    e += 0.5 / particles.inv_inertia[i] * norm2(particles.angular_velocity[i]);
+  }
+  return e;
+}
+
+double System::potential_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    e -= particles.mass[i] * dot(gravity, particles.position[i]);
+  return e;
+}
+
+double System::elastic_energy() const {
+  double e = 0.0;
+  const double kn = particle_law_.params().normal_stiffness;
+  for (std::size_t i = 0; i < pairs_.rows(); ++i)
+    for (std::uint32_t j : pairs_.row(i)) {
+      const double overlap = particles.radius[i] + particles.radius[j] -
+                             norm(particles.position[j] - particles.position[i]);
+      if (overlap > 0.0) e += 0.5 * kn * overlap * overlap;
+    }
+  for (const Wall& w : walls)
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      const double overlap =
+          particles.radius[i] - (dot(w.normal, particles.position[i]) - w.offset);
+      if (overlap > 0.0) e += 0.5 * w.law.params().normal_stiffness * overlap * overlap;
+    }
+  return e;
+}
+
+double System::unbalanced_force_ratio() const {
+  double unbalanced = 0.0, weight = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    unbalanced += norm(particles.force[i] + gravity * particles.mass[i]);
+    weight += particles.mass[i] * norm(gravity);
+  }
+  return weight > 0.0 ? unbalanced / weight : 0.0;
+}
+
+}  // namespace drpack

@@ -1,0 +1,111 @@
+#pragma once
+// The DEM system: particles + walls + contact laws + contact history, and the time loop's
+// single step. step() reads like the algorithm:
+//   half-kick and drift -> walls move -> neighbour update if needed -> forces -> half-kick.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "drpack/core/particles.hpp"
+#include "drpack/neighbor/verlet_list.hpp"
+#include "drpack/physics/linear_spring_dashpot.hpp"
+#include "drpack/physics/wall.hpp"
+
+namespace drpack {
+
+struct SafetyLimits {
+  double max_overlap_fraction = 0.25;  // overlap / smaller radius beyond which a run is stopped
+};
+
+// Candidate particles for one wall (sorted indices) and their tangential springs.
+struct WallContacts {
+  std::vector<std::uint32_t> candidates;
+  std::vector<Vec3> spring;
+  double offset_at_build = 0.0;
+};
+
+class System {
+ public:
+  ParticleStore particles;
+  std::vector<Wall> walls;
+  Vec3 gravity{0.0, 0.0, -9.81};
+  SafetyLimits limits;
+
+  // Contact law between particles; may be changed while a run goes on (QVC sets mu_c).
+  void set_particle_contact(const ContactParams& p) { particle_law_ = LinearSpringDashpot(p); }
+  const ContactParams& particle_contact() const { return particle_law_.params(); }
+
+  // Neighbour skin (m). Changing it forces a rebuild.
+  void set_skin(double skin);
+  double skin() const { return skin_; }
+
+  // The stability limit for the current particles and laws (see physics/time_step.hpp).
+  double critical_time_step() const;
+  // Sets dt; refuses (InputError "time_step") a step above the stability limit.
+  void set_time_step(double dt);
+  // dt = safety x critical_time_step().
+  void set_time_step_from_safety(double safety);
+  double time_step() const { return dt_; }
+
+  double time() const { return time_; }
+  std::uint64_t steps() const { return steps_; }
+  void set_clock(double time, std::uint64_t steps) { time_ = time; steps_ = steps; }
+
+  void step();
+  void run(std::uint64_t n) { for (std::uint64_t k = 0; k < n; ++k) step(); }
+
+  // Translational plus rotational kinetic energy, J.
+  double kinetic_energy() const;
+  // Gravitational potential energy relative to z = 0, J.
+  double potential_energy() const;
+  // Elastic energy stored in the normal springs of touching pairs and wall contacts, J.
+  double elastic_energy() const;
+  // Mean |unbalanced force| / mean |contact force| over particles (a standard rest criterion).
+  double unbalanced_force_ratio() const;
+  std::size_t neighbor_rebuilds() const { return rebuilds_; }
+  std::size_t neighbor_pairs() const { return pairs_.pairs(); }
+
+  // Contact history, exposed for checkpoints. Rebuilding first makes the lists valid for the
+  // current positions, so a restored system continues with the same forces.
+  void rebuild_neighbors();
+  const NeighborList& pair_list() const { return pairs_; }
+  std::span<const Vec3> pair_springs() const { return pair_spring_; }
+  const std::vector<WallContacts>& wall_contacts() const { return wall_contacts_; }
+  void restore_contacts(NeighborList pairs, std::vector<Vec3> springs,
+                        std::vector<WallContacts> wall_contacts);
+
+  // Forces and torques for the current state (used by step(); public for tests and restarts).
+  void compute_forces();
+
+ private:
+  bool needs_rebuild() const;
+  void rebuild_wall_candidates();
+  void kick(double half_dt);
+  void drift();
+  void pair_forces(int thread, int threads);
+  void wall_forces(int thread, int threads);
+  void reduce_thread_buffers(int threads);
+
+  LinearSpringDashpot particle_law_;
+  double skin_ = 3.0e-4;
+  double dt_ = 1.0e-6;
+  double time_ = 0.0;
+  std::uint64_t steps_ = 0;
+  std::size_t rebuilds_ = 0;
+  bool lists_valid_ = false;
+
+  NeighborList pairs_;
+  std::vector<Vec3> pair_spring_;
+  std::vector<WallContacts> wall_contacts_;
+  std::vector<Vec3> position_at_build_;
+  double max_displacement2_ = 0.0;
+
+  // Per-thread force and torque accumulators (thread 0 writes into the particle store), reduced
+  // in thread order: race-free and bitwise reproducible for a given thread count.
+  std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
+  std::vector<std::vector<Vec3>> thread_wall_force_;
+  std::vector<std::vector<int>> thread_wall_contacts_;
+  std::vector<double> thread_max_overlap_;
+};
+
+}  // namespace drpack

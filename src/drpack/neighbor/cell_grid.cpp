@@ -1,0 +1,57 @@
+#include "drpack/neighbor/cell_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace drpack {
+
+namespace {
+// Caps the grid so a stray particle far from the rest cannot ask for billions of cells.
+constexpr long max_cells = 1L << 24;
+}  // namespace
+
+void CellGrid::build(std::span<const Vec3> positions, double cell_size) {
+  Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+          std::numeric_limits<double>::max()};
+  Vec3 hi = -lo;
+  for (const Vec3& p : positions) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  if (positions.empty()) lo = hi = {};
+  origin_ = lo;
+  double size = cell_size;
+  for (;;) {
+    long total = 1;
+    for (int a = 0; a < 3; ++a) {
+      dims_[a] = std::max(1, static_cast<int>(std::floor((hi[a] - lo[a]) / size)) + 1);
+      total *= dims_[a];
+    }
+    if (total <= max_cells) break;
+    size *= 2.0;  // coarser cells stay correct, only slower
+  }
+  inv_cell_ = 1.0 / size;
+
+  const int n_cells = dims_[0] * dims_[1] * dims_[2];
+  cell_start_.assign(n_cells + 1, 0);
+  std::vector<int> cell(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    cell[i] = cell_of(positions[i]);
+    ++cell_start_[cell[i] + 1];
+  }
+  for (int c = 0; c < n_cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_particles_.resize(positions.size());
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    cell_particles_[fill[cell[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+int CellGrid::coord(const Vec3& p, int axis) const {
+  const int c = static_cast<int>((p[axis] - origin_[axis]) * inv_cell_);
+  return std::clamp(c, 0, dims_[axis] - 1);
+}
+
+int CellGrid::cell_of(const Vec3& p) const { return flat(coord(p, 0), coord(p, 1), coord(p, 2)); }
+
+}  // namespace drpack

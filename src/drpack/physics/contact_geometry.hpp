@@ -1,0 +1,45 @@
+#pragma once
+// Where two bodies touch: the unit normal (from body i towards body j), the overlap and the lever
+// arms from each centre to the contact point. Separate from the law so it is tested on its own.
+#include "drpack/core/vec3.hpp"
+
+namespace drpack {
+
+struct ContactGeometry {
+  Vec3 normal;          // unit, from i to j (for a wall: into the wall)
+  double overlap = 0;   // > 0 when touching
+  double arm_i = 0;     // distance from centre i to the contact point, along +normal
+  double arm_j = 0;     // distance from centre j to the contact point, along -normal
+};
+
+// Sphere-sphere; the contact point sits in the middle of the overlap.
+inline ContactGeometry sphere_sphere(const Vec3& xi, double ri, const Vec3& xj, double rj) {
+  const Vec3 d = xj - xi;
+  const double dist = norm(d);
+  ContactGeometry g;
+  g.normal = d * (1.0 / dist);
+  g.overlap = ri + rj - dist;
+  g.arm_i = ri - 0.5 * g.overlap;
+  g.arm_j = rj - 0.5 * g.overlap;
+  return g;
+}
+
+// Sphere-plane; the plane is {x : n.x = offset} with n pointing into the domain.
+inline ContactGeometry sphere_plane(const Vec3& x, double r, const Vec3& plane_normal,
+                                    double offset) {
+  const double gap = dot(plane_normal, x) - offset;
+  ContactGeometry g;
+  g.normal = -plane_normal;
+  g.overlap = r - gap;
+  g.arm_i = r - 0.5 * g.overlap;
+  g.arm_j = 0.0;
+  return g;
+}
+
+// Velocity of body i's contact point relative to body j's.
+inline Vec3 contact_relative_velocity(const ContactGeometry& g, const Vec3& vi, const Vec3& wi,
+                                      const Vec3& vj, const Vec3& wj) {
+  return vi - vj + cross(wi * g.arm_i + wj * g.arm_j, g.normal);
+}
+
+}  // namespace drpack

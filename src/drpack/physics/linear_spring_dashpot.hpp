@@ -1,0 +1,64 @@
+#pragma once
+// The paper's eqs (3)-(4): linear spring-dashpot in the normal and tangential directions with a
+// Coulomb cap. A value type: derived constants are computed once from ContactParams; evaluate()
+// knows nothing of neighbour lists or storage.
+#include <cmath>
+
+#include "drpack/core/vec3.hpp"
+#include "drpack/physics/contact_geometry.hpp"
+#include "drpack/physics/contact_params.hpp"
+
+namespace drpack {
+
+struct ContactResult {
+  Vec3 force;            // on body i
+  double normal_force;   // signed: > 0 pushes apart, < 0 is dashpot tension
+};
+
+class LinearSpringDashpot {
+ public:
+  LinearSpringDashpot() : LinearSpringDashpot(ContactParams{}) {}
+  explicit LinearSpringDashpot(const ContactParams& p)
+      : params_(p),
+        normal_damping_factor_(2.0 * p.normal_damping_ratio * std::sqrt(p.normal_stiffness)),
+        shear_damping_factor_(2.0 * p.shear_damping_ratio * std::sqrt(p.shear_stiffness)) {}
+
+  const ContactParams& params() const { return params_; }
+
+  // spring: the tangential displacement delta_s kept for this contact, updated in place.
+  // v_rel: velocity of i's contact point relative to j's. m_eff: m_i m_j/(m_i+m_j), or m_i.
+  ContactResult evaluate(const ContactGeometry& g, const Vec3& v_rel, double sqrt_m_eff,
+                         Vec3& spring, double dt) const {
+    const Vec3& n = g.normal;
+    const double v_n = dot(v_rel, n);  // > 0 approaching
+    double f_n = params_.normal_stiffness * g.overlap + normal_damping_factor_ * sqrt_m_eff * v_n;
+    if (params_.no_tension && f_n < 0.0) f_n = 0.0;
+    const Vec3 v_t = v_rel - n * v_n;
+
+    // Keep the spring in the current tangent plane as the contact rolls, with its length.
+    const double s2 = norm2(spring);
+    if (s2 > 0.0) {
+      spring -= n * dot(spring, n);
+      const double p2 = norm2(spring);
+      if (p2 > 0.0) spring *= std::sqrt(s2 / p2);
+    }
+    spring += v_t * dt;
+    const double eta_s = shear_damping_factor_ * sqrt_m_eff;
+    Vec3 f_s = -(spring * params_.shear_stiffness + v_t * eta_s);
+    const double limit = params_.friction * std::fabs(f_n);
+    const double f_s2 = norm2(f_s);
+    if (f_s2 > limit * limit) {
+      // Sliding: cap at mu |F_n| and reset the spring to match so it does not keep growing.
+      f_s *= (f_s2 > 0.0 ? limit / std::sqrt(f_s2) : 0.0);
+      spring = -(f_s + v_t * eta_s) * (1.0 / params_.shear_stiffness);
+    }
+    return {f_s - n * f_n, f_n};
+  }
+
+ private:
+  ContactParams params_;
+  double normal_damping_factor_;  // 2 beta_n sqrt(k_n); times sqrt(m_eff) gives eta_n
+  double shear_damping_factor_;
+};
+
+}  // namespace drpack

@@ -1,0 +1,30 @@
+#pragma once
+// A platen that holds a set normal stress (MercuryDPM's stress-controlled boundary, PFC's servo).
+// Its velocity along its normal follows the stress error, v = G (sigma_target - sigma), with the
+// gain chosen as in PFC so that, were the contacts on the platen its only compliance, one step
+// would remove the fraction `relaxation` of the error: G = relaxation A / (k_n N_c dt).
+// The bed behind the contacts is softer than that, so the real response is slower and does not
+// overshoot. The speed is capped (a controller must not outrun the neighbour skin).
+#include "drpack/physics/wall.hpp"
+
+namespace drpack {
+
+struct ServoSettings {
+  double target_stress = 14.0e3;  // Pa, compression positive
+  double relaxation = 0.5;        // fraction of the error removed per step (0, 1]
+  double max_speed = 0.1;         // m/s; also used to approach when nothing touches
+};
+
+class ServoPlatenMotion final : public WallMotion {
+ public:
+  explicit ServoPlatenMotion(const ServoSettings& s) : settings_(s) {}
+  void advance(Wall& wall, double t_new, double dt) const override;
+  const ServoSettings& settings() const { return settings_; }
+  // The velocity the controller asks for, given the wall's last measured state.
+  double commanded_velocity(const Wall& wall, double dt) const;
+
+ private:
+  ServoSettings settings_;
+};
+
+}  // namespace drpack

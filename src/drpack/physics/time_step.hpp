@@ -1,0 +1,26 @@
+#pragma once
+// The automatic time step: the stability limit of central differences over the stiffest and
+// lightest contact (normal, and tangential with the rotational inertia of both spheres),
+// damping included, times a stated safety factor.
+#include "drpack/physics/contact_params.hpp"
+
+namespace drpack {
+
+struct TimeStepInputs {
+  double min_mass = 0.0;            // lightest particle, kg
+  ContactParams particle_particle;
+  ContactParams particle_wall;
+  bool has_walls = true;
+};
+
+// The largest stable step for one contact of the given kind. For the tangential mode of a
+// solid sphere (I = 2/5 m r^2) the effective mass is 2/7 of the translational one, so the
+// same dashpot acts as a larger damping ratio on it.
+double contact_critical_time_step(const ContactParams& p, double effective_mass);
+
+// The smallest of the above over both contact kinds for the lightest particle.
+double critical_time_step(const TimeStepInputs& in);
+
+inline constexpr double default_time_step_safety = 0.7;
+
+}  // namespace drpack

@@ -1,0 +1,59 @@
+#pragma once
+// Plane walls. A wall is the half-space boundary {x : normal . x = offset} with the normal
+// pointing into the domain; it moves only along its normal. How it moves is a WallMotion:
+// fixed, constant velocity, a prescribed function of time, or a controller (the servo platen)
+// that reads the force the particles put on the wall. All go through the same contact law.
+#include <memory>
+#include <string>
+
+#include "drpack/core/vec3.hpp"
+#include "drpack/physics/linear_spring_dashpot.hpp"
+
+namespace drpack {
+
+struct Wall;
+
+class WallMotion {
+ public:
+  virtual ~WallMotion() = default;
+  // Moves the wall to time t_new (one step of size dt after its current time); sets offset and
+  // velocity. Controllers read wall.force / wall.contacts from the last force evaluation.
+  virtual void advance(Wall& wall, double t_new, double dt) const = 0;
+};
+
+struct Wall {
+  std::string name;
+  Vec3 normal{0, 0, 1};      // unit, into the domain
+  double offset = 0.0;       // plane position along the normal, m
+  double velocity = 0.0;     // along the normal, m/s
+  LinearSpringDashpot law;
+  std::shared_ptr<const WallMotion> motion;  // null: fixed
+  Vec3 force{};              // total force of the particles on the wall, last step
+  int contacts = 0;          // particles touching it, last step
+  double area = 0.0;         // loaded area, m2, for stresses (0 when not needed)
+
+  // Normal stress the particles put on the wall (compression positive).
+  double normal_stress() const { return area > 0.0 ? -dot(force, normal) / area : 0.0; }
+};
+
+// Moves at a constant velocity along the normal.
+class ConstantVelocityMotion final : public WallMotion {
+ public:
+  explicit ConstantVelocityMotion(double velocity) : velocity_(velocity) {}
+  void advance(Wall& wall, double t_new, double dt) const override;
+
+ private:
+  double velocity_;
+};
+
+// offset(t) = base + amplitude sin(2 pi frequency (t - t0)): the vibration table.
+class SinusoidalMotion final : public WallMotion {
+ public:
+  SinusoidalMotion(double base_offset, double amplitude, double frequency, double start_time);
+  void advance(Wall& wall, double t_new, double dt) const override;
+
+ private:
+  double base_, amplitude_, omega_, t0_;
+};
+
+}  // namespace drpack

@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per tier; each test is registered with a label so `ctest -L unit` etc. work.
+function(drpack_test_tier tier)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${tier}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(drpack_${tier}_tests ${sources})
+  target_include_directories(drpack_${tier}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(drpack_${tier}_tests PRIVATE drpack_lib GTest::gtest_main)
+  target_compile_definitions(drpack_${tier}_tests PRIVATE
+    DRPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DRPACK_BINARY="$<TARGET_FILE:drpack>")
+  gtest_discover_tests(drpack_${tier}_tests PROPERTIES LABELS ${tier} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+drpack_test_tier(unit)
+drpack_test_tier(verification)
+drpack_test_tier(regression)
