@@ -167,14 +167,45 @@ void System::rebuild_wall_candidates() {
   }
 }
 
-void System::restore_contacts(NeighborList pairs, std::vector<Vec3> springs,
-                              std::vector<WallContacts> wall_contacts) {
-  pairs_ = std::move(pairs);
-  pair_spring_ = std::move(springs);
-  wall_contacts_ = std::move(wall_contacts);
-  position_at_build_ = particles.position;
-  max_displacement2_ = 0.0;
-  lists_valid_ = true;
+std::vector<System::PairHistory> System::pair_history() const {
+  std::vector<PairHistory> out;
+  for (std::size_t i = 0; i < pairs_.rows(); ++i)
+    for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k)
+      if (pair_spring_[k] != Vec3{})
+        out.push_back({static_cast<std::uint32_t>(i), pairs_.index[k], pair_spring_[k]});
+  return out;
+}
+
+std::vector<System::WallHistory> System::wall_history() const {
+  std::vector<WallHistory> out;
+  for (std::size_t w = 0; w < wall_contacts_.size(); ++w)
+    for (std::size_t c = 0; c < wall_contacts_[w].candidates.size(); ++c)
+      if (wall_contacts_[w].spring[c] != Vec3{})
+        out.push_back({static_cast<std::uint32_t>(w), wall_contacts_[w].candidates[c],
+                       wall_contacts_[w].spring[c]});
+  return out;
+}
+
+void System::restore_history(const std::vector<PairHistory>& pairs,
+                             const std::vector<WallHistory>& walls_history) {
+  pairs_ = {};
+  pair_spring_.clear();
+  wall_contacts_.clear();
+  rebuild_neighbors();
+  for (const PairHistory& h : pairs) {
+    const long k = h.i < pairs_.rows() ? pairs_.find(h.i, h.j) : -1;
+    if (k < 0) throw SimulationError("checkpoint: a stored contact is no longer a neighbour pair");
+    pair_spring_[k] = h.spring;
+  }
+  for (const WallHistory& h : walls_history) {
+    if (h.wall >= wall_contacts_.size())
+      throw SimulationError("checkpoint: a stored wall contact names a missing wall");
+    auto& wc = wall_contacts_[h.wall];
+    const auto it = std::lower_bound(wc.candidates.begin(), wc.candidates.end(), h.i);
+    if (it == wc.candidates.end() || *it != h.i)
+      throw SimulationError("checkpoint: a stored wall contact is no longer a candidate");
+    wc.spring[it - wc.candidates.begin()] = h.spring;
+  }
 }
 
 void System::compute_forces() {
@@ -321,6 +352,13 @@ double System::kinetic_energy() const {
     e += 0.5 * particles.mass[i] * norm2(particles.velocity[i]);
     e += 0.5 / particles.inv_inertia[i] * norm2(particles.angular_velocity[i]);
   }
+  return e;
+}
+
+double System::translational_kinetic_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    e += 0.5 * particles.mass[i] * norm2(particles.velocity[i]);
   return e;
 }
 

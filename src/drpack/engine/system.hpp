@@ -56,6 +56,9 @@ class System {
 
   // Translational plus rotational kinetic energy, J.
   double kinetic_energy() const;
+  // Translational part only: without friction a sphere's spin can never change, so rest and
+  // steady-state criteria must not wait for it.
+  double translational_kinetic_energy() const;
   // Gravitational potential energy relative to z = 0, J.
   double potential_energy() const;
   // Elastic energy stored in the normal springs of touching pairs and wall contacts, J.
@@ -65,14 +68,23 @@ class System {
   std::size_t neighbor_rebuilds() const { return rebuilds_; }
   std::size_t neighbor_pairs() const { return pairs_.pairs(); }
 
-  // Contact history, exposed for checkpoints. Rebuilding first makes the lists valid for the
-  // current positions, so a restored system continues with the same forces.
+  // Contact history for checkpoints: the tangential springs of the open contacts. Restoring
+  // rebuilds the lists for the current positions and puts the springs back, which leaves the
+  // forces bitwise as they were (untouched listed pairs contribute nothing).
+  struct PairHistory {
+    std::uint32_t i, j;
+    Vec3 spring;
+  };
+  struct WallHistory {
+    std::uint32_t wall, i;
+    Vec3 spring;
+  };
+  std::vector<PairHistory> pair_history() const;
+  std::vector<WallHistory> wall_history() const;
+  void restore_history(const std::vector<PairHistory>& pairs, const std::vector<WallHistory>& walls);
   void rebuild_neighbors();
-  const NeighborList& pair_list() const { return pairs_; }
-  std::span<const Vec3> pair_springs() const { return pair_spring_; }
-  const std::vector<WallContacts>& wall_contacts() const { return wall_contacts_; }
-  void restore_contacts(NeighborList pairs, std::vector<Vec3> springs,
-                        std::vector<WallContacts> wall_contacts);
+  // Call after adding, removing or moving walls by hand: the next step rebuilds every list.
+  void invalidate_neighbors() { lists_valid_ = false; }
 
   // Forces and torques for the current state (used by step(); public for tests and restarts).
   void compute_forces();

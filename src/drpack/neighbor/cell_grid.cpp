@@ -23,14 +23,13 @@ void CellGrid::build(std::span<const Vec3> positions, double cell_size) {
   origin_ = lo;
   double size = cell_size;
   for (;;) {
-    long total = 1;
-    for (int a = 0; a < 3; ++a) {
-      dims_[a] = std::max(1, static_cast<int>(std::floor((hi[a] - lo[a]) / size)) + 1);
-      total *= dims_[a];
-    }
-    if (total <= max_cells) break;
+    double total = 1.0;  // in double: a far outlier must not overflow the count
+    for (int a = 0; a < 3; ++a) total *= std::floor((hi[a] - lo[a]) / size) + 1.0;
+    if (total <= static_cast<double>(max_cells)) break;
     size *= 2.0;  // coarser cells stay correct, only slower
   }
+  for (int a = 0; a < 3; ++a)
+    dims_[a] = std::max(1, static_cast<int>(std::floor((hi[a] - lo[a]) / size)) + 1);
   inv_cell_ = 1.0 / size;
 
   const int n_cells = dims_[0] * dims_[1] * dims_[2];

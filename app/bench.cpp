@@ -1,0 +1,75 @@
+#include "bench.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "drpack/core/error.hpp"
+#include "drpack/io/checkpoint.hpp"
+#include "drpack/io/exports.hpp"
+#include "drpack/protocol/specimen.hpp"
+
+namespace drpack::cli {
+
+namespace {
+
+ParticleStore load(const std::string& path, Container& box) {
+  std::vector<Vec3> x;
+  std::vector<double> r;
+  if (std::filesystem::path(path).extension() == ".drpk") {
+    const Checkpoint c = read_checkpoint(path);
+    x = c.system.particles.position;
+    r = c.system.particles.radius;
+  } else {
+    const SpecimenData d = read_specimen(path, ExportFormat::csv);
+    x = d.position;
+    r = d.radius;
+  }
+  if (x.empty()) throw InputError(path, "the packing holds no spheres");
+  double mx = 0, my = 0;
+  ParticleStore p;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    p.add(x[i], r[i], 2650.0);
+    mx = std::max(mx, x[i].x + r[i]);
+    my = std::max(my, x[i].y + r[i]);
+  }
+  box = {std::ceil(mx * 1000.0 - 1e-6) / 1000.0, std::ceil(my * 1000.0 - 1e-6) / 1000.0, 0.0};
+  box.lz = 3.0 * box.lx;
+  return p;
+}
+
+}  // namespace
+
+void run_bench(const BenchOptions& o) {
+  if (o.threads < 1) throw InputError("--threads", "must be at least 1");
+  if (o.steps < 1) throw InputError("--steps", "must be at least 1");
+  omp_set_num_threads(o.threads);
+  Container box;
+  ParticleStore p = load(o.packing, box);
+  EngineSettings engine;
+  engine.time_step = 1.0e-6;
+  System s = make_box_system(std::move(p), box, Material{}, engine);
+  s.run(2000);  // rebuild the contact history the file does not carry
+  const std::size_t rebuilds0 = s.neighbor_rebuilds();
+  const auto t0 = std::chrono::steady_clock::now();
+  s.run(static_cast<std::uint64_t>(o.steps));
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double rate = static_cast<double>(s.particles.size()) * o.steps / wall;
+  nlohmann::json j = {{"particles", s.particles.size()}, {"steps", o.steps}, {"threads", o.threads},
+                      {"wall_seconds", wall}, {"particle_steps_per_second", rate},
+                      {"time_step_s", s.time_step()}, {"neighbor_pairs", s.neighbor_pairs()},
+                      {"neighbor_rebuilds", s.neighbor_rebuilds() - rebuilds0}};
+  if (o.json)
+    std::cout << j.dump() << "\n";
+  else
+    spdlog::info("{} particles, {} steps, {} threads: {:.3f} s, {:.3e} particle-steps/s", s.particles.size(),
+                 o.steps, o.threads, wall, rate);
+}
+
+}  // namespace drpack::cli

@@ -1,0 +1,164 @@
+#include "commands.hpp"
+
+#include <omp.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "bench.hpp"
+#include "drpack/analysis/packing.hpp"
+#include "drpack/core/error.hpp"
+#include "drpack/io/case_config.hpp"
+#include "drpack/io/checkpoint.hpp"
+#include "drpack/io/exports.hpp"
+#include "drpack/pipeline/pipeline.hpp"
+
+namespace drpack::cli {
+
+namespace {
+
+struct Options {
+  std::string case_file, out_dir = "drpack-out", file, format, output, grading_csv;
+  double mu = 0.0, dr = -1.0;
+  int threads = 0, bench_threads = 1, steps = 20000;
+  bool json = false;
+  std::string packing;
+} opt;
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot open the case file");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Pipeline make_pipeline() {
+  CaseConfig c = read_case_file(opt.case_file);
+  if (opt.threads > 0) c.threads = opt.threads;
+  return Pipeline(std::move(c), read_text(opt.case_file), opt.out_dir);
+}
+
+void add_case(CLI::App* cmd) {
+  cmd->add_option("case", opt.case_file, "case file (TOML)")->required();
+  cmd->add_option("-o,--out", opt.out_dir, "output directory (reused and resumed)");
+  cmd->add_option("--threads", opt.threads, "OpenMP threads (default: the case's, else all cores)");
+}
+
+// Reads a specimen for analyze/export: a drpack state file, or csv/lammps/yade by extension.
+SpecimenData load_specimen(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".drpk") {
+    const Checkpoint c = read_checkpoint(path);
+    SpecimenData d;
+    d.position = c.system.particles.position;
+    d.radius = c.system.particles.radius;
+    return d;
+  }
+  if (ext == ".csv") return read_specimen(path, ExportFormat::csv);
+  if (ext == ".data") return read_specimen(path, ExportFormat::lammps);
+  if (ext == ".txt") return read_specimen(path, ExportFormat::yade);
+  throw InputError(path, "unknown specimen type: use .drpk, .csv, .data (LAMMPS) or .txt (YADE)");
+}
+
+void analyze_file() {
+  const SpecimenData d = load_specimen(opt.file);
+  AnalysisSettings a;
+  if (!opt.case_file.empty()) a = read_case_file(opt.case_file).analysis;
+  const PackingAnalysis p = analyze_packing(d.position, d.radius, a);
+  nlohmann::json j = {{"particles", d.radius.size()},
+                      {"measurement_sphere", {{"porosity", p.primary.porosity}, {"cn", p.primary.coordination_number},
+                                              {"particles", p.primary.particles}, {"mechanical_cn", p.coordination.mechanical},
+                                              {"cn_histogram", p.coordination.histogram}}},
+                      {"all_particles", {{"mean_cn", p.coordination_all.mean}, {"mechanical_cn", p.coordination_all.mechanical}}},
+                      {"cn_vs_size", {{"a", p.cn_size.a}, {"b", p.cn_size.b}, {"r2", p.cn_size.r2}}}};
+  nlohmann::json rev = nlohmann::json::array();
+  for (std::size_t k = 0; k < p.rev.size(); ++k)
+    rev.push_back({{"diameter_dmax", a.rev_diameters_dmax[k]}, {"porosity", p.rev[k].porosity}, {"cn", p.rev[k].coordination_number}});
+  j["rev"] = rev;
+  std::cout << j.dump(2) << "\n";
+}
+
+void export_file() {
+  SpecimenData d = load_specimen(opt.file);
+  d.coordination = contact_counts(d.position, d.radius, 0.02 * 2.0 * *std::min_element(d.radius.begin(), d.radius.end()));
+  const ExportFormat f = parse_export_format(opt.format);
+  std::string out = opt.output;
+  if (out.empty()) out = std::filesystem::path(opt.file).replace_extension(extension(f)).string();
+  write_specimen(out, d, f);
+  spdlog::info("wrote {} ({} spheres)", out, d.radius.size());
+}
+
+}  // namespace
+
+void register_commands(CLI::App& app) {
+  add_case(app.add_subcommand("run", "the whole pipeline the case asks for"));
+  add_case(app.add_subcommand("generate", "place the graded spheres and deposit them (the loose state)"));
+  add_case(app.add_subcommand("deposit", "the loose state (generate + gravity deposition)"));
+  auto* compact = app.add_subcommand("compact", "quasi-vibration compaction of the loose state at one mu_c");
+  add_case(compact);
+  compact->add_option("--mu", opt.mu, "inter-particle friction during compaction")->required()->check(CLI::NonNegativeNumber);
+  add_case(app.add_subcommand("vibrate", "vibration-table compaction of the loose state"));
+  add_case(app.add_subcommand("calibrate", "the mu_c sweep and the n(mu_c), CN(mu_c) fits"));
+  auto* target = app.add_subcommand("target", "a specimen at a requested relative density (closed loop)");
+  add_case(target);
+  target->add_option("--dr", opt.dr, "relative density in [0, 1]")->required();
+  auto* analyze = app.add_subcommand("analyze", "porosity, CN, REV and CN-size of a specimen file");
+  analyze->add_option("file", opt.file, "specimen (.drpk, .csv, .data, .txt)")->required();
+  analyze->add_option("--case", opt.case_file, "take the measurement spheres from this case file");
+  auto* exp = app.add_subcommand("export", "convert a specimen file");
+  exp->add_option("file", opt.file, "specimen (.drpk, .csv, .data, .txt)")->required();
+  exp->add_option("--format", opt.format, "csv | vtp | lammps | yade")->required();
+  exp->add_option("-o,--output", opt.output, "output path (default: beside the input)");
+  auto* bench = app.add_subcommand("bench", "engine throughput on a settled packing");
+  bench->add_option("--threads", opt.bench_threads, "OpenMP threads (default 1)");
+  bench->add_option("--steps", opt.steps, "steps to time")->default_val(20000);
+  bench->add_option("--packing", opt.packing, "settled packing (.csv x,y,z,r in m, or .drpk)")->required();
+  bench->add_flag("--json", opt.json, "print one JSON object");
+  app.add_subcommand("config-reference", "print every case-file key as a Markdown table");
+}
+
+void dispatch(const CLI::App& app) {
+  const std::string name = app.get_subcommands().front()->get_name();
+  if (name == "analyze") return analyze_file();
+  if (name == "export") return export_file();
+  if (name == "config-reference") {
+    std::cout << case_config_reference();
+    return;
+  }
+  if (name == "bench") return run_bench({opt.packing, opt.bench_threads, opt.steps, opt.json});
+  if (name == "target" && !(opt.dr >= 0.0 && opt.dr <= 1.0))
+    throw InputError("--dr", fmt::format("must be in [0, 1], got {}", opt.dr));
+  Pipeline p = make_pipeline();
+  if (name == "run") return p.run_all();
+  if (name == "generate" || name == "deposit") {
+    p.loose();
+    return;
+  }
+  if (name == "compact") {
+    p.compact(opt.mu);
+    return;
+  }
+  if (name == "vibrate") {
+    p.vibrate();
+    return;
+  }
+  if (name == "calibrate") {
+    const auto fits = p.calibrate(p.sweep());
+    spdlog::info("n = {:.4f} - {:.4f} exp(-{:.3f} mu_c), R2 {:.4f}", fits.porosity.a, -fits.porosity.b,
+                 -fits.porosity.c, fits.porosity.r2);
+    return;
+  }
+  if (name == "target") {
+    p.target(opt.dr);
+    return;
+  }
+}
+
+}  // namespace drpack::cli

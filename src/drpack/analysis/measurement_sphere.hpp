@@ -1,0 +1,31 @@
+#pragma once
+// Measurement spheres as in PFC: porosity from the exact solid volume inside the sphere (lens
+// volumes for the particles its surface cuts), mean CN of the particles whose centres lie inside.
+#include <span>
+#include <vector>
+
+#include "drpack/core/vec3.hpp"
+
+namespace drpack {
+
+struct MeasurementSphere {
+  Vec3 centre;
+  double radius = 0.0;
+};
+
+struct SphereMeasurement {
+  double diameter = 0.0;             // m
+  double porosity = 1.0;             // eq. (5) with exact partial volumes
+  double coordination_number = 0.0;  // eq. (6), mean over centres inside
+  std::size_t particles = 0;         // centres inside
+};
+
+// Volume of the particle sphere (radius r) that lies inside the measurement sphere (radius R)
+// when their centres are a distance d apart: the two-sphere lens.
+double lens_volume(double R, double r, double d);
+
+// contacts[i]: the CN of particle i (analysis/coordination.hpp); may be empty (CN not reported).
+SphereMeasurement measure(std::span<const Vec3> positions, std::span<const double> radii,
+                          std::span<const int> contacts, const MeasurementSphere& sphere);
+
+}  // namespace drpack

@@ -1,0 +1,410 @@
+#include "drpack/io/case_config.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <set>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <toml++/toml.h>
+
+#include "drpack/core/error.hpp"
+#include "drpack/core/units.hpp"
+
+namespace drpack {
+
+namespace {
+
+struct Unit {
+  const char* si;          // unit of the plain key
+  const char* alt_suffix;  // e.g. "_mm": the same quantity in another unit
+  double alt_factor;       // SI per alternative unit
+};
+constexpr Unit none{"", nullptr, 1.0};
+constexpr Unit length{"m", "_mm", units::mm};
+constexpr Unit stress{"Pa", "_kPa", units::kPa};
+constexpr Unit seconds{"s", nullptr, 1.0};
+
+struct Range {
+  double lo = -INFINITY, hi = INFINITY;
+  bool lo_open = false, hi_open = false;
+  std::string text() const {
+    return fmt::format("{}{}, {}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]");
+  }
+  bool contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+};
+constexpr double inf = INFINITY;
+Range positive() { return {0, inf, true, false}; }
+Range non_negative() { return {0, inf, false, false}; }
+Range fraction_open() { return {0, 1, true, true}; }
+
+// Reads one table of the case file; records what it read (for unknown-key checks, the resolved
+// config and the reference) so each option is declared exactly once, here.
+class Reader {
+ public:
+  Reader(const toml::table& root, bool document) : root_(root), document_(document) {}
+
+  double number(const std::string& key, double def, Range range, Unit unit, const std::string& help) {
+    const auto [value, used_key] = lookup(key, unit);
+    double v = def;
+    if (value) {
+      const auto d = value->value<double>();
+      if (!d || value->is_boolean()) fail(used_key, fmt::format("must be a number, got {}", show(*value)));
+      v = *d * (used_key == key ? 1.0 : unit.alt_factor);
+    }
+    if (!range.contains(v))
+      fail(used_key, fmt::format("{} is out of range {}{}", show_value(value, v), range.text(),
+                                 unit.si[0] ? std::string(" ") + unit.si : ""));
+    record(key, v, unit, fmt::format("{}", def), range.text(), help);
+    return v;
+  }
+
+  long integer(const std::string& key, long def, Range range, const std::string& help) {
+    const auto [value, used] = lookup(key, none);
+    long v = def;
+    if (value) {
+      const auto i = value->value_exact<int64_t>();
+      if (!i) fail(key, fmt::format("must be an integer, got {}", show(*value)));
+      v = static_cast<long>(*i);
+    }
+    if (!range.contains(static_cast<double>(v)))
+      fail(key, fmt::format("{} is out of range {}", v, range.text()));
+    record(key, v, none, fmt::format("{}", def), range.text(), help);
+    return v;
+  }
+
+  bool boolean(const std::string& key, bool def, const std::string& help) {
+    const auto [value, used] = lookup(key, none);
+    bool v = def;
+    if (value) {
+      const auto b = value->value_exact<bool>();
+      if (!b) fail(key, fmt::format("must be true or false, got {}", show(*value)));
+      v = *b;
+    }
+    record(key, v, none, def ? "true" : "false", "true/false", help);
+    return v;
+  }
+
+  std::string text(const std::string& key, const std::string& def,
+                   const std::vector<std::string>& choices, const std::string& help) {
+    const auto [value, used] = lookup(key, none);
+    std::string v = def;
+    if (value) {
+      const auto s = value->value_exact<std::string>();
+      if (!s) fail(key, fmt::format("must be a string, got {}", show(*value)));
+      v = *s;
+    }
+    if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end())
+      fail(key, fmt::format("'{}' is not one of {}", v, fmt::join(choices, ", ")));
+    record(key, v, none, "\"" + def + "\"", choices.empty() ? "text" : fmt::format("{}", fmt::join(choices, " | ")), help);
+    return v;
+  }
+
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& def, Range range,
+                              Unit unit, const std::string& help) {
+    const auto [value, used_key] = lookup(key, unit);
+    std::vector<double> v = def;
+    if (value) {
+      const auto* arr = value->as_array();
+      if (!arr) fail(used_key, fmt::format("must be an array of numbers, got {}", show(*value)));
+      v.clear();
+      for (std::size_t k = 0; k < arr->size(); ++k) {
+        const auto d = (*arr)[k].value<double>();
+        if (!d || (*arr)[k].is_boolean())
+          fail(fmt::format("{}[{}]", used_key, k), fmt::format("must be a number, got {}", show((*arr)[k])));
+        const double x = *d * (used_key == key ? 1.0 : unit.alt_factor);
+        if (!range.contains(x))
+          fail(fmt::format("{}[{}]", used_key, k), fmt::format("{} is out of range {}", *d, range.text()));
+        v.push_back(x);
+      }
+    }
+    record(key, v, unit, fmt::format("[{}]", fmt::join(def, ", ")), range.text(), help);
+    return v;
+  }
+
+  std::vector<std::string> texts(const std::string& key, const std::vector<std::string>& def,
+                                 const std::vector<std::string>& choices, const std::string& help) {
+    const auto [value, used] = lookup(key, none);
+    std::vector<std::string> v = def;
+    if (value) {
+      const auto* arr = value->as_array();
+      if (!arr) fail(key, fmt::format("must be an array of strings, got {}", show(*value)));
+      v.clear();
+      for (std::size_t k = 0; k < arr->size(); ++k) {
+        const auto s = (*arr)[k].value_exact<std::string>();
+        if (!s) fail(fmt::format("{}[{}]", key, k), "must be a string");
+        if (std::find(choices.begin(), choices.end(), *s) == choices.end())
+          fail(fmt::format("{}[{}]", key, k), fmt::format("'{}' is not one of {}", *s, fmt::join(choices, ", ")));
+        v.push_back(*s);
+      }
+    }
+    record(key, v, none, fmt::format("[{}]", fmt::join(def, ", ")), fmt::format("{}", fmt::join(choices, " | ")), help);
+    return v;
+  }
+
+  // A raw node for the few options with structure (grading points); nullptr when absent.
+  const toml::node* raw(const std::string& key, const std::string& what, const std::string& help) {
+    const toml::node* n = root_.at_path(key).node();
+    if (n) used_.insert(key);
+    if (document_) reference_.push_back(fmt::format("| `{}` | | | {} | {} |", key, what, help));
+    return n;
+  }
+  void record_resolved(const std::string& key, nlohmann::json v) { set(key, std::move(v)); }
+
+  [[noreturn]] static void fail(const std::string& key, const std::string& why) { throw InputError(key, why); }
+
+  // Every key in the file must have been read.
+  void reject_unknown() const { walk(root_, ""); }
+
+  nlohmann::json resolved;
+  std::vector<std::string> reference_;
+
+ private:
+  std::pair<const toml::node*, std::string> lookup(const std::string& key, Unit unit) {
+    const toml::node* plain = root_.at_path(key).node();
+    const toml::node* alt = nullptr;
+    std::string alt_key;
+    if (unit.alt_suffix) {
+      alt_key = key + unit.alt_suffix;
+      alt = root_.at_path(alt_key).node();
+    }
+    if (plain && alt) fail(key, fmt::format("given twice, as '{}' and '{}': keep one", key, alt_key));
+    if (plain) used_.insert(key);
+    if (alt) used_.insert(alt_key);
+    return alt ? std::pair{alt, alt_key} : std::pair{plain, key};
+  }
+
+  template <class T>
+  void record(const std::string& key, const T& v, Unit unit, const std::string& def,
+              const std::string& range, const std::string& help) {
+    set(key, v);
+    if (!document_) return;
+    std::string u = unit.si;
+    if (unit.alt_suffix) u += fmt::format(" (or `{}{}`)", key.substr(key.rfind('.') + 1), unit.alt_suffix);
+    reference_.push_back(fmt::format("| `{}` | {} | {} | {} | {} |", key, u, def, range, help));
+  }
+
+  void set(const std::string& key, nlohmann::json v) {
+    nlohmann::json* node = &resolved;
+    std::size_t start = 0;
+    for (std::size_t dot; (dot = key.find('.', start)) != std::string::npos; start = dot + 1)
+      node = &(*node)[key.substr(start, dot - start)];
+    (*node)[key.substr(start)] = std::move(v);
+  }
+
+  void walk(const toml::table& t, const std::string& prefix) const {
+    for (const auto& [k, node] : t) {
+      const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+      if (used_.count(key)) continue;
+      if (const auto* sub = node.as_table()) {
+        walk(*sub, key);
+        continue;
+      }
+      fail(key, "unknown key (see docs/config.md for the keys a case file may hold)");
+    }
+  }
+
+  static std::string show(const toml::node& n) {
+    std::ostringstream s;
+    n.visit([&s](const auto& v) { s << v; });
+    return s.str();
+  }
+  static std::string show_value(const toml::node* n, double v) { return n ? show(*n) : fmt::format("{}", v); }
+
+  const toml::table& root_;
+  bool document_;
+  std::set<std::string> used_;
+};
+
+ContactParams read_contact(Reader& r, const std::string& prefix, const ContactParams& def) {
+  ContactParams p;
+  p.normal_stiffness = r.number(prefix + ".kn", def.normal_stiffness, positive(), {"N/m", nullptr, 1}, "normal stiffness k_n");
+  p.shear_stiffness = r.number(prefix + ".ks", def.shear_stiffness, positive(), {"N/m", nullptr, 1}, "shear stiffness k_s");
+  p.friction = r.number(prefix + ".friction", def.friction, non_negative(), none, "Coulomb friction coefficient");
+  p.normal_damping_ratio = r.number(prefix + ".damping_normal", def.normal_damping_ratio, {0, 1, false, true}, none,
+                                    "critical damping ratio of the normal dashpot (0.5: e = 0.163)");
+  p.shear_damping_ratio = r.number(prefix + ".damping_shear", def.shear_damping_ratio, {0, 1, false, true}, none,
+                                   "critical damping ratio of the shear dashpot");
+  p.no_tension = r.boolean(prefix + ".no_tension", def.no_tension,
+                           "clamp the normal force at zero (no dashpot pull at the end of an impact)");
+  return p;
+}
+
+void read_grading(Reader& r, CaseConfig& c, const std::string& base_dir) {
+  const toml::node* csv = r.raw("grading.csv", "path", "CSV of size_mm,percent_passing (relative to the case file)");
+  const toml::node* points = r.raw("grading.points", "[[mm, %], ...]", "inline grading table: sieve size in mm, percent passing by mass");
+  const std::string interp = r.text("grading.interpolation", "log", {"log", "linear"},
+                                    "interpolation between sieve sizes: linear in log(size) or in size");
+  c.interpolation = interp == "log" ? GradingInterpolation::log_size : GradingInterpolation::linear;
+  if (csv && points) Reader::fail("grading", "give either 'csv' or 'points', not both");
+  if (csv) {
+    const auto path = csv->value_exact<std::string>();
+    if (!path) Reader::fail("grading.csv", "must be a string path");
+    std::filesystem::path p(*path);
+    if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
+    c.grading_points = read_grading_csv(p.string());
+  } else if (points) {
+    const auto* arr = points->as_array();
+    if (!arr) Reader::fail("grading.points", "must be an array of [size_mm, percent] pairs");
+    for (std::size_t k = 0; k < arr->size(); ++k) {
+      const auto* pair = (*arr)[k].as_array();
+      const auto key = fmt::format("grading.points[{}]", k);
+      if (!pair || pair->size() != 2) Reader::fail(key, "must be a [size_mm, percent] pair");
+      const auto d = (*pair)[0].value<double>(), p = (*pair)[1].value<double>();
+      if (!d || !p) Reader::fail(key, "must hold two numbers");
+      c.grading_points.push_back({*d * units::mm, *p});
+    }
+  } else if (!r.reference_.empty()) {
+    return;  // documenting only
+  } else {
+    Reader::fail("grading", "missing: give 'csv' or 'points'");
+  }
+  Grading(c.grading_points, c.interpolation, "grading");  // validates the curve
+  nlohmann::json pts = nlohmann::json::array();
+  for (const auto& p : c.grading_points) pts.push_back({p.size, p.percent_passing});
+  r.record_resolved("grading.points_m_percent", pts);
+}
+
+CaseConfig read(const toml::table& root, const std::string& base_dir, bool document) {
+  Reader r(root, document);
+  CaseConfig c;
+  const Material m0;
+  c.name = r.text("case.name", "case", {}, "a name for the reports");
+  c.box.lx = r.number("container.x", 0.1, positive(), length, "container width");
+  c.box.ly = r.number("container.y", 0.1, positive(), length, "container depth");
+  c.box.lz = r.number("container.z", 0.3, positive(), length, "container height");
+  read_grading(r, c, base_dir);
+
+  c.material.density = r.number("material.density", m0.density, positive(), {"kg/m3", nullptr, 1}, "particle density");
+  c.material.gravity = r.number("material.gravity", m0.gravity, non_negative(), {"m/s2", nullptr, 1}, "gravity");
+  c.material.particle_particle = read_contact(r, "material.particle", m0.particle_particle);
+  c.material.particle_wall = read_contact(r, "material.wall", m0.particle_wall);
+
+  c.engine.time_step = r.number("engine.time_step", 0.0, non_negative(), seconds, "time step; 0 chooses it from the stability limit");
+  c.engine.time_step_safety = r.number("engine.time_step_safety", 0.7, {0, 1, true, false}, none,
+                                       "automatic step = this x the stability limit of the stiffest, lightest contact");
+  c.engine.skin_dmin = r.number("engine.skin_dmin", 0.1, positive(), none, "neighbour-list skin, x d_min");
+  c.engine.max_overlap_fraction = r.number("engine.max_overlap_fraction", 0.25, fraction_open(), none,
+                                           "stop the run when an overlap exceeds this fraction of a radius");
+  c.threads = static_cast<int>(r.integer("engine.threads", 0, {0, 1024}, "OpenMP threads; 0: all cores"));
+
+  c.placement.initial_porosity = r.number("placement.initial_porosity", 0.8, fraction_open(), none,
+                                          "porosity of the random placement (paper: 0.8)");
+  c.placement.seed = static_cast<std::uint64_t>(r.integer("placement.seed", 1, {0, 9.0e15}, "random seed"));
+  c.placement.max_attempts_per_sphere = r.integer("placement.max_attempts", 200000, {1, 1e12}, "tries per sphere before placement is declared stalled");
+  for (double s : r.numbers("placement.repeat_seeds", {}, {0, 9.0e15}, none,
+                            "extra seeds for the repeatability check of the loose state (paper: 3 runs)"))
+    c.repeat_seeds.push_back(static_cast<std::uint64_t>(s));
+
+  auto& d = c.deposition;
+  d.initial_speed = r.number("deposition.initial_speed", 0.8, non_negative(), {"m/s", nullptr, 1}, "initial downward speed (paper: 0.8)");
+  d.limits.max_time = r.number("deposition.max_time", 3.0, positive(), seconds, "safety net on simulated time");
+  d.limits.sample_interval = r.number("deposition.sample_interval", 5e-3, positive(), seconds, "time-series interval");
+  d.rest.kinetic_energy_fraction = r.number("deposition.kinetic_energy_fraction", 1e-6, fraction_open(), none,
+                                            "at rest: kinetic energy below this fraction of its peak");
+  d.rest.max_unbalanced_force_ratio = r.number("deposition.unbalanced_force_ratio", 1e-2, positive(), none,
+                                               "at rest: mean unbalanced force below this fraction of the mean weight");
+  d.rest.hold_time = r.number("deposition.hold_time", 0.02, non_negative(), seconds, "both held for this long");
+
+  auto& cp = c.compaction;
+  cp.servo.target_stress = r.number("compaction.stress", 14e3, positive(), stress, "platen stress (paper: 14 kPa)");
+  cp.servo.relaxation = r.number("compaction.servo_relaxation", 0.5, {0, 1, true, false}, none,
+                                 "fraction of the stress error the servo removes per step, were the platen contacts rigid-backed");
+  cp.servo.max_speed = r.number("compaction.servo_max_speed", 0.1, positive(), {"m/s", nullptr, 1}, "platen speed cap (also below skin / (2 dt))");
+  cp.limits.max_time = r.number("compaction.max_time", 2.0, positive(), seconds, "safety net on simulated time per compaction");
+  cp.limits.sample_interval = r.number("compaction.sample_interval", 5e-3, positive(), seconds, "time-series interval");
+  cp.steady.window = r.number("compaction.window", 0.05, positive(), seconds, "steady: porosity compared over this window");
+  cp.steady.porosity_tolerance = r.number("compaction.porosity_tolerance", 1e-4, positive(), none, "steady: bulk porosity change over the window below this");
+  cp.steady.stress_tolerance = r.number("compaction.stress_tolerance", 0.01, positive(), none, "steady: mean platen stress within this fraction of the target");
+  cp.steady.max_specific_kinetic_energy = r.number("compaction.max_specific_kinetic_energy", 1e-6, positive(), {"J/kg", nullptr, 1},
+                                                   "steady: translational kinetic energy per unit mass below this");
+  c.reequilibrate = r.boolean("compaction.reequilibrate", true, "after the target, restore the material friction and re-equilibrate under the same stress");
+
+  c.calibration.frictions = r.numbers("calibration.frictions", c.calibration.frictions, non_negative(), none, "mu_c values of the sweep (0 is always run: it is the densest state)");
+  if (std::find(c.calibration.frictions.begin(), c.calibration.frictions.end(), 0.0) == c.calibration.frictions.end())
+    c.calibration.frictions.insert(c.calibration.frictions.begin(), 0.0);
+  std::sort(c.calibration.frictions.begin(), c.calibration.frictions.end());
+  c.calibration.frictions.erase(std::unique(c.calibration.frictions.begin(), c.calibration.frictions.end()), c.calibration.frictions.end());
+  c.calibration.parallel_runs = static_cast<int>(r.integer("calibration.parallel_runs", 2, {1, 64}, "sweep compactions run side by side (one thread each)"));
+
+  const double dr = r.number("target.dr", -1.0, {-1, 1}, none, "requested relative density in [0, 1]; absent: no target stage");
+  if (root.at_path("target.dr").node() && dr < 0.0) Reader::fail("target.dr", fmt::format("must be in [0, 1], got {}", dr));
+  if (dr >= 0.0) c.target.dr = dr;
+  c.target.tolerance = r.number("target.tolerance", 0.02, positive(), none, "closed loop stops when |Dr achieved - Dr requested| <= this");
+  c.target.max_iterations = static_cast<int>(r.integer("target.max_iterations", 5, {1, 50}, "closed-loop compactions at most"));
+
+  c.vibration_enabled = r.boolean("vibration.enabled", false, "run the vibration-table comparison");
+  auto& v = c.vibration;
+  v.amplitude = r.number("vibration.amplitude", 0.64e-3, positive(), length, "floor amplitude (paper: 0.64 mm)");
+  v.frequency = r.number("vibration.frequency", 60.0, positive(), {"Hz", nullptr, 1}, "floor frequency (paper: 60 Hz)");
+  v.limits.max_time = r.number("vibration.max_time", 5.0, positive(), seconds, "simulated time at most (the paper needed about 25 s)");
+  v.steady.window = r.number("vibration.window", 1.0, positive(), seconds, "steady: cycle-averaged porosity compared over this window");
+  v.steady.porosity_tolerance = r.number("vibration.porosity_tolerance", 5e-4, positive(), none, "steady: change over the window below this");
+  v.limits.check_interval = v.limits.sample_interval = 1.0 / v.frequency;
+  v.servo = cp.servo;
+
+  auto& a = c.analysis;
+  const auto centre = r.numbers("measurement.centre", {0.5 * c.box.lx, 0.5 * c.box.ly, 0.425 * c.box.lx}, {0, inf}, length,
+                                "measurement-sphere centre (paper: 50, 50, 42.5 mm; default: box centre in x, y and 0.425 x width up)");
+  if (centre.size() != 3) Reader::fail("measurement.centre", fmt::format("needs 3 coordinates, got {}", centre.size()));
+  a.sphere_centre = {centre[0], centre[1], centre[2]};
+  a.sphere_diameter_dmax = r.number("measurement.diameter_dmax", 4.5, positive(), none, "the stated measurement sphere's diameter, x d_max (the paper's REV)");
+  a.rev_diameters_dmax = r.numbers("measurement.rev_dmax", {1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0, 6.5, 7.0, 7.5}, positive(), none, "REV study diameters, x d_max");
+  a.cn_tolerance_dmin = r.number("measurement.cn_tolerance_dmin", 0.02, non_negative(), none, "contact gap tolerance, x d_min (paper: 0.02)");
+  c.porosity_measure = r.text("measurement.porosity", "sphere", {"sphere", "bulk"},
+                              "porosity used for Dr: the stated measurement sphere (the paper) or the bulk below the platen") == "sphere"
+                           ? PorosityMeasure::sphere : PorosityMeasure::bulk;
+
+  c.output.formats = r.texts("output.formats", c.output.formats, {"csv", "vtp", "lammps", "yade"}, "specimen exports");
+  c.output.figures = r.boolean("output.figures", true, "gnuplot figures (skipped with a note when gnuplot is missing)");
+  c.output.render = r.boolean("output.render", true, "POV-Ray renders (skipped with a note when povray is missing)");
+
+  r.reject_unknown();
+  if (!document) {
+    const double d_max = Grading(c.grading_points, c.interpolation).max_size();
+    for (auto [key, l] : {std::pair{"container.x", c.box.lx}, {"container.y", c.box.ly}, {"container.z", c.box.lz}})
+      if (l <= d_max)
+        Reader::fail(key, fmt::format("{} mm is not larger than the largest diameter {} mm", l / units::mm, d_max / units::mm));
+  }
+  c.resolved = std::move(r.resolved);
+  if (document) {
+    std::string doc;
+    for (const auto& line : r.reference_) doc += line + "\n";
+    c.resolved = doc;
+  }
+  return c;
+}
+
+}  // namespace
+
+CaseConfig parse_case(const std::string& text, const std::string& source, const std::string& base_dir) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    const auto& where = e.source().begin;
+    throw InputError(fmt::format("{}:{}:{}", source, where.line, where.column), std::string(e.description()));
+  }
+  return read(root, base_dir, false);
+}
+
+CaseConfig read_case_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot open the case file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  return parse_case(buf.str(), path, dir.empty() ? "." : dir);
+}
+
+std::string case_config_reference() {
+  toml::table empty;
+  const CaseConfig c = read(empty, ".", true);
+  return "| key | unit | default | range | meaning |\n|---|---|---|---|---|\n" + c.resolved.get<std::string>();
+}
+
+}  // namespace drpack

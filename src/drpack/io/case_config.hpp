@@ -1,0 +1,73 @@
+#pragma once
+// A case file (TOML): everything a pipeline run needs, in typed structs, SI inside. Lengths may
+// be given in m (`x`) or mm (`x_mm`), stresses in Pa or kPa; unknown keys, wrong types and
+// impossible values are errors naming the key, the value and the reason, before any work starts.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "drpack/analysis/grading.hpp"
+#include "drpack/analysis/packing.hpp"
+#include "drpack/protocol/compact.hpp"
+#include "drpack/protocol/deposit.hpp"
+#include "drpack/protocol/generate.hpp"
+#include "drpack/protocol/specimen.hpp"
+#include "drpack/protocol/vibrate.hpp"
+
+namespace drpack {
+
+enum class PorosityMeasure { sphere, bulk };
+
+struct CalibrationSettings {
+  std::vector<double> frictions{0.0, 0.02, 0.05, 0.1, 0.2, 0.4, 0.8};
+  int parallel_runs = 2;  // compactions run side by side, one thread each
+};
+
+struct TargetSettings {
+  std::optional<double> dr;   // absent: no target stage
+  double tolerance = 0.02;    // |Dr achieved - Dr requested|
+  int max_iterations = 5;
+};
+
+struct OutputSettings {
+  std::vector<std::string> formats{"csv", "vtp", "lammps", "yade"};
+  bool figures = true;  // gnuplot, when installed
+  bool render = true;   // POV-Ray, when installed
+};
+
+struct CaseConfig {
+  std::string name = "case";
+  Container box;
+  std::vector<GradingPoint> grading_points;
+  GradingInterpolation interpolation = GradingInterpolation::log_size;
+  Material material;
+  EngineSettings engine;
+  int threads = 0;  // 0: all cores
+  PlacementSettings placement;
+  std::vector<std::uint64_t> repeat_seeds;  // extra deposition seeds for the repeatability check
+  DepositionSettings deposition;
+  CompactionSettings compaction;            // friction is set per run
+  bool reequilibrate = true;                // restore material friction after the target
+  CalibrationSettings calibration;
+  TargetSettings target;
+  bool vibration_enabled = false;
+  VibrationSettings vibration;
+  AnalysisSettings analysis;
+  PorosityMeasure porosity_measure = PorosityMeasure::sphere;
+  OutputSettings output;
+
+  nlohmann::json resolved;  // every option with the value used, SI, for the outputs and hashes
+  Grading grading() const { return Grading(grading_points, interpolation, "grading"); }
+};
+
+// Parses and validates; throws InputError naming the key.
+CaseConfig read_case_file(const std::string& path);
+CaseConfig parse_case(const std::string& toml_text, const std::string& source_name,
+                      const std::string& base_dir);
+
+// The config reference (every key, unit, default, range, help), as Markdown.
+std::string case_config_reference();
+
+}  // namespace drpack

@@ -1,0 +1,25 @@
+#pragma once
+// drpack's own binary file: a whole system (particles, walls, laws, clock, contact history) plus
+// the state of the stage that was running. It is both the checkpoint of a long stage and the
+// result of a finished one; loading it continues bitwise where it stopped. Wall motions are not
+// stored: the stage that resumes attaches them again.
+#include <string>
+
+#include "drpack/engine/system.hpp"
+#include "drpack/protocol/stage.hpp"
+
+namespace drpack {
+
+struct Checkpoint {
+  std::string stage;         // which stage wrote it ("deposit", "compact mu=0.05", ...)
+  std::string inputs_hash;   // of the inputs that produced it (reuse only when equal)
+  bool finished = false;     // the stage ended; otherwise a mid-stage checkpoint
+  double wall_seconds = 0.0; // spent on the stage so far, over every session
+  System system;
+  StageState stage_state;
+};
+
+void write_checkpoint(const std::string& path, const Checkpoint& c);
+Checkpoint read_checkpoint(const std::string& path);
+
+}  // namespace drpack

@@ -1,0 +1,184 @@
+#include "drpack/io/exports.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include "drpack/core/error.hpp"
+#include "drpack/core/units.hpp"
+#include "drpack/io/atomic_file.hpp"
+
+namespace drpack {
+
+ExportFormat parse_export_format(const std::string& name) {
+  if (name == "csv") return ExportFormat::csv;
+  if (name == "vtp" || name == "vtk") return ExportFormat::vtp;
+  if (name == "lammps" || name == "liggghts") return ExportFormat::lammps;
+  if (name == "yade") return ExportFormat::yade;
+  throw InputError("format", fmt::format("'{}' is not one of csv, vtp, lammps, yade", name));
+}
+
+const char* extension(ExportFormat f) {
+  switch (f) {
+    case ExportFormat::csv: return ".csv";
+    case ExportFormat::vtp: return ".vtp";
+    case ExportFormat::lammps: return ".data";
+    case ExportFormat::yade: return ".txt";
+  }
+  return "";
+}
+
+namespace {
+
+int cn_of(const SpecimenData& s, std::size_t i) {
+  return s.coordination.empty() ? 0 : s.coordination[i];
+}
+
+void write_csv(std::ostream& out, const SpecimenData& s) {
+  out << "x,y,z,r,cn\n";
+  for (std::size_t i = 0; i < s.radius.size(); ++i)
+    fmt::print(out, "{:.17g},{:.17g},{:.17g},{:.17g},{}\n", s.position[i].x, s.position[i].y,
+               s.position[i].z, s.radius[i], cn_of(s, i));
+}
+
+void write_vtp(std::ostream& out, const SpecimenData& s) {
+  const std::size_t n = s.radius.size();
+  fmt::print(out,
+             "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
+             "byte_order=\"LittleEndian\">\n<PolyData>\n<Piece NumberOfPoints=\"{}\" "
+             "NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
+             n);
+  out << "<PointData Scalars=\"radius\">\n<DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
+  for (double r : s.radius) fmt::print(out, "{:.17g}\n", r);
+  out << "</DataArray>\n<DataArray type=\"Int32\" Name=\"cn\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i) fmt::print(out, "{}\n", cn_of(s, i));
+  out << "</DataArray>\n</PointData>\n<Points>\n<DataArray type=\"Float64\" "
+         "NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (const Vec3& x : s.position) fmt::print(out, "{:.17g} {:.17g} {:.17g}\n", x.x, x.y, x.z);
+  out << "</DataArray>\n</Points>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+}
+
+void write_lammps(std::ostream& out, const SpecimenData& s) {
+  fmt::print(out, "LAMMPS data file written by drpack (atom_style sphere: id type diameter density x y z)\n\n");
+  fmt::print(out, "{} atoms\n1 atom types\n\n", s.radius.size());
+  fmt::print(out, "0 {:.17g} xlo xhi\n0 {:.17g} ylo yhi\n0 {:.17g} zlo zhi\n\nAtoms # sphere\n\n",
+             s.box.lx, s.box.ly, s.box.lz);
+  for (std::size_t i = 0; i < s.radius.size(); ++i)
+    fmt::print(out, "{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, 2.0 * s.radius[i],
+               s.density, s.position[i].x, s.position[i].y, s.position[i].z);
+}
+
+void write_yade(std::ostream& out, const SpecimenData& s) {
+  out << "# x y z r (m), for yade's ymport.text\n";
+  for (std::size_t i = 0; i < s.radius.size(); ++i)
+    fmt::print(out, "{:.17g} {:.17g} {:.17g} {:.17g}\n", s.position[i].x, s.position[i].y,
+               s.position[i].z, s.radius[i]);
+}
+
+[[noreturn]] void bad_line(const std::string& path, int line, const std::string& why) {
+  throw InputError(fmt::format("{}:{}", path, line), why);
+}
+
+SpecimenData read_csv(std::istream& in, const std::string& path) {
+  SpecimenData s;
+  std::string line;
+  int no = 0;
+  while (std::getline(in, line)) {
+    ++no;
+    if (no == 1 || line.empty()) continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream row(line);
+    Vec3 x;
+    double r;
+    int cn = 0;
+    if (!(row >> x.x >> x.y >> x.z >> r)) bad_line(path, no, "expected x,y,z,r[,cn]");
+    row >> cn;
+    s.position.push_back(x);
+    s.radius.push_back(r);
+    s.coordination.push_back(cn);
+  }
+  return s;
+}
+
+SpecimenData read_yade(std::istream& in, const std::string& path) {
+  SpecimenData s;
+  std::string line;
+  int no = 0;
+  while (std::getline(in, line)) {
+    ++no;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    Vec3 x;
+    double r;
+    if (!(row >> x.x >> x.y >> x.z >> r)) bad_line(path, no, "expected x y z r");
+    s.position.push_back(x);
+    s.radius.push_back(r);
+  }
+  return s;
+}
+
+SpecimenData read_lammps(std::istream& in, const std::string& path) {
+  SpecimenData s;
+  std::string line;
+  int no = 0;
+  std::size_t atoms = 0;
+  bool in_atoms = false;
+  while (std::getline(in, line)) {
+    ++no;
+    if (line.find("atoms") != std::string::npos && !in_atoms) {
+      std::istringstream(line) >> atoms;
+      continue;
+    }
+    double lo, hi;
+    if (line.find("xlo xhi") != std::string::npos && std::istringstream(line) >> lo >> hi) s.box.lx = hi - lo;
+    if (line.find("ylo yhi") != std::string::npos && std::istringstream(line) >> lo >> hi) s.box.ly = hi - lo;
+    if (line.find("zlo zhi") != std::string::npos && std::istringstream(line) >> lo >> hi) s.box.lz = hi - lo;
+    if (line.rfind("Atoms", 0) == 0) {
+      in_atoms = true;
+      continue;
+    }
+    if (!in_atoms || line.empty()) continue;
+    std::istringstream row(line);
+    long id, type;
+    double d, rho;
+    Vec3 x;
+    if (!(row >> id >> type >> d >> rho >> x.x >> x.y >> x.z)) bad_line(path, no, "expected id type diameter density x y z");
+    s.position.push_back(x);
+    s.radius.push_back(0.5 * d);
+    s.density = rho;
+    if (s.position.size() == atoms) break;
+  }
+  if (s.position.size() != atoms)
+    throw InputError(path, fmt::format("declares {} atoms but lists {}", atoms, s.position.size()));
+  return s;
+}
+
+}  // namespace
+
+void write_specimen(const std::string& path, const SpecimenData& s, ExportFormat format) {
+  write_atomically(path, [&](std::ostream& out) {
+    switch (format) {
+      case ExportFormat::csv: write_csv(out, s); break;
+      case ExportFormat::vtp: write_vtp(out, s); break;
+      case ExportFormat::lammps: write_lammps(out, s); break;
+      case ExportFormat::yade: write_yade(out, s); break;
+    }
+  });
+}
+
+SpecimenData read_specimen(const std::string& path, ExportFormat format) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot open the specimen file");
+  switch (format) {
+    case ExportFormat::csv: return read_csv(in, path);
+    case ExportFormat::lammps: return read_lammps(in, path);
+    case ExportFormat::yade: return read_yade(in, path);
+    case ExportFormat::vtp: break;
+  }
+  throw InputError("format", "vtp files are written for ParaView, not read back");
+}
+
+}  // namespace drpack

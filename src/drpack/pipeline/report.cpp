@@ -1,0 +1,202 @@
+#include "drpack/pipeline/report.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <spdlog/spdlog.h>
+
+#include "drpack/core/units.hpp"
+#include "drpack/io/atomic_file.hpp"
+
+namespace drpack {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+json stats_json(const GradingStats& s) {
+  return {{"d10_mm", s.d10 / units::mm}, {"d30_mm", s.d30 / units::mm}, {"d50_mm", s.d50 / units::mm},
+          {"d60_mm", s.d60 / units::mm}, {"cu", s.cu}, {"cc", s.cc}};
+}
+
+bool have(const char* tool) {
+  return std::system(fmt::format("command -v {} >/dev/null 2>&1", tool).c_str()) == 0;
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  write_atomically(path, [&](std::ostream& o) { o << text; });
+}
+
+// One gnuplot figure: the script is kept beside the PNG so the figure can be remade by hand.
+void plot(const std::string& dir, const std::string& name, const std::string& body) {
+  const std::string script = fmt::format(
+      "set terminal pngcairo size 800,560 font 'sans,11'\nset output '{}.png'\nset grid\nset key top right\n{}\n",
+      name, body);
+  write_text(dir + "/" + name + ".gp", script);
+  const std::string cmd = fmt::format("cd '{}' && gnuplot '{}.gp' >/dev/null 2>&1", dir, name);
+  if (std::system(cmd.c_str()) != 0) spdlog::warn("figure {}: gnuplot failed", name);
+}
+
+std::string compaction_dirs(const std::string& out) {
+  std::vector<std::string> dirs;
+  if (fs::exists(out + "/compact"))
+    for (const auto& e : fs::directory_iterator(out + "/compact"))
+      if (fs::exists(e.path() / "series.csv")) dirs.push_back(e.path().filename().string());
+  std::sort(dirs.begin(), dirs.end());
+  std::string plots;
+  for (const auto& d : dirs)
+    plots += fmt::format("{}'../compact/{}/series.csv' using 1:2 with lines title '{}'",
+                         plots.empty() ? "" : ", ", d, d.substr(3));
+  return plots;
+}
+
+void rev_data(const std::string& fig, const std::string& out) {
+  std::string text = "# diameter_dmax porosity cn (loose, dense, target)\n";
+  for (const char* stage : {"loose", "compact/mu_0.000000"}) {
+    const std::string path = out + "/" + stage + "/result.json";
+    if (!fs::exists(path)) continue;
+    std::ifstream in(path);
+    const json r = json::parse(in);
+    text += fmt::format("# {}\n", stage);
+    for (const auto& row : r["analysis"]["rev"])
+      text += fmt::format("{} {} {}\n", row["diameter_dmax"].get<double>(), row["porosity"].get<double>(),
+                          row["cn"].get<double>());
+    text += "\n\n";
+  }
+  write_text(fig + "/rev.dat", text);
+}
+
+void histogram_and_size_data(const std::string& fig, const std::string& out) {
+  std::string hist, size;
+  for (const char* stage : {"loose", "compact/mu_0.000000"}) {
+    const std::string path = out + "/" + stage + "/result.json";
+    if (!fs::exists(path)) continue;
+    std::ifstream in(path);
+    const json r = json::parse(in);
+    hist += fmt::format("# {}\n", stage);
+    const auto& h = r["analysis"]["measurement_sphere"]["cn_histogram"];
+    long total = 0;
+    for (const auto& v : h) total += v.get<long>();
+    for (std::size_t k = 0; k < h.size(); ++k) hist += fmt::format("{} {}\n", k, 100.0 * h[k].get<long>() / std::max(total, 1L));
+    hist += "\n\n";
+    const auto& cs = r["analysis"]["cn_vs_size"];
+    size += fmt::format("# {} a={} b={}\n", stage, cs["a"].get<double>(), cs["b"].get<double>());
+    for (const auto& b : cs["bins"])
+      if (b["particles"].get<long>() > 0)
+        size += fmt::format("{} {} {}\n", b["d_ratio_mid"].get<double>(), b["mean_cn"].get<double>(),
+                            b["used_in_fit"].get<bool>() ? 1 : 0);
+    size += "\n\n";
+  }
+  write_text(fig + "/cn_histogram.dat", hist);
+  write_text(fig + "/cn_size.dat", size);
+}
+
+void make_figures(const std::string& out, const json& summary) {
+  const std::string fig = out + "/figures";
+  fs::create_directories(fig);
+  if (!have("gnuplot")) {
+    spdlog::warn("gnuplot is not installed: figures skipped (apt-get install gnuplot-nox)");
+    return;
+  }
+  plot(fig, "porosity_vs_time",
+       "set xlabel 'time (s)'\nset ylabel 'porosity (measurement sphere)'\nset key outside right\nplot " + compaction_dirs(out));
+  plot(fig, "deposition", "set xlabel 'time (s)'\nset ylabel 'porosity'\nset y2label 'kinetic energy (J)'\nset logscale y2\nset y2tics\n"
+                          "set datafile separator ','\nplot '../loose/series.csv' using 1:3 with lines title 'porosity', "
+                          "'' using 1:2 axes x1y2 with lines title 'kinetic energy'");
+  rev_data(fig, out);
+  plot(fig, "rev_porosity", "set xlabel 'measurement sphere diameter / d_max'\nset ylabel 'porosity'\n"
+                            "plot 'rev.dat' index 0 with linespoints title 'loose', '' index 1 with linespoints title 'densest (mu_c = 0)'");
+  plot(fig, "rev_cn", "set xlabel 'measurement sphere diameter / d_max'\nset ylabel 'mean CN'\n"
+                      "plot 'rev.dat' index 0 using 1:3 with linespoints title 'loose', '' index 1 using 1:3 with linespoints title 'densest (mu_c = 0)'");
+  histogram_and_size_data(fig, out);
+  plot(fig, "cn_histogram", "set xlabel 'CN'\nset ylabel 'particles (%)'\nset style fill solid 0.5\nset boxwidth 0.4\n"
+                            "plot 'cn_histogram.dat' index 0 using ($1-0.2):2 with boxes title 'loose', '' index 1 using ($1+0.2):2 with boxes title 'densest'");
+  const auto& lf = summary["loose"];
+  (void)lf;
+  plot(fig, "cn_vs_size", "set xlabel 'd / d_min'\nset ylabel 'mean CN'\nf(x)=a*exp(b*x)\na=3; b=0.3\n"
+                          "fit f(x) 'cn_size.dat' index 0 using 1:($3>0?$2:1/0) via a,b\n"
+                          "plot 'cn_size.dat' index 0 using 1:2 with points pt 7 title 'loose (bins)', f(x) title sprintf('CN = %.3f exp(%.3f d/d_min)', a, b)");
+  std::string pts;
+  for (const auto& p : summary["sweep"]) pts += fmt::format("{} {} {}\n", p["mu_c"].get<double>(), p["porosity"].get<double>(), p["cn"].get<double>());
+  write_text(fig + "/sweep.dat", pts);
+  std::string target_pts;
+  if (summary.contains("target"))
+    for (const auto& it : summary["target"]["iterations"])
+      target_pts += fmt::format("{} {} {}\n", it["mu_c"].get<double>(), it["porosity"].get<double>(), it["cn"].get<double>());
+  write_text(fig + "/target.dat", target_pts.empty() ? "\n" : target_pts);
+  const auto& f = summary["fit"];
+  const auto& g = summary["cn_fit"];
+  plot(fig, "porosity_vs_friction",
+       fmt::format("set xlabel 'mu_c'\nset ylabel 'porosity'\nplot 'sweep.dat' using 1:2 with points pt 7 title 'sweep', "
+                   "{} - {}*exp(-{}*x) title 'n = {:.4f} - {:.4f} exp(-{:.3f} mu_c)', 'target.dat' using 1:2 with points pt 9 ps 1.5 title 'target iterations'",
+                   f["a"].get<double>(), f["b"].get<double>(), f["c"].get<double>(), f["a"].get<double>(), f["b"].get<double>(), f["c"].get<double>()));
+  plot(fig, "cn_vs_friction",
+       fmt::format("set xlabel 'mu_c'\nset ylabel 'mean CN'\nplot 'sweep.dat' using 1:3 with points pt 7 title 'sweep', "
+                   "{} + {}*exp(-{}*x) title 'CN = {:.3f} + {:.3f} exp(-{:.3f} mu_c)', 'target.dat' using 1:3 with points pt 9 ps 1.5 title 'target iterations'",
+                   g["a"].get<double>(), g["b"].get<double>(), g["c"].get<double>(), g["a"].get<double>(), g["b"].get<double>(), g["c"].get<double>()));
+  if (fs::exists(out + "/loose/grading.csv"))
+    plot(fig, "grading", "set xlabel 'size (mm)'\nset ylabel 'percent passing'\nset logscale x\nset datafile separator ','\n"
+                         "plot '../loose/grading.csv' using 1:2 with lines lw 2 title 'requested', '' using 1:3 with lines title 'drawn'");
+}
+
+}  // namespace
+
+void write_grading_report(const std::string& path, const Grading& grading, const ParticleStore& drawn) {
+  std::vector<double> d;
+  for (double r : drawn.radius) d.push_back(2.0 * r);
+  const SampleGrading sample = compare_sample(grading, d);
+  const json j = {{"curve", stats_json(grading.stats())}, {"sample", stats_json(sample.stats)},
+                  {"max_gap_percent", sample.max_gap_percent}, {"particles", drawn.size()}};
+  write_atomically(path, [&](std::ostream& o) { o << j.dump(2) << "\n"; });
+  std::sort(d.begin(), d.end());
+  double total = 0.0;
+  for (double x : d) total += x * x * x;
+  std::string csv = "size_mm,requested_percent,drawn_percent\n";
+  const double lo = grading.min_size(), hi = grading.max_size();
+  std::size_t i = 0;
+  double cum = 0.0;
+  for (int k = 0; k <= 100; ++k) {
+    const double s = lo * std::pow(hi / lo, k / 100.0);
+    while (i < d.size() && d[i] <= s) cum += d[i] * d[i] * d[i], ++i;
+    csv += fmt::format("{:.5f},{:.4f},{:.4f}\n", s / units::mm, grading.percent_passing(s), 100.0 * cum / total);
+  }
+  write_text(fs::path(path).replace_extension(".csv").string(), csv);
+}
+
+void write_report(const std::string& out, const CaseConfig& config, const json& s) {
+  if (config.output.figures) make_figures(out, s);
+  std::string md = fmt::format("# drpack report: {}\n\ndrpack {} - case file hash {} - {} particles\n\n"
+                               "Porosity used for Dr: {}.\n\n",
+                               config.name, s["drpack_version"].get<std::string>(), s["case_file_hash"].get<std::string>(),
+                               s["particles"].get<long>(), s["porosity_measure"].get<std::string>());
+  md += "| state | porosity | CN | paper porosity | paper CN |\n|---|---|---|---|---|\n";
+  md += fmt::format("| loose (deposited) | {:.4f} | {:.3f} | 0.408 | 5.35 |\n", s["loose"]["porosity"].get<double>(), s["loose"]["cn"].get<double>());
+  md += fmt::format("| densest (QVC, mu_c = 0) | {:.4f} | {:.3f} | 0.338 | 6.86 |\n", s["dense"]["porosity"].get<double>(), s["dense"]["cn"].get<double>());
+  if (s.contains("target"))
+    md += fmt::format("| target Dr = {:.2f} (mu_c = {:.4f}) | {:.4f} (Dr {:.3f}) | {:.3f} | 0.357 (asked 0.353) | 6.491 |\n",
+                      s["target"]["dr_requested"].get<double>(), s["target"]["mu_c"].get<double>(),
+                      s["target"]["porosity"].get<double>(), s["target"]["dr_achieved"].get<double>(), s["target"]["cn"].get<double>());
+  if (s.contains("vibration"))
+    md += fmt::format("| vibration table | {:.4f} | {:.3f} | 0.340 | 6.69 |\n", s["vibration"]["porosity"].get<double>(), s["vibration"]["cn"].get<double>());
+  const auto& f = s["fit"];
+  md += fmt::format("\nFit: n = {:.4f} - {:.4f} exp(-{:.3f} mu_c), R2 = {:.4f} (paper: 0.4016 - 0.0634 exp(-6.008 mu_c), R2 0.997)\n\n",
+                    f["a"].get<double>(), f["b"].get<double>(), f["c"].get<double>(), f["r2"].get<double>());
+  if (s.contains("target")) {
+    md += "| iteration | mu_c | porosity | Dr | CN |\n|---|---|---|---|---|\n";
+    for (const auto& it : s["target"]["iterations"])
+      md += fmt::format("| {} | {:.5f} | {:.4f} | {:.3f} | {:.3f} |\n", it["iteration"].get<int>(), it["mu_c"].get<double>(),
+                        it["porosity"].get<double>(), it["dr"].get<double>(), it["cn"].get<double>());
+  }
+  md += "\n## Figures\n\n";
+  for (const char* name : {"grading", "deposition", "porosity_vs_time", "rev_porosity", "rev_cn", "cn_histogram",
+                           "cn_vs_size", "porosity_vs_friction", "cn_vs_friction", "render_loose", "render_target"})
+    if (fs::exists(out + "/figures/" + name + ".png")) md += fmt::format("![{}](figures/{}.png)\n\n", name, name);
+  md += "\nAll numbers: `summary.json`; per stage: `*/result.json` and `*/series.csv`.\n";
+  write_text(out + "/report.md", md);
+}
+
+}  // namespace drpack

@@ -1,0 +1,67 @@
+#include "drpack/protocol/compact.hpp"
+
+#include <memory>
+
+#include "drpack/core/error.hpp"
+#include "drpack/protocol/specimen.hpp"
+
+namespace drpack {
+
+void place_platen(System& system, const Container& box) {
+  Wall* lid = find_wall(system, lid_wall);
+  if (!lid) lid = find_wall(system, platen_wall);
+  if (!lid) throw SimulationError("the box has no lid to turn into a platen");
+  lid->name = platen_wall;
+  lid->offset = -bed_height(system.particles.position, system.particles.radius);
+  lid->velocity = 0.0;
+  lid->area = box.lx * box.ly;
+  system.invalidate_neighbors();
+  system.set_clock(0.0, 0);
+}
+
+void set_particle_friction(System& system, double friction) {
+  ContactParams p = system.particle_contact();
+  p.friction = friction;
+  system.set_particle_contact(p);
+}
+
+StageOutcome run_under_platen(const char* stage, System& system, const Container& box,
+                              const ServoSettings& servo, const StageLimits& limits,
+                              SteadyStateCriterion& criterion, const AnalysisSettings& analysis,
+                              const StageHooks& hooks, StageState& state) {
+  Wall* platen = find_wall(system, platen_wall);
+  if (!platen) throw SimulationError("no platen: place_platen() first");
+  ServoSettings capped = servo;
+  // The controller must not outrun the neighbour skin (half of it per step at most).
+  capped.max_speed = std::min(servo.max_speed, 0.45 * system.skin() / system.time_step());
+  if (capped.contact_mass == 0.0)
+    capped.contact_mass = system.particles.total_mass() / system.particles.size();
+  platen->motion = std::make_shared<ServoPlatenMotion>(capped);
+  const double solid = system.particles.solid_volume();
+  state.series.columns = {"time", "porosity", "cn", "bulk_porosity", "platen_stress",
+                          "platen_position", "kinetic_energy"};
+  const auto sample = [&](const System& s) {
+    const auto m = measure_primary(s.particles.position, s.particles.radius, analysis);
+    double stress = 0.0, position = 0.0;
+    for (const Wall& w : s.walls)
+      if (w.name == platen_wall) {
+        stress = w.normal_stress();
+        position = -w.offset;
+      }
+    return std::vector<double>{s.time(), m.porosity, m.coordination_number,
+                               porosity_below_platen(s, box, solid), stress, position,
+                               s.kinetic_energy()};
+  };
+  return run_stage(stage, system, criterion, sample, limits, hooks, state);
+}
+
+StageOutcome run_compaction(System& system, const Container& box, const CompactionSettings& settings,
+                            const AnalysisSettings& analysis, const StageHooks& hooks,
+                            StageState& state) {
+  SteadyStateCriterion criterion(settings.steady, box, settings.servo.target_stress,
+                                 system.particles.solid_volume());
+  return run_under_platen("compact", system, box, settings.servo, settings.limits, criterion,
+                          analysis, hooks, state);
+}
+
+}  // namespace drpack

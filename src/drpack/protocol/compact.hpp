@@ -1,0 +1,35 @@
+#pragma once
+// Quasi-vibration compaction (paper 3.2): from the loose state, a servo platen holds 14 kPa on
+// the bed while the inter-particle friction is reduced to mu_c (walls keep theirs); mu_c = 0
+// gives the densest state n_min. Afterwards the material friction can be restored and the
+// specimen re-equilibrated under the same stress.
+#include "drpack/analysis/packing.hpp"
+#include "drpack/physics/servo_platen.hpp"
+#include "drpack/protocol/steady_state.hpp"
+
+namespace drpack {
+
+struct CompactionSettings {
+  double friction = 0.0;  // mu_c
+  ServoSettings servo;
+  StageLimits limits{2.0, 1.0e-3, 5.0e-3};
+  SteadyStateSettings steady;
+};
+
+// The lid becomes the platen, placed on the highest sphere; clock reset to zero.
+void place_platen(System& system, const Container& box);
+// Sets the inter-particle friction (the walls keep theirs).
+void set_particle_friction(System& system, double friction);
+
+// Columns: time, porosity, cn, bulk_porosity, platen_stress, platen_position, kinetic_energy.
+// `stage` names the progress lines. Works for a fresh or a restored system.
+StageOutcome run_under_platen(const char* stage, System& system, const Container& box,
+                              const ServoSettings& servo, const StageLimits& limits,
+                              SteadyStateCriterion& criterion, const AnalysisSettings& analysis,
+                              const StageHooks& hooks, StageState& state);
+
+StageOutcome run_compaction(System& system, const Container& box, const CompactionSettings& settings,
+                            const AnalysisSettings& analysis, const StageHooks& hooks,
+                            StageState& state);
+
+}  // namespace drpack

@@ -1,0 +1,37 @@
+#pragma once
+// What the protocols share: the material (paper Table 1), the container, and the engine settings,
+// and the one way a box system is put together from them.
+#include "drpack/analysis/porosity.hpp"
+#include "drpack/engine/system.hpp"
+
+namespace drpack {
+
+struct Material {
+  ContactParams particle_particle{1.0e6, 4.0e5, 0.8, 0.5, 0.5, false};
+  ContactParams particle_wall{1.0e7, 4.0e6, 0.8, 0.5, 0.5, false};
+  double density = 2650.0;  // kg/m3
+  double gravity = 9.81;    // m/s2
+};
+
+struct EngineSettings {
+  double time_step = 0.0;          // s; 0: automatic
+  double time_step_safety = 0.7;   // x the stability limit, when automatic
+  double skin_dmin = 0.1;          // neighbour skin, x d_min
+  double max_overlap_fraction = 0.25;
+};
+
+// Names of the box walls; the platen, when present, replaces "lid".
+inline constexpr const char* floor_wall = "floor";
+inline constexpr const char* lid_wall = "lid";
+inline constexpr const char* platen_wall = "platen";
+
+// A closed box [0,lx] x [0,ly] x [0,lz] of plane walls around the given particles.
+System make_box_system(ParticleStore particles, const Container& box, const Material& material,
+                       const EngineSettings& engine);
+
+// Applies the engine settings (skin, time step) to a system whose particles are set.
+void apply_engine_settings(System& system, const EngineSettings& engine);
+
+Wall* find_wall(System& system, const char* name);
+
+}  // namespace drpack

@@ -1,0 +1,67 @@
+#include "drpack/protocol/stage.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace drpack {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+}  // namespace
+
+StageOutcome run_stage(const char* name, System& system, StopCriterion& criterion,
+                       const std::function<std::vector<double>(const System&)>& sample,
+                       const StageLimits& limits, const StageHooks& hooks, StageState& state) {
+  if (!state.criterion.empty()) criterion.restore(state.criterion);
+  const auto start = Clock::now();
+  auto last_checkpoint = start, last_progress = start;
+  const double dt = system.time_step();
+  const auto every = [dt](double interval) {
+    return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt)));
+  };
+  const std::uint64_t check_every = every(limits.check_interval);
+  const std::uint64_t sample_every = every(limits.sample_interval);
+  const std::uint64_t first_step = system.steps();
+  const auto porosity_column = std::find(state.series.columns.begin(), state.series.columns.end(), "porosity");
+
+  StageOutcome out;
+  if (state.series.rows.empty()) state.series.rows.push_back(sample(system));
+  while (system.time() < limits.max_time) {
+    system.step();
+    criterion.on_step(system);
+    const std::uint64_t k = system.steps();
+    if (k % sample_every == 0) state.series.rows.push_back(sample(system));
+    if (k % check_every == 0 && criterion.check(system)) {
+      out.converged = true;
+      break;
+    }
+    if (k % 256 != 0) continue;  // clocks are read rarely, away from the hot loop
+    if (hooks.progress && since(last_progress) >= hooks.progress_every_wall_seconds) {
+      last_progress = Clock::now();
+      StageProgress p{name, system.time(), limits.max_time, system.kinetic_energy()};
+      if (porosity_column != state.series.columns.end() && !state.series.rows.empty())
+        p.porosity = state.series.rows.back()[porosity_column - state.series.columns.begin()];
+      p.wall_seconds = since(start);
+      const double rate = (system.steps() - first_step) * dt / std::max(p.wall_seconds, 1e-9);
+      p.eta_seconds = (limits.max_time - system.time()) / std::max(rate, 1e-30);
+      hooks.progress(p);
+    }
+    if (hooks.checkpoint && since(last_checkpoint) >= hooks.checkpoint_every_wall_seconds) {
+      last_checkpoint = Clock::now();
+      state.criterion = criterion.state();
+      hooks.checkpoint(system, state);
+    }
+  }
+  if (state.series.rows.empty() || system.steps() % sample_every != 0)
+    state.series.rows.push_back(sample(system));
+  state.criterion = criterion.state();
+  out.time = system.time();
+  out.wall_seconds = since(start);
+  out.steps = system.steps() - first_step;
+  return out;
+}
+
+}  // namespace drpack

@@ -1,0 +1,74 @@
+#pragma once
+// The time loop of every protocol stage: step until a stop criterion holds or the maximum
+// simulated time is reached, sampling a time series, reporting progress and taking checkpoints
+// through hooks (the protocol layer knows nothing of files).
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "drpack/engine/system.hpp"
+
+namespace drpack {
+
+struct TimeSeries {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+
+class StopCriterion {
+ public:
+  virtual ~StopCriterion() = default;
+  virtual void on_step(const System&) {}
+  // Called every check interval; true when the stage has converged.
+  virtual bool check(const System& system) = 0;
+  // The criterion's memory, for checkpoints.
+  virtual std::vector<double> state() const = 0;
+  virtual void restore(std::span<const double> state) = 0;
+  virtual std::string describe() const = 0;
+};
+
+// What a resumed stage continues from; empty for a fresh one.
+struct StageState {
+  std::vector<double> criterion;
+  TimeSeries series;
+};
+
+struct StageProgress {
+  const char* stage = "";
+  double time = 0.0, max_time = 0.0;
+  double kinetic_energy = 0.0;
+  double porosity = 0.0;           // last sample
+  double wall_seconds = 0.0;
+  double eta_seconds = 0.0;        // to max_time at the current rate: an upper bound
+};
+
+struct StageHooks {
+  std::function<void(const System&, const StageState&)> checkpoint;
+  double checkpoint_every_wall_seconds = 120.0;
+  std::function<void(const StageProgress&)> progress;
+  double progress_every_wall_seconds = 1.0;
+};
+
+struct StageLimits {
+  double max_time = 1.0;           // s of simulated time (stage clock)
+  double check_interval = 1.0e-3;  // s between criterion checks
+  double sample_interval = 5.0e-3; // s between time-series rows
+};
+
+struct StageOutcome {
+  bool converged = false;
+  double time = 0.0;               // simulated, at the end
+  double wall_seconds = 0.0;       // this run (not counting earlier sessions)
+  std::uint64_t steps = 0;
+};
+
+// sample(system) returns one row of `state.series` (columns set by the caller); its column
+// "porosity", when present, is shown in progress lines. The stage clock is system.time().
+StageOutcome run_stage(const char* name, System& system, StopCriterion& criterion,
+                       const std::function<std::vector<double>(const System&)>& sample,
+                       const StageLimits& limits, const StageHooks& hooks, StageState& state);
+
+}  // namespace drpack

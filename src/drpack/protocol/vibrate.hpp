@@ -1,0 +1,21 @@
+#pragma once
+// The real vibration table the paper compares QVC with (3.2): the floor moves as
+// z(t) = A sin(2 pi f t) (0.64 mm, 60 Hz) under the servo platen, friction unchanged.
+#include "drpack/protocol/compact.hpp"
+
+namespace drpack {
+
+struct VibrationSettings {
+  double amplitude = 0.64e-3;  // m
+  double frequency = 60.0;     // Hz
+  ServoSettings servo;
+  // Checks once per period so the averages cover whole cycles.
+  StageLimits limits{5.0, 1.0 / 60.0, 1.0 / 60.0};
+  SteadyStateSettings steady{1.0, 5.0e-4, 0.05, INFINITY};
+};
+
+StageOutcome run_vibration(System& system, const Container& box, const VibrationSettings& settings,
+                           const AnalysisSettings& analysis, const StageHooks& hooks,
+                           StageState& state);
+
+}  // namespace drpack

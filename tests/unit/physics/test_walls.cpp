@@ -1,0 +1,65 @@
+#include <gtest/gtest.h>
+
+#include "drpack/physics/servo_platen.hpp"
+#include "drpack/physics/wall.hpp"
+#include "support/builders.hpp"
+
+namespace drpack {
+namespace {
+
+TEST(SinusoidalMotion, PositionAndVelocityFollowTheSine) {
+  Wall w = test::plane("floor", {0, 0, 1}, 0.0, test::contact(1e7, 4e6, 0.8, 0.5));
+  const SinusoidalMotion table(0.0, 0.64e-3, 60.0, 0.0);
+  const double t = 1.0 / 240.0;  // a quarter period
+  table.advance(w, t, 1e-6);
+  EXPECT_NEAR(w.offset, 0.64e-3, 1e-15);
+  EXPECT_NEAR(w.velocity, 0.0, 1e-12);
+  table.advance(w, 0.0, 1e-6);
+  EXPECT_NEAR(w.velocity, 0.64e-3 * 2 * M_PI * 60, 1e-12);
+}
+
+TEST(ConstantVelocityMotion, MovesAlongTheNormal) {
+  Wall w = test::plane("lid", {0, 0, -1}, -0.3, test::contact(1e7, 4e6, 0.8, 0.5));
+  ConstantVelocityMotion(0.5).advance(w, 1e-3, 1e-3);
+  EXPECT_NEAR(w.offset, -0.3 + 0.5e-3, 1e-15);
+}
+
+TEST(ServoPlaten, ApproachesWhenFreePushesWhenUnderloadedBacksOffWhenOverloaded) {
+  Wall w = test::plane("platen", {0, 0, -1}, -0.1, test::contact(1e7, 4e6, 0.8, 0.5));
+  w.area = 0.01;
+  ServoSettings s;
+  s.target_stress = 14e3;
+  s.max_speed = 0.1;
+  s.contact_mass = 1e-4;
+  const ServoPlatenMotion servo(s);
+  EXPECT_DOUBLE_EQ(servo.commanded_velocity(w, 1e-6), 0.1);  // nothing touches: approach
+  w.contacts = 10;
+  w.force = {0, 0, 70.0};  // 7 kPa up on the platen: too little
+  EXPECT_GT(servo.commanded_velocity(w, 1e-6), 0.0);
+  w.force = {0, 0, 280.0};  // 28 kPa: too much
+  EXPECT_LT(servo.commanded_velocity(w, 1e-6), 0.0);
+  w.force = {0, 0, 1e9};
+  EXPECT_DOUBLE_EQ(servo.commanded_velocity(w, 1e-6), -0.1);  // capped
+  w.force = {0, 0, 140.0};
+  EXPECT_NEAR(servo.commanded_velocity(w, 1e-6), 0.0, 1e-15);
+}
+
+TEST(ServoPlaten, GainCountsTheDashpotsSoOneStepDoesNotOvershoot) {
+  // Platen on N rigid-backed contacts: one step of the commanded velocity changes the force by
+  // N (k dt + eta) v, which must remove exactly `relaxation` of the error.
+  Wall w = test::plane("platen", {0, 0, -1}, -0.1, test::contact(1e7, 4e6, 0.8, 0.5));
+  w.area = 0.01;
+  w.contacts = 20;
+  w.force = {0, 0, 100.0};
+  ServoSettings s;
+  s.contact_mass = 1e-4;
+  s.max_speed = 1e3;
+  const double dt = 1e-6;
+  const double v = ServoPlatenMotion(s).commanded_velocity(w, dt);
+  const double eta = 2 * 0.5 * std::sqrt(1e-4 * 1e7);
+  const double stress_change = 20 * (1e7 * dt + eta) * v / w.area;
+  EXPECT_NEAR(stress_change, s.relaxation * (s.target_stress - 100.0 / w.area), 1e-6);
+}
+
+}  // namespace
+}  // namespace drpack
