@@ -18,6 +18,7 @@
 #include "drpack/io/checkpoint.hpp"
 #include "drpack/io/exports.hpp"
 #include "drpack/pipeline/pipeline.hpp"
+#include "drpack/protocol/specimen.hpp"
 
 namespace drpack::cli {
 
@@ -59,6 +60,12 @@ SpecimenData load_specimen(const std::string& path) {
     SpecimenData d;
     d.position = c.system.particles.position;
     d.radius = c.system.particles.radius;
+    // The container from the box walls (the platen or lid bounds it from above).
+    for (const Wall& w : c.system.walls) {
+      if (w.name == "x+") d.box.lx = -w.offset;
+      if (w.name == "y+") d.box.ly = -w.offset;
+      if (w.name == lid_wall || w.name == platen_wall) d.box.lz = -w.offset;
+    }
     return d;
   }
   if (ext == ".csv") return read_specimen(path, ExportFormat::csv);

@@ -62,19 +62,29 @@ void System::set_time_step_from_safety(double safety) {
 }
 
 void System::step() {
-  kick(0.5 * dt_);
-  drift();
+  kick_and_drift();
   for (Wall& w : walls)
     if (w.motion) w.motion->advance(w, time_ + dt_, dt_);
   if (needs_rebuild()) rebuild_neighbors();
-  compute_forces();
-  kick(0.5 * dt_);
+  forces(/*then_kick=*/true);
   time_ += dt_;
   ++steps_;
 }
 
-void System::kick(double half_dt) {
+void System::compute_forces() {
+  if (needs_rebuild()) rebuild_neighbors();
+  forces(/*then_kick=*/false);
+}
+
+[[noreturn]] void System::throw_not_finite() const {
+  throw SimulationError(fmt::format(
+      "the run blew up at t = {:.6g} s (step {}): a velocity is not finite; reduce the time step",
+      time_, steps_));
+}
+
+void System::kick_and_drift() {
   const std::size_t n = particles.size();
+  auto& x = particles.position;
   auto& v = particles.velocity;
   auto& w = particles.angular_velocity;
   const auto& f = particles.force;
@@ -82,31 +92,20 @@ void System::kick(double half_dt) {
   const auto& inv_m = particles.inv_mass;
   const auto& inv_i = particles.inv_inertia;
   const Vec3 g = gravity;
-  bool finite = true;
-#pragma omp parallel for schedule(static) reduction(&& : finite)
-  for (std::size_t i = 0; i < n; ++i) {
-    v[i] += (f[i] * inv_m[i] + g) * half_dt;
-    w[i] += t[i] * (inv_i[i] * half_dt);
-    finite = finite && is_finite(v[i]) && is_finite(w[i]);
-  }
-  if (!finite)
-    throw SimulationError(fmt::format(
-        "the run blew up at t = {:.6g} s (step {}): a velocity is not finite; reduce the time step",
-        time_, steps_));
-}
-
-void System::drift() {
-  const std::size_t n = particles.size();
-  auto& x = particles.position;
-  const auto& v = particles.velocity;
+  const double half = 0.5 * dt_, dt = dt_;
   const bool track = position_at_build_.size() == n;
   const Vec3* ref = position_at_build_.data();
   double max_d2 = max_displacement2_;
-#pragma omp parallel for schedule(static) reduction(max : max_d2)
+  bool finite = true;
+#pragma omp parallel for schedule(static) reduction(max : max_d2) reduction(&& : finite)
   for (std::size_t i = 0; i < n; ++i) {
-    x[i] += v[i] * dt_;
+    v[i] += (f[i] * inv_m[i] + g) * half;
+    w[i] += t[i] * (inv_i[i] * half);
+    x[i] += v[i] * dt;
+    finite = finite && is_finite(v[i]) && is_finite(w[i]);
     if (track) max_d2 = std::max(max_d2, norm2(x[i] - ref[i]));
   }
+  if (!finite) throw_not_finite();
   max_displacement2_ = max_d2;
 }
 
@@ -208,8 +207,7 @@ void System::restore_history(const std::vector<PairHistory>& pairs,
   }
 }
 
-void System::compute_forces() {
-  if (needs_rebuild()) rebuild_neighbors();
+void System::forces(bool then_kick) {
   const int max_threads = omp_get_max_threads();
   const std::size_t n = particles.size();
   thread_force_.resize(max_threads);
@@ -222,11 +220,14 @@ void System::compute_forces() {
     thread_wall_contacts_[t].assign(walls.size(), 0);
   }
   int used_threads = 1;
+  bool finite = true;
+  // One parallel region per force evaluation: zero, pairs, walls, then reduce the per-thread
+  // buffers and (in a step) give the second half kick in the same pass over the particles.
 #pragma omp parallel
   {
     const int t = omp_get_thread_num();
     const int nt = omp_get_num_threads();
-#pragma omp single
+#pragma omp single nowait
     used_threads = nt;
     if (t > 0) {
       thread_force_[t].assign(n, Vec3{});
@@ -239,8 +240,9 @@ void System::compute_forces() {
     pair_forces(t, nt);
     wall_forces(t, nt);
 #pragma omp barrier
-    reduce_thread_buffers(nt);
+    reduce_and_kick(nt, then_kick ? 0.5 * dt_ : 0.0, finite);
   }
+  if (!finite) throw_not_finite();
   double max_overlap = 0.0;
   for (std::size_t w = 0; w < walls.size(); ++w) {
     walls[w].force = {};
@@ -335,15 +337,26 @@ void System::wall_forces(int t, int nt) {
   thread_max_overlap_[t] = max_overlap;
 }
 
-void System::reduce_thread_buffers(int nt) {
-  if (nt == 1) return;
+void System::reduce_and_kick(int nt, double half_dt, bool& finite) {
   const std::size_t n = particles.size();
-#pragma omp for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
+  auto& f = particles.force;
+  auto& tq = particles.torque;
+  auto& v = particles.velocity;
+  auto& w = particles.angular_velocity;
+  const auto& inv_m = particles.inv_mass;
+  const auto& inv_i = particles.inv_inertia;
+  const Vec3 g = gravity;
+#pragma omp for schedule(static) reduction(&& : finite)
+  for (std::size_t i = 0; i < n; ++i) {
     for (int t = 1; t < nt; ++t) {
-      particles.force[i] += thread_force_[t][i];
-      particles.torque[i] += thread_torque_[t][i];
+      f[i] += thread_force_[t][i];
+      tq[i] += thread_torque_[t][i];
     }
+    if (half_dt == 0.0) continue;
+    v[i] += (f[i] * inv_m[i] + g) * half_dt;
+    w[i] += tq[i] * (inv_i[i] * half_dt);
+    finite = finite && is_finite(v[i]) && is_finite(w[i]);
+  }
 }
 
 double System::kinetic_energy() const {

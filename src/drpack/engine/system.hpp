@@ -92,11 +92,12 @@ class System {
  private:
   bool needs_rebuild() const;
   void rebuild_wall_candidates();
-  void kick(double half_dt);
-  void drift();
+  void kick_and_drift();
+  void forces(bool then_kick);
   void pair_forces(int thread, int threads);
   void wall_forces(int thread, int threads);
-  void reduce_thread_buffers(int threads);
+  void reduce_and_kick(int threads, double half_dt, bool& finite);
+  [[noreturn]] void throw_not_finite() const;
 
   LinearSpringDashpot particle_law_;
   double skin_ = 3.0e-4;

@@ -12,6 +12,7 @@
 
 #include "drpack/core/error.hpp"
 #include "drpack/core/units.hpp"
+#include "drpack/physics/time_step.hpp"
 
 namespace drpack {
 
@@ -285,7 +286,7 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
   c.material.particle_wall = read_contact(r, "material.wall", m0.particle_wall);
 
   c.engine.time_step = r.number("engine.time_step", 0.0, non_negative(), seconds, "time step; 0 chooses it from the stability limit");
-  c.engine.time_step_safety = r.number("engine.time_step_safety", 0.7, {0, 1, true, false}, none,
+  c.engine.time_step_safety = r.number("engine.time_step_safety", default_time_step_safety, {0, 1, true, false}, none,
                                        "automatic step = this x the stability limit of the stiffest, lightest contact");
   c.engine.skin_dmin = r.number("engine.skin_dmin", 0.1, positive(), none, "neighbour-list skin, x d_min");
   c.engine.max_overlap_fraction = r.number("engine.max_overlap_fraction", 0.25, fraction_open(), none,

@@ -21,6 +21,10 @@ double contact_critical_time_step(const ContactParams& p, double effective_mass)
 // The smallest of the above over both contact kinds for the lightest particle.
 double critical_time_step(const TimeStepInputs& in);
 
-inline constexpr double default_time_step_safety = 0.7;
+// 0.5, not closer to 1: a light sphere wedged between several stiff contacts has a higher
+// frequency than any single contact, and at 0.6-0.7 of the single-contact limit the smallest
+// U153 spheres were seen ringing at the Nyquist frequency in a settled bed (net force 14-27 x
+// their weight with zero velocity), which keeps a rest criterion from ever holding.
+inline constexpr double default_time_step_safety = 0.5;
 
 }  // namespace drpack

@@ -3,6 +3,7 @@
 // and the one way a box system is put together from them.
 #include "drpack/analysis/porosity.hpp"
 #include "drpack/engine/system.hpp"
+#include "drpack/physics/time_step.hpp"
 
 namespace drpack {
 
@@ -15,7 +16,7 @@ struct Material {
 
 struct EngineSettings {
   double time_step = 0.0;          // s; 0: automatic
-  double time_step_safety = 0.7;   // x the stability limit, when automatic
+  double time_step_safety = default_time_step_safety;  // x the stability limit, when automatic
   double skin_dmin = 0.1;          // neighbour skin, x d_min
   double max_overlap_fraction = 0.25;
 };

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Engine throughput, drpack against LAMMPS in the same run on this machine.
+#   scripts/bench.sh [PACKING.csv] [STEPS] [REPEATS]
+# PACKING: a settled packing (x,y,z,r in m); default bench/data/u153_full_settled.csv, the
+# loose state of examples/paper.toml (scripts/make_bench_packing.sh remakes it).
+# Runs drpack at 1 and 2 threads and LAMMPS at 1 and 2 MPI processes, REPEATS times each,
+# interleaved, and prints the medians as a Markdown table plus JSON (docs/PERFORMANCE.md).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+packing=${1:-bench/data/u153_full_settled.csv}
+steps=${2:-5000}
+repeats=${3:-5}
+scripts/build.sh >/dev/null
+command -v lmp >/dev/null || { echo "LAMMPS missing: apt-get install lammps"; exit 1; }
+work=$(mktemp -d)
+./build/drpack export "$packing" --format lammps -o "$work/packing.data" >/dev/null 2>&1
+read -r lx ly <<<"$(python3 - "$packing" <<'PY'
+import csv, math, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+mx = max(float(r["x"]) + float(r["r"]) for r in rows)
+my = max(float(r["y"]) + float(r["r"]) for r in rows)
+print(math.ceil(mx * 1000 - 1e-6) / 1000, math.ceil(my * 1000 - 1e-6) / 1000)
+PY
+)"
+lz=$(python3 -c "print(3*$lx)")
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+results="$work/results.jsonl"
+lammps() {  # $1 = processes
+  local log="$work/lammps.log"
+  mpirun -np "$1" --oversubscribe lmp -in bench/peers/lammps_bench.in -log "$log" -screen none \
+    -var data "$work/packing.data" -var lx "$lx" -var ly "$ly" -var lz "$lz" -var steps "$steps" >/dev/null
+  # The second "Loop time" is the timed run (the first is the 2000-step warm-up).
+  local loop atoms
+  loop=$(grep "^Loop time" "$log" | tail -1 | awk '{print $4}')
+  atoms=$(grep "^Loop time" "$log" | tail -1 | awk '{print $12}')
+  python3 -c "import json; print(json.dumps({'engine':'lammps','threads':$1,'particles':$atoms,'steps':$steps,'wall_seconds':$loop,'particle_steps_per_second':$atoms*$steps/$loop}))"
+}
+for r in $(seq "$repeats"); do
+  for t in 1 2; do
+    ./build/drpack bench --packing "$packing" --threads "$t" --steps "$steps" --json | python3 -c "import json,sys; d=json.load(sys.stdin); d['engine']='drpack'; print(json.dumps(d))" >>"$results"
+    lammps "$t" >>"$results"
+  done
+done
+python3 - "$results" <<'PY'
+import json, statistics, sys, platform, subprocess
+rows = [json.loads(l) for l in open(sys.argv[1])]
+med = {}
+for e in ("drpack", "lammps"):
+    for t in (1, 2):
+        v = [r["particle_steps_per_second"] for r in rows if r["engine"] == e and r["threads"] == t]
+        med[(e, t)] = (statistics.median(v), min(v), max(v), len(v))
+n = rows[0]["particles"]
+print(f"| engine | threads/processes | particle-steps/s (median) | min | max | runs |")
+print(f"|---|---|---|---|---|---|")
+for (e, t), (m, lo, hi, k) in med.items():
+    print(f"| {e} | {t} | {m:.3e} | {lo:.3e} | {hi:.3e} | {k} |")
+print()
+print(f"particles {n}; per-core ratio drpack/LAMMPS (1 thread vs 1 process): {med[('drpack',1)][0]/med[('lammps',1)][0]:.2f}")
+print(f"drpack 2 threads / 1 thread: {med[('drpack',2)][0]/med[('drpack',1)][0]:.2f}")
+print(f"drpack 2 threads / LAMMPS 2 processes: {med[('drpack',2)][0]/med[('lammps',2)][0]:.2f}")
+print(json.dumps({"particles": n, "medians": {f"{e}_{t}": m for (e, t), (m, *_ ) in med.items()}, "runs": rows}))
+PY
+rm -rf "$work"

@@ -1,0 +1,56 @@
+// The servo platen holds 14 kPa on a small deposited specimen within 1 % and stays there
+// without oscillating (every 1 ms average of the platen stress inside the band for 0.05 s).
+#include <gtest/gtest.h>
+
+#include "drpack/analysis/grading.hpp"
+#include "drpack/protocol/compact.hpp"
+#include "drpack/protocol/deposit.hpp"
+#include "drpack/protocol/generate.hpp"
+#include "drpack/protocol/specimen.hpp"
+
+namespace drpack {
+namespace {
+
+TEST(ServoPlaten, HoldsTheTargetStressOnASmallSpecimen) {
+  const Grading g(read_grading_csv(DRPACK_SOURCE_DIR "/data/grading-U153.csv"), GradingInterpolation::log_size);
+  const Container box{0.025, 0.025, 0.06};
+  PlacementSettings ps;
+  ps.initial_porosity = 0.75;
+  System s = make_box_system(place_spheres(g, box, 2650.0, ps), box, Material{}, EngineSettings{});
+  ASSERT_GT(s.particles.size(), 150u);
+  DepositionSettings ds;
+  ds.rest.kinetic_energy_fraction = 1e-4;
+  ds.limits.max_time = 0.6;
+  AnalysisSettings as;
+  as.sphere_centre = {0.0125, 0.0125, 0.01};
+  as.sphere_diameter_dmax = 2.0;
+  StageState st;
+  prepare_deposition(s, ds);
+  run_deposition(s, ds, as, {}, st);
+
+  place_platen(s, box);
+  set_particle_friction(s, 0.3);
+  CompactionSettings cs;
+  cs.limits.max_time = 0.6;
+  StageState cst;
+  const StageOutcome out = run_compaction(s, box, cs, as, {}, cst);
+  ASSERT_TRUE(out.converged) << "no steady state within " << cs.limits.max_time << " s";
+
+  const Wall* platen = find_wall(s, platen_wall);
+  const int steps_per_ms = static_cast<int>(std::lround(1e-3 / s.time_step()));
+  double lo = INFINITY, hi = -INFINITY;
+  for (int ms = 0; ms < 50; ++ms) {
+    double mean = 0.0;
+    for (int k = 0; k < steps_per_ms; ++k) {
+      s.step();
+      mean += platen->normal_stress() / steps_per_ms;
+    }
+    lo = std::min(lo, mean);
+    hi = std::max(hi, mean);
+  }
+  EXPECT_GT(lo, 0.99 * 14e3);
+  EXPECT_LT(hi, 1.01 * 14e3);
+}
+
+}  // namespace
+}  // namespace drpack

@@ -1,0 +1,85 @@
+#include <gtest/gtest.h>
+
+#include "drpack/core/error.hpp"
+#include "drpack/io/case_config.hpp"
+
+namespace drpack {
+namespace {
+
+const std::string grading = "[grading]\npoints = [[3.0, 0.0], [6.5, 100.0]]\n";
+
+CaseConfig parse(const std::string& text) { return parse_case(text, "test.toml", DRPACK_SOURCE_DIR); }
+
+std::string field_of(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const InputError& e) {
+    return e.field();
+  }
+  return "(accepted)";
+}
+
+TEST(CaseConfig, UnitsConvertAtTheEdge) {
+  const CaseConfig c = parse(grading + "[container]\nx_mm = 50\ny = 0.05\nz_mm = 150\n[compaction]\nstress_kPa = 14\n");
+  EXPECT_DOUBLE_EQ(c.box.lx, 0.05);
+  EXPECT_DOUBLE_EQ(c.box.ly, 0.05);
+  EXPECT_DOUBLE_EQ(c.box.lz, 0.15);
+  EXPECT_DOUBLE_EQ(c.compaction.servo.target_stress, 14e3);
+  EXPECT_DOUBLE_EQ(c.grading_points[1].size, 6.5e-3);
+  EXPECT_DOUBLE_EQ(c.resolved["container"]["x"].get<double>(), 0.05);
+}
+
+TEST(CaseConfig, ShippedExamplesParse) {
+  EXPECT_NO_THROW(read_case_file(DRPACK_SOURCE_DIR "/examples/quick.toml"));
+  const CaseConfig paper = read_case_file(DRPACK_SOURCE_DIR "/examples/paper.toml");
+  EXPECT_DOUBLE_EQ(*paper.target.dr, 0.8);
+  EXPECT_EQ(paper.repeat_seeds.size(), 2u);
+}
+
+TEST(CaseConfig, ErrorsNameTheKey) {
+  EXPECT_EQ(field_of(grading + "[container]\nwidth = 3\n"), "container.width");          // unknown key
+  EXPECT_EQ(field_of(grading + "[container]\nx_mm = \"wide\"\n"), "container.x_mm");     // wrong type
+  EXPECT_EQ(field_of(grading + "[container]\nx_mm = -5\n"), "container.x_mm");           // negative
+  EXPECT_EQ(field_of(grading + "[container]\nx_mm = 5\n"), "container.x");               // smaller than d_max
+  EXPECT_EQ(field_of(grading + "[target]\ndr = 1.5\n"), "target.dr");                    // Dr outside [0, 1]
+  EXPECT_EQ(field_of(grading + "[container]\nx = 0.1\nx_mm = 100\n"), "container.x");    // given twice
+  EXPECT_EQ(field_of("[grading]\npoints = [[3.0, 0.0], [4.0, 70.0], [5.0, 50.0], [6.5, 100.0]]\n"), "grading[2]");
+  EXPECT_EQ(field_of(""), "grading");                                                    // missing
+  EXPECT_EQ(field_of(grading + "[material.particle]\nfriction = -0.1\n"), "material.particle.friction");
+  EXPECT_EQ(field_of(grading + "[output]\nformats = [\"pdf\"]\n"), "output.formats[0]");
+}
+
+TEST(CaseConfig, MessageSaysValueAndReason) {
+  try {
+    parse(grading + "[placement]\ninitial_porosity = 1.2\n");
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("placement.initial_porosity"), std::string::npos);
+    EXPECT_NE(m.find("1.2"), std::string::npos);
+    EXPECT_NE(m.find("out of range"), std::string::npos);
+  }
+}
+
+TEST(CaseConfig, SyntaxErrorsPointAtTheLine) {
+  try {
+    parse("[container\nx = 1\n");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(e.field().find("test.toml:1"), std::string::npos);
+  }
+}
+
+TEST(CaseConfig, DensestFrictionIsAlwaysSwept) {
+  const CaseConfig c = parse(grading + "[calibration]\nfrictions = [0.4, 0.1, 0.1]\n");
+  EXPECT_EQ(c.calibration.frictions, (std::vector<double>{0.0, 0.1, 0.4}));
+}
+
+TEST(CaseConfig, ReferenceListsEveryKey) {
+  const std::string ref = case_config_reference();
+  for (const char* key : {"container.x", "compaction.stress", "target.dr", "measurement.rev_dmax", "grading.csv"})
+    EXPECT_NE(ref.find(key), std::string::npos) << key;
+}
+
+}  // namespace
+}  // namespace drpack
