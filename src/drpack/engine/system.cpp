@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "drpack/core/error.hpp"
+#include "drpack/neighbor/cell_grid.hpp"
 #include "drpack/physics/contact_geometry.hpp"
 #include "drpack/physics/time_step.hpp"
 
@@ -22,6 +23,24 @@ std::pair<std::size_t, std::size_t> chunk(std::size_t n, int t, int nt) {
 }
 
 }  // namespace
+
+std::pair<std::size_t, std::size_t> System::particle_range(int t, int nt) const {
+  if (pairs_.rows() != particles.size() || pairs_.pairs() == 0) return chunk(particles.size(), t, nt);
+  return pair_rows(t, nt);
+}
+
+std::pair<std::size_t, std::size_t> System::pair_rows(int t, int nt) const {
+  // Equal shares of pairs, not of rows: particles are placed largest first, so in a half list
+  // the low indices own most pairs. Depends only on the list and nt: still deterministic.
+  const auto& start = pairs_.start;
+  const std::size_t total = pairs_.pairs();
+  const auto row_at = [&](int k) {
+    if (k == nt) return pairs_.rows();
+    const std::size_t target = total * k / nt;
+    return static_cast<std::size_t>(std::lower_bound(start.begin(), start.end() - 1, target) - start.begin());
+  };
+  return {row_at(t), row_at(t + 1)};
+}
 
 void System::set_skin(double skin) {
   if (!(skin > 0.0)) throw InputError("skin", fmt::format("must be positive, got {}", skin));
@@ -97,13 +116,17 @@ void System::kick_and_drift() {
   const Vec3* ref = position_at_build_.data();
   double max_d2 = max_displacement2_;
   bool finite = true;
-#pragma omp parallel for schedule(static) reduction(max : max_d2) reduction(&& : finite)
-  for (std::size_t i = 0; i < n; ++i) {
-    v[i] += (f[i] * inv_m[i] + g) * half;
-    w[i] += t[i] * (inv_i[i] * half);
-    x[i] += v[i] * dt;
-    finite = finite && is_finite(v[i]) && is_finite(w[i]);
-    if (track) max_d2 = std::max(max_d2, norm2(x[i] - ref[i]));
+  // Each thread moves the particles whose pair rows it owns, so their data stay in its cache.
+#pragma omp parallel reduction(max : max_d2) reduction(&& : finite)
+  {
+    const auto [lo, hi] = particle_range(omp_get_thread_num(), omp_get_num_threads());
+    for (std::size_t i = lo; i < hi; ++i) {
+      v[i] += (f[i] * inv_m[i] + g) * half;
+      w[i] += t[i] * (inv_i[i] * half);
+      x[i] += v[i] * dt;
+      finite = finite && is_finite(v[i]) && is_finite(w[i]);
+      if (track) max_d2 = std::max(max_d2, norm2(x[i] - ref[i]));
+    }
   }
   if (!finite) throw_not_finite();
   max_displacement2_ = max_d2;
@@ -120,49 +143,82 @@ bool System::needs_rebuild() const {
 }
 
 void System::rebuild_neighbors() {
-  const std::size_t n = particles.size();
-  NeighborList fresh;
-  build_half_list(particles.position, particles.radius, skin_, fresh);
-  std::vector<Vec3> springs(fresh.pairs());
-  if (pairs_.rows() == n) {
-    // Carry the tangential history of every pair that is still listed.
-#pragma omp parallel for schedule(dynamic, 512)
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::uint32_t k = fresh.start[i]; k < fresh.start[i + 1]; ++k) {
-        const long old = pairs_.find(static_cast<std::uint32_t>(i), fresh.index[k]);
-        if (old >= 0) springs[k] = pair_spring_[old];
-      }
-  }
-  pairs_ = std::move(fresh);
-  pair_spring_ = std::move(springs);
-  rebuild_wall_candidates();
+  // Records only make sense while the particles are the ones the lists were built for.
+  const bool same = pairs_.rows() == particles.size();
+  auto pairs = same ? pair_history() : std::vector<PairHistory>{};
+  auto wall_records = same ? wall_history() : std::vector<WallHistory>{};
+  reorder_spatially(pairs, wall_records);
+  std::vector<double> offsets;
+  for (const Wall& w : walls) offsets.push_back(w.offset);
+  build_lists(particles.position, offsets);
+  inject(pairs, wall_records);
   position_at_build_ = particles.position;
   max_displacement2_ = 0.0;
   lists_valid_ = true;
   ++rebuilds_;
 }
 
-void System::rebuild_wall_candidates() {
+void System::reorder_spatially(std::vector<PairHistory>& pairs, std::vector<WallHistory>& wall_records) {
   const std::size_t n = particles.size();
-  wall_contacts_.resize(walls.size());
+  CellGrid grid;
+  grid.build(particles.position, 2.0 * particles.max_radius() + skin_);
+  const auto order = grid.cell_order();  // new index k holds old particle order[k]
+  bool identity = true;
+  for (std::size_t k = 0; k < n && identity; ++k) identity = order[k] == k;
+  if (identity) return;
+  std::vector<std::uint32_t> new_index(n);
+  for (std::size_t k = 0; k < n; ++k) new_index[order[k]] = static_cast<std::uint32_t>(k);
+  const auto permute = [&](auto& field) {
+    auto copy = field;
+    for (std::size_t k = 0; k < n; ++k) field[k] = copy[order[k]];
+  };
+  ParticleStore& p = particles;
+  permute(p.position), permute(p.velocity), permute(p.angular_velocity), permute(p.force);
+  permute(p.torque), permute(p.radius), permute(p.mass), permute(p.inv_mass);
+  permute(p.inv_inertia), permute(p.id);
+  for (PairHistory& h : pairs) {
+    h.i = new_index[h.i];
+    h.j = new_index[h.j];
+    if (h.i > h.j) {  // the pair is stored from the lower index: its spring changes sign
+      std::swap(h.i, h.j);
+      h.spring = -h.spring;
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const PairHistory& a, const PairHistory& b) {
+    return a.i != b.i ? a.i < b.i : a.j < b.j;
+  });
+  for (WallHistory& h : wall_records) h.i = new_index[h.i];
+}
+
+void System::build_lists(std::span<const Vec3> positions, std::span<const double> wall_offsets) {
+  const std::size_t n = particles.size();
+  build_half_list(positions, particles.radius, skin_, pairs_);
+  pair_spring_.assign(pairs_.pairs(), Vec3{});
+  wall_contacts_.assign(walls.size(), WallContacts{});
   for (std::size_t w = 0; w < walls.size(); ++w) {
-    const Wall& wall = walls[w];
-    WallContacts& old = wall_contacts_[w];
-    WallContacts fresh;
-    fresh.offset_at_build = wall.offset;
+    WallContacts& wc = wall_contacts_[w];
+    wc.offset_at_build = wall_offsets[w];
     for (std::size_t i = 0; i < n; ++i) {
-      const double gap = dot(wall.normal, particles.position[i]) - wall.offset;
-      if (gap < particles.radius[i] + skin_) fresh.candidates.push_back(static_cast<std::uint32_t>(i));
+      const double gap = dot(walls[w].normal, positions[i]) - wall_offsets[w];
+      if (gap < particles.radius[i] + skin_) wc.candidates.push_back(static_cast<std::uint32_t>(i));
     }
-    fresh.spring.assign(fresh.candidates.size(), Vec3{});
-    // Both lists are sorted: one merge carries the springs over.
-    std::size_t o = 0;
-    for (std::size_t c = 0; c < fresh.candidates.size(); ++c) {
-      while (o < old.candidates.size() && old.candidates[o] < fresh.candidates[c]) ++o;
-      if (o < old.candidates.size() && old.candidates[o] == fresh.candidates[c])
-        fresh.spring[c] = old.spring[o];
-    }
-    old = std::move(fresh);
+    wc.spring.assign(wc.candidates.size(), Vec3{});
+  }
+}
+
+void System::inject(const std::vector<PairHistory>& pairs, const std::vector<WallHistory>& walls_history) {
+  for (const PairHistory& h : pairs) {
+    const long k = h.i < pairs_.rows() ? pairs_.find(h.i, h.j) : -1;
+    if (k < 0) throw SimulationError("contact history: a touching pair is missing from the neighbour list");
+    pair_spring_[k] = h.spring;
+  }
+  for (const WallHistory& h : walls_history) {
+    if (h.wall >= wall_contacts_.size()) continue;  // the wall was removed
+    auto& wc = wall_contacts_[h.wall];
+    const auto it = std::lower_bound(wc.candidates.begin(), wc.candidates.end(), h.i);
+    if (it == wc.candidates.end() || *it != h.i)
+      throw SimulationError("contact history: a touching wall contact is missing from its candidates");
+    wc.spring[it - wc.candidates.begin()] = h.spring;
   }
 }
 
@@ -185,26 +241,23 @@ std::vector<System::WallHistory> System::wall_history() const {
   return out;
 }
 
-void System::restore_history(const std::vector<PairHistory>& pairs,
-                             const std::vector<WallHistory>& walls_history) {
-  pairs_ = {};
-  pair_spring_.clear();
-  wall_contacts_.clear();
-  rebuild_neighbors();
-  for (const PairHistory& h : pairs) {
-    const long k = h.i < pairs_.rows() ? pairs_.find(h.i, h.j) : -1;
-    if (k < 0) throw SimulationError("checkpoint: a stored contact is no longer a neighbour pair");
-    pair_spring_[k] = h.spring;
-  }
-  for (const WallHistory& h : walls_history) {
-    if (h.wall >= wall_contacts_.size())
-      throw SimulationError("checkpoint: a stored wall contact names a missing wall");
-    auto& wc = wall_contacts_[h.wall];
-    const auto it = std::lower_bound(wc.candidates.begin(), wc.candidates.end(), h.i);
-    if (it == wc.candidates.end() || *it != h.i)
-      throw SimulationError("checkpoint: a stored wall contact is no longer a candidate");
-    wc.spring[it - wc.candidates.begin()] = h.spring;
-  }
+System::NeighborState System::neighbor_state() const {
+  NeighborState st{pair_history(), wall_history(), position_at_build_, {}};
+  for (const WallContacts& wc : wall_contacts_) st.wall_offset_at_build.push_back(wc.offset_at_build);
+  return st;
+}
+
+void System::restore_neighbor_state(const NeighborState& st) {
+  const std::size_t n = particles.size();
+  if (st.position_at_build.size() != n || st.wall_offset_at_build.size() != walls.size())
+    throw SimulationError("checkpoint: the neighbour state does not match the particles and walls");
+  build_lists(st.position_at_build, st.wall_offset_at_build);
+  inject(st.pairs, st.walls);
+  position_at_build_ = st.position_at_build;
+  max_displacement2_ = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    max_displacement2_ = std::max(max_displacement2_, norm2(particles.position[i] - position_at_build_[i]));
+  lists_valid_ = true;
 }
 
 void System::forces(bool then_kick) {
@@ -273,7 +326,7 @@ void System::pair_forces(int t, int nt) {
   Vec3* spring = pair_spring_.data();
   const LinearSpringDashpot law = particle_law_;
   double max_overlap = 0.0;
-  const auto [lo, hi] = chunk(particles.size(), t, nt);
+  const auto [lo, hi] = particle_range(t, nt);
   for (std::size_t i = lo; i < hi; ++i) {
     Vec3 fi{}, ti{};
     const Vec3 xi = x[i];
@@ -338,7 +391,6 @@ void System::wall_forces(int t, int nt) {
 }
 
 void System::reduce_and_kick(int nt, double half_dt, bool& finite) {
-  const std::size_t n = particles.size();
   auto& f = particles.force;
   auto& tq = particles.torque;
   auto& v = particles.velocity;
@@ -346,8 +398,9 @@ void System::reduce_and_kick(int nt, double half_dt, bool& finite) {
   const auto& inv_m = particles.inv_mass;
   const auto& inv_i = particles.inv_inertia;
   const Vec3 g = gravity;
-#pragma omp for schedule(static) reduction(&& : finite)
-  for (std::size_t i = 0; i < n; ++i) {
+  const auto [lo, hi] = particle_range(omp_get_thread_num(), nt);
+  bool ok = true;
+  for (std::size_t i = lo; i < hi; ++i) {
     for (int t = 1; t < nt; ++t) {
       f[i] += thread_force_[t][i];
       tq[i] += thread_torque_[t][i];
@@ -355,7 +408,11 @@ void System::reduce_and_kick(int nt, double half_dt, bool& finite) {
     if (half_dt == 0.0) continue;
     v[i] += (f[i] * inv_m[i] + g) * half_dt;
     w[i] += tq[i] * (inv_i[i] * half_dt);
-    finite = finite && is_finite(v[i]) && is_finite(w[i]);
+    ok = ok && is_finite(v[i]) && is_finite(w[i]);
+  }
+  if (!ok) {
+#pragma omp atomic write
+    finite = false;
   }
 }
 

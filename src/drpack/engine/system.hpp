@@ -68,9 +68,8 @@ class System {
   std::size_t neighbor_rebuilds() const { return rebuilds_; }
   std::size_t neighbor_pairs() const { return pairs_.pairs(); }
 
-  // Contact history for checkpoints: the tangential springs of the open contacts. Restoring
-  // rebuilds the lists for the current positions and puts the springs back, which leaves the
-  // forces bitwise as they were (untouched listed pairs contribute nothing).
+  // Contact history: the tangential springs of the touching contacts, by particle index.
+  // Rebuilds, spatial reordering and restarts all carry it through these records.
   struct PairHistory {
     std::uint32_t i, j;
     Vec3 spring;
@@ -81,7 +80,19 @@ class System {
   };
   std::vector<PairHistory> pair_history() const;
   std::vector<WallHistory> wall_history() const;
-  void restore_history(const std::vector<PairHistory>& pairs, const std::vector<WallHistory>& walls);
+
+  // What a checkpoint needs to continue bitwise: the history and the state at the last list
+  // build (the lists are a function of it, and so is the time of the next rebuild).
+  struct NeighborState {
+    std::vector<PairHistory> pairs;
+    std::vector<WallHistory> walls;
+    std::vector<Vec3> position_at_build;
+    std::vector<double> wall_offset_at_build;
+  };
+  NeighborState neighbor_state() const;
+  void restore_neighbor_state(const NeighborState& state);
+
+  // Sorts the particles into cell order and rebuilds every list (history kept).
   void rebuild_neighbors();
   // Call after adding, removing or moving walls by hand: the next step rebuilds every list.
   void invalidate_neighbors() { lists_valid_ = false; }
@@ -91,9 +102,13 @@ class System {
 
  private:
   bool needs_rebuild() const;
-  void rebuild_wall_candidates();
+  void reorder_spatially(std::vector<PairHistory>& pairs, std::vector<WallHistory>& walls);
+  void build_lists(std::span<const Vec3> positions, std::span<const double> wall_offsets);
+  void inject(const std::vector<PairHistory>& pairs, const std::vector<WallHistory>& walls);
+  std::pair<std::size_t, std::size_t> particle_range(int thread, int threads) const;
   void kick_and_drift();
   void forces(bool then_kick);
+  std::pair<std::size_t, std::size_t> pair_rows(int thread, int threads) const;
   void pair_forces(int thread, int threads);
   void wall_forces(int thread, int threads);
   void reduce_and_kick(int threads, double half_dt, bool& finite);

@@ -12,7 +12,7 @@ namespace drpack {
 
 namespace {
 
-constexpr char magic[8] = {'D', 'R', 'P', 'A', 'C', 'K', 'C', '1'};
+constexpr char magic[8] = {'D', 'R', 'P', 'A', 'C', 'K', 'C', '2'};
 
 class Writer {
  public:
@@ -102,8 +102,11 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     write_params(w, s.particle_contact());
     w.pod(s.gravity); w.pod(s.limits); w.pod(s.skin()); w.pod(s.time_step());
     w.pod(s.time()); w.pod(s.steps());
-    w.vec(s.pair_history());
-    w.vec(s.wall_history());
+    const System::NeighborState ns = s.neighbor_state();
+    w.vec(ns.pairs);
+    w.vec(ns.walls);
+    w.vec(ns.position_at_build);
+    w.vec(ns.wall_offset_at_build);
     w.vec(c.stage_state.criterion);
     w.pod<std::uint64_t>(c.stage_state.series.columns.size());
     for (const auto& col : c.stage_state.series.columns) w.str(col);
@@ -154,9 +157,12 @@ Checkpoint read_checkpoint(const std::string& path) {
   const auto steps = r.pod<std::uint64_t>();
   s.set_clock(time, steps);
   if (n > 0) s.set_time_step(dt);
-  const auto pairs = r.vec<System::PairHistory>();
-  const auto wall_hist = r.vec<System::WallHistory>();
-  if (n > 0) s.restore_history(pairs, wall_hist);
+  System::NeighborState ns;
+  ns.pairs = r.vec<System::PairHistory>();
+  ns.walls = r.vec<System::WallHistory>();
+  ns.position_at_build = r.vec<Vec3>();
+  ns.wall_offset_at_build = r.vec<double>();
+  if (n > 0 && !ns.position_at_build.empty()) s.restore_neighbor_state(ns);
   c.stage_state.criterion = r.vec<double>();
   const auto cols = r.pod<std::uint64_t>();
   if (cols > 1024) r.fail("too many time-series columns");

@@ -24,6 +24,9 @@ class CellGrid {
     return {cell_particles_.data() + cell_start_[cell], cell_particles_.data() + cell_start_[cell + 1]};
   }
 
+  // Every point, cell by cell (z slowest): an order that keeps neighbours close in memory.
+  std::span<const std::uint32_t> cell_order() const { return cell_particles_; }
+
   // Calls fn(j) for every point in the 27 cells around p (p's own cell included).
   template <class Fn>
   void for_each_near(const Vec3& p, Fn&& fn) const {

@@ -103,7 +103,7 @@ void make_figures(const std::string& out, const json& summary) {
     return;
   }
   plot(fig, "porosity_vs_time",
-       "set xlabel 'time (s)'\nset ylabel 'porosity (measurement sphere)'\nset key outside right\nplot " + compaction_dirs(out));
+       "set xlabel 'time (s)'\nset ylabel 'porosity (measurement sphere)'\nset key outside right\nset datafile separator ','\nplot " + compaction_dirs(out));
   plot(fig, "deposition", "set xlabel 'time (s)'\nset ylabel 'porosity'\nset y2label 'kinetic energy (J)'\nset logscale y2\nset y2tics\n"
                           "set datafile separator ','\nplot '../loose/series.csv' using 1:3 with lines title 'porosity', "
                           "'' using 1:2 axes x1y2 with lines title 'kinetic energy'");
@@ -131,11 +131,11 @@ void make_figures(const std::string& out, const json& summary) {
   const auto& f = summary["fit"];
   const auto& g = summary["cn_fit"];
   plot(fig, "porosity_vs_friction",
-       fmt::format("set xlabel 'mu_c'\nset ylabel 'porosity'\nplot 'sweep.dat' using 1:2 with points pt 7 title 'sweep', "
+       fmt::format("set xlabel 'mu_c'\nset ylabel 'porosity'\nset key bottom right\nplot 'sweep.dat' using 1:2 with points pt 7 title 'sweep', "
                    "{} - {}*exp(-{}*x) title 'n = {:.4f} - {:.4f} exp(-{:.3f} mu_c)', 'target.dat' using 1:2 with points pt 9 ps 1.5 title 'target iterations'",
                    f["a"].get<double>(), f["b"].get<double>(), f["c"].get<double>(), f["a"].get<double>(), f["b"].get<double>(), f["c"].get<double>()));
   plot(fig, "cn_vs_friction",
-       fmt::format("set xlabel 'mu_c'\nset ylabel 'mean CN'\nplot 'sweep.dat' using 1:3 with points pt 7 title 'sweep', "
+       fmt::format("set xlabel 'mu_c'\nset ylabel 'mean CN'\nset key top right\nplot 'sweep.dat' using 1:3 with points pt 7 title 'sweep', "
                    "{} + {}*exp(-{}*x) title 'CN = {:.3f} + {:.3f} exp(-{:.3f} mu_c)', 'target.dat' using 1:3 with points pt 9 ps 1.5 title 'target iterations'",
                    g["a"].get<double>(), g["b"].get<double>(), g["c"].get<double>(), g["a"].get<double>(), g["b"].get<double>(), g["c"].get<double>()));
   if (fs::exists(out + "/loose/grading.csv"))
