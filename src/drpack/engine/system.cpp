@@ -194,6 +194,14 @@ void System::build_lists(std::span<const Vec3> positions, std::span<const double
   const std::size_t n = particles.size();
   build_half_list(positions, particles.radius, skin_, pairs_);
   pair_spring_.assign(pairs_.pairs(), Vec3{});
+  pair_sqrt_mass_.resize(pairs_.pairs());
+  const double* m = particles.mass.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
+      const std::uint32_t j = pairs_.index[k];
+      pair_sqrt_mass_[k] = std::sqrt(m[i] * m[j] / (m[i] + m[j]));
+    }
   wall_contacts_.assign(walls.size(), WallContacts{});
   for (std::size_t w = 0; w < walls.size(); ++w) {
     WallContacts& wc = wall_contacts_[w];
@@ -320,7 +328,7 @@ void System::pair_forces(int t, int nt) {
   const Vec3* v = particles.velocity.data();
   const Vec3* w = particles.angular_velocity.data();
   const double* r = particles.radius.data();
-  const double* m = particles.mass.data();
+  const double* sqrt_m_eff = pair_sqrt_mass_.data();
   const std::uint32_t* start = pairs_.start.data();
   const std::uint32_t* index = pairs_.index.data();
   Vec3* spring = pair_spring_.data();
@@ -334,14 +342,15 @@ void System::pair_forces(int t, int nt) {
     for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
       const std::uint32_t j = index[k];
       const double touch = ri + r[j];
-      if (norm2(x[j] - xi) >= touch * touch) {
+      const Vec3 d = x[j] - xi;
+      const double d2 = norm2(d);
+      if (d2 >= touch * touch) {
         spring[k] = {};  // the contact is open: its history goes
         continue;
       }
-      const ContactGeometry g = sphere_sphere(xi, ri, x[j], r[j]);
+      const ContactGeometry g = sphere_sphere(d, d2, ri, r[j]);
       const Vec3 v_rel = contact_relative_velocity(g, v[i], w[i], v[j], w[j]);
-      const double sqrt_m_eff = std::sqrt(m[i] * m[j] / (m[i] + m[j]));
-      const ContactResult c = law.evaluate(g, v_rel, sqrt_m_eff, spring[k], dt_);
+      const ContactResult c = law.evaluate(g, v_rel, sqrt_m_eff[k], spring[k], dt_);
       const Vec3 n_x_f = cross(g.normal, c.force);
       fi += c.force;
       ti += n_x_f * g.arm_i;

@@ -124,6 +124,7 @@ class System {
 
   NeighborList pairs_;
   std::vector<Vec3> pair_spring_;
+  std::vector<double> pair_sqrt_mass_;  // sqrt(m_i m_j / (m_i + m_j)) per listed pair, for the dashpots
   std::vector<WallContacts> wall_contacts_;
   std::vector<Vec3> position_at_build_;
   double max_displacement2_ = 0.0;

@@ -1,6 +1,8 @@
 #pragma once
 // Where two bodies touch: the unit normal (from body i towards body j), the overlap and the lever
 // arms from each centre to the contact point. Separate from the law so it is tested on its own.
+#include <cmath>
+
 #include "drpack/core/vec3.hpp"
 
 namespace drpack {
@@ -12,16 +14,21 @@ struct ContactGeometry {
   double arm_j = 0;     // distance from centre j to the contact point, along -normal
 };
 
-// Sphere-sphere; the contact point sits in the middle of the overlap.
-inline ContactGeometry sphere_sphere(const Vec3& xi, double ri, const Vec3& xj, double rj) {
-  const Vec3 d = xj - xi;
-  const double dist = norm(d);
+// Sphere-sphere from the centre offset d = xj - xi and |d|^2 (already known to a pair loop);
+// the contact point sits in the middle of the overlap.
+inline ContactGeometry sphere_sphere(const Vec3& d, double d2, double ri, double rj) {
+  const double dist = std::sqrt(d2);
   ContactGeometry g;
   g.normal = d * (1.0 / dist);
   g.overlap = ri + rj - dist;
   g.arm_i = ri - 0.5 * g.overlap;
   g.arm_j = rj - 0.5 * g.overlap;
   return g;
+}
+
+inline ContactGeometry sphere_sphere(const Vec3& xi, double ri, const Vec3& xj, double rj) {
+  const Vec3 d = xj - xi;
+  return sphere_sphere(d, norm2(d), ri, rj);
 }
 
 // Sphere-plane; the plane is {x : n.x = offset} with n pointing into the domain.

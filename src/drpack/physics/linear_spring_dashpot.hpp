@@ -35,12 +35,19 @@ class LinearSpringDashpot {
     if (params_.no_tension && f_n < 0.0) f_n = 0.0;
     const Vec3 v_t = v_rel - n * v_n;
 
-    // Keep the spring in the current tangent plane as the contact rolls, with its length.
+    // Keep the spring in the current tangent plane as the contact rolls, with its length:
+    // scale the projection by sqrt(s2 / p2) = 1 / sqrt(1 - q), q = (s.n)^2 / s2. In one step the
+    // normal turns by about w dt, so q ~ 1e-10 and 1 + q/2 + 3q^2/8 equals it to round-off; the
+    // exact form is kept for the rare large turn (a contact re-formed at another angle).
     const double s2 = norm2(spring);
     if (s2 > 0.0) {
-      spring -= n * dot(spring, n);
-      const double p2 = norm2(spring);
-      if (p2 > 0.0) spring *= std::sqrt(s2 / p2);
+      const double sn = dot(spring, n);
+      const double q = sn * sn / s2;
+      spring -= n * sn;
+      if (q < 1e-4)
+        spring *= 1.0 + q * (0.5 + 0.375 * q);
+      else if (q < 1.0)
+        spring *= 1.0 / std::sqrt(1.0 - q);
     }
     spring += v_t * dt;
     const double eta_s = shear_damping_factor_ * sqrt_m_eff;

@@ -48,6 +48,17 @@ std::string friction_dir(double mu) { return fmt::format("compact/mu_{:.6f}", mu
 
 bool readable(const std::string& path) { return fs::exists(path); }
 
+// A stage file from another drpack version (or damaged) is not reused: the stage is recomputed.
+std::optional<Checkpoint> try_read(const std::string& path) {
+  if (!readable(path)) return std::nullopt;
+  try {
+    return read_checkpoint(path);
+  } catch (const Error& e) {
+    spdlog::warn("not reusing {}: {}", path, e.what());
+    return std::nullopt;
+  }
+}
+
 json read_json(const std::string& path) {
   std::ifstream in(path);
   return json::parse(in);
@@ -118,11 +129,11 @@ StageResult Pipeline::run_stage_cached(
   const std::string dir = out_ + "/" + dir_rel;
   const std::string state_path = dir + "/state.drpk", ckpt_path = dir + "/checkpoint.drpk";
   StageResult r{dir, hash, {}, {}};
-  if (readable(state_path) && readable(dir + "/result.json")) {
-    Checkpoint done = read_checkpoint(state_path);
-    if (done.finished && done.inputs_hash == hash) {
+  std::optional<Checkpoint> done = readable(dir + "/result.json") ? try_read(state_path) : std::nullopt;
+  if (done) {
+    if (done->finished && done->inputs_hash == hash) {
       spdlog::info("{}: reusing {} (inputs unchanged)", name, dir_rel);
-      r.state = std::move(done);
+      r.state = std::move(*done);
       r.result = read_json(dir + "/result.json");
       r.porosity = r.result["porosity_for_dr"];
       r.cn = r.result["analysis"]["measurement_sphere"]["cn"];
@@ -133,15 +144,12 @@ StageResult Pipeline::run_stage_cached(
   StageState state;
   double prior_wall = 0.0;
   bool resumed = false;
-  if (readable(ckpt_path)) {
-    Checkpoint c = read_checkpoint(ckpt_path);
-    if (!c.finished && c.inputs_hash == hash) {
-      spdlog::info("{}: resuming from the checkpoint at t = {:.4f} s", name, c.system.time());
-      system = std::move(c.system);
-      state = std::move(c.stage_state);
-      prior_wall = c.wall_seconds;
-      resumed = true;
-    }
+  if (std::optional<Checkpoint> c = try_read(ckpt_path); c && !c->finished && c->inputs_hash == hash) {
+    spdlog::info("{}: resuming from the checkpoint at t = {:.4f} s", name, c->system.time());
+    system = std::move(c->system);
+    state = std::move(c->stage_state);
+    prior_wall = c->wall_seconds;
+    resumed = true;
   }
   if (!resumed) system = prepare();
   const auto start = std::chrono::steady_clock::now();
@@ -336,6 +344,8 @@ void Pipeline::export_specimen(const StageResult& s, const std::string& basename
     const ExportFormat format = parse_export_format(f);
     write_specimen(out_ + "/exports/" + basename + extension(format), d, format);
   }
+  if (config_.output.render && (basename == "loose" || basename == "target" || basename == "dense"))
+    render_specimen(out_ + "/figures/render_" + basename, d, config_.name + ": " + basename);
 }
 
 void Pipeline::write_summary(const json& summary) const { write_json(out_ + "/summary.json", summary); }
@@ -368,23 +378,6 @@ void Pipeline::run_all() {
   summary["loose"] = state_json(lo);
   walls["deposit"] = lo.result["wall_seconds"];
   export_specimen(lo, "loose");
-
-  json repeat = json::array();
-  double rho_lo = INFINITY, rho_hi = -INFINITY;
-  std::vector<std::uint64_t> seeds{config_.placement.seed};
-  seeds.insert(seeds.end(), config_.repeat_seeds.begin(), config_.repeat_seeds.end());
-  if (seeds.size() > 1) {
-    for (std::uint64_t seed : seeds) {
-      const StageResult r = loose(seed);
-      const double rho = r.result["analysis"]["measurement_sphere"]["dry_density_g_cm3"];
-      rho_lo = std::min(rho_lo, rho);
-      rho_hi = std::max(rho_hi, rho);
-      repeat.push_back({{"seed", seed}, {"porosity", r.porosity}, {"cn", r.cn}, {"dry_density_g_cm3", rho},
-                        {"particles", r.state.system.particles.size()}, {"wall_seconds", r.result["wall_seconds"]}});
-    }
-    summary["repeatability"] = {{"runs", repeat}, {"max_dry_density_difference_g_cm3", rho_hi - rho_lo},
-                                {"limit_g_cm3", 0.03}, {"within_limit", rho_hi - rho_lo <= 0.03}};
-  }
 
   const auto sweep_results = sweep();
   const CalibrationFits fits = calibrate(sweep_results);
@@ -445,6 +438,27 @@ void Pipeline::run_all() {
       export_specimen(re, "target_reequilibrated");
     }
   }
+  summary["wall_seconds"] = walls;
+  write_summary(summary);  // the sweep and target are in: a partial summary and report until the end
+  write_report(out_, config_, summary);
+  json repeat = json::array();
+  double rho_lo = INFINITY, rho_hi = -INFINITY;
+  std::vector<std::uint64_t> seeds{config_.placement.seed};
+  seeds.insert(seeds.end(), config_.repeat_seeds.begin(), config_.repeat_seeds.end());
+  if (seeds.size() > 1) {
+    for (std::uint64_t seed : seeds) {
+      const StageResult r = loose(seed);
+      const double rho = r.result["analysis"]["measurement_sphere"]["dry_density_g_cm3"];
+      rho_lo = std::min(rho_lo, rho);
+      rho_hi = std::max(rho_hi, rho);
+      repeat.push_back({{"seed", seed}, {"porosity", r.porosity}, {"cn", r.cn}, {"dry_density_g_cm3", rho},
+                        {"particles", r.state.system.particles.size()}, {"wall_seconds", r.result["wall_seconds"]}});
+    }
+    summary["repeatability"] = {{"runs", repeat}, {"max_dry_density_difference_g_cm3", rho_hi - rho_lo},
+                                {"limit_g_cm3", 0.03}, {"within_limit", rho_hi - rho_lo <= 0.03}};
+    write_summary(summary);
+  }
+
   if (config_.vibration_enabled) {
     const StageResult v = vibrate();
     summary["vibration"] = state_json(v);

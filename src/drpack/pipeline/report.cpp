@@ -1,5 +1,6 @@
 #include "drpack/pipeline/report.hpp"
 
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -70,7 +71,9 @@ void rev_data(const std::string& fig, const std::string& out) {
   write_text(fig + "/rev.dat", text);
 }
 
-void histogram_and_size_data(const std::string& fig, const std::string& out) {
+// Returns drpack's own CN-size fit of the loose state {a, b, r2} for the figure's legend.
+std::array<double, 3> histogram_and_size_data(const std::string& fig, const std::string& out) {
+  std::array<double, 3> loose_fit{0, 0, 0};
   std::string hist, size;
   for (const char* stage : {"loose", "compact/mu_0.000000"}) {
     const std::string path = out + "/" + stage + "/result.json";
@@ -84,6 +87,7 @@ void histogram_and_size_data(const std::string& fig, const std::string& out) {
     for (std::size_t k = 0; k < h.size(); ++k) hist += fmt::format("{} {}\n", k, 100.0 * h[k].get<long>() / std::max(total, 1L));
     hist += "\n\n";
     const auto& cs = r["analysis"]["cn_vs_size"];
+    if (std::string(stage) == "loose") loose_fit = {cs["a"].get<double>(), cs["b"].get<double>(), cs["r2"].get<double>()};
     size += fmt::format("# {} a={} b={}\n", stage, cs["a"].get<double>(), cs["b"].get<double>());
     for (const auto& b : cs["bins"])
       if (b["particles"].get<long>() > 0)
@@ -93,6 +97,7 @@ void histogram_and_size_data(const std::string& fig, const std::string& out) {
   }
   write_text(fig + "/cn_histogram.dat", hist);
   write_text(fig + "/cn_size.dat", size);
+  return loose_fit;
 }
 
 void make_figures(const std::string& out, const json& summary) {
@@ -112,14 +117,15 @@ void make_figures(const std::string& out, const json& summary) {
                             "plot 'rev.dat' index 0 with linespoints title 'loose', '' index 1 with linespoints title 'densest (mu_c = 0)'");
   plot(fig, "rev_cn", "set xlabel 'measurement sphere diameter / d_max'\nset ylabel 'mean CN'\n"
                       "plot 'rev.dat' index 0 using 1:3 with linespoints title 'loose', '' index 1 using 1:3 with linespoints title 'densest (mu_c = 0)'");
-  histogram_and_size_data(fig, out);
+  const auto [cs_a, cs_b, cs_r2] = histogram_and_size_data(fig, out);
   plot(fig, "cn_histogram", "set xlabel 'CN'\nset ylabel 'particles (%)'\nset style fill solid 0.5\nset boxwidth 0.4\n"
                             "plot 'cn_histogram.dat' index 0 using ($1-0.2):2 with boxes title 'loose', '' index 1 using ($1+0.2):2 with boxes title 'densest'");
-  const auto& lf = summary["loose"];
-  (void)lf;
-  plot(fig, "cn_vs_size", "set xlabel 'd / d_min'\nset ylabel 'mean CN'\nf(x)=a*exp(b*x)\na=3; b=0.3\n"
-                          "fit f(x) 'cn_size.dat' index 0 using 1:($3>0?$2:1/0) via a,b\n"
-                          "plot 'cn_size.dat' index 0 using 1:2 with points pt 7 title 'loose (bins)', f(x) title sprintf('CN = %.3f exp(%.3f d/d_min)', a, b)");
+  plot(fig, "cn_vs_size",
+       fmt::format("set xlabel 'd / d_{{min}}'\nset ylabel 'mean CN'\nset key top left\n"
+                   "plot 'cn_size.dat' index 0 using 1:($3>0?$2:1/0) with points pt 7 title 'loose: bins in the fit', "
+                   "'' index 0 using 1:($3>0?1/0:$2) with points pt 6 title 'loose: bins with < 10 spheres', "
+                   "{0}*exp({1}*x) title 'CN = {0:.3f} exp({1:.3f} d/d_{{min}}), R^2 = {2:.3f}'",
+                   cs_a, cs_b, cs_r2));
   std::string pts;
   for (const auto& p : summary["sweep"]) pts += fmt::format("{} {} {}\n", p["mu_c"].get<double>(), p["porosity"].get<double>(), p["cn"].get<double>());
   write_text(fig + "/sweep.dat", pts);
@@ -167,6 +173,38 @@ void write_grading_report(const std::string& path, const Grading& grading, const
   write_text(fs::path(path).replace_extension(".csv").string(), csv);
 }
 
+void render_specimen(const std::string& path, const SpecimenData& sp, const std::string& title) {
+  fs::create_directories(fs::path(path).parent_path());
+  const Container& b = sp.box;
+  double top = 0.0;
+  for (std::size_t i = 0; i < sp.radius.size(); ++i) top = std::max(top, sp.position[i].z + sp.radius[i]);
+  std::string pov = fmt::format(
+      "// {}: {} spheres, coloured by CN (blue 3 -> red 9+)\n#version 3.7;\n"
+      "global_settings {{ assumed_gamma 1.0 }}\nbackground {{ color rgb <1, 1, 1> }}\n"
+      "camera {{ location <{}, {}, {}> sky <0, 0, 1> look_at <{}, {}, {}> angle 32 right x * 0.8 }}\n"
+      "light_source {{ <{}, {}, {}> color rgb 1.0 }}\nlight_source {{ <{}, {}, {}> color rgb 0.5 shadowless }}\n",
+      title, sp.radius.size(), 2.2 * b.lx, -2.6 * b.ly, 1.4 * top, 0.5 * b.lx, 0.5 * b.ly, 0.45 * top,
+      3 * b.lx, -2 * b.ly, 4 * top, -2 * b.lx, -3 * b.ly, 2 * top);
+  for (int k = 0; k <= 9; ++k) {
+    const double u = std::clamp((k - 3) / 6.0, 0.0, 1.0);
+    pov += fmt::format("#declare CN{} = texture {{ pigment {{ color rgb <{:.3f}, {:.3f}, {:.3f}> }} finish {{ phong 0.4 }} }}\n",
+                       k, u, 0.35 + 0.3 * (1 - std::fabs(2 * u - 1)), 1 - u);
+  }
+  for (std::size_t i = 0; i < sp.radius.size(); ++i) {
+    const int cn = sp.coordination.empty() ? 5 : std::min(sp.coordination[i], 9);
+    pov += fmt::format("sphere {{ <{:.6f}, {:.6f}, {:.6f}>, {:.6f} texture {{ CN{} }} }}\n", sp.position[i].x,
+                       sp.position[i].y, sp.position[i].z, sp.radius[i], cn);
+  }
+  pov += fmt::format("box {{ <0, 0, -0.002>, <{}, {}, 0> pigment {{ color rgb 0.6 }} }}\n", b.lx, b.ly);
+  write_text(path + ".pov", pov);
+  if (!have("povray")) {
+    spdlog::warn("POV-Ray is not installed: {}.pov written, not rendered (apt-get install povray)", path);
+    return;
+  }
+  const std::string cmd = fmt::format("povray +I'{0}.pov' +O'{0}.png' +W640 +H800 +A0.2 -D +Q9 >/dev/null 2>&1", path);
+  if (std::system(cmd.c_str()) != 0) spdlog::warn("render {}: povray failed", path);
+}
+
 void write_report(const std::string& out, const CaseConfig& config, const json& s) {
   if (config.output.figures) make_figures(out, s);
   std::string md = fmt::format("# drpack report: {}\n\ndrpack {} - case file hash {} - {} particles\n\n"
@@ -193,7 +231,8 @@ void write_report(const std::string& out, const CaseConfig& config, const json& 
   }
   md += "\n## Figures\n\n";
   for (const char* name : {"grading", "deposition", "porosity_vs_time", "rev_porosity", "rev_cn", "cn_histogram",
-                           "cn_vs_size", "porosity_vs_friction", "cn_vs_friction", "render_loose", "render_target"})
+                           "cn_vs_size", "porosity_vs_friction", "cn_vs_friction", "render_loose", "render_dense",
+                           "render_target"})
     if (fs::exists(out + "/figures/" + name + ".png")) md += fmt::format("![{}](figures/{}.png)\n\n", name, name);
   md += "\nAll numbers: `summary.json`; per stage: `*/result.json` and `*/series.csv`.\n";
   write_text(out + "/report.md", md);
