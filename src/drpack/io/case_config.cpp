@@ -363,6 +363,8 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
   c.output.formats = r.texts("output.formats", c.output.formats, {"csv", "vtp", "lammps", "yade"}, "specimen exports");
   c.output.figures = r.boolean("output.figures", true, "gnuplot figures (skipped with a note when gnuplot is missing)");
   c.output.render = r.boolean("output.render", true, "POV-Ray renders (skipped with a note when povray is missing)");
+  c.output.checkpoint_interval = r.number("output.checkpoint_interval", 60.0, positive(), seconds,
+                                          "wall-clock time between the checkpoints of a running stage");
 
   r.reject_unknown();
   if (!document) {

@@ -35,6 +35,7 @@ struct OutputSettings {
   std::vector<std::string> formats{"csv", "vtp", "lammps", "yade"};
   bool figures = true;  // gnuplot, when installed
   bool render = true;   // POV-Ray, when installed
+  double checkpoint_interval = 60.0;  // wall seconds between mid-stage checkpoints
 };
 
 struct CaseConfig {

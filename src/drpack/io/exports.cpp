@@ -82,40 +82,25 @@ void write_yade(std::ostream& out, const SpecimenData& s) {
   throw InputError(fmt::format("{}:{}", path, line), why);
 }
 
-SpecimenData read_csv(std::istream& in, const std::string& path) {
+// Both text formats are one sphere per line: x y z r, then (CSV only) cn.
+SpecimenData read_sphere_lines(std::istream& in, const std::string& path, bool csv) {
   SpecimenData s;
   std::string line;
   int no = 0;
   while (std::getline(in, line)) {
     ++no;
-    if (no == 1 || line.empty()) continue;
-    std::replace(line.begin(), line.end(), ',', ' ');
+    if (line.empty() || line[0] == '#' || (csv && no == 1)) continue;
+    if (csv) std::replace(line.begin(), line.end(), ',', ' ');
     std::istringstream row(line);
     Vec3 x;
     double r;
+    if (!(row >> x.x >> x.y >> x.z >> r)) bad_line(path, no, csv ? "expected x,y,z,r[,cn]" : "expected x y z r");
+    s.position.push_back(x);
+    s.radius.push_back(r);
+    if (!csv) continue;
     int cn = 0;
-    if (!(row >> x.x >> x.y >> x.z >> r)) bad_line(path, no, "expected x,y,z,r[,cn]");
     row >> cn;
-    s.position.push_back(x);
-    s.radius.push_back(r);
     s.coordination.push_back(cn);
-  }
-  return s;
-}
-
-SpecimenData read_yade(std::istream& in, const std::string& path) {
-  SpecimenData s;
-  std::string line;
-  int no = 0;
-  while (std::getline(in, line)) {
-    ++no;
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream row(line);
-    Vec3 x;
-    double r;
-    if (!(row >> x.x >> x.y >> x.z >> r)) bad_line(path, no, "expected x y z r");
-    s.position.push_back(x);
-    s.radius.push_back(r);
   }
   return s;
 }
@@ -173,9 +158,9 @@ SpecimenData read_specimen(const std::string& path, ExportFormat format) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "cannot open the specimen file");
   switch (format) {
-    case ExportFormat::csv: return read_csv(in, path);
+    case ExportFormat::csv: return read_sphere_lines(in, path, true);
     case ExportFormat::lammps: return read_lammps(in, path);
-    case ExportFormat::yade: return read_yade(in, path);
+    case ExportFormat::yade: return read_sphere_lines(in, path, false);
     case ExportFormat::vtp: break;
   }
   throw InputError("format", "vtp files are written for ParaView, not read back");

@@ -162,7 +162,7 @@ StageResult Pipeline::run_stage_cached(
   hooks.checkpoint = [&](const System& s, const StageState& st) {
     write_checkpoint(ckpt_path, {name, hash, false, elapsed(), s, st});
   };
-  hooks.checkpoint_every_wall_seconds = 60.0;
+  hooks.checkpoint_every_wall_seconds = config_.output.checkpoint_interval;
   StageOutcome outcome;
   {
     const int saved = omp_get_max_threads();
@@ -350,121 +350,132 @@ void Pipeline::export_specimen(const StageResult& s, const std::string& basename
 
 void Pipeline::write_summary(const json& summary) const { write_json(out_ + "/summary.json", summary); }
 
-void Pipeline::run_all() {
-  json summary;
-  summary["drpack_version"] = DRPACK_VERSION;
-  summary["case"] = config_.name;
-  summary["case_file_hash"] = case_hash_;
-  summary["porosity_measure"] =
-      config_.porosity_measure == PorosityMeasure::sphere
-          ? fmt::format("measurement sphere of {} x d_max centred at ({:.2f}, {:.2f}, {:.2f}) mm",
-                        config_.analysis.sphere_diameter_dmax, config_.analysis.sphere_centre.x / units::mm,
-                        config_.analysis.sphere_centre.y / units::mm, config_.analysis.sphere_centre.z / units::mm)
-          : std::string("bulk: container volume below the platen (loose: below the highest sphere)");
-  json walls = json::object();
-  const auto state_json = [](const StageResult& r) {
-    const auto& a = r.result["analysis"];
-    return json{{"porosity", r.porosity}, {"cn", r.cn},
-                {"sphere_porosity", a["measurement_sphere"]["porosity"]},
-                {"bulk_porosity", a["bulk"]["porosity"]},
-                {"mechanical_cn", a["measurement_sphere"]["mechanical_cn"]},
-                {"dry_density_g_cm3", a["measurement_sphere"]["dry_density_g_cm3"]},
-                {"converged", r.result["converged"]},
-                {"simulated_time_s", r.result["simulated_time_s"]}};
-  };
+namespace {
 
+json state_json(const StageResult& r) {
+  const auto& a = r.result["analysis"];
+  return json{{"porosity", r.porosity}, {"cn", r.cn},
+              {"sphere_porosity", a["measurement_sphere"]["porosity"]},
+              {"bulk_porosity", a["bulk"]["porosity"]},
+              {"mechanical_cn", a["measurement_sphere"]["mechanical_cn"]},
+              {"dry_density_g_cm3", a["measurement_sphere"]["dry_density_g_cm3"]},
+              {"converged", r.result["converged"]},
+              {"simulated_time_s", r.result["simulated_time_s"]}};
+}
+
+json fit_json(const char* form, const PaperFit& f) {
+  return {{"form", form}, {"a", f.a}, {"b", f.b}, {"c", f.c}, {"r2", f.r2}};
+}
+
+}  // namespace
+
+json Pipeline::summary_header() const {
+  const Vec3& c = config_.analysis.sphere_centre;
+  return {{"drpack_version", DRPACK_VERSION},
+          {"case", config_.name},
+          {"case_file_hash", case_hash_},
+          {"porosity_measure",
+           config_.porosity_measure == PorosityMeasure::sphere
+               ? fmt::format("measurement sphere of {} x d_max centred at ({:.2f}, {:.2f}, {:.2f}) mm",
+                             config_.analysis.sphere_diameter_dmax, c.x / units::mm, c.y / units::mm, c.z / units::mm)
+               : std::string("bulk: container volume below the platen (loose: below the highest sphere)")},
+          {"wall_seconds", json::object()}};
+}
+
+CalibrationFits Pipeline::summarize_sweep(json& summary, const std::vector<StageResult>& results) {
+  const CalibrationFits fits = calibrate(results);
+  summary["dense"] = state_json(results.front());
+  export_specimen(results.front(), "dense");
+  json rows = json::array();
+  double wall = 0.0;
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const json& r = results[k].result;
+    rows.push_back({{"mu_c", config_.calibration.frictions[k]}, {"porosity", results[k].porosity},
+                    {"cn", results[k].cn}, {"converged", r["converged"]},
+                    {"simulated_time_s", r["simulated_time_s"]}, {"wall_seconds", r["wall_seconds"]}});
+    wall += r["wall_seconds"].get<double>();
+  }
+  summary["sweep"] = rows;
+  summary["wall_seconds"]["sweep_cpu_wall_sum"] = wall;
+  summary["fit"] = fit_json("n = a - b exp(-c mu_c)", porosity_fit_in_paper_form(fits.porosity));
+  summary["cn_fit"] = fit_json("CN = a + b exp(-c mu_c)", cn_fit_in_paper_form(fits.cn));
+  return fits;
+}
+
+void Pipeline::summarize_target(json& summary, const PorosityLimits& limits, const CalibrationFits& fits) {
+  const double dr = *config_.target.dr;
+  const StageResult t = target(dr);
+  json its = json::array();
+  double wall = 0.0, mu_best = iterations_.front().friction;
+  for (const auto& it : iterations_) {
+    its.push_back({{"iteration", it.iteration}, {"mu_c", it.friction}, {"porosity", it.porosity},
+                   {"dr", it.dr}, {"cn", it.cn}});
+    wall += read_json(out_ + "/" + friction_dir(it.friction) + "/result.json")["wall_seconds"].get<double>();
+    if (it.porosity == t.porosity) mu_best = it.friction;
+  }
+  const double achieved = relative_density(limits, t.porosity);
+  summary["target"] = {{"dr_requested", dr},
+                       {"porosity_requested", porosity_for_relative_density(limits, dr)},
+                       {"dr_achieved", achieved},
+                       {"porosity", t.porosity},
+                       {"cn", t.cn},
+                       {"cn_predicted_by_fit", fits.cn(mu_best)},
+                       {"mu_c", mu_best},
+                       {"mu_c_from_fit", iterations_.front().friction},
+                       {"within_tolerance", std::fabs(achieved - dr) <= config_.target.tolerance},
+                       {"tolerance", config_.target.tolerance},
+                       {"iterations", its}};
+  summary["wall_seconds"]["target_iterations"] = wall;
+  export_specimen(t, "target");
+  write_checkpoint(out_ + "/target/state.drpk", t.state);
+  if (!config_.reequilibrate) return;
+  const StageResult re = reequilibrate(t);
+  summary["target"]["reequilibrated"] = state_json(re);
+  summary["target"]["reequilibrated"]["dr"] = relative_density(limits, re.porosity);
+  summary["wall_seconds"]["reequilibrate"] = re.result["wall_seconds"];
+  export_specimen(re, "target_reequilibrated");
+}
+
+void Pipeline::summarize_repeatability(json& summary) {
+  std::vector<std::uint64_t> seeds{config_.placement.seed};
+  seeds.insert(seeds.end(), config_.repeat_seeds.begin(), config_.repeat_seeds.end());
+  if (seeds.size() < 2) return;
+  json runs = json::array();
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::uint64_t seed : seeds) {
+    const StageResult r = loose(seed);
+    const double rho = r.result["analysis"]["measurement_sphere"]["dry_density_g_cm3"];
+    lo = std::min(lo, rho);
+    hi = std::max(hi, rho);
+    runs.push_back({{"seed", seed}, {"porosity", r.porosity}, {"cn", r.cn}, {"dry_density_g_cm3", rho},
+                    {"particles", r.state.system.particles.size()}, {"wall_seconds", r.result["wall_seconds"]}});
+  }
+  // GB/T 50123 asks two parallel determinations to differ by at most 0.03 g/cm3.
+  summary["repeatability"] = {{"runs", runs}, {"max_dry_density_difference_g_cm3", hi - lo},
+                              {"limit_g_cm3", 0.03}, {"within_limit", hi - lo <= 0.03}};
+}
+
+void Pipeline::run_all() {
+  json summary = summary_header();
   const StageResult lo = loose();
   summary["particles"] = lo.state.system.particles.size();
   summary["loose"] = state_json(lo);
-  walls["deposit"] = lo.result["wall_seconds"];
+  summary["wall_seconds"]["deposit"] = lo.result["wall_seconds"];
   export_specimen(lo, "loose");
 
   const auto sweep_results = sweep();
-  const CalibrationFits fits = calibrate(sweep_results);
-  const StageResult& dense = sweep_results.front();
-  summary["dense"] = state_json(dense);
-  export_specimen(dense, "dense");
-  json sweep_json = json::array();
-  double sweep_wall = 0.0;
-  for (std::size_t k = 0; k < sweep_results.size(); ++k) {
-    sweep_json.push_back({{"mu_c", config_.calibration.frictions[k]}, {"porosity", sweep_results[k].porosity},
-                          {"cn", sweep_results[k].cn}, {"converged", sweep_results[k].result["converged"]},
-                          {"simulated_time_s", sweep_results[k].result["simulated_time_s"]},
-                          {"wall_seconds", sweep_results[k].result["wall_seconds"]}});
-    sweep_wall += sweep_results[k].result["wall_seconds"].get<double>();
-  }
-  summary["sweep"] = sweep_json;
-  walls["sweep_cpu_wall_sum"] = sweep_wall;
-  const PaperFit pf = porosity_fit_in_paper_form(fits.porosity);
-  const PaperFit cf = cn_fit_in_paper_form(fits.cn);
-  summary["fit"] = {{"form", "n = a - b exp(-c mu_c)"}, {"a", pf.a}, {"b", pf.b}, {"c", pf.c}, {"r2", pf.r2}};
-  summary["cn_fit"] = {{"form", "CN = a + b exp(-c mu_c)"}, {"a", cf.a}, {"b", cf.b}, {"c", cf.c}, {"r2", cf.r2}};
-
-  if (config_.target.dr) {
-    const double dr = *config_.target.dr;
-    const StageResult t = target(dr);
-    const PorosityLimits limits{lo.porosity, dense.porosity};
-    json its = json::array();
-    for (const auto& it : iterations_)
-      its.push_back({{"iteration", it.iteration}, {"mu_c", it.friction}, {"porosity", it.porosity},
-                     {"dr", it.dr}, {"cn", it.cn}});
-    const double mu_best = std::find_if(iterations_.begin(), iterations_.end(), [&](const TargetIteration& i) {
-                             return i.porosity == t.porosity;
-                           })->friction;
-    summary["target"] = {{"dr_requested", dr},
-                         {"porosity_requested", porosity_for_relative_density(limits, dr)},
-                         {"dr_achieved", relative_density(limits, t.porosity)},
-                         {"porosity", t.porosity},
-                         {"cn", t.cn},
-                         {"cn_predicted_by_fit", fits.cn(mu_best)},
-                         {"mu_c", mu_best},
-                         {"mu_c_from_fit", iterations_.front().friction},
-                         {"within_tolerance", std::fabs(relative_density(limits, t.porosity) - dr) <= config_.target.tolerance},
-                         {"tolerance", config_.target.tolerance},
-                         {"iterations", its}};
-    double target_wall = 0.0;
-    for (const auto& it : iterations_) {
-      const auto res = read_json(out_ + "/" + friction_dir(it.friction) + "/result.json");
-      target_wall += res["wall_seconds"].get<double>();
-    }
-    walls["target_iterations"] = target_wall;
-    export_specimen(t, "target");
-    write_checkpoint(out_ + "/target/state.drpk", t.state);
-    if (config_.reequilibrate) {
-      const StageResult re = reequilibrate(t);
-      summary["target"]["reequilibrated"] = state_json(re);
-      summary["target"]["reequilibrated"]["dr"] = relative_density(limits, re.porosity);
-      walls["reequilibrate"] = re.result["wall_seconds"];
-      export_specimen(re, "target_reequilibrated");
-    }
-  }
-  summary["wall_seconds"] = walls;
-  write_summary(summary);  // the sweep and target are in: a partial summary and report until the end
+  const CalibrationFits fits = summarize_sweep(summary, sweep_results);
+  if (config_.target.dr) summarize_target(summary, {lo.porosity, sweep_results.front().porosity}, fits);
+  write_summary(summary);  // partial summary and report while the longer stages run
   write_report(out_, config_, summary);
-  json repeat = json::array();
-  double rho_lo = INFINITY, rho_hi = -INFINITY;
-  std::vector<std::uint64_t> seeds{config_.placement.seed};
-  seeds.insert(seeds.end(), config_.repeat_seeds.begin(), config_.repeat_seeds.end());
-  if (seeds.size() > 1) {
-    for (std::uint64_t seed : seeds) {
-      const StageResult r = loose(seed);
-      const double rho = r.result["analysis"]["measurement_sphere"]["dry_density_g_cm3"];
-      rho_lo = std::min(rho_lo, rho);
-      rho_hi = std::max(rho_hi, rho);
-      repeat.push_back({{"seed", seed}, {"porosity", r.porosity}, {"cn", r.cn}, {"dry_density_g_cm3", rho},
-                        {"particles", r.state.system.particles.size()}, {"wall_seconds", r.result["wall_seconds"]}});
-    }
-    summary["repeatability"] = {{"runs", repeat}, {"max_dry_density_difference_g_cm3", rho_hi - rho_lo},
-                                {"limit_g_cm3", 0.03}, {"within_limit", rho_hi - rho_lo <= 0.03}};
-    write_summary(summary);
-  }
 
+  summarize_repeatability(summary);
+  write_summary(summary);
   if (config_.vibration_enabled) {
     const StageResult v = vibrate();
     summary["vibration"] = state_json(v);
-    walls["vibration"] = v.result["wall_seconds"];
+    summary["wall_seconds"]["vibration"] = v.result["wall_seconds"];
   }
-  summary["wall_seconds"] = walls;
   write_summary(summary);
   write_report(out_, config_, summary);
   spdlog::info("summary: {}/summary.json, report: {}/report.md", out_, out_);

@@ -54,6 +54,10 @@ class Pipeline {
   nlohmann::json analysis_json(const System& s) const;
   double dr_porosity(const System& s, const nlohmann::json& analysis) const;
   void write_summary(const nlohmann::json& summary) const;
+  nlohmann::json summary_header() const;
+  CalibrationFits summarize_sweep(nlohmann::json& summary, const std::vector<StageResult>& sweep);
+  void summarize_target(nlohmann::json& summary, const PorosityLimits& limits, const CalibrationFits& fits);
+  void summarize_repeatability(nlohmann::json& summary);
 
   CaseConfig config_;
   std::string case_hash_;
