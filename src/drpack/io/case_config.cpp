@@ -347,6 +347,9 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
   v.steady.porosity_tolerance = r.number("vibration.porosity_tolerance", 5e-4, positive(), none, "steady: change over the window below this");
   v.limits.check_interval = v.limits.sample_interval = 1.0 / v.frequency;
   v.servo = cp.servo;
+  // The platen must be able to follow the table: at least twice its peak speed 2 pi f A
+  // (0.24 m/s for the paper's table), else the bed is squeezed against it every cycle.
+  v.servo.max_speed = std::max(cp.servo.max_speed, 2.0 * 2.0 * M_PI * v.frequency * v.amplitude);
 
   auto& a = c.analysis;
   const auto centre = r.numbers("measurement.centre", {0.5 * c.box.lx, 0.5 * c.box.ly, 0.425 * c.box.lx}, {0, inf}, length,

@@ -194,6 +194,7 @@ StageResult Pipeline::run_stage_cached(
 }
 
 StageResult Pipeline::loose(std::uint64_t seed) {
+  if (const auto it = loose_cache_.find(seed); it != loose_cache_.end()) return it->second;
   const auto& c = config_;
   const json& cfg = c.resolved;
   json placement = cfg["placement"];
@@ -215,7 +216,9 @@ StageResult Pipeline::loose(std::uint64_t seed) {
   const auto run = [&](System& s, const StageHooks& h, StageState& st) {
     return run_deposition(s, c.deposition, c.analysis, h, st);
   };
-  return run_stage_cached(fmt::format("deposit seed {}", seed), dir, hash, prepare, run, omp_get_max_threads());
+  StageResult r = run_stage_cached(fmt::format("deposit seed {}", seed), dir, hash, prepare, run, omp_get_max_threads());
+  if (!omp_in_parallel()) loose_cache_[seed] = r;
+  return r;
 }
 
 namespace {

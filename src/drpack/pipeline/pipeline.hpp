@@ -2,6 +2,7 @@
 // The whole method for one case file, stage by stage, under an output directory. Every stage
 // writes its results into its own folder; a rerun reuses a stage whose inputs (hashed) have not
 // changed and resumes an interrupted one from its last checkpoint.
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -63,6 +64,9 @@ class Pipeline {
   std::string case_hash_;
   std::string out_;
   std::vector<TargetIteration> iterations_;
+  // Loose states by seed: compact() needs one per call, and the sweep calls it from several
+  // threads; loose() fills this before the parallel loop, so those threads only read it.
+  std::map<std::uint64_t, StageResult> loose_cache_;
   nlohmann::json wall_times_ = nlohmann::json::object();
 };
 

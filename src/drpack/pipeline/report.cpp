@@ -55,19 +55,26 @@ std::string compaction_dirs(const std::string& out) {
   return plots;
 }
 
-void rev_data(const std::string& fig, const std::string& out) {
-  std::string text = "# diameter_dmax porosity cn (loose, dense, target)\n";
+// fn(stage, result.json) for the loose and the densest state, where they exist.
+template <class Fn>
+void for_each_reported_state(const std::string& out, Fn&& fn) {
   for (const char* stage : {"loose", "compact/mu_0.000000"}) {
     const std::string path = out + "/" + stage + "/result.json";
     if (!fs::exists(path)) continue;
     std::ifstream in(path);
-    const json r = json::parse(in);
+    fn(stage, json::parse(in));
+  }
+}
+
+void rev_data(const std::string& fig, const std::string& out) {
+  std::string text = "# diameter_dmax porosity cn (loose, then densest)\n";
+  for_each_reported_state(out, [&](const char* stage, const json& r) {
     text += fmt::format("# {}\n", stage);
     for (const auto& row : r["analysis"]["rev"])
       text += fmt::format("{} {} {}\n", row["diameter_dmax"].get<double>(), row["porosity"].get<double>(),
                           row["cn"].get<double>());
     text += "\n\n";
-  }
+  });
   write_text(fig + "/rev.dat", text);
 }
 
@@ -75,11 +82,7 @@ void rev_data(const std::string& fig, const std::string& out) {
 std::array<double, 3> histogram_and_size_data(const std::string& fig, const std::string& out) {
   std::array<double, 3> loose_fit{0, 0, 0};
   std::string hist, size;
-  for (const char* stage : {"loose", "compact/mu_0.000000"}) {
-    const std::string path = out + "/" + stage + "/result.json";
-    if (!fs::exists(path)) continue;
-    std::ifstream in(path);
-    const json r = json::parse(in);
+  for_each_reported_state(out, [&](const char* stage, const json& r) {
     hist += fmt::format("# {}\n", stage);
     const auto& h = r["analysis"]["measurement_sphere"]["cn_histogram"];
     long total = 0;
@@ -94,7 +97,7 @@ std::array<double, 3> histogram_and_size_data(const std::string& fig, const std:
         size += fmt::format("{} {} {}\n", b["d_ratio_mid"].get<double>(), b["mean_cn"].get<double>(),
                             b["used_in_fit"].get<bool>() ? 1 : 0);
     size += "\n\n";
-  }
+  });
   write_text(fig + "/cn_histogram.dat", hist);
   write_text(fig + "/cn_size.dat", size);
   return loose_fit;

@@ -70,6 +70,12 @@ TEST(CaseConfig, SyntaxErrorsPointAtTheLine) {
   }
 }
 
+TEST(CaseConfig, VibrationPlatenCanFollowTheTable) {
+  const CaseConfig c = parse(grading + "[vibration]\namplitude_mm = 0.64\nfrequency = 60\n");
+  EXPECT_GE(c.vibration.servo.max_speed, 2.0 * 2.0 * M_PI * 60.0 * 0.64e-3);
+  EXPECT_DOUBLE_EQ(c.vibration.limits.check_interval, 1.0 / 60.0);  // averages over whole periods
+}
+
 TEST(CaseConfig, DensestFrictionIsAlwaysSwept) {
   const CaseConfig c = parse(grading + "[calibration]\nfrictions = [0.4, 0.1, 0.1]\n");
   EXPECT_EQ(c.calibration.frictions, (std::vector<double>{0.0, 0.1, 0.4}));
