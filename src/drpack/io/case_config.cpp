@@ -345,7 +345,8 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
   v.limits.max_time = r.number("vibration.max_time", 5.0, positive(), seconds, "simulated time at most (the paper needed about 25 s)");
   v.steady.window = r.number("vibration.window", 1.0, positive(), seconds, "steady: cycle-averaged porosity compared over this window");
   v.steady.porosity_tolerance = r.number("vibration.porosity_tolerance", 5e-4, positive(), none, "steady: change over the window below this");
-  v.limits.check_interval = v.limits.sample_interval = 1.0 / v.frequency;
+  v.limits.check_interval = 1.0 / v.frequency;  // the criterion averages over whole periods
+  v.limits.sample_interval = 0.25 / v.frequency;  // the series sees every phase, not one
   v.servo = cp.servo;
   // The platen must be able to follow the table: at least twice its peak speed 2 pi f A
   // (0.24 m/s for the paper's table), else the bed is squeezed against it every cycle.

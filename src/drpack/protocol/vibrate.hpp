@@ -10,7 +10,7 @@ struct VibrationSettings {
   double frequency = 60.0;     // Hz
   ServoSettings servo;
   // Checks once per period so the averages cover whole cycles.
-  StageLimits limits{5.0, 1.0 / 60.0, 1.0 / 60.0};
+  StageLimits limits{5.0, 1.0 / 60.0, 0.25 / 60.0};
   SteadyStateSettings steady{1.0, 5.0e-4, 0.05, INFINITY};
 };
 

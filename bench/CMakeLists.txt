@@ -1,0 +1,3 @@
+# Micro-benchmarks (Google Benchmark). Whole-engine throughput against LAMMPS: scripts/bench.sh.
+add_executable(drpack_micro_bench micro/bench_kernels.cpp)
+target_link_libraries(drpack_micro_bench PRIVATE drpack_lib benchmark::benchmark benchmark::benchmark_main)
