@@ -71,7 +71,8 @@ SpecimenData load_specimen(const std::string& path) {
   if (ext == ".csv") return read_specimen(path, ExportFormat::csv);
   if (ext == ".data") return read_specimen(path, ExportFormat::lammps);
   if (ext == ".txt") return read_specimen(path, ExportFormat::yade);
-  throw InputError(path, "unknown specimen type: use .drpk, .csv, .data (LAMMPS) or .txt (YADE)");
+  if (ext == ".vtp") return read_specimen(path, ExportFormat::vtp);
+  throw InputError(path, "unknown specimen type: use .drpk, .csv, .vtp, .data (LAMMPS) or .txt (YADE)");
 }
 
 void analyze_file() {

@@ -141,6 +141,33 @@ SpecimenData read_lammps(std::istream& in, const std::string& path) {
   return s;
 }
 
+// Reads the ascii DataArray named `name` of a VTK XML file (as write_vtp writes it).
+std::vector<double> vtp_array(const std::string& text, const std::string& name, const std::string& path) {
+  const std::size_t at = name.empty() ? text.find("<Points>") : text.find("Name=\"" + name + "\"");
+  if (at == std::string::npos) throw InputError(path, "no DataArray " + (name.empty() ? "Points" : name));
+  const std::size_t begin = text.find('>', name.empty() ? text.find("<DataArray", at) : at) + 1;
+  const std::size_t end = text.find("</DataArray>", begin);
+  std::istringstream in(text.substr(begin, end - begin));
+  std::vector<double> v;
+  for (double x; in >> x;) v.push_back(x);
+  return v;
+}
+
+SpecimenData read_vtp(std::istream& in, const std::string& path) {
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  const auto radius = vtp_array(text, "radius", path), cn = vtp_array(text, "cn", path),
+             points = vtp_array(text, "", path);
+  if (points.size() != 3 * radius.size() || cn.size() != radius.size())
+    throw InputError(path, "the radius, cn and Points arrays differ in length");
+  SpecimenData s;
+  s.radius = radius;
+  for (std::size_t i = 0; i < radius.size(); ++i) {
+    s.position.push_back({points[3 * i], points[3 * i + 1], points[3 * i + 2]});
+    s.coordination.push_back(static_cast<int>(cn[i]));
+  }
+  return s;
+}
+
 }  // namespace
 
 void write_specimen(const std::string& path, const SpecimenData& s, ExportFormat format) {
@@ -161,9 +188,9 @@ SpecimenData read_specimen(const std::string& path, ExportFormat format) {
     case ExportFormat::csv: return read_sphere_lines(in, path, true);
     case ExportFormat::lammps: return read_lammps(in, path);
     case ExportFormat::yade: return read_sphere_lines(in, path, false);
-    case ExportFormat::vtp: break;
+    case ExportFormat::vtp: return read_vtp(in, path);
   }
-  throw InputError("format", "vtp files are written for ParaView, not read back");
+  throw InputError("format", "unknown format");
 }
 
 }  // namespace drpack

@@ -24,7 +24,7 @@ ExportFormat parse_export_format(const std::string& name);  // throws InputError
 const char* extension(ExportFormat f);
 
 void write_specimen(const std::string& path, const SpecimenData& s, ExportFormat format);
-// Reads back csv, lammps or yade (vtp is write-only).
+// Reads back any of them.
 SpecimenData read_specimen(const std::string& path, ExportFormat format);
 
 }  // namespace drpack

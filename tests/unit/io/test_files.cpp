@@ -45,12 +45,12 @@ TEST_P(ExportRoundTrip, WriteReadBackIdentical) {
   const SpecimenData back = read_specimen(path, f);
   EXPECT_EQ(back.position, s.position);
   EXPECT_EQ(back.radius, s.radius);
-  if (f == ExportFormat::csv) EXPECT_EQ(back.coordination, s.coordination);
+  if (f == ExportFormat::csv || f == ExportFormat::vtp) EXPECT_EQ(back.coordination, s.coordination);
   if (f == ExportFormat::lammps) EXPECT_DOUBLE_EQ(back.box.lz, s.box.lz);
   EXPECT_FALSE(fs::exists(path + ".tmp." + std::to_string(::getpid())));
 }
 
-INSTANTIATE_TEST_SUITE_P(Formats, ExportRoundTrip, ::testing::Values("csv", "lammps", "yade"));
+INSTANTIATE_TEST_SUITE_P(Formats, ExportRoundTrip, ::testing::Values("csv", "vtp", "lammps", "yade"));
 
 TEST(Exports, VtpHasRadiusAndCnArrays) {
   const std::string path = temp_dir() + "/specimen.vtp";
