@@ -43,7 +43,6 @@ class Pipeline {
 
   const CaseConfig& config() const { return config_; }
   const std::string& out_dir() const { return out_; }
-  const std::vector<TargetIteration>& iterations() const { return iterations_; }
 
  private:
   StageResult run_stage_cached(const std::string& name, const std::string& dir, const std::string& hash,
