@@ -26,6 +26,13 @@ add_library(drpack_lib ${DRPACK_SOURCES})
 add_library(drpack::drpack ALIAS drpack_lib)
 target_include_directories(drpack_lib PUBLIC src)
 target_compile_options(drpack_lib PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+# Floating point that vectorises but rounds exactly as written (no fast-math):
+#  -fno-math-errno: sqrt is one instruction, not a compare and a possible library call;
+#  -fno-trapping-math: the SIMD contact loop may evaluate both sides of a select (no FP traps are
+#   ever enabled, so this changes no result);
+#  -ffp-contract=off: no FMA contraction, so the SIMD clones and the scalar reference path round
+#   alike and results do not depend on whether the CPU has FMA.
+target_compile_options(drpack_lib PUBLIC -fno-math-errno -fno-trapping-math -ffp-contract=off)
 if(DRPACK_NATIVE)
   target_compile_options(drpack_lib PUBLIC -march=native)
 endif()

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -24,11 +25,6 @@ std::pair<std::size_t, std::size_t> chunk(std::size_t n, int t, int nt) {
 
 }  // namespace
 
-std::pair<std::size_t, std::size_t> System::particle_range(int t, int nt) const {
-  if (pairs_.rows() != particles.size() || pairs_.pairs() == 0) return chunk(particles.size(), t, nt);
-  return pair_rows(t, nt);
-}
-
 std::pair<std::size_t, std::size_t> System::pair_rows(int t, int nt) const {
   // Equal shares of pairs, not of rows: particles are placed largest first, so in a half list
   // the low indices own most pairs. Depends only on the list and nt: still deterministic.
@@ -40,6 +36,29 @@ std::pair<std::size_t, std::size_t> System::pair_rows(int t, int nt) const {
     return static_cast<std::size_t>(std::lower_bound(start.begin(), start.end() - 1, target) - start.begin());
   };
   return {row_at(t), row_at(t + 1)};
+}
+
+int System::threads_for_step() const { return omp_in_parallel() ? 1 : omp_get_max_threads(); }
+
+const std::vector<System::ThreadShare>& System::thread_shares(int nt) {
+  if (shares_valid_ && static_cast<int>(shares_.size()) == nt && shares_.back().hi == particles.size())
+    return shares_;
+  const bool listed = pairs_.rows() == particles.size() && pairs_.pairs() > 0;
+  shares_.assign(nt, ThreadShare{});
+  for (int t = 0; t < nt; ++t) {
+    ThreadShare& sh = shares_[t];
+    std::tie(sh.lo, sh.hi) = listed ? pair_rows(t, nt) : chunk(particles.size(), t, nt);
+    sh.reach = sh.hi;
+    if (listed)
+      for (std::size_t i = sh.lo; i < sh.hi; ++i)
+        if (pairs_.start[i + 1] > pairs_.start[i])
+          sh.reach = std::max<std::size_t>(sh.reach, pairs_.index[pairs_.start[i + 1] - 1] + 1);
+  }
+  thread_spill_force_.resize(nt);
+  thread_spill_torque_.resize(nt);
+  thread_batch_.resize(nt);
+  shares_valid_ = true;
+  return shares_;
 }
 
 void System::set_skin(double skin) {
@@ -116,11 +135,13 @@ void System::kick_and_drift() {
   const Vec3* ref = position_at_build_.data();
   double max_d2 = max_displacement2_;
   bool finite = true;
+  const int nt = threads_for_step();
+  const auto& shares = thread_shares(nt);
   // Each thread moves the particles whose pair rows it owns, so their data stay in its cache.
-#pragma omp parallel reduction(max : max_d2) reduction(&& : finite)
+#pragma omp parallel num_threads(nt) reduction(max : max_d2) reduction(&& : finite)
   {
-    const auto [lo, hi] = particle_range(omp_get_thread_num(), omp_get_num_threads());
-    for (std::size_t i = lo; i < hi; ++i) {
+    const ThreadShare& sh = shares[omp_get_thread_num()];
+    for (std::size_t i = sh.lo; i < sh.hi; ++i) {
       v[i] += (f[i] * inv_m[i] + g) * half;
       w[i] += t[i] * (inv_i[i] * half);
       x[i] += v[i] * dt;
@@ -193,6 +214,7 @@ void System::reorder_spatially(std::vector<PairHistory>& pairs, std::vector<Wall
 void System::build_lists(std::span<const Vec3> positions, std::span<const double> wall_offsets) {
   const std::size_t n = particles.size();
   build_half_list(positions, particles.radius, skin_, pairs_);
+  shares_valid_ = false;
   pair_spring_.assign(pairs_.pairs(), Vec3{});
   pair_sqrt_mass_.resize(pairs_.pairs());
   const double* m = particles.mass.data();
@@ -269,113 +291,146 @@ void System::restore_neighbor_state(const NeighborState& st) {
 }
 
 void System::forces(bool then_kick) {
-  const int max_threads = omp_get_max_threads();
-  const std::size_t n = particles.size();
-  thread_force_.resize(max_threads);
-  thread_torque_.resize(max_threads);
-  thread_wall_force_.resize(max_threads);
-  thread_wall_contacts_.resize(max_threads);
-  thread_max_overlap_.assign(max_threads, 0.0);  // capacity kept: no allocation after the first
-  for (int t = 0; t < max_threads; ++t) {
+  const int nt = threads_for_step();
+  const auto& shares = thread_shares(nt);
+  thread_wall_force_.resize(nt);
+  thread_wall_contacts_.resize(nt);
+  thread_too_deep_.assign(nt, 0);  // capacity kept: no allocation after the first
+  for (int t = 0; t < nt; ++t) {
     thread_wall_force_[t].assign(walls.size(), Vec3{});
     thread_wall_contacts_[t].assign(walls.size(), 0);
   }
-  int used_threads = 1;
   bool finite = true;
-  // One parallel region per force evaluation: zero, pairs, walls, then reduce the per-thread
-  // buffers and (in a step) give the second half kick in the same pass over the particles.
-#pragma omp parallel
+  // One parallel region per force evaluation. A thread writes only its own particles and its
+  // spill buffer (the partners beyond its rows), so nothing is shared until the barrier; then
+  // each thread adds the spills that reach into its rows, in thread order, and (in a step) gives
+  // the second half kick in the same pass.
+#pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
-    const int nt = omp_get_num_threads();
-#pragma omp single nowait
-    used_threads = nt;
-    if (t > 0) {
-      thread_force_[t].assign(n, Vec3{});
-      thread_torque_[t].assign(n, Vec3{});
-    } else {
-      std::fill(particles.force.begin(), particles.force.end(), Vec3{});
-      std::fill(particles.torque.begin(), particles.torque.end(), Vec3{});
-    }
+    const ThreadShare& sh = shares[t];
+    std::fill(particles.force.begin() + sh.lo, particles.force.begin() + sh.hi, Vec3{});
+    std::fill(particles.torque.begin() + sh.lo, particles.torque.begin() + sh.hi, Vec3{});
+    thread_spill_force_[t].assign(sh.reach - sh.hi, Vec3{});
+    thread_spill_torque_[t].assign(sh.reach - sh.hi, Vec3{});
+    pair_forces(t, sh);
+    wall_forces(t, sh);
 #pragma omp barrier
-    pair_forces(t, nt);
-    wall_forces(t, nt);
-#pragma omp barrier
-    reduce_and_kick(nt, then_kick ? 0.5 * dt_ : 0.0, finite);
+    reduce_and_kick(t, shares, then_kick ? 0.5 * dt_ : 0.0, finite);
   }
   if (!finite) throw_not_finite();
-  double max_overlap = 0.0;
   for (std::size_t w = 0; w < walls.size(); ++w) {
     walls[w].force = {};
     walls[w].contacts = 0;
-    for (int t = 0; t < used_threads; ++t) {
+    for (int t = 0; t < nt; ++t) {
       walls[w].force += thread_wall_force_[t][w];
       walls[w].contacts += thread_wall_contacts_[t][w];
     }
   }
-  for (int t = 0; t < used_threads; ++t) max_overlap = std::max(max_overlap, thread_max_overlap_[t]);
-  if (max_overlap > limits.max_overlap_fraction)
-    throw SimulationError(fmt::format(
-        "the run blew up at t = {:.6g} s (step {}): an overlap reached {:.3g} of a radius (limit "
-        "{:.3g}); reduce the time step or the loading rate",
-        time_, steps_, max_overlap, limits.max_overlap_fraction));
+  for (int t = 0; t < nt; ++t)
+    if (thread_too_deep_[t]) throw_too_deep();
 }
 
-void System::pair_forces(int t, int nt) {
-  Vec3* f = t == 0 ? particles.force.data() : thread_force_[t].data();
-  Vec3* tq = t == 0 ? particles.torque.data() : thread_torque_[t].data();
+double System::max_overlap_ratio() const {
+  double worst = 0.0;
+  const auto& x = particles.position;
+  const auto& r = particles.radius;
+  for (std::size_t i = 0; i < pairs_.rows(); ++i)
+    for (std::uint32_t j : pairs_.row(i))
+      worst = std::max(worst, (r[i] + r[j] - norm(x[j] - x[i])) / std::min(r[i], r[j]));
+  for (const Wall& w : walls)
+    for (std::size_t i = 0; i < particles.size(); ++i)
+      worst = std::max(worst, (r[i] - (dot(w.normal, x[i]) - w.offset)) / r[i]);
+  return worst;
+}
+
+[[noreturn]] void System::throw_too_deep() const {
+  throw SimulationError(fmt::format(
+      "the run blew up at t = {:.6g} s (step {}): an overlap reached {:.3g} of a radius (limit "
+      "{:.3g}); reduce the time step or the loading rate",
+      time_, steps_, max_overlap_ratio(), limits.max_overlap_fraction));
+}
+
+void System::pair_forces(int t, const ThreadShare& sh) {
   const Vec3* x = particles.position.data();
   const Vec3* v = particles.velocity.data();
   const Vec3* w = particles.angular_velocity.data();
   const double* r = particles.radius.data();
-  const double* sqrt_m_eff = pair_sqrt_mass_.data();
   const std::uint32_t* start = pairs_.start.data();
   const std::uint32_t* index = pairs_.index.data();
   Vec3* spring = pair_spring_.data();
-  const LinearSpringDashpot law = particle_law_;
-  double max_overlap = 0.0;
-  const auto [lo, hi] = particle_range(t, nt);
-  for (std::size_t i = lo; i < hi; ++i) {
-    Vec3 fi{}, ti{};
-    const Vec3 xi = x[i];
+  ContactBatch& b = thread_batch_[t];
+  b.size = 0;
+  b.worst_excess = 0.0;
+  const auto flush = [&] {
+    particle_law_.evaluate(b, dt_, limits.max_overlap_fraction);
+    scatter(b, sh, thread_spill_force_[t].data(), thread_spill_torque_[t].data());
+    b.size = 0;
+  };
+  // Gather the touching pairs into batches, evaluate each batch in SIMD, scatter. Branch-free:
+  // every pair is written to the next slot, which only advances if the spheres touch (whether
+  // they do is data, not a pattern a predictor learns); an open pair loses its history.
+  for (std::size_t i = sh.lo; i < sh.hi; ++i) {
+    const Vec3 xi = x[i], vi = v[i], wi = w[i];
     const double ri = r[i];
     for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
       const std::uint32_t j = index[k];
-      const double touch = ri + r[j];
       const Vec3 d = x[j] - xi;
       const double d2 = norm2(d);
-      if (d2 >= touch * touch) {
-        spring[k] = {};  // the contact is open: its history goes
-        continue;
-      }
-      const ContactGeometry g = sphere_sphere(d, d2, ri, r[j]);
-      const Vec3 v_rel = contact_relative_velocity(g, v[i], w[i], v[j], w[j]);
-      const ContactResult c = law.evaluate(g, v_rel, sqrt_m_eff[k], spring[k], dt_);
-      const Vec3 n_x_f = cross(g.normal, c.force);
-      fi += c.force;
-      ti += n_x_f * g.arm_i;
-      f[j] -= c.force;
-      tq[j] += n_x_f * g.arm_j;
-      max_overlap = std::max(max_overlap, g.overlap / std::min(ri, r[j]));
+      const double touch = ri + r[j];
+      const bool touching = !(d2 >= touch * touch);  // a NaN counts as touching: it must surface
+      const int c = b.size;
+      const Vec3 s = spring[k];
+      b.dx[c] = d.x, b.dy[c] = d.y, b.dz[c] = d.z, b.d2[c] = d2;
+      b.ri[c] = ri, b.rj[c] = r[j];
+      b.dvx[c] = vi.x - v[j].x, b.dvy[c] = vi.y - v[j].y, b.dvz[c] = vi.z - v[j].z;
+      b.wix[c] = wi.x, b.wiy[c] = wi.y, b.wiz[c] = wi.z;
+      b.wjx[c] = w[j].x, b.wjy[c] = w[j].y, b.wjz[c] = w[j].z;
+      b.sqrt_m_eff[c] = pair_sqrt_mass_[k];
+      b.sx[c] = s.x, b.sy[c] = s.y, b.sz[c] = s.z;
+      b.i[c] = static_cast<std::uint32_t>(i), b.j[c] = j, b.slot[c] = k;
+      spring[k] = s * static_cast<double>(touching);  // kept, or zeroed; the scatter rewrites it
+      b.size = c + touching;
+      if (b.full()) flush();
     }
-    f[i] += fi;
-    tq[i] += ti;
   }
-  thread_max_overlap_[t] = max_overlap;
+  if (b.size > 0) flush();
+  thread_too_deep_[t] = b.worst_excess > 0.0;
 }
 
-void System::wall_forces(int t, int nt) {
-  Vec3* f = t == 0 ? particles.force.data() : thread_force_[t].data();
-  Vec3* tq = t == 0 ? particles.torque.data() : thread_torque_[t].data();
-  double max_overlap = thread_max_overlap_[t];
+void System::scatter(const ContactBatch& b, const ThreadShare& sh, Vec3* spill_force, Vec3* spill_torque) {
+  Vec3* f = particles.force.data();
+  Vec3* tq = particles.torque.data();
+  Vec3* spring = pair_spring_.data();
+  for (int c = 0; c < b.size; ++c) {
+    const std::uint32_t i = b.i[c], j = b.j[c];
+    const Vec3 force{b.fx[c], b.fy[c], b.fz[c]};
+    f[i] += force;
+    tq[i] += Vec3{b.tix[c], b.tiy[c], b.tiz[c]};
+    const bool own = j < sh.hi;
+    Vec3& fj = own ? f[j] : spill_force[j - sh.hi];
+    Vec3& tj = own ? tq[j] : spill_torque[j - sh.hi];
+    fj -= force;
+    tj += Vec3{b.tjx[c], b.tjy[c], b.tjz[c]};
+    spring[b.slot[c]] = {b.sx[c], b.sy[c], b.sz[c]};
+  }
+}
+
+void System::wall_forces(int t, const ThreadShare& sh) {
+  Vec3* f = particles.force.data();
+  Vec3* tq = particles.torque.data();
+  const double limit = limits.max_overlap_fraction;
+  bool too_deep = false;
   for (std::size_t wi = 0; wi < walls.size(); ++wi) {
     const Wall& wall = walls[wi];
     WallContacts& wc = wall_contacts_[wi];
     const Vec3 wall_velocity = wall.normal * wall.velocity;
     Vec3 wall_force{};
     int contacts = 0;
-    const auto [lo, hi] = chunk(wc.candidates.size(), t, nt);
-    for (std::size_t c = lo; c < hi; ++c) {
+    // The candidates among this thread's particles (candidates are sorted).
+    const auto first = std::lower_bound(wc.candidates.begin(), wc.candidates.end(), sh.lo);
+    const auto last = std::lower_bound(first, wc.candidates.end(), sh.hi);
+    for (std::size_t c = first - wc.candidates.begin(); c < static_cast<std::size_t>(last - wc.candidates.begin()); ++c) {
       const std::uint32_t i = wc.candidates[c];
       const ContactGeometry g =
           sphere_plane(particles.position[i], particles.radius[i], wall.normal, wall.offset);
@@ -391,30 +446,35 @@ void System::wall_forces(int t, int nt) {
       tq[i] += cross(g.normal, res.force) * g.arm_i;
       wall_force -= res.force;
       ++contacts;
-      max_overlap = std::max(max_overlap, g.overlap / particles.radius[i]);
+      too_deep |= g.overlap > limit * particles.radius[i];
     }
     thread_wall_force_[t][wi] = wall_force;
     thread_wall_contacts_[t][wi] = contacts;
   }
-  thread_max_overlap_[t] = max_overlap;
+  thread_too_deep_[t] = thread_too_deep_[t] || too_deep;
 }
 
-void System::reduce_and_kick(int nt, double half_dt, bool& finite) {
+void System::reduce_and_kick(int t, const std::vector<ThreadShare>& shares, double half_dt, bool& finite) {
   auto& f = particles.force;
   auto& tq = particles.torque;
+  const ThreadShare& sh = shares[t];
+  for (int from = 0; from < t; ++from) {  // in thread order: deterministic for a thread count
+    const ThreadShare& o = shares[from];
+    const Vec3* sf = thread_spill_force_[from].data();
+    const Vec3* st = thread_spill_torque_[from].data();
+    for (std::size_t i = std::max(sh.lo, o.hi); i < std::min(sh.hi, o.reach); ++i) {
+      f[i] += sf[i - o.hi];
+      tq[i] += st[i - o.hi];
+    }
+  }
+  if (half_dt == 0.0) return;
   auto& v = particles.velocity;
   auto& w = particles.angular_velocity;
   const auto& inv_m = particles.inv_mass;
   const auto& inv_i = particles.inv_inertia;
   const Vec3 g = gravity;
-  const auto [lo, hi] = particle_range(omp_get_thread_num(), nt);
   bool ok = true;
-  for (std::size_t i = lo; i < hi; ++i) {
-    for (int t = 1; t < nt; ++t) {
-      f[i] += thread_force_[t][i];
-      tq[i] += thread_torque_[t][i];
-    }
-    if (half_dt == 0.0) continue;
+  for (std::size_t i = sh.lo; i < sh.hi; ++i) {
     v[i] += (f[i] * inv_m[i] + g) * half_dt;
     w[i] += tq[i] * (inv_i[i] * half_dt);
     ok = ok && is_finite(v[i]) && is_finite(w[i]);

@@ -105,14 +105,23 @@ class System {
   void reorder_spatially(std::vector<PairHistory>& pairs, std::vector<WallHistory>& walls);
   void build_lists(std::span<const Vec3> positions, std::span<const double> wall_offsets);
   void inject(const std::vector<PairHistory>& pairs, const std::vector<WallHistory>& walls);
-  std::pair<std::size_t, std::size_t> particle_range(int thread, int threads) const;
+  // A thread's rows [lo, hi) and how far its pairs reach: partners in [hi, reach) are written to
+  // its spill buffer, so threads never write the same particle.
+  struct ThreadShare {
+    std::size_t lo = 0, hi = 0, reach = 0;
+  };
+  int threads_for_step() const;
+  const std::vector<ThreadShare>& thread_shares(int threads);
+  std::pair<std::size_t, std::size_t> pair_rows(int thread, int threads) const;
   void kick_and_drift();
   void forces(bool then_kick);
-  std::pair<std::size_t, std::size_t> pair_rows(int thread, int threads) const;
-  void pair_forces(int thread, int threads);
-  void wall_forces(int thread, int threads);
-  void reduce_and_kick(int threads, double half_dt, bool& finite);
+  void pair_forces(int thread, const ThreadShare& share);
+  void scatter(const ContactBatch& batch, const ThreadShare& share, Vec3* spill_force, Vec3* spill_torque);
+  void wall_forces(int thread, const ThreadShare& share);
+  void reduce_and_kick(int thread, const std::vector<ThreadShare>& shares, double half_dt, bool& finite);
   [[noreturn]] void throw_not_finite() const;
+  [[noreturn]] void throw_too_deep() const;
+  double max_overlap_ratio() const;  // the deepest overlap / smaller radius, for the message
 
   LinearSpringDashpot particle_law_;
   double skin_ = 3.0e-4;
@@ -129,12 +138,15 @@ class System {
   std::vector<Vec3> position_at_build_;
   double max_displacement2_ = 0.0;
 
-  // Per-thread force and torque accumulators (thread 0 writes into the particle store), reduced
-  // in thread order: race-free and bitwise reproducible for a given thread count.
-  std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
+  // Per-thread work: rows, spill buffers (indexed from the share's hi) added in thread order, so
+  // the step is race-free and bitwise reproducible for a given thread count; contact batches.
+  std::vector<ThreadShare> shares_;
+  bool shares_valid_ = false;
+  std::vector<std::vector<Vec3>> thread_spill_force_, thread_spill_torque_;
+  std::vector<ContactBatch> thread_batch_;
   std::vector<std::vector<Vec3>> thread_wall_force_;
   std::vector<std::vector<int>> thread_wall_contacts_;
-  std::vector<double> thread_max_overlap_;
+  std::vector<char> thread_too_deep_;  // an overlap beyond limits.max_overlap_fraction
 };
 
 }  // namespace drpack

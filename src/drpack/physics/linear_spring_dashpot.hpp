@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "drpack/core/vec3.hpp"
+#include "drpack/physics/contact_batch.hpp"
 #include "drpack/physics/contact_geometry.hpp"
 #include "drpack/physics/contact_params.hpp"
 
@@ -61,6 +62,12 @@ class LinearSpringDashpot {
     }
     return {f_s - n * f_n, f_n};
   }
+
+  // The same law over a batch of touching sphere-sphere contacts, geometry included, with the
+  // same operations in the same order: bitwise the results of sphere_sphere, relative velocity
+  // and evaluate() above (tested), but SIMD over contacts. Also tracks the deepest overlap beyond
+  // overlap_limit x the smaller radius in b.worst_excess.
+  void evaluate(ContactBatch& b, double dt, double overlap_limit) const;
 
  private:
   ContactParams params_;

@@ -60,18 +60,23 @@ double friction_from_fit(const CalibrationFits& fits, std::span<const Compaction
 double next_friction(const CalibrationFits& fits, std::span<const CompactionPoint> measured,
                      double target) {
   const auto [mu_lo, mu_hi] = swept_range(measured);
-  const CompactionPoint* below = nullptr;  // densest point still looser-than-target side: n < target
+  // Near mu_c = 0 one compaction scatters by more than the steps between nearby mu_c, so the
+  // measured n(mu) need not be monotonic. A bracket is any point at or below the target porosity
+  // with a lower mu_c than a point at or above it; the tightest one is the best local knowledge.
+  const CompactionPoint* below = nullptr;
   const CompactionPoint* above = nullptr;
-  for (const auto& p : measured) {
-    if (p.porosity <= target && (!below || p.friction > below->friction)) below = &p;
-    if (p.porosity >= target && (!above || p.friction < above->friction)) above = &p;
-  }
-  if (below && above && above->friction > below->friction) {
+  for (const auto& p : measured)
+    for (const auto& q : measured)
+      if (p.porosity <= target && q.porosity >= target && q.friction > p.friction &&
+          (!below || q.friction - p.friction < above->friction - below->friction))
+        below = &p, above = &q;
+  if (below) {
     const double g_b = fit_scale(fits, below->porosity, mu_hi);
     const double g_a = fit_scale(fits, above->porosity, mu_hi);
     const double g_t = fit_scale(fits, target, mu_hi);
     const double t = g_a != g_b ? (g_t - g_b) / (g_a - g_b) : 0.5;
-    return below->friction + std::clamp(t, 0.0, 1.0) * (above->friction - below->friction);
+    // Kept off the ends (a safeguarded secant): every iteration tries a new mu_c inside the bracket.
+    return below->friction + std::clamp(t, 0.1, 0.9) * (above->friction - below->friction);
   }
   const CompactionPoint& last = measured.back();
   const double shifted = target - (last.porosity - fits.porosity(last.friction));

@@ -34,9 +34,10 @@ double friction_from_fit(const CalibrationFits& fits, std::span<const Compaction
                          double target_porosity);
 
 // The next mu_c of the closed loop from every measured point (sweep and earlier iterations):
-// between the two nearest points that bracket the target, interpolate in the fit's own scale
-// (g = fit inverse, which makes n(mu) nearly linear); without a bracket, shift the fit by the
-// last residual.
+// inside the tightest bracket (a point at or below the target porosity at a lower mu_c than one
+// at or above it; the data may be non-monotonic), interpolated in the fit's own scale (g = fit
+// inverse, which makes n(mu) nearly linear) and kept 10 % of the bracket away from its ends;
+// without a bracket, the fit shifted by the last residual.
 double next_friction(const CalibrationFits& fits, std::span<const CompactionPoint> measured,
                      double target_porosity);
 

@@ -74,5 +74,19 @@ TEST(Calibration, ClosedLoopInterpolatesBetweenBracketingPoints) {
   EXPECT_LT(next, 0.044);
 }
 
+TEST(Calibration, ClosedLoopUsesTheTightestBracketOfNoisyPoints) {
+  // The full-box sweep and first two iterations (docs/RESULTS.md): n(mu) is not monotonic near
+  // mu = 0.02 (0.3591 at 0.0200, 0.3542 at 0.0202), and the loop once proposed mu = 0 again.
+  std::vector<CompactionPoint> pts{{0.0, 0.3469, 6.7}, {0.02, 0.3591, 6.6}, {0.05, 0.3654, 6.4},
+                                   {0.1, 0.3660, 6.4}, {0.2, 0.3779, 5.9}, {0.4, 0.3861, 5.7},
+                                   {0.8, 0.3873, 5.8}};
+  const CalibrationFits f = fit_sweep(pts);
+  pts.push_back({0.02022, 0.3542, 6.8});
+  pts.push_back({0.02668, 0.3621, 6.5});
+  const double next = next_friction(f, pts, 0.3552);
+  EXPECT_GT(next, 0.02022 + 0.1 * (0.02668 - 0.02022) - 1e-12);
+  EXPECT_LT(next, 0.02668 - 0.1 * (0.02668 - 0.02022) + 1e-12);
+}
+
 }  // namespace
 }  // namespace drpack

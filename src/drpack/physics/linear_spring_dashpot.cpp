@@ -1,0 +1,103 @@
+#include "drpack/physics/linear_spring_dashpot.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace drpack {
+
+namespace {
+
+// The rare contact whose spring must be turned by more than the series allows (see evaluate()):
+// the scalar path, from the inputs the batch kept for it.
+void evaluate_one(const LinearSpringDashpot& law, ContactBatch& b, int c, const Vec3& spring_in,
+                  double dt) {
+  const ContactGeometry g = sphere_sphere({b.dx[c], b.dy[c], b.dz[c]}, b.d2[c], b.ri[c], b.rj[c]);
+  const Vec3 v_rel = contact_relative_velocity(g, {b.dvx[c], b.dvy[c], b.dvz[c]},
+                                               {b.wix[c], b.wiy[c], b.wiz[c]}, {},
+                                               {b.wjx[c], b.wjy[c], b.wjz[c]});
+  Vec3 spring = spring_in;
+  const ContactResult r = law.evaluate(g, v_rel, b.sqrt_m_eff[c], spring, dt);
+  const Vec3 n_x_f = cross(g.normal, r.force);
+  b.fx[c] = r.force.x, b.fy[c] = r.force.y, b.fz[c] = r.force.z;
+  b.tix[c] = n_x_f.x * g.arm_i, b.tiy[c] = n_x_f.y * g.arm_i, b.tiz[c] = n_x_f.z * g.arm_i;
+  b.tjx[c] = n_x_f.x * g.arm_j, b.tjy[c] = n_x_f.y * g.arm_j, b.tjz[c] = n_x_f.z * g.arm_j;
+  b.sx[c] = spring.x, b.sy[c] = spring.y, b.sz[c] = spring.z;
+}
+
+}  // namespace
+
+// Branches of the scalar law become selects so the loop vectorises; an AVX2 clone is picked at
+// load time where the CPU has it. Without FP contraction (set in CMake) every clone rounds alike.
+__attribute__((target_clones("avx2", "default")))
+void LinearSpringDashpot::evaluate(ContactBatch& b, double dt, double overlap_limit) const {
+  const double kn = params_.normal_stiffness, ks = params_.shear_stiffness, mu = params_.friction;
+  const double cn = normal_damping_factor_, cs = shear_damping_factor_, inv_ks = 1.0 / ks;
+  const bool no_tension = params_.no_tension;
+  double worst = b.worst_excess;
+  double exact_turns = 0.0;
+  // The exact path needs the spring as it came in.
+  alignas(64) double turn_exactly[ContactBatch::capacity];
+  alignas(64) double in_x[ContactBatch::capacity], in_y[ContactBatch::capacity], in_z[ContactBatch::capacity];
+  const int n = b.size;
+#pragma omp simd reduction(max : worst) reduction(+ : exact_turns)
+  for (int c = 0; c < n; ++c) {
+    // Geometry (sphere_sphere) and the contact-point velocity.
+    const double dist = std::sqrt(b.d2[c]);
+    const double inv = 1.0 / dist;
+    const double nx = b.dx[c] * inv, ny = b.dy[c] * inv, nz = b.dz[c] * inv;
+    const double overlap = b.ri[c] + b.rj[c] - dist;
+    const double arm_i = b.ri[c] - 0.5 * overlap, arm_j = b.rj[c] - 0.5 * overlap;
+    worst = std::max(worst, overlap - overlap_limit * std::min(b.ri[c], b.rj[c]));
+    const double ax = b.wix[c] * arm_i + b.wjx[c] * arm_j;
+    const double ay = b.wiy[c] * arm_i + b.wjy[c] * arm_j;
+    const double az = b.wiz[c] * arm_i + b.wjz[c] * arm_j;
+    const double vx = b.dvx[c] + (ay * nz - az * ny);
+    const double vy = b.dvy[c] + (az * nx - ax * nz);
+    const double vz = b.dvz[c] + (ax * ny - ay * nx);
+    // Normal force.
+    const double v_n = vx * nx + vy * ny + vz * nz;
+    double f_n = kn * overlap + cn * b.sqrt_m_eff[c] * v_n;
+    if (no_tension) f_n = f_n < 0.0 ? 0.0 : f_n;
+    const double vtx = vx - nx * v_n, vty = vy - ny * v_n, vtz = vz - nz * v_n;
+    // Spring kept in the tangent plane with its length (series form; the exact form is left to
+    // the scalar path for the contacts that need it).
+    double sx = b.sx[c], sy = b.sy[c], sz = b.sz[c];
+    in_x[c] = sx, in_y[c] = sy, in_z[c] = sz;
+    const double s2 = sx * sx + sy * sy + sz * sz;
+    const double sn = sx * nx + sy * ny + sz * nz;
+    const bool has_spring = s2 > 0.0;
+    const double q = sn * sn / (has_spring ? s2 : 1.0);
+    const bool exact = has_spring && q >= 1e-4;
+    turn_exactly[c] = exact ? 1.0 : 0.0;
+    exact_turns += turn_exactly[c];
+    const double scale = 1.0 + q * (0.5 + 0.375 * q);
+    sx = has_spring ? (sx - nx * sn) * scale : sx;
+    sy = has_spring ? (sy - ny * sn) * scale : sy;
+    sz = has_spring ? (sz - nz * sn) * scale : sz;
+    sx += vtx * dt, sy += vty * dt, sz += vtz * dt;
+    // Shear force with the Coulomb cap.
+    const double eta_s = cs * b.sqrt_m_eff[c];
+    double fsx = -(sx * ks + vtx * eta_s), fsy = -(sy * ks + vty * eta_s), fsz = -(sz * ks + vtz * eta_s);
+    const double limit = mu * std::fabs(f_n);
+    const double fs2 = fsx * fsx + fsy * fsy + fsz * fsz;
+    const bool slides = fs2 > limit * limit;
+    const double ratio = limit / std::sqrt(slides ? fs2 : 1.0);
+    fsx = slides ? fsx * ratio : fsx, fsy = slides ? fsy * ratio : fsy, fsz = slides ? fsz * ratio : fsz;
+    sx = slides ? -(fsx + vtx * eta_s) * inv_ks : sx;
+    sy = slides ? -(fsy + vty * eta_s) * inv_ks : sy;
+    sz = slides ? -(fsz + vtz * eta_s) * inv_ks : sz;
+    // Force on i and the torques.
+    const double fx = fsx - nx * f_n, fy = fsy - ny * f_n, fz = fsz - nz * f_n;
+    const double ux = ny * fz - nz * fy, uy = nz * fx - nx * fz, uz = nx * fy - ny * fx;
+    b.fx[c] = fx, b.fy[c] = fy, b.fz[c] = fz;
+    b.tix[c] = ux * arm_i, b.tiy[c] = uy * arm_i, b.tiz[c] = uz * arm_i;
+    b.tjx[c] = ux * arm_j, b.tjy[c] = uy * arm_j, b.tjz[c] = uz * arm_j;
+    b.sx[c] = sx, b.sy[c] = sy, b.sz[c] = sz;
+  }
+  b.worst_excess = worst;
+  if (exact_turns == 0.0) return;
+  for (int c = 0; c < b.size; ++c)
+    if (turn_exactly[c] != 0.0) evaluate_one(*this, b, c, {in_x[c], in_y[c], in_z[c]}, dt);
+}
+
+}  // namespace drpack
