@@ -1,6 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
+#include <map>
+
 #include "drpack/core/error.hpp"
+#include "drpack/core/rng.hpp"
+#include "drpack/physics/contact_geometry.hpp"
 #include "support/builders.hpp"
 
 namespace drpack {
@@ -78,6 +84,88 @@ TEST(System, WallForceIsTheReactionOfTheParticles) {
   EXPECT_NEAR(s.walls[0].force.z, -s.particles.mass[0] * 9.81, 1e-6 * s.particles.mass[0] * 9.81);
   EXPECT_EQ(s.walls[0].contacts, 1);
 }
+
+// The batched, multi-threaded pair loop (gather, SIMD law, scatter, spill buffers) against the
+// plainest possible sum: every pair and every wall through the scalar law, in O(N^2).
+class ForceSum : public ::testing::TestWithParam<int> {};
+
+System jittered_overlapping_block() {
+  System s;
+  s.set_particle_contact(test::contact(1e6, 4e5, 0.3, 0.5));
+  test::add_box(s, 0.01586, 0.01586, 0.03, test::contact(1e7, 4e6, 0.3, 0.5));
+  Rng rng(7);
+  for (int ix = 0; ix < 8; ++ix)
+    for (int iy = 0; iy < 8; ++iy)
+      for (int iz = 0; iz < 8; ++iz) {
+        const Vec3 x{1e-3 + 1.98e-3 * ix + rng.uniform(-5e-5, 5e-5), 1e-3 + 1.98e-3 * iy + rng.uniform(-5e-5, 5e-5),
+                     1e-3 + 1.98e-3 * iz + rng.uniform(-5e-5, 5e-5)};
+        const std::size_t i = s.particles.add(x, rng.uniform(0.98e-3, 1.02e-3), test::density,
+                                              {rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)});
+        s.particles.angular_velocity[i] = {rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(-50, 50)};
+      }
+  s.set_time_step(3e-7);
+  return s;
+}
+
+using Springs = std::map<std::pair<std::uint32_t, std::uint32_t>, Vec3>;  // (i, j) or (wall, i)
+
+void expect_brute_force_sum(const System& s, const Springs& springs, const Springs& wall_springs) {
+  const ParticleStore& p = s.particles;
+  const std::size_t n = p.size();
+  std::vector<Vec3> f(n), t(n);
+  const LinearSpringDashpot law(s.particle_contact());
+  std::size_t contacts = 0;
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = i + 1; j < n; ++j) {
+      const ContactGeometry g = sphere_sphere(p.position[i], p.radius[i], p.position[j], p.radius[j]);
+      if (g.overlap <= 0.0) continue;
+      ++contacts;
+      const auto it = springs.find({i, j});
+      Vec3 spring = it == springs.end() ? Vec3{} : it->second;
+      const Vec3 v = contact_relative_velocity(g, p.velocity[i], p.angular_velocity[i], p.velocity[j], p.angular_velocity[j]);
+      const ContactResult c = law.evaluate(g, v, std::sqrt(p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j])), spring, s.time_step());
+      f[i] += c.force, f[j] -= c.force;
+      t[i] += cross(g.normal, c.force) * g.arm_i, t[j] += cross(g.normal, c.force) * g.arm_j;
+    }
+  for (std::uint32_t wi = 0; wi < s.walls.size(); ++wi)
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const Wall& w = s.walls[wi];
+      const ContactGeometry g = sphere_plane(p.position[i], p.radius[i], w.normal, w.offset);
+      if (g.overlap <= 0.0) continue;
+      const auto it = wall_springs.find({wi, i});
+      Vec3 spring = it == wall_springs.end() ? Vec3{} : it->second;
+      const Vec3 v = contact_relative_velocity(g, p.velocity[i], p.angular_velocity[i], {}, {});
+      const ContactResult c = w.law.evaluate(g, v, std::sqrt(p.mass[i]), spring, s.time_step());
+      f[i] += c.force;
+      t[i] += cross(g.normal, c.force) * g.arm_i;
+    }
+  ASSERT_GT(contacts, 500u);  // a real multi-contact packing
+  double scale_f = 0, scale_t = 0;
+  for (std::size_t i = 0; i < n; ++i) scale_f = std::max(scale_f, norm(f[i])), scale_t = std::max(scale_t, norm(t[i]));
+  for (std::size_t i = 0; i < n; ++i) {
+    ASSERT_LT(norm(p.force[i] - f[i]), 1e-12 * scale_f) << i;
+    ASSERT_LT(norm(p.torque[i] - t[i]), 1e-12 * scale_t) << i;
+  }
+}
+
+TEST_P(ForceSum, PairLoopEqualsTheBruteForceSumOfTheScalarLaw) {
+  omp_set_num_threads(GetParam());
+  System s = jittered_overlapping_block();
+  s.gravity = {};
+  s.compute_forces();  // sorts the particles into cell order: the reference reads them after
+  expect_brute_force_sum(s, {}, {});
+  // Again with the springs the first evaluation left.
+  Springs springs, wall_springs;
+  for (const auto& h : s.pair_history()) springs[{h.i, h.j}] = h.spring;
+  for (const auto& h : s.wall_history()) wall_springs[{h.wall, h.i}] = h.spring;
+  ASSERT_GT(springs.size(), 500u);
+  ASSERT_GT(wall_springs.size(), 10u);
+  s.compute_forces();
+  expect_brute_force_sum(s, springs, wall_springs);
+  omp_set_num_threads(1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Threads, ForceSum, ::testing::Values(1, 2, 3));
 
 }  // namespace
 }  // namespace drpack
