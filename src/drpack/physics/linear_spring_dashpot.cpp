@@ -24,22 +24,24 @@ void evaluate_one(const LinearSpringDashpot& law, ContactBatch& b, int c, const 
   b.sx[c] = spring.x, b.sy[c] = spring.y, b.sz[c] = spring.z;
 }
 
-}  // namespace
+// Branches of the scalar law become selects so the loop vectorises. Compiled twice, for the
+// baseline ISA and for AVX2, and picked once by what the CPU has; without FP contraction (set in
+// CMake) both round alike.
+struct BatchConstants {
+  double kn, ks, mu, cn, cs, inv_ks;
+  bool no_tension;
+};
 
-// Branches of the scalar law become selects so the loop vectorises; an AVX2 clone is picked at
-// load time where the CPU has it. Without FP contraction (set in CMake) every clone rounds alike.
-__attribute__((target_clones("avx2", "default")))
-void LinearSpringDashpot::evaluate(ContactBatch& b, double dt, double overlap_limit) const {
-  const double kn = params_.normal_stiffness, ks = params_.shear_stiffness, mu = params_.friction;
-  const double cn = normal_damping_factor_, cs = shear_damping_factor_, inv_ks = 1.0 / ks;
-  const bool no_tension = params_.no_tension;
+[[gnu::always_inline]] inline void evaluate_batch(const BatchConstants& k, ContactBatch& b, double dt,
+                                                   double overlap_limit, double* turn_exactly,
+                                                   double* in_x, double* in_y, double* in_z,
+                                                   double& exact_turns) {
+  const double kn = k.kn, ks = k.ks, mu = k.mu, cn = k.cn, cs = k.cs, inv_ks = k.inv_ks;
+  const bool no_tension = k.no_tension;
   double worst = b.worst_excess;
-  double exact_turns = 0.0;
-  // The exact path needs the spring as it came in.
-  alignas(64) double turn_exactly[ContactBatch::capacity];
-  alignas(64) double in_x[ContactBatch::capacity], in_y[ContactBatch::capacity], in_z[ContactBatch::capacity];
+  double turns = 0.0;
   const int n = b.size;
-#pragma omp simd reduction(max : worst) reduction(+ : exact_turns)
+#pragma omp simd reduction(max : worst) reduction(+ : turns)
   for (int c = 0; c < n; ++c) {
     // Geometry (sphere_sphere) and the contact-point velocity.
     const double dist = std::sqrt(b.d2[c]);
@@ -69,7 +71,7 @@ void LinearSpringDashpot::evaluate(ContactBatch& b, double dt, double overlap_li
     const double q = sn * sn / (has_spring ? s2 : 1.0);
     const bool exact = has_spring && q >= 1e-4;
     turn_exactly[c] = exact ? 1.0 : 0.0;
-    exact_turns += turn_exactly[c];
+    turns += turn_exactly[c];
     const double scale = 1.0 + q * (0.5 + 0.375 * q);
     sx = has_spring ? (sx - nx * sn) * scale : sx;
     sy = has_spring ? (sy - ny * sn) * scale : sy;
@@ -95,6 +97,43 @@ void LinearSpringDashpot::evaluate(ContactBatch& b, double dt, double overlap_li
     b.sx[c] = sx, b.sy[c] = sy, b.sz[c] = sz;
   }
   b.worst_excess = worst;
+  exact_turns = turns;
+}
+
+using BatchKernel = void (*)(const BatchConstants&, ContactBatch&, double, double, double*, double*,
+                             double*, double*, double&);
+
+void evaluate_batch_baseline(const BatchConstants& k, ContactBatch& b, double dt, double limit, double* turn,
+                             double* x, double* y, double* z, double& turns) {
+  evaluate_batch(k, b, dt, limit, turn, x, y, z, turns);
+}
+
+#if defined(__x86_64__)
+[[gnu::target("avx2")]] void evaluate_batch_avx2(const BatchConstants& k, ContactBatch& b, double dt, double limit,
+                                                 double* turn, double* x, double* y, double* z, double& turns) {
+  evaluate_batch(k, b, dt, limit, turn, x, y, z, turns);
+}
+#endif
+
+BatchKernel pick_batch_kernel() {
+#if defined(__x86_64__)
+  if (__builtin_cpu_supports("avx2")) return evaluate_batch_avx2;
+#endif
+  return evaluate_batch_baseline;
+}
+
+}  // namespace
+
+void LinearSpringDashpot::evaluate(ContactBatch& b, double dt, double overlap_limit) const {
+  static const BatchKernel kernel = pick_batch_kernel();
+  const BatchConstants k{params_.normal_stiffness, params_.shear_stiffness, params_.friction,
+                         normal_damping_factor_,   shear_damping_factor_,   1.0 / params_.shear_stiffness,
+                         params_.no_tension};
+  // The exact path needs the spring as it came in.
+  alignas(64) double turn_exactly[ContactBatch::capacity];
+  alignas(64) double in_x[ContactBatch::capacity], in_y[ContactBatch::capacity], in_z[ContactBatch::capacity];
+  double exact_turns = 0.0;
+  kernel(k, b, dt, overlap_limit, turn_exactly, in_x, in_y, in_z, exact_turns);
   if (exact_turns == 0.0) return;
   for (int c = 0; c < b.size; ++c)
     if (turn_exactly[c] != 0.0) evaluate_one(*this, b, c, {in_x[c], in_y[c], in_z[c]}, dt);
