@@ -26,14 +26,24 @@ std::pair<std::size_t, std::size_t> chunk(std::size_t n, int t, int nt) {
 }  // namespace
 
 std::pair<std::size_t, std::size_t> System::pair_rows(int t, int nt) const {
-  // Equal shares of pairs, not of rows: particles are placed largest first, so in a half list
-  // the low indices own most pairs. Depends only on the list and nt: still deterministic.
+  // Equal shares of work, not of rows: a row costs its pairs plus the particle's own kick, drift
+  // and gather (about 0.7 of a pair, from profiles of the settled bench bed). Rows alone would
+  // hand the thread at the free surface (few partners above) more particles; pairs alone would
+  // hand it more kicks. Depends only on the list and nt: still deterministic.
+  constexpr double particle_cost = 0.7;
   const auto& start = pairs_.start;
-  const std::size_t total = pairs_.pairs();
+  const std::size_t rows = pairs_.rows();
+  const auto cost = [&](std::size_t i) { return static_cast<double>(start[i]) + particle_cost * static_cast<double>(i); };
   const auto row_at = [&](int k) {
-    if (k == nt) return pairs_.rows();
-    const std::size_t target = total * k / nt;
-    return static_cast<std::size_t>(std::lower_bound(start.begin(), start.end() - 1, target) - start.begin());
+    if (k == nt) return rows;
+    const double target = cost(rows) * k / nt;
+    std::size_t lo = 0, hi = rows;  // the first row whose cumulative cost reaches the target
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi) / 2;
+      if (cost(mid) < target) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo;
   };
   return {row_at(t), row_at(t + 1)};
 }

@@ -19,24 +19,30 @@ void place_platen(System& system, const Container& box) {
   system.set_clock(0.0, 0);
 }
 
+double max_platen_speed(const System& system) { return 0.45 * system.skin() / system.time_step(); }
+
 void set_particle_friction(System& system, double friction) {
   ContactParams p = system.particle_contact();
   p.friction = friction;
   system.set_particle_contact(p);
 }
 
+std::shared_ptr<const WallMotion> make_servo(const System& system, const ServoSettings& servo) {
+  ServoSettings capped = servo;
+  // The controller must not outrun the neighbour skin (half of it per step at most).
+  capped.max_speed = std::min(servo.max_speed, max_platen_speed(system));
+  if (capped.contact_mass == 0.0)
+    capped.contact_mass = system.particles.total_mass() / system.particles.size();
+  return std::make_shared<ServoPlatenMotion>(capped);
+}
+
 StageOutcome run_under_platen(const char* stage, System& system, const Container& box,
-                              const ServoSettings& servo, const StageLimits& limits,
+                              std::shared_ptr<const WallMotion> platen_motion, const StageLimits& limits,
                               SteadyStateCriterion& criterion, const AnalysisSettings& analysis,
                               const StageHooks& hooks, StageState& state) {
   Wall* platen = find_wall(system, platen_wall);
   if (!platen) throw SimulationError("no platen: place_platen() first");
-  ServoSettings capped = servo;
-  // The controller must not outrun the neighbour skin (half of it per step at most).
-  capped.max_speed = std::min(servo.max_speed, 0.45 * system.skin() / system.time_step());
-  if (capped.contact_mass == 0.0)
-    capped.contact_mass = system.particles.total_mass() / system.particles.size();
-  platen->motion = std::make_shared<ServoPlatenMotion>(capped);
+  platen->motion = std::move(platen_motion);
   const double solid = system.particles.solid_volume();
   state.series.columns = {"time", "porosity", "cn", "bulk_porosity", "platen_stress",
                           "platen_position", "kinetic_energy"};
@@ -60,7 +66,7 @@ StageOutcome run_compaction(System& system, const Container& box, const Compacti
                             StageState& state) {
   SteadyStateCriterion criterion(settings.steady, box, settings.servo.target_stress,
                                  system.particles.solid_volume());
-  return run_under_platen("compact", system, box, settings.servo, settings.limits, criterion,
+  return run_under_platen("compact", system, box, make_servo(system, settings.servo), settings.limits, criterion,
                           analysis, hooks, state);
 }
 

@@ -3,6 +3,8 @@
 // the bed while the inter-particle friction is reduced to mu_c (walls keep theirs); mu_c = 0
 // gives the densest state n_min. Afterwards the material friction can be restored and the
 // specimen re-equilibrated under the same stress.
+#include <memory>
+
 #include "drpack/analysis/packing.hpp"
 #include "drpack/physics/servo_platen.hpp"
 #include "drpack/protocol/steady_state.hpp"
@@ -18,13 +20,19 @@ struct CompactionSettings {
 
 // The lid becomes the platen, placed on the highest sphere; clock reset to zero.
 void place_platen(System& system, const Container& box);
+// How fast a platen may move: half the neighbour skin per step, with a margin.
+double max_platen_speed(const System& system);
 // Sets the inter-particle friction (the walls keep theirs).
 void set_particle_friction(System& system, double friction);
 
-// Columns: time, porosity, cn, bulk_porosity, platen_stress, platen_position, kinetic_energy.
-// `stage` names the progress lines. Works for a fresh or a restored system.
+// The servo for this system: speed capped by the neighbour skin, typical particle mass for eta_n.
+std::shared_ptr<const WallMotion> make_servo(const System& system, const ServoSettings& servo);
+
+// Runs with `platen_motion` on the platen. Columns: time, porosity, cn, bulk_porosity,
+// platen_stress, platen_position, kinetic_energy. `stage` names the progress lines. Works for a
+// fresh or a restored system.
 StageOutcome run_under_platen(const char* stage, System& system, const Container& box,
-                              const ServoSettings& servo, const StageLimits& limits,
+                              std::shared_ptr<const WallMotion> platen_motion, const StageLimits& limits,
                               SteadyStateCriterion& criterion, const AnalysisSettings& analysis,
                               const StageHooks& hooks, StageState& state);
 

@@ -3,9 +3,25 @@
 #include <memory>
 
 #include "drpack/core/error.hpp"
+#include "drpack/physics/dead_load_platen.hpp"
 #include "drpack/protocol/specimen.hpp"
 
 namespace drpack {
+
+namespace {
+
+std::shared_ptr<const WallMotion> platen_motion(System& system, const Container& box,
+                                                const VibrationSettings& settings) {
+  if (settings.platen == PlatenKind::servo) return make_servo(system, settings.servo);
+  const Wall* platen = find_wall(system, platen_wall);
+  if (!platen) throw SimulationError("no platen: place_platen() first");
+  const double g_n = dot(system.gravity, platen->normal);
+  if (!(g_n > 0.0)) throw SimulationError("a dead-load platen needs gravity pushing it onto the bed");
+  const double mass = settings.servo.target_stress * box.lx * box.ly / g_n;
+  return std::make_shared<DeadLoadMotion>(mass, g_n, max_platen_speed(system));
+}
+
+}  // namespace
 
 StageOutcome run_vibration(System& system, const Container& box, const VibrationSettings& settings,
                            const AnalysisSettings& analysis, const StageHooks& hooks,
@@ -16,7 +32,7 @@ StageOutcome run_vibration(System& system, const Container& box, const Vibration
   floor->motion = std::make_shared<SinusoidalMotion>(0.0, settings.amplitude, settings.frequency, 0.0);
   SteadyStateCriterion criterion(settings.steady, box, settings.servo.target_stress,
                                  system.particles.solid_volume());
-  return run_under_platen("vibrate", system, box, settings.servo, settings.limits, criterion,
+  return run_under_platen("vibrate", system, box, platen_motion(system, box, settings), settings.limits, criterion,
                           analysis, hooks, state);
 }
 

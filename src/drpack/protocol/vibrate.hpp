@@ -1,14 +1,19 @@
 #pragma once
 // The real vibration table the paper compares QVC with (3.2): the floor moves as
-// z(t) = A sin(2 pi f t) (0.64 mm, 60 Hz) under the servo platen, friction unchanged.
+// z(t) = A sin(2 pi f t) (0.64 mm, 60 Hz) under a 14 kPa surcharge, friction unchanged.
 #include "drpack/protocol/compact.hpp"
 
 namespace drpack {
 
+enum class PlatenKind { dead_load, servo };
+
 struct VibrationSettings {
   double amplitude = 0.64e-3;  // m
   double frequency = 60.0;     // Hz
-  ServoSettings servo;
+  // The surcharge: a free platen of mass sigma A / g (the lab's dead weight), or the servo of
+  // the compaction (which cannot follow a 60 Hz table: the bed is squeezed every cycle).
+  PlatenKind platen = PlatenKind::dead_load;
+  ServoSettings servo;  // target_stress sets the surcharge in both cases
   // Checks once per period so the averages cover whole cycles.
   StageLimits limits{5.0, 1.0 / 60.0, 0.25 / 60.0};
   SteadyStateSettings steady{1.0, 5.0e-4, 0.05, INFINITY};

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "drpack/core/error.hpp"
+#include "drpack/physics/dead_load_platen.hpp"
 #include "drpack/physics/servo_platen.hpp"
 #include "drpack/physics/wall.hpp"
 #include "support/builders.hpp"
@@ -59,6 +61,25 @@ TEST(ServoPlaten, GainCountsTheDashpotsSoOneStepDoesNotOvershoot) {
   const double eta = 2 * 0.5 * std::sqrt(1e-4 * 1e7);
   const double stress_change = 20 * (1e7 * dt + eta) * v / w.area;
   EXPECT_NEAR(stress_change, s.relaxation * (s.target_stress - 100.0 / w.area), 1e-6);
+}
+
+TEST(DeadLoadPlaten, FallsFreelyThenRestsWhereTheBedCarriesItsWeight) {
+  // A 14.27 kg platen (14 kPa on 0.01 m2 under g = 9.81) with nothing below falls at g ...
+  Wall w = test::plane("platen", {0, 0, -1}, -0.1, test::contact(1e7, 4e6, 0.8, 0.5));
+  const double mass = 14.0e3 * 0.01 / 9.81, dt = 1e-6;
+  const DeadLoadMotion load(mass, 9.81, 1e3);
+  for (int k = 0; k < 1000; ++k) load.advance(w, (k + 1) * dt, dt);
+  EXPECT_NEAR(w.velocity, 9.81 * 1000 * dt, 1e-12);  // along the normal: downwards
+  EXPECT_NEAR(-w.offset, 0.1 - 9.81 * dt * dt * 1000 * 1001 / 2, 1e-12);  // semi-implicit Euler
+  // ... and a bed pushing back with exactly its weight leaves its velocity unchanged.
+  w.force = {0, 0, mass * 9.81};
+  const double v = w.velocity;
+  load.advance(w, 0.0, dt);
+  EXPECT_NEAR(w.velocity, v, 1e-15);
+  w.force = {0, 0, 1e12};  // and its speed is capped
+  load.advance(w, 0.0, dt);
+  EXPECT_DOUBLE_EQ(w.velocity, -1e3);
+  EXPECT_THROW(DeadLoadMotion(0.0, 9.81, 1.0), InputError);
 }
 
 }  // namespace
