@@ -347,9 +347,9 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
   v.steady.porosity_tolerance = r.number("vibration.porosity_tolerance", 5e-4, positive(), none, "steady: change over the window below this");
   v.limits.check_interval = 1.0 / v.frequency;  // the criterion averages over whole periods
   v.limits.sample_interval = 0.25 / v.frequency;  // the series sees every phase, not one
-  v.platen = r.text("vibration.platen", "dead_load", {"dead_load", "servo"},
-                    "surcharge: a free platen of mass stress x area / g (the lab's dead weight) or the compaction's servo") == "servo"
-                 ? PlatenKind::servo : PlatenKind::dead_load;
+  const std::string platen = r.text("vibration.platen", "riding_servo", {"riding_servo", "dead_load", "servo"},
+                                    "surcharge: the servo riding with the table, a free platen of mass stress x area / g, or the plain servo");
+  v.platen = platen == "servo" ? PlatenKind::servo : platen == "dead_load" ? PlatenKind::dead_load : PlatenKind::riding_servo;
   v.servo = cp.servo;
   // The platen must be able to follow the table: at least twice its peak speed 2 pi f A
   // (0.24 m/s for the paper's table), else the bed is squeezed against it every cycle.

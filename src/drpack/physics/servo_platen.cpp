@@ -16,8 +16,8 @@ double ServoPlatenMotion::commanded_velocity(const Wall& wall, double dt) const 
   return std::clamp(v, -cap, cap);
 }
 
-void ServoPlatenMotion::advance(Wall& wall, double /*t_new*/, double dt) const {
-  wall.velocity = commanded_velocity(wall, dt);
+void ServoPlatenMotion::advance(Wall& wall, double t_new, double dt) const {
+  wall.velocity = commanded_velocity(wall, dt) + (feed_forward_ ? feed_forward_(t_new) : 0.0);
   wall.offset += wall.velocity * dt;
 }
 

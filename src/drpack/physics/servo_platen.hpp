@@ -8,6 +8,8 @@
 // (With Table 1, eta_n / (k_n dt) is about 2: a spring-only gain would overshoot every step.)
 // The bed behind the contacts is softer than this, so the real response is slower and does not
 // overshoot. The speed is capped (a controller must not outrun the neighbour skin).
+#include <functional>
+
 #include "drpack/physics/wall.hpp"
 
 namespace drpack {
@@ -21,7 +23,11 @@ struct ServoSettings {
 
 class ServoPlatenMotion final : public WallMotion {
  public:
-  explicit ServoPlatenMotion(const ServoSettings& s) : settings_(s) {}
+  // feed_forward(t): a velocity along the normal added to the controller's (m/s): on a
+  // vibration table the platen rides with the shaking frame and the servo only corrects the
+  // stress; a controller alone cannot follow 60 Hz and squeezes the bed every cycle.
+  explicit ServoPlatenMotion(const ServoSettings& s, std::function<double(double)> feed_forward = {})
+      : settings_(s), feed_forward_(std::move(feed_forward)) {}
   void advance(Wall& wall, double t_new, double dt) const override;
   const ServoSettings& settings() const { return settings_; }
   // The velocity the controller asks for, given the wall's last measured state.
@@ -29,6 +35,7 @@ class ServoPlatenMotion final : public WallMotion {
 
  private:
   ServoSettings settings_;
+  std::function<double(double)> feed_forward_;
 };
 
 }  // namespace drpack

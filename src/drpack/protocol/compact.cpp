@@ -27,13 +27,14 @@ void set_particle_friction(System& system, double friction) {
   system.set_particle_contact(p);
 }
 
-std::shared_ptr<const WallMotion> make_servo(const System& system, const ServoSettings& servo) {
+std::shared_ptr<const WallMotion> make_servo(const System& system, const ServoSettings& servo,
+                                             std::function<double(double)> feed_forward) {
   ServoSettings capped = servo;
   // The controller must not outrun the neighbour skin (half of it per step at most).
   capped.max_speed = std::min(servo.max_speed, max_platen_speed(system));
   if (capped.contact_mass == 0.0)
     capped.contact_mass = system.particles.total_mass() / system.particles.size();
-  return std::make_shared<ServoPlatenMotion>(capped);
+  return std::make_shared<ServoPlatenMotion>(capped, std::move(feed_forward));
 }
 
 StageOutcome run_under_platen(const char* stage, System& system, const Container& box,

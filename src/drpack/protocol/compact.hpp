@@ -26,7 +26,8 @@ double max_platen_speed(const System& system);
 void set_particle_friction(System& system, double friction);
 
 // The servo for this system: speed capped by the neighbour skin, typical particle mass for eta_n.
-std::shared_ptr<const WallMotion> make_servo(const System& system, const ServoSettings& servo);
+std::shared_ptr<const WallMotion> make_servo(const System& system, const ServoSettings& servo,
+                                             std::function<double(double)> feed_forward = {});
 
 // Runs with `platen_motion` on the platen. Columns: time, porosity, cn, bulk_porosity,
 // platen_stress, platen_position, kinetic_energy. `stage` names the progress lines. Works for a

@@ -1,5 +1,6 @@
 #include "drpack/protocol/vibrate.hpp"
 
+#include <cmath>
 #include <memory>
 
 #include "drpack/core/error.hpp"
@@ -15,6 +16,12 @@ std::shared_ptr<const WallMotion> platen_motion(System& system, const Container&
   if (settings.platen == PlatenKind::servo) return make_servo(system, settings.servo);
   const Wall* platen = find_wall(system, platen_wall);
   if (!platen) throw SimulationError("no platen: place_platen() first");
+  if (settings.platen == PlatenKind::riding_servo) {
+    // The floor's velocity (along +z, its normal) seen along the platen's normal.
+    const double omega = 2.0 * M_PI * settings.frequency, a = settings.amplitude;
+    const double along = -dot(platen->normal, Vec3{0, 0, 1});
+    return make_servo(system, settings.servo, [=](double t) { return -along * a * omega * std::cos(omega * t); });
+  }
   const double g_n = dot(system.gravity, platen->normal);
   if (!(g_n > 0.0)) throw SimulationError("a dead-load platen needs gravity pushing it onto the bed");
   const double mass = settings.servo.target_stress * box.lx * box.ly / g_n;

@@ -5,14 +5,16 @@
 
 namespace drpack {
 
-enum class PlatenKind { dead_load, servo };
+enum class PlatenKind { riding_servo, dead_load, servo };
 
 struct VibrationSettings {
   double amplitude = 0.64e-3;  // m
   double frequency = 60.0;     // Hz
-  // The surcharge: a free platen of mass sigma A / g (the lab's dead weight), or the servo of
-  // the compaction (which cannot follow a 60 Hz table: the bed is squeezed every cycle).
-  PlatenKind platen = PlatenKind::dead_load;
+  // The surcharge: the compaction's servo riding with the table (feed-forward of the table's
+  // velocity, the servo corrects the stress), a free platen of mass sigma A / g (the lab's dead
+  // weight: at the paper's 9.3 g the bed and platen are thrown every cycle), or the plain servo
+  // (cannot follow 60 Hz: the bed is squeezed every cycle, about 120 kPa on average).
+  PlatenKind platen = PlatenKind::riding_servo;
   ServoSettings servo;  // target_stress sets the surcharge in both cases
   // Checks once per period so the averages cover whole cycles.
   StageLimits limits{5.0, 1.0 / 60.0, 0.25 / 60.0};

@@ -82,5 +82,19 @@ TEST(DeadLoadPlaten, FallsFreelyThenRestsWhereTheBedCarriesItsWeight) {
   EXPECT_THROW(DeadLoadMotion(0.0, 9.81, 1.0), InputError);
 }
 
+TEST(ServoPlaten, RidesWithTheTableAndCorrectsOnlyTheStress) {
+  Wall w = test::plane("platen", {0, 0, -1}, -0.1, test::contact(1e7, 4e6, 0.8, 0.5));
+  w.area = 0.01;
+  w.contacts = 10;
+  w.force = {0, 0, 140.0};  // exactly the 14 kPa target: the servo asks for nothing
+  const ServoPlatenMotion riding(ServoSettings{}, [](double t) { return 0.2 * t; });
+  riding.advance(w, 0.5, 1e-6);
+  EXPECT_NEAR(w.velocity, 0.1, 1e-12);
+  EXPECT_NEAR(w.offset, -0.1 + 0.1 * 1e-6, 1e-15);
+  w.force = {0, 0, 70.0};  // too little: it also closes in
+  riding.advance(w, 0.5, 1e-6);
+  EXPECT_GT(w.velocity, 0.1);
+}
+
 }  // namespace
 }  // namespace drpack
