@@ -36,4 +36,13 @@ inline void add_box(System& s, double lx, double ly, double lz, const ContactPar
   s.walls.push_back(plane("z+", {0, 0, -1}, -lz, p));
 }
 
+// An empty closed box with the paper's Table 1 contacts (particles 1e6 / 4e5 N/m, walls
+// 1e7 / 4e6 N/m, damping ratio 0.5) and friction mu everywhere.
+inline System table1_box(double lx, double ly, double lz, double mu) {
+  System s;
+  s.set_particle_contact(contact(1e6, 4e5, mu, 0.5));
+  add_box(s, lx, ly, lz, contact(1e7, 4e6, mu, 0.5));
+  return s;
+}
+
 }  // namespace drpack::test

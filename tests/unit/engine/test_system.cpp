@@ -90,9 +90,7 @@ TEST(System, WallForceIsTheReactionOfTheParticles) {
 class ForceSum : public ::testing::TestWithParam<int> {};
 
 System jittered_overlapping_block() {
-  System s;
-  s.set_particle_contact(test::contact(1e6, 4e5, 0.3, 0.5));
-  test::add_box(s, 0.01586, 0.01586, 0.03, test::contact(1e7, 4e6, 0.3, 0.5));
+  System s = test::table1_box(0.01586, 0.01586, 0.03, 0.3);
   Rng rng(7);
   for (int ix = 0; ix < 8; ++ix)
     for (int iy = 0; iy < 8; ++iy)

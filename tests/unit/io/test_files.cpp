@@ -65,9 +65,7 @@ TEST(Exports, VtpHasRadiusAndCnArrays) {
 TEST(Exports, UnknownFormatIsRefused) { EXPECT_THROW(parse_export_format("pdf"), InputError); }
 
 System small_pile() {
-  System s;
-  s.set_particle_contact(test::contact(1e6, 4e5, 0.8, 0.5));
-  test::add_box(s, 0.02, 0.02, 0.1, test::contact(1e7, 4e6, 0.8, 0.5));
+  System s = test::table1_box(0.02, 0.02, 0.1, 0.8);
   Rng rng(4);
   for (int i = 0; i < 150; ++i)
     s.particles.add({0.003 + 0.0035 * (i % 4), 0.003 + 0.0035 * ((i / 4) % 4), 0.003 + 0.0035 * (i / 16)}, 1.5e-3,
