@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <ranges>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -26,10 +27,11 @@ std::pair<std::size_t, std::size_t> chunk(std::size_t n, int t, int nt) {
 }  // namespace
 
 std::pair<std::size_t, std::size_t> System::pair_rows(int t, int nt) const {
-  // Equal shares of work, not of rows: a row costs its pairs plus the particle's own kick, drift
-  // and gather (about 0.7 of a pair, from profiles of the settled bench bed). Rows alone would
-  // hand the thread at the free surface (few partners above) more particles; pairs alone would
-  // hand it more kicks. Depends only on the list and nt: still deterministic.
+  // Equal shares of work, not of rows: a row costs its pairs plus the particle's own kicks,
+  // drift and gather, guessed at 0.7 of a pair from the one-thread profile (A/B runs could not
+  // tell it from pairs alone, docs/PERFORMANCE.md). Rows alone would hand the thread at the free
+  // surface (few partners above) far more particles. Depends only on the list and nt: still
+  // deterministic.
   constexpr double particle_cost = 0.7;
   const auto& start = pairs_.start;
   const std::size_t rows = pairs_.rows();
@@ -37,13 +39,8 @@ std::pair<std::size_t, std::size_t> System::pair_rows(int t, int nt) const {
   const auto row_at = [&](int k) {
     if (k == nt) return rows;
     const double target = cost(rows) * k / nt;
-    std::size_t lo = 0, hi = rows;  // the first row whose cumulative cost reaches the target
-    while (lo < hi) {
-      const std::size_t mid = (lo + hi) / 2;
-      if (cost(mid) < target) lo = mid + 1;
-      else hi = mid;
-    }
-    return lo;
+    const auto all = std::views::iota(std::size_t{0}, rows);
+    return *std::ranges::partition_point(all, [&](std::size_t i) { return cost(i) < target; });
   };
   return {row_at(t), row_at(t + 1)};
 }
@@ -438,9 +435,10 @@ void System::wall_forces(int t, const ThreadShare& sh) {
     Vec3 wall_force{};
     int contacts = 0;
     // The candidates among this thread's particles (candidates are sorted).
-    const auto first = std::lower_bound(wc.candidates.begin(), wc.candidates.end(), sh.lo);
-    const auto last = std::lower_bound(first, wc.candidates.end(), sh.hi);
-    for (std::size_t c = first - wc.candidates.begin(); c < static_cast<std::size_t>(last - wc.candidates.begin()); ++c) {
+    const auto& cand = wc.candidates;
+    const std::size_t first = std::lower_bound(cand.begin(), cand.end(), sh.lo) - cand.begin();
+    const std::size_t last = std::lower_bound(cand.begin() + first, cand.end(), sh.hi) - cand.begin();
+    for (std::size_t c = first; c < last; ++c) {
       const std::uint32_t i = wc.candidates[c];
       const ContactGeometry g =
           sphere_plane(particles.position[i], particles.radius[i], wall.normal, wall.offset);

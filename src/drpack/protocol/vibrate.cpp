@@ -11,16 +11,16 @@ namespace drpack {
 
 namespace {
 
-std::shared_ptr<const WallMotion> platen_motion(System& system, const Container& box,
+std::shared_ptr<const WallMotion> platen_motion(System& system, const Container& box, const Wall& floor,
                                                 const VibrationSettings& settings) {
   if (settings.platen == PlatenKind::servo) return make_servo(system, settings.servo);
   const Wall* platen = find_wall(system, platen_wall);
   if (!platen) throw SimulationError("no platen: place_platen() first");
   if (settings.platen == PlatenKind::riding_servo) {
-    // The floor's velocity (along +z, its normal) seen along the platen's normal.
-    const double omega = 2.0 * M_PI * settings.frequency, a = settings.amplitude;
-    const double along = -dot(platen->normal, Vec3{0, 0, 1});
-    return make_servo(system, settings.servo, [=](double t) { return -along * a * omega * std::cos(omega * t); });
+    // The floor's velocity (A w cos(w t) along its normal) seen along the platen's normal.
+    const double omega = 2.0 * M_PI * settings.frequency;
+    const double a = dot(floor.normal, platen->normal) * settings.amplitude;
+    return make_servo(system, settings.servo, [=](double t) { return a * omega * std::cos(omega * t); });
   }
   const double g_n = dot(system.gravity, platen->normal);
   if (!(g_n > 0.0)) throw SimulationError("a dead-load platen needs gravity pushing it onto the bed");
@@ -39,7 +39,7 @@ StageOutcome run_vibration(System& system, const Container& box, const Vibration
   floor->motion = std::make_shared<SinusoidalMotion>(0.0, settings.amplitude, settings.frequency, 0.0);
   SteadyStateCriterion criterion(settings.steady, box, settings.servo.target_stress,
                                  system.particles.solid_volume());
-  return run_under_platen("vibrate", system, box, platen_motion(system, box, settings), settings.limits, criterion,
+  return run_under_platen("vibrate", system, box, platen_motion(system, box, *floor, settings), settings.limits, criterion,
                           analysis, hooks, state);
 }
 
