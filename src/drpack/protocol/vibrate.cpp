@@ -9,8 +9,6 @@
 
 namespace drpack {
 
-namespace {
-
 std::shared_ptr<const WallMotion> platen_motion(System& system, const Container& box, const Wall& floor,
                                                 const VibrationSettings& settings) {
   if (settings.platen == PlatenKind::servo) return make_servo(system, settings.servo);
@@ -27,8 +25,6 @@ std::shared_ptr<const WallMotion> platen_motion(System& system, const Container&
   const double mass = settings.servo.target_stress * box.lx * box.ly / g_n;
   return std::make_shared<DeadLoadMotion>(mass, g_n, max_platen_speed(system));
 }
-
-}  // namespace
 
 StageOutcome run_vibration(System& system, const Container& box, const VibrationSettings& settings,
                            const AnalysisSettings& analysis, const StageHooks& hooks,

@@ -21,6 +21,10 @@ struct VibrationSettings {
   SteadyStateSettings steady{1.0, 5.0e-4, 0.05, INFINITY};
 };
 
+// The surcharge's motion for settings.platen (the platen must be placed).
+std::shared_ptr<const WallMotion> platen_motion(System& system, const Container& box, const Wall& floor,
+                                                const VibrationSettings& settings);
+
 StageOutcome run_vibration(System& system, const Container& box, const VibrationSettings& settings,
                            const AnalysisSettings& analysis, const StageHooks& hooks,
                            StageState& state);

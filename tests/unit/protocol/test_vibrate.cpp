@@ -1,0 +1,58 @@
+// The vibration table's surcharge models, wired as run_vibration uses them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "drpack/protocol/specimen.hpp"
+#include "drpack/protocol/vibrate.hpp"
+
+namespace drpack {
+namespace {
+
+struct Table {
+  System system;
+  Container box{0.05, 0.05, 0.15};
+  Wall* floor = nullptr;
+  Wall* platen = nullptr;
+};
+
+Table table_with_one_sphere() {
+  Table t;
+  ParticleStore p;
+  p.add({0.025, 0.025, 0.002}, 2e-3, 2650.0);
+  t.system = make_box_system(std::move(p), t.box, Material{}, EngineSettings{});
+  place_platen(t.system, t.box);
+  t.floor = find_wall(t.system, floor_wall);
+  t.platen = find_wall(t.system, platen_wall);
+  return t;
+}
+
+TEST(VibrationPlaten, RidingServoMovesWithTheFloor) {
+  Table t = table_with_one_sphere();
+  VibrationSettings v;  // riding servo by default
+  t.platen->contacts = 3;
+  t.platen->force = t.platen->normal * (-v.servo.target_stress * t.platen->area);  // at the target
+  const auto motion = platen_motion(t.system, t.box, *t.floor, v);
+  const double dt = t.system.time_step();
+  motion->advance(*t.platen, 0.0, dt);
+  // Both move up at the table's peak speed A w at t = 0 (velocities along each wall's normal).
+  const double peak = v.amplitude * 2.0 * M_PI * v.frequency;
+  EXPECT_NEAR(t.platen->velocity * t.platen->normal.z, peak, 1e-12);
+}
+
+TEST(VibrationPlaten, DeadLoadWeighsTheTargetStress) {
+  Table t = table_with_one_sphere();
+  VibrationSettings v;
+  v.platen = PlatenKind::dead_load;
+  const auto motion = platen_motion(t.system, t.box, *t.floor, v);
+  // Carried by exactly sigma A, it keeps its velocity; with nothing below, it falls at g.
+  t.platen->force = t.platen->normal * (-v.servo.target_stress * t.box.lx * t.box.ly);
+  motion->advance(*t.platen, 0.0, 1e-6);
+  EXPECT_NEAR(t.platen->velocity, 0.0, 1e-15);
+  t.platen->force = {};
+  motion->advance(*t.platen, 0.0, 1e-6);
+  EXPECT_NEAR(t.platen->velocity, 9.81e-6, 1e-12);
+}
+
+}  // namespace
+}  // namespace drpack
