@@ -39,13 +39,14 @@ ParticleStore load(const std::string& path, Container& box) {
     mx = std::max(mx, x[i].x + r[i]);
     my = std::max(my, x[i].y + r[i]);
   }
-  box = {std::ceil(mx * 1000.0 - 1e-6) / 1000.0, std::ceil(my * 1000.0 - 1e-6) / 1000.0, 0.0};
+  box = {std::ceil(mx * 1000.0 - 1e-3) / 1000.0, std::ceil(my * 1000.0 - 1e-3) / 1000.0, 0.0};
   box.lz = 3.0 * box.lx;
   return p;
 }
 
 }  // namespace
 
+} namespace drpack { extern double g_prof[4][8]; } namespace drpack::cli {
 void run_bench(const BenchOptions& o) {
   if (o.threads < 1) throw InputError("--threads", "must be at least 1");
   if (o.steps < 1) throw InputError("--steps", "must be at least 1");
@@ -56,6 +57,7 @@ void run_bench(const BenchOptions& o) {
   engine.time_step = 1.0e-6;
   System s = make_box_system(std::move(p), box, Material{}, engine);
   s.run(2000);  // rebuild the contact history the file does not carry
+  for(auto&r:g_prof)for(auto&x:r)x=0;
   const std::size_t rebuilds0 = s.neighbor_rebuilds();
   const auto t0 = std::chrono::steady_clock::now();
   s.run(static_cast<std::uint64_t>(o.steps));
@@ -65,6 +67,7 @@ void run_bench(const BenchOptions& o) {
                       {"wall_seconds", wall}, {"particle_steps_per_second", rate},
                       {"time_step_s", s.time_step()}, {"neighbor_pairs", s.neighbor_pairs()},
                       {"neighbor_rebuilds", s.neighbor_rebuilds() - rebuilds0}};
+  for(int t=0;t<o.threads;++t) fprintf(stderr,"t%d pair %.3f wall %.3f wait %.3f reduce %.3f lower %.3f upper %.3f\n",t,g_prof[t][0],g_prof[t][1],g_prof[t][2],g_prof[t][3],g_prof[t][5],g_prof[t][6]);
   if (o.json)
     std::cout << j.dump() << "\n";
   else

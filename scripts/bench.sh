@@ -19,7 +19,7 @@ import csv, math, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 mx = max(float(r["x"]) + float(r["r"]) for r in rows)
 my = max(float(r["y"]) + float(r["r"]) for r in rows)
-print(math.ceil(mx * 1000 - 1e-6) / 1000, math.ceil(my * 1000 - 1e-6) / 1000)
+print(math.ceil(mx * 1000 - 1e-3) / 1000, math.ceil(my * 1000 - 1e-3) / 1000)
 PY
 )"
 lz=$(python3 -c "print(3*$lx)")
