@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include "drpack/analysis/coordination.hpp"
 #include "drpack/core/error.hpp"
 #include "drpack/io/checkpoint.hpp"
 #include "drpack/io/exports.hpp"
@@ -39,6 +40,8 @@ ParticleStore load(const std::string& path, Container& box) {
     mx = std::max(mx, x[i].x + r[i]);
     my = std::max(my, x[i].y + r[i]);
   }
+  // The walls enclose the spheres to the whole mm; spheres at a wall overlap it (about a um), so
+  // an extent just over a whole mm is that mm, not the next one (which would free the bed).
   box = {std::ceil(mx * 1000.0 - 1e-3) / 1000.0, std::ceil(my * 1000.0 - 1e-3) / 1000.0, 0.0};
   box.lz = 3.0 * box.lx;
   return p;
@@ -46,7 +49,6 @@ ParticleStore load(const std::string& path, Container& box) {
 
 }  // namespace
 
-} namespace drpack { extern double g_prof[4][8]; } namespace drpack::cli {
 void run_bench(const BenchOptions& o) {
   if (o.threads < 1) throw InputError("--threads", "must be at least 1");
   if (o.steps < 1) throw InputError("--steps", "must be at least 1");
@@ -57,7 +59,6 @@ void run_bench(const BenchOptions& o) {
   engine.time_step = 1.0e-6;
   System s = make_box_system(std::move(p), box, Material{}, engine);
   s.run(2000);  // rebuild the contact history the file does not carry
-  for(auto&r:g_prof)for(auto&x:r)x=0;
   const std::size_t rebuilds0 = s.neighbor_rebuilds();
   const auto t0 = std::chrono::steady_clock::now();
   s.run(static_cast<std::uint64_t>(o.steps));
@@ -67,7 +68,10 @@ void run_bench(const BenchOptions& o) {
                       {"wall_seconds", wall}, {"particle_steps_per_second", rate},
                       {"time_step_s", s.time_step()}, {"neighbor_pairs", s.neighbor_pairs()},
                       {"neighbor_rebuilds", s.neighbor_rebuilds() - rebuilds0}};
-  for(int t=0;t<o.threads;++t) fprintf(stderr,"t%d pair %.3f wall %.3f wait %.3f reduce %.3f lower %.3f upper %.3f\n",t,g_prof[t][0],g_prof[t][1],g_prof[t][2],g_prof[t][3],g_prof[t][5],g_prof[t][6]);
+  // That the bed stayed settled: its contacts held and it did not move.
+  const auto cn = contact_counts(s.particles.position, s.particles.radius, 0.0);
+  j["coordination_number"] = coordination_stats(cn).mean;
+  j["kinetic_energy_j"] = s.kinetic_energy();
   if (o.json)
     std::cout << j.dump() << "\n";
   else
