@@ -25,7 +25,9 @@ std::vector<Vec3> falling_pile(int threads) {
 }
 
 TEST(Reproducibility, SameInputsSameThreadsSamePositions) {
-  for (int threads : {1, 2}) {
+  // Threads take each other's chunks of work as they come free, so the chunks fall to the
+  // threads differently in the two runs; three threads on a two-core machine make sure of it.
+  for (int threads : {1, 2, 3}) {
     const auto a = falling_pile(threads);
     const auto b = falling_pile(threads);
     ASSERT_EQ(a.size(), b.size());

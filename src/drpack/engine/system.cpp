@@ -26,46 +26,52 @@ std::pair<std::size_t, std::size_t> chunk(std::size_t n, int t, int nt) {
 
 }  // namespace
 
-std::pair<std::size_t, std::size_t> System::pair_rows(int t, int nt) const {
-  // Equal shares of work, not of rows: a row costs its pairs plus the particle's own kicks,
+std::pair<std::size_t, std::size_t> System::pair_rows(int c, int nc) const {
+  // Equal chunks of work, not of rows: a row costs its pairs plus the particle's own kicks,
   // drift and gather, guessed at 0.7 of a pair from the one-thread profile (A/B runs could not
-  // tell it from pairs alone, docs/PERFORMANCE.md). Rows alone would hand the thread at the free
-  // surface (few partners above) far more particles. Depends only on the list and nt: still
+  // tell it from pairs alone, docs/PERFORMANCE.md). Rows alone would give the chunks at the free
+  // surface (few partners above) far more particles. Depends only on the list and nc: still
   // deterministic.
   constexpr double particle_cost = 0.7;
   const auto& start = pairs_.start;
   const std::size_t rows = pairs_.rows();
   const auto cost = [&](std::size_t i) { return static_cast<double>(start[i]) + particle_cost * static_cast<double>(i); };
   const auto row_at = [&](int k) {
-    if (k == nt) return rows;
-    const double target = cost(rows) * k / nt;
+    if (k == nc) return rows;
+    const double target = cost(rows) * k / nc;
     const auto all = std::views::iota(std::size_t{0}, rows);
     return *std::ranges::partition_point(all, [&](std::size_t i) { return cost(i) < target; });
   };
-  return {row_at(t), row_at(t + 1)};
+  return {row_at(c), row_at(c + 1)};
 }
 
 int System::threads_for_step() const { return omp_in_parallel() ? 1 : omp_get_max_threads(); }
 
-const std::vector<System::ThreadShare>& System::thread_shares(int nt) {
-  if (shares_valid_ && static_cast<int>(shares_.size()) == nt && shares_.back().hi == particles.size())
-    return shares_;
+const std::vector<System::RowChunk>& System::row_chunks(int nt) {
+  // One chunk per thread would leave a thread idle whenever its core runs slower for a while;
+  // several per thread let the queues even that out, at the price of more spill (each chunk
+  // spills about one cell layer). One thread needs no chunks at all.
+  constexpr int chunks_per_thread = 8;
+  const int nc = nt == 1 ? 1 : chunks_per_thread * nt;
+  if (chunks_valid_ && static_cast<int>(chunks_.size()) == nc && chunks_.back().hi == particles.size())
+    return chunks_;
   const bool listed = pairs_.rows() == particles.size() && pairs_.pairs() > 0;
-  shares_.assign(nt, ThreadShare{});
-  for (int t = 0; t < nt; ++t) {
-    ThreadShare& sh = shares_[t];
-    std::tie(sh.lo, sh.hi) = listed ? pair_rows(t, nt) : chunk(particles.size(), t, nt);
-    sh.reach = sh.hi;
+  chunks_.assign(nc, RowChunk{});
+  for (int c = 0; c < nc; ++c) {
+    RowChunk& rc = chunks_[c];
+    std::tie(rc.lo, rc.hi) = listed ? pair_rows(c, nc) : chunk(particles.size(), c, nc);
+    rc.reach = rc.hi;
     if (listed)
-      for (std::size_t i = sh.lo; i < sh.hi; ++i)
+      for (std::size_t i = rc.lo; i < rc.hi; ++i)
         if (pairs_.start[i + 1] > pairs_.start[i])
-          sh.reach = std::max<std::size_t>(sh.reach, pairs_.index[pairs_.start[i + 1] - 1] + 1);
+          rc.reach = std::max<std::size_t>(rc.reach, pairs_.index[pairs_.start[i + 1] - 1] + 1);
   }
-  thread_spill_force_.resize(nt);
-  thread_spill_torque_.resize(nt);
-  thread_batch_.resize(nt);
-  shares_valid_ = true;
-  return shares_;
+  chunk_spill_force_.resize(nc);
+  chunk_spill_torque_.resize(nc);
+  chunk_wall_force_.resize(nc);
+  chunk_wall_contacts_.resize(nc);
+  chunks_valid_ = true;
+  return chunks_;
 }
 
 void System::set_skin(double skin) {
@@ -143,19 +149,18 @@ void System::kick_and_drift() {
   double max_d2 = max_displacement2_;
   bool finite = true;
   const int nt = threads_for_step();
-  const auto& shares = thread_shares(nt);
-  // Each thread moves the particles whose pair rows it owns, so their data stay in its cache.
+  const auto& chunks = row_chunks(nt);
+  drift_queue_.reset(static_cast<int>(chunks.size()), nt);
 #pragma omp parallel num_threads(nt) reduction(max : max_d2) reduction(&& : finite)
-  {
-    const ThreadShare& sh = shares[omp_get_thread_num()];
-    for (std::size_t i = sh.lo; i < sh.hi; ++i) {
+  drift_queue_.run(omp_get_thread_num(), [&](int c) {
+    for (std::size_t i = chunks[c].lo; i < chunks[c].hi; ++i) {
       v[i] += (f[i] * inv_m[i] + g) * half;
       w[i] += t[i] * (inv_i[i] * half);
       x[i] += v[i] * dt;
       finite = finite && is_finite(v[i]) && is_finite(w[i]);
       if (track) max_d2 = std::max(max_d2, norm2(x[i] - ref[i]));
     }
-  }
+  });
   if (!finite) throw_not_finite();
   max_displacement2_ = max_d2;
 }
@@ -221,7 +226,7 @@ void System::reorder_spatially(std::vector<PairHistory>& pairs, std::vector<Wall
 void System::build_lists(std::span<const Vec3> positions, std::span<const double> wall_offsets) {
   const std::size_t n = particles.size();
   build_half_list(positions, particles.radius, skin_, pairs_);
-  shares_valid_ = false;
+  chunks_valid_ = false;
   pair_spring_.assign(pairs_.pairs(), Vec3{});
   pair_sqrt_mass_.resize(pairs_.pairs());
   const double* m = particles.mass.data();
@@ -299,43 +304,43 @@ void System::restore_neighbor_state(const NeighborState& st) {
 
 void System::forces(bool then_kick) {
   const int nt = threads_for_step();
-  const auto& shares = thread_shares(nt);
-  thread_wall_force_.resize(nt);
-  thread_wall_contacts_.resize(nt);
+  const auto& chunks = row_chunks(nt);
+  const int nc = static_cast<int>(chunks.size());
   thread_too_deep_.assign(nt, 0);  // capacity kept: no allocation after the first
-  for (int t = 0; t < nt; ++t) {
-    thread_wall_force_[t].assign(walls.size(), Vec3{});
-    thread_wall_contacts_[t].assign(walls.size(), 0);
-  }
+  pair_queue_.reset(nc, nt);
+  reduce_queue_.reset(nc, nt);
+  const double half_dt = then_kick ? 0.5 * dt_ : 0.0;
   bool finite = true;
-  // One parallel region per force evaluation. A thread writes only its own particles and its
-  // spill buffer (the partners beyond its rows), so nothing is shared until the barrier; then
-  // each thread adds the spills that reach into its rows, in thread order, and (in a step) gives
-  // the second half kick in the same pass.
+  // One parallel region per force evaluation: the chunks' forces, the barrier, then each chunk
+  // adds the spills that reach into its rows and (in a step) gives the second half kick.
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
-    const ThreadShare& sh = shares[t];
-    std::fill(particles.force.begin() + sh.lo, particles.force.begin() + sh.hi, Vec3{});
-    std::fill(particles.torque.begin() + sh.lo, particles.torque.begin() + sh.hi, Vec3{});
-    thread_spill_force_[t].assign(sh.reach - sh.hi, Vec3{});
-    thread_spill_torque_[t].assign(sh.reach - sh.hi, Vec3{});
-    pair_forces(t, sh);
-    wall_forces(t, sh);
+    pair_queue_.run(t, [&](int c) { chunk_forces(t, c); });
 #pragma omp barrier
-    reduce_and_kick(t, shares, then_kick ? 0.5 * dt_ : 0.0, finite);
+    reduce_queue_.run(t, [&](int c) { reduce_and_kick(c, half_dt, finite); });
   }
   if (!finite) throw_not_finite();
-  for (std::size_t w = 0; w < walls.size(); ++w) {
+  for (std::size_t w = 0; w < walls.size(); ++w) {  // in chunk order: deterministic
     walls[w].force = {};
     walls[w].contacts = 0;
-    for (int t = 0; t < nt; ++t) {
-      walls[w].force += thread_wall_force_[t][w];
-      walls[w].contacts += thread_wall_contacts_[t][w];
+    for (int c = 0; c < nc; ++c) {
+      walls[w].force += chunk_wall_force_[c][w];
+      walls[w].contacts += chunk_wall_contacts_[c][w];
     }
   }
   for (int t = 0; t < nt; ++t)
     if (thread_too_deep_[t]) throw_too_deep();
+}
+
+void System::chunk_forces(int t, int c) {
+  const RowChunk& rc = chunks_[c];
+  std::fill(particles.force.begin() + rc.lo, particles.force.begin() + rc.hi, Vec3{});
+  std::fill(particles.torque.begin() + rc.lo, particles.torque.begin() + rc.hi, Vec3{});
+  chunk_spill_force_[c].assign(rc.reach - rc.hi, Vec3{});
+  chunk_spill_torque_[c].assign(rc.reach - rc.hi, Vec3{});
+  pair_forces(t, c);
+  wall_forces(t, c);
 }
 
 double System::max_overlap_ratio() const {
@@ -358,7 +363,8 @@ double System::max_overlap_ratio() const {
       time_, steps_, max_overlap_ratio(), limits.max_overlap_fraction));
 }
 
-void System::pair_forces(int t, const ThreadShare& sh) {
+void System::pair_forces(int t, int chunk) {
+  const RowChunk& rc = chunks_[chunk];
   const Vec3* x = particles.position.data();
   const Vec3* v = particles.velocity.data();
   const Vec3* w = particles.angular_velocity.data();
@@ -366,18 +372,21 @@ void System::pair_forces(int t, const ThreadShare& sh) {
   const std::uint32_t* start = pairs_.start.data();
   const std::uint32_t* index = pairs_.index.data();
   Vec3* spring = pair_spring_.data();
-  ContactBatch& b = thread_batch_[t];
-  b.size = 0;
+  // One batch per thread, in that thread's own memory: batches side by side in one array slowed
+  // both threads (measured, docs/PERFORMANCE.md).
+  static thread_local ContactBatch b;
   b.worst_excess = 0.0;
+  int n = 0;  // the batch's fill, kept in a register: b.size could alias the index stores
   const auto flush = [&] {
+    b.size = n;
     particle_law_.evaluate(b, dt_, limits.max_overlap_fraction);
-    scatter(b, sh, thread_spill_force_[t].data(), thread_spill_torque_[t].data());
-    b.size = 0;
+    scatter(b, rc, chunk_spill_force_[chunk].data(), chunk_spill_torque_[chunk].data());
+    n = 0;
   };
   // Gather the touching pairs into batches, evaluate each batch in SIMD, scatter. Branch-free:
   // every pair is written to the next slot, which only advances if the spheres touch (whether
   // they do is data, not a pattern a predictor learns); an open pair loses its history.
-  for (std::size_t i = sh.lo; i < sh.hi; ++i) {
+  for (std::size_t i = rc.lo; i < rc.hi; ++i) {
     const Vec3 xi = x[i], vi = v[i], wi = w[i];
     const double ri = r[i];
     for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
@@ -386,7 +395,7 @@ void System::pair_forces(int t, const ThreadShare& sh) {
       const double d2 = norm2(d);
       const double touch = ri + r[j];
       const bool touching = !(d2 >= touch * touch);  // a NaN counts as touching: it must surface
-      const int c = b.size;
+      const int c = n;
       const Vec3 s = spring[k];
       b.dx[c] = d.x, b.dy[c] = d.y, b.dz[c] = d.z, b.d2[c] = d2;
       b.ri[c] = ri, b.rj[c] = r[j];
@@ -397,15 +406,15 @@ void System::pair_forces(int t, const ThreadShare& sh) {
       b.sx[c] = s.x, b.sy[c] = s.y, b.sz[c] = s.z;
       b.i[c] = static_cast<std::uint32_t>(i), b.j[c] = j, b.slot[c] = k;
       spring[k] = s * static_cast<double>(touching);  // kept, or zeroed; the scatter rewrites it
-      b.size = c + touching;
-      if (b.full()) flush();
+      n = c + touching;
+      if (n == ContactBatch::capacity) flush();
     }
   }
-  if (b.size > 0) flush();
-  thread_too_deep_[t] = b.worst_excess > 0.0;
+  if (n > 0) flush();
+  thread_too_deep_[t] = thread_too_deep_[t] || b.worst_excess > 0.0;
 }
 
-void System::scatter(const ContactBatch& b, const ThreadShare& sh, Vec3* spill_force, Vec3* spill_torque) {
+void System::scatter(const ContactBatch& b, const RowChunk& rc, Vec3* spill_force, Vec3* spill_torque) {
   Vec3* f = particles.force.data();
   Vec3* tq = particles.torque.data();
   Vec3* spring = pair_spring_.data();
@@ -414,16 +423,19 @@ void System::scatter(const ContactBatch& b, const ThreadShare& sh, Vec3* spill_f
     const Vec3 force{b.fx[c], b.fy[c], b.fz[c]};
     f[i] += force;
     tq[i] += Vec3{b.tix[c], b.tiy[c], b.tiz[c]};
-    const bool own = j < sh.hi;
-    Vec3& fj = own ? f[j] : spill_force[j - sh.hi];
-    Vec3& tj = own ? tq[j] : spill_torque[j - sh.hi];
+    const bool own = j < rc.hi;
+    Vec3& fj = own ? f[j] : spill_force[j - rc.hi];
+    Vec3& tj = own ? tq[j] : spill_torque[j - rc.hi];
     fj -= force;
     tj += Vec3{b.tjx[c], b.tjy[c], b.tjz[c]};
     spring[b.slot[c]] = {b.sx[c], b.sy[c], b.sz[c]};
   }
 }
 
-void System::wall_forces(int t, const ThreadShare& sh) {
+void System::wall_forces(int t, int chunk) {
+  const RowChunk& rc = chunks_[chunk];
+  chunk_wall_force_[chunk].assign(walls.size(), Vec3{});
+  chunk_wall_contacts_[chunk].assign(walls.size(), 0);
   Vec3* f = particles.force.data();
   Vec3* tq = particles.torque.data();
   const double limit = limits.max_overlap_fraction;
@@ -434,10 +446,10 @@ void System::wall_forces(int t, const ThreadShare& sh) {
     const Vec3 wall_velocity = wall.normal * wall.velocity;
     Vec3 wall_force{};
     int contacts = 0;
-    // The candidates among this thread's particles (candidates are sorted).
+    // The candidates among this chunk's particles (candidates are sorted).
     const auto& cand = wc.candidates;
-    const std::size_t first = std::lower_bound(cand.begin(), cand.end(), sh.lo) - cand.begin();
-    const std::size_t last = std::lower_bound(cand.begin() + first, cand.end(), sh.hi) - cand.begin();
+    const std::size_t first = std::lower_bound(cand.begin(), cand.end(), rc.lo) - cand.begin();
+    const std::size_t last = std::lower_bound(cand.begin() + first, cand.end(), rc.hi) - cand.begin();
     for (std::size_t c = first; c < last; ++c) {
       const std::uint32_t i = wc.candidates[c];
       const ContactGeometry g =
@@ -456,21 +468,21 @@ void System::wall_forces(int t, const ThreadShare& sh) {
       ++contacts;
       too_deep |= g.overlap > limit * particles.radius[i];
     }
-    thread_wall_force_[t][wi] = wall_force;
-    thread_wall_contacts_[t][wi] = contacts;
+    chunk_wall_force_[chunk][wi] = wall_force;
+    chunk_wall_contacts_[chunk][wi] = contacts;
   }
   thread_too_deep_[t] = thread_too_deep_[t] || too_deep;
 }
 
-void System::reduce_and_kick(int t, const std::vector<ThreadShare>& shares, double half_dt, bool& finite) {
+void System::reduce_and_kick(int chunk, double half_dt, bool& finite) {
   auto& f = particles.force;
   auto& tq = particles.torque;
-  const ThreadShare& sh = shares[t];
-  for (int from = 0; from < t; ++from) {  // in thread order: deterministic for a thread count
-    const ThreadShare& o = shares[from];
-    const Vec3* sf = thread_spill_force_[from].data();
-    const Vec3* st = thread_spill_torque_[from].data();
-    for (std::size_t i = std::max(sh.lo, o.hi); i < std::min(sh.hi, o.reach); ++i) {
+  const RowChunk& rc = chunks_[chunk];
+  for (int from = 0; from < chunk; ++from) {  // in chunk order: deterministic
+    const RowChunk& o = chunks_[from];
+    const Vec3* sf = chunk_spill_force_[from].data();
+    const Vec3* st = chunk_spill_torque_[from].data();
+    for (std::size_t i = std::max(rc.lo, o.hi); i < std::min(rc.hi, o.reach); ++i) {
       f[i] += sf[i - o.hi];
       tq[i] += st[i - o.hi];
     }
@@ -482,7 +494,7 @@ void System::reduce_and_kick(int t, const std::vector<ThreadShare>& shares, doub
   const auto& inv_i = particles.inv_inertia;
   const Vec3 g = gravity;
   bool ok = true;
-  for (std::size_t i = sh.lo; i < sh.hi; ++i) {
+  for (std::size_t i = rc.lo; i < rc.hi; ++i) {
     v[i] += (f[i] * inv_m[i] + g) * half_dt;
     w[i] += tq[i] * (inv_i[i] * half_dt);
     ok = ok && is_finite(v[i]) && is_finite(w[i]);

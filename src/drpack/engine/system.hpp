@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "drpack/core/particles.hpp"
+#include "drpack/engine/chunk_queue.hpp"
 #include "drpack/neighbor/verlet_list.hpp"
 #include "drpack/physics/linear_spring_dashpot.hpp"
 #include "drpack/physics/wall.hpp"
@@ -105,20 +106,22 @@ class System {
   void reorder_spatially(std::vector<PairHistory>& pairs, std::vector<WallHistory>& walls);
   void build_lists(std::span<const Vec3> positions, std::span<const double> wall_offsets);
   void inject(const std::vector<PairHistory>& pairs, const std::vector<WallHistory>& walls);
-  // A thread's rows [lo, hi) and how far its pairs reach: partners in [hi, reach) are written to
-  // its spill buffer, so threads never write the same particle.
-  struct ThreadShare {
+  // A chunk of rows [lo, hi) and how far its pairs reach: partners in [hi, reach) are written to
+  // the chunk's spill buffer, so no two chunks write the same particle and a chunk computes the
+  // same numbers whichever thread takes it.
+  struct RowChunk {
     std::size_t lo = 0, hi = 0, reach = 0;
   };
   int threads_for_step() const;
-  const std::vector<ThreadShare>& thread_shares(int threads);
-  std::pair<std::size_t, std::size_t> pair_rows(int thread, int threads) const;
+  const std::vector<RowChunk>& row_chunks(int threads);
+  std::pair<std::size_t, std::size_t> pair_rows(int chunk, int chunks) const;
   void kick_and_drift();
   void forces(bool then_kick);
-  void pair_forces(int thread, const ThreadShare& share);
-  void scatter(const ContactBatch& batch, const ThreadShare& share, Vec3* spill_force, Vec3* spill_torque);
-  void wall_forces(int thread, const ThreadShare& share);
-  void reduce_and_kick(int thread, const std::vector<ThreadShare>& shares, double half_dt, bool& finite);
+  void chunk_forces(int thread, int chunk);
+  void pair_forces(int thread, int chunk);
+  void scatter(const ContactBatch& batch, const RowChunk& rc, Vec3* spill_force, Vec3* spill_torque);
+  void wall_forces(int thread, int chunk);
+  void reduce_and_kick(int chunk, double half_dt, bool& finite);
   [[noreturn]] void throw_not_finite() const;
   [[noreturn]] void throw_too_deep() const;
   double max_overlap_ratio() const;  // the deepest overlap / smaller radius, for the message
@@ -138,14 +141,16 @@ class System {
   std::vector<Vec3> position_at_build_;
   double max_displacement2_ = 0.0;
 
-  // Per-thread work: rows, spill buffers (indexed from the share's hi) added in thread order, so
-  // the step is race-free and bitwise reproducible for a given thread count; contact batches.
-  std::vector<ThreadShare> shares_;
-  bool shares_valid_ = false;
-  std::vector<std::vector<Vec3>> thread_spill_force_, thread_spill_torque_;
-  std::vector<ContactBatch> thread_batch_;
-  std::vector<std::vector<Vec3>> thread_wall_force_;
-  std::vector<std::vector<int>> thread_wall_contacts_;
+  // The work of a step in chunks of rows, handed out to the threads by queues. A chunk writes
+  // only its own particles and its spill buffer (indexed from its hi); after the barrier each
+  // chunk adds the spills that reach into it in chunk order. So the step is race-free, and
+  // bitwise reproducible for a given thread count however the chunks fall to the threads.
+  std::vector<RowChunk> chunks_;
+  bool chunks_valid_ = false;
+  ChunkQueue drift_queue_, pair_queue_, reduce_queue_;
+  std::vector<std::vector<Vec3>> chunk_spill_force_, chunk_spill_torque_;
+  std::vector<std::vector<Vec3>> chunk_wall_force_;
+  std::vector<std::vector<int>> chunk_wall_contacts_;
   std::vector<char> thread_too_deep_;  // an overlap beyond limits.max_overlap_fraction
 };
 

@@ -28,8 +28,6 @@ struct ContactBatch {
   alignas(64) double tix[capacity], tiy[capacity], tiz[capacity];
   alignas(64) double tjx[capacity], tjy[capacity], tjz[capacity];
   double worst_excess = 0.0;
-
-  bool full() const { return size == capacity; }
 };
 
 }  // namespace drpack
