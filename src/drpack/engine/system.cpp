@@ -242,7 +242,10 @@ void System::build_lists(std::span<const Vec3> positions, std::span<const double
     wc.offset_at_build = wall_offsets[w];
     for (std::size_t i = 0; i < n; ++i) {
       const double gap = dot(walls[w].normal, positions[i]) - wall_offsets[w];
-      if (gap < particles.radius[i] + skin_) wc.candidates.push_back(static_cast<std::uint32_t>(i));
+      if (gap < particles.radius[i] + skin_) {
+        wc.candidates.push_back(static_cast<std::uint32_t>(i));
+        wc.sqrt_mass.push_back(std::sqrt(particles.mass[i]));
+      }
     }
     wc.spring.assign(wc.candidates.size(), Vec3{});
   }
@@ -461,7 +464,7 @@ void System::wall_forces(int t, int chunk) {
       const Vec3 v_rel = contact_relative_velocity(g, particles.velocity[i],
                                                    particles.angular_velocity[i], wall_velocity, {});
       const ContactResult res =
-          wall.law.evaluate(g, v_rel, std::sqrt(particles.mass[i]), wc.spring[c], dt_);
+          wall.law.evaluate(g, v_rel, wc.sqrt_mass[c], wc.spring[c], dt_);
       f[i] += res.force;
       tq[i] += cross(g.normal, res.force) * g.arm_i;
       wall_force -= res.force;

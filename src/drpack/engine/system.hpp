@@ -21,6 +21,7 @@ struct SafetyLimits {
 // Candidate particles for one wall (sorted indices) and their tangential springs.
 struct WallContacts {
   std::vector<std::uint32_t> candidates;
+  std::vector<double> sqrt_mass;  // of each candidate, for the dashpot
   std::vector<Vec3> spring;
   double offset_at_build = 0.0;
 };
