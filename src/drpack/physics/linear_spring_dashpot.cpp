@@ -113,10 +113,20 @@ void evaluate_batch_baseline(const BatchConstants& k, ContactBatch& b, double dt
                                                  double* turn, double* x, double* y, double* z, double& turns) {
   evaluate_batch(k, b, dt, limit, turn, x, y, z, turns);
 }
+
+// 8 contacts per instruction; GCC keeps to 256-bit vectors for AVX-512 unless told otherwise.
+[[gnu::target("avx512f,avx512dq,avx512vl,prefer-vector-width=512")]] void evaluate_batch_avx512(
+    const BatchConstants& k, ContactBatch& b, double dt, double limit, double* turn, double* x, double* y,
+    double* z, double& turns) {
+  evaluate_batch(k, b, dt, limit, turn, x, y, z, turns);
+}
 #endif
 
 BatchKernel pick_batch_kernel() {
 #if defined(__x86_64__)
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+      __builtin_cpu_supports("avx512vl"))
+    return evaluate_batch_avx512;
   if (__builtin_cpu_supports("avx2")) return evaluate_batch_avx2;
 #endif
   return evaluate_batch_baseline;
