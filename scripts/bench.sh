@@ -4,7 +4,8 @@
 # PACKING: a settled packing (x,y,z,r in m); default bench/data/u153_full_settled.csv, the
 # loose state of examples/paper.toml (scripts/make_bench_packing.sh remakes it).
 # Runs drpack at 1 and 2 threads and LAMMPS at 1 and 2 MPI processes, REPEATS times each,
-# interleaved, and prints the medians as a Markdown table plus JSON (docs/PERFORMANCE.md).
+# interleaved, plus drpack at 1 thread pinned to each CPU, and prints the medians as a Markdown
+# table plus JSON (docs/PERFORMANCE.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 packing=${1:-bench/data/u153_full_settled.csv}
@@ -35,11 +36,21 @@ lammps() {  # $1 = processes
   atoms=$(grep "^Loop time" "$log" | tail -1 | awk '{print $12}')
   python3 -c "import json; print(json.dumps({'engine':'lammps','threads':$1,'particles':$atoms,'steps':$steps,'wall_seconds':$loop,'particle_steps_per_second':$atoms*$steps/$loop}))"
 }
+drpack() {  # $1 = threads, $2 = the CPU to pin a 1-thread run to (optional)
+  local pin=()
+  [ -n "${2:-}" ] && pin=(taskset -c "$2")
+  "${pin[@]}" ./build/drpack bench --packing "$packing" --threads "$1" --steps "$steps" --json |
+    python3 -c "import json,sys; d=json.load(sys.stdin); d['engine']='drpack'; d['cpu']='${2:-any}'; print(json.dumps(d))"
+}
+# The two vCPUs of a VM need not run at the same speed (docs/PERFORMANCE.md): one thread pinned
+# to each CPU in turn measures both, so the 2-thread run can be set against their sum.
+pinned=$(command -v taskset >/dev/null && [ "$(nproc)" -ge 2 ] && echo yes || true)
 for r in $(seq "$repeats"); do
   for t in 1 2; do
-    ./build/drpack bench --packing "$packing" --threads "$t" --steps "$steps" --json | python3 -c "import json,sys; d=json.load(sys.stdin); d['engine']='drpack'; print(json.dumps(d))" >>"$results"
+    drpack "$t" >>"$results"
     lammps "$t" >>"$results"
   done
+  if [ -n "$pinned" ]; then drpack 1 0 >>"$results"; drpack 1 1 >>"$results"; fi
 done
 python3 - "$results" <<'PY'
 import json, statistics, sys, platform, subprocess
@@ -47,8 +58,10 @@ rows = [json.loads(l) for l in open(sys.argv[1])]
 med = {}
 for e in ("drpack", "lammps"):
     for t in (1, 2):
-        v = [r["particle_steps_per_second"] for r in rows if r["engine"] == e and r["threads"] == t]
+        v = [r["particle_steps_per_second"] for r in rows
+             if r["engine"] == e and r["threads"] == t and r.get("cpu", "any") == "any"]
         med[(e, t)] = (statistics.median(v), min(v), max(v), len(v))
+pinned = {c: [r["particle_steps_per_second"] for r in rows if r.get("cpu") == c] for c in ("0", "1")}
 n = rows[0]["particles"]
 print(f"| engine | threads/processes | particle-steps/s (median) | min | max | runs |")
 print(f"|---|---|---|---|---|---|")
@@ -58,6 +71,11 @@ print()
 print(f"particles {n}; per-core ratio drpack/LAMMPS (1 thread vs 1 process): {med[('drpack',1)][0]/med[('lammps',1)][0]:.2f}")
 print(f"drpack 2 threads / 1 thread: {med[('drpack',2)][0]/med[('drpack',1)][0]:.2f}")
 print(f"drpack 2 threads / LAMMPS 2 processes: {med[('drpack',2)][0]/med[('lammps',2)][0]:.2f}")
+if pinned["0"] and pinned["1"]:
+    c0, c1 = statistics.median(pinned["0"]), statistics.median(pinned["1"])
+    print(f"drpack 1 thread pinned to cpu0: {c0:.3e}, to cpu1: {c1:.3e} (medians)")
+    print(f"drpack 2 threads / (cpu0 + cpu1): {med[('drpack',2)][0]/(c0 + c1):.2f} (1.00: both CPUs fully used)")
+    print(f"the most 2 threads / 1 thread can be on these CPUs: {(c0 + c1)/max(c0, c1):.2f}")
 print(json.dumps({"particles": n, "medians": {f"{e}_{t}": m for (e, t), (m, *_ ) in med.items()}, "runs": rows}))
 PY
 rm -rf "$work"
