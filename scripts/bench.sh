@@ -62,6 +62,8 @@ for e in ("drpack", "lammps"):
              if r["engine"] == e and r["threads"] == t and r.get("cpu", "any") == "any"]
         med[(e, t)] = (statistics.median(v), min(v), max(v), len(v))
 pinned = {c: [r["particle_steps_per_second"] for r in rows if r.get("cpu") == c] for c in ("0", "1")}
+# Which CPU is the slower one changes during a run, so pair the two pinned runs of each repeat.
+pairs = list(zip(pinned["0"], pinned["1"]))
 n = rows[0]["particles"]
 print(f"| engine | threads/processes | particle-steps/s (median) | min | max | runs |")
 print(f"|---|---|---|---|---|---|")
@@ -71,11 +73,13 @@ print()
 print(f"particles {n}; per-core ratio drpack/LAMMPS (1 thread vs 1 process): {med[('drpack',1)][0]/med[('lammps',1)][0]:.2f}")
 print(f"drpack 2 threads / 1 thread: {med[('drpack',2)][0]/med[('drpack',1)][0]:.2f}")
 print(f"drpack 2 threads / LAMMPS 2 processes: {med[('drpack',2)][0]/med[('lammps',2)][0]:.2f}")
-if pinned["0"] and pinned["1"]:
-    c0, c1 = statistics.median(pinned["0"]), statistics.median(pinned["1"])
-    print(f"drpack 1 thread pinned to cpu0: {c0:.3e}, to cpu1: {c1:.3e} (medians)")
-    print(f"drpack 2 threads / (cpu0 + cpu1): {med[('drpack',2)][0]/(c0 + c1):.2f} (1.00: both CPUs fully used)")
-    print(f"the most 2 threads / 1 thread can be on these CPUs: {(c0 + c1)/max(c0, c1):.2f}")
+if pairs:
+    both = statistics.median([a + b for a, b in pairs])
+    bound = statistics.median([(a + b) / max(a, b) for a, b in pairs])
+    print("drpack 1 thread pinned to cpu0 / cpu1, each repeat: " +
+          ", ".join(f"{a:.3e} / {b:.3e}" for a, b in pairs))
+    print(f"drpack 2 threads / (cpu0 + cpu1 of the same repeat): {med[('drpack',2)][0]/both:.2f} (1.00: both CPUs fully used)")
+    print(f"the most 2 threads / 1 thread could be on these CPUs (median over repeats): {bound:.2f}")
 print(json.dumps({"particles": n, "medians": {f"{e}_{t}": m for (e, t), (m, *_ ) in med.items()}, "runs": rows}))
 PY
 rm -rf "$work"

@@ -115,7 +115,7 @@ class System {
   };
   int threads_for_step() const;
   const std::vector<RowChunk>& row_chunks(int threads);
-  std::pair<std::size_t, std::size_t> pair_rows(int chunk, int chunks) const;
+  std::size_t row_at_work_fraction(double fraction) const;
   void kick_and_drift();
   void forces(bool then_kick);
   void chunk_forces(int thread, int chunk);
