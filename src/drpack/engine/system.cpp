@@ -18,7 +18,6 @@
 
 namespace drpack {
 
-
 std::size_t System::row_at_work_fraction(double fraction) const {
   // Work, not rows: a row costs its pairs plus the particle's own kicks, drift and gather,
   // guessed at 0.7 of a pair from the one-thread profile (A/B runs could not tell it from pairs
@@ -373,8 +372,8 @@ void System::pair_forces(int t, int chunk) {
   const std::uint32_t* start = pairs_.start.data();
   const std::uint32_t* index = pairs_.index.data();
   Vec3* spring = pair_spring_.data();
-  // One batch per thread, in that thread's own memory: batches side by side in one array slowed
-  // both threads (measured, docs/PERFORMANCE.md).
+  // One batch per thread, in that thread's own memory: with the batches side by side in one
+  // array the second thread ran about 15 % slower on the same rows (docs/PERFORMANCE.md).
   static thread_local ContactBatch b;
   b.worst_excess = 0.0;
   int n = 0;  // the batch's fill, kept in a register: b.size could alias the index stores
