@@ -67,7 +67,8 @@ void run_bench(const BenchOptions& o) {
   nlohmann::json j = {{"particles", s.particles.size()}, {"steps", o.steps}, {"threads", o.threads},
                       {"wall_seconds", wall}, {"particle_steps_per_second", rate},
                       {"time_step_s", s.time_step()}, {"neighbor_pairs", s.neighbor_pairs()},
-                      {"neighbor_rebuilds", s.neighbor_rebuilds() - rebuilds0}};
+                      {"neighbor_rebuilds", s.neighbor_rebuilds() - rebuilds0},
+                      {"box_m", {box.lx, box.ly, box.lz}}};  // what a peer must use too
   // That the bed stayed settled: its contacts held and it did not move.
   const auto cn = contact_counts(s.particles.position, s.particles.radius, 0.0);
   j["coordination_number"] = coordination_stats(cn).mean;

@@ -15,19 +15,11 @@ scripts/build.sh >/dev/null
 command -v lmp >/dev/null || { echo "LAMMPS missing: apt-get install lammps"; exit 1; }
 work=$(mktemp -d)
 ./build/drpack export "$packing" --format lammps -o "$work/packing.data" >/dev/null 2>&1
-read -r lx ly <<<"$(python3 - "$packing" <<'PY'
-import csv, math, sys
-rows = list(csv.DictReader(open(sys.argv[1])))
-mx = max(float(r["x"]) + float(r["r"]) for r in rows)
-my = max(float(r["y"]) + float(r["r"]) for r in rows)
-print(math.ceil(mx * 1000 - 1e-3) / 1000, math.ceil(my * 1000 - 1e-3) / 1000)
-PY
-)"
-lz=$(python3 -c "print(3*$lx)")
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 results="$work/results.jsonl"
-lammps() {  # $1 = processes
-  local log="$work/lammps.log"
+lammps() {  # $1 = processes; the box is the one drpack's last run inferred from the packing
+  local log="$work/lammps.log" lx ly lz
+  read -r lx ly lz < <(tail -1 "$results" | python3 -c "import json,sys; print(*json.load(sys.stdin)['box_m'])")
   mpirun -np "$1" --oversubscribe lmp -in bench/peers/lammps_bench.in -log "$log" -screen none \
     -var data "$work/packing.data" -var lx "$lx" -var ly "$ly" -var lz "$lz" -var steps "$steps" >/dev/null
   # The second "Loop time" is the timed run (the first is the 2000-step warm-up).

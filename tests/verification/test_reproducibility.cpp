@@ -26,7 +26,7 @@ std::vector<Vec3> falling_pile(int threads) {
 
 TEST(Reproducibility, SameInputsSameThreadsSamePositions) {
   // Threads take each other's chunks of work as they come free, so the chunks fall to the
-  // threads differently in the two runs; three threads on a two-core machine make sure of it.
+  // threads differently in the two runs; three threads on a two-core machine make that likely.
   for (int threads : {1, 2, 3}) {
     const auto a = falling_pile(threads);
     const auto b = falling_pile(threads);
