@@ -65,7 +65,7 @@ print()
 print(f"particles {n}; per-core ratio drpack/LAMMPS (1 thread vs 1 process): {med[('drpack',1)][0]/med[('lammps',1)][0]:.2f}")
 print(f"drpack 2 threads / 1 thread: {med[('drpack',2)][0]/med[('drpack',1)][0]:.2f}")
 print(f"drpack 2 threads / LAMMPS 2 processes: {med[('drpack',2)][0]/med[('lammps',2)][0]:.2f}")
-print(f"LAMMPS 2 processes / 1 process (what this machine gives a code that shares no memory): {med[('lammps',2)][0]/med[('lammps',1)][0]:.2f}")
+print(f"LAMMPS 2 processes / 1 process: {med[('lammps',2)][0]/med[('lammps',1)][0]:.2f}")
 if pairs:
     both = statistics.median([a + b for a, b in pairs])
     bound = statistics.median([(a + b) / max(a, b) for a, b in pairs])
