@@ -45,7 +45,7 @@ for r in $(seq "$repeats"); do
   if [ -n "$pinned" ]; then drpack 1 0 >>"$results"; drpack 1 1 >>"$results"; fi
 done
 python3 - "$results" <<'PY'
-import json, statistics, sys, platform, subprocess
+import json, statistics, sys
 rows = [json.loads(l) for l in open(sys.argv[1])]
 med = {}
 for e in ("drpack", "lammps"):
