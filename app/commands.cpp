@@ -2,9 +2,11 @@
 
 #include <omp.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -53,7 +55,8 @@ void add_case(CLI::App* cmd) {
 }
 
 // Reads a specimen for analyze/export: a drpack state file, or csv/lammps/yade by extension.
-SpecimenData load_specimen(const std::string& path) {
+// `platen`, when given, receives the platen's height of a .drpk that has one.
+SpecimenData load_specimen(const std::string& path, std::optional<double>* platen = nullptr) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".drpk") {
     const Checkpoint c = read_checkpoint(path);
@@ -65,6 +68,7 @@ SpecimenData load_specimen(const std::string& path) {
       if (w.name == "x+") d.box.lx = -w.offset;
       if (w.name == "y+") d.box.ly = -w.offset;
       if (w.name == lid_wall || w.name == platen_wall) d.box.lz = -w.offset;
+      if (w.name == platen_wall && platen) *platen = -w.offset;
     }
     return d;
   }
@@ -76,12 +80,19 @@ SpecimenData load_specimen(const std::string& path) {
 }
 
 void analyze_file() {
-  const SpecimenData d = load_specimen(opt.file);
+  std::optional<double> platen;
+  const SpecimenData d = load_specimen(opt.file, &platen);
   AnalysisSettings a;
   if (!opt.case_file.empty()) a = read_case_file(opt.case_file).analysis;
-  const PackingAnalysis p = analyze_packing(d.position, d.radius, a);
+  const PackingAnalysis p = analyze_packing(d.position, d.radius, a, {d.box, platen});
+  const auto or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   nlohmann::json j = {{"particles", d.radius.size()},
-                      {"measurement_sphere", {{"porosity", p.primary.porosity}, {"cn", p.primary.coordination_number},
+                      {"core", {{"porosity", p.core.porosity.value}, {"standard_error", or_null(p.core.porosity.standard_error)},
+                                {"cn", p.core.coordination_number}, {"particles", p.core.particles},
+                                {"blocks", {p.core.layout.nx, p.core.layout.ny, p.core.layout.nz}},
+                                {"top", platen ? "platen" : "free surface"}}},
+                      {"measurement_sphere", {{"porosity", p.primary.porosity}, {"spread", or_null(p.primary_spread)},
+                                              {"cn", p.primary.coordination_number},
                                               {"particles", p.primary.particles}, {"mechanical_cn", p.coordination.mechanical},
                                               {"cn_histogram", p.coordination.histogram}}},
                       {"all_particles", {{"mean_cn", p.coordination_all.mean}, {"mechanical_cn", p.coordination_all.mechanical}}},
@@ -90,6 +101,11 @@ void analyze_file() {
   for (std::size_t k = 0; k < p.rev.size(); ++k)
     rev.push_back({{"diameter_dmax", a.rev_diameters_dmax[k]}, {"porosity", p.rev[k].porosity}, {"cn", p.rev[k].coordination_number}});
   j["rev"] = rev;
+  for (const auto& [key, layers] : {std::pair{"profile_height", &p.height_profile}, {"profile_wall", &p.wall_profile}}) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& l : *layers) rows.push_back({{"from_mm", l.from * 1e3}, {"to_mm", l.to * 1e3}, {"porosity", l.porosity}});
+    j[key] = rows;
+  }
   std::cout << j.dump(2) << "\n";
 }
 

@@ -40,4 +40,31 @@ SphereMeasurement measure(std::span<const Vec3> positions, std::span<const doubl
   return m;
 }
 
+namespace {
+double halton(int index, int base) {
+  double f = 1.0, r = 0.0;
+  for (int i = index; i > 0; i /= base) {
+    f /= base;
+    r += f * (i % base);
+  }
+  return r;
+}
+}  // namespace
+
+double sphere_porosity_spread(std::span<const Vec3> positions, std::span<const double> radii,
+                              const Box3& allowed, double radius, int samples) {
+  const Vec3 lo = allowed.lo + Vec3{radius, radius, radius}, hi = allowed.hi - Vec3{radius, radius, radius};
+  if (!(hi.x >= lo.x && hi.y >= lo.y && hi.z >= lo.z) || samples < 2) return std::nan("");
+  double sum = 0.0, sum_sq = 0.0;
+  for (int k = 1; k <= samples; ++k) {
+    const Vec3 c{lo.x + halton(k, 2) * (hi.x - lo.x), lo.y + halton(k, 3) * (hi.y - lo.y),
+                 lo.z + halton(k, 5) * (hi.z - lo.z)};
+    const double n = measure(positions, radii, {}, {c, radius}).porosity;
+    sum += n;
+    sum_sq += n * n;
+  }
+  const double mean = sum / samples;
+  return std::sqrt(std::max(0.0, (sum_sq - samples * mean * mean) / (samples - 1)));
+}
+
 }  // namespace drpack

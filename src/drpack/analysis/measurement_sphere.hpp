@@ -4,6 +4,7 @@
 #include <span>
 #include <vector>
 
+#include "drpack/analysis/region_volume.hpp"
 #include "drpack/core/vec3.hpp"
 
 namespace drpack {
@@ -27,5 +28,12 @@ double lens_volume(double R, double r, double d);
 // contacts[i]: the CN of particle i (analysis/coordination.hpp); may be empty (CN not reported).
 SphereMeasurement measure(std::span<const Vec3> positions, std::span<const double> radii,
                           std::span<const int> contacts, const MeasurementSphere& sphere);
+
+// The spread (standard deviation) of the reading of one sphere of `radius` over `samples`
+// positions with the sphere wholly inside `allowed`, placed by a Halton sequence so that the same
+// packing always gives the same number: the standard error of a single sphere's porosity as a
+// measure of the specimen's. NaN when the sphere does not fit in `allowed`.
+double sphere_porosity_spread(std::span<const Vec3> positions, std::span<const double> radii,
+                              const Box3& allowed, double radius, int samples = 256);
 
 }  // namespace drpack

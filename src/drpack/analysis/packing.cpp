@@ -16,14 +16,31 @@ SphereMeasurement measure_primary(std::span<const Vec3> positions, std::span<con
   return measure(positions, radii, cn, {s.sphere_centre, 0.5 * s.sphere_diameter_dmax * d_max(radii)});
 }
 
+Box3 core_of(std::span<const Vec3> positions, std::span<const double> radii, const AnalysisSettings& s,
+             const SpecimenBounds& bounds) {
+  const double top = bounds.platen ? *bounds.platen : free_surface_level(positions, radii);
+  return core_region(bounds.box, top, s.core_margin_dmax * d_max(radii));
+}
+
 PackingAnalysis analyze_packing(std::span<const Vec3> positions, std::span<const double> radii,
-                                const AnalysisSettings& s) {
+                                const AnalysisSettings& s, const SpecimenBounds& bounds,
+                                std::optional<BlockLayout> layout) {
   PackingAnalysis out;
   if (radii.empty()) return out;
   const auto cn = contact_counts(positions, radii, s.cn_tolerance_dmin * d_min(radii));
   const double dm = d_max(radii);
   const MeasurementSphere primary{s.sphere_centre, 0.5 * s.sphere_diameter_dmax * dm};
   out.primary = measure(positions, radii, cn, primary);
+  const Box3 core = core_of(positions, radii, s, bounds);
+  out.core = measure_core(positions, radii, cn, core, layout ? *layout : block_layout(core, s.block_dmax * dm));
+  // The sphere's positions keep it one d_max from every wall and the top, as the paper's sphere is.
+  const double top = bounds.platen ? *bounds.platen : bed_height(positions, radii);
+  const double sphere_top = bounds.platen ? top : free_surface_level(positions, radii);
+  const Box3 room{{dm, dm, dm}, {bounds.box.lx - dm, bounds.box.ly - dm, sphere_top - dm}};
+  out.primary_spread = sphere_porosity_spread(positions, radii, room, primary.radius, s.sphere_positions);
+  const double layer = s.profile_layer_dmax * dm;
+  out.height_profile = height_profile(positions, radii, bounds.box, top, layer);
+  out.wall_profile = wall_distance_profile(positions, radii, bounds.box, core.lo.z, core.hi.z, layer);
   for (double k : s.rev_diameters_dmax)
     out.rev.push_back(measure(positions, radii, cn, {s.sphere_centre, 0.5 * k * dm}));
   std::vector<std::size_t> inside;

@@ -1,11 +1,14 @@
 #pragma once
 // Everything drpack reports about one packing, computed from positions and radii alone, so it
 // works on a specimen read from a file as well as on a running system.
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "drpack/analysis/coordination.hpp"
+#include "drpack/analysis/core_porosity.hpp"
 #include "drpack/analysis/measurement_sphere.hpp"
+#include "drpack/analysis/porosity_profile.hpp"
 
 namespace drpack {
 
@@ -14,18 +17,39 @@ struct AnalysisSettings {
   double sphere_diameter_dmax = 4.5;           // the stated measurement sphere, x d_max
   std::vector<double> rev_diameters_dmax;      // the REV study, x d_max
   double cn_tolerance_dmin = 0.02;             // contact gap tolerance, x d_min
+  double core_margin_dmax = 1.0;               // core inset from walls, floor and top, x d_max
+  double block_dmax = 2.0;                     // smallest side of the core's sub-blocks, x d_max
+  double profile_layer_dmax = 0.25;            // profile layer thickness, x d_max
+  int sphere_positions = 256;                  // positions of the sphere for its reading's spread
+};
+
+// Where a specimen lies: its box, and the platen's height when one holds it (else the bed has a
+// free surface, whose level is taken from the spheres).
+struct SpecimenBounds {
+  Container box;
+  std::optional<double> platen;
 };
 
 struct PackingAnalysis {
   SphereMeasurement primary;                   // the stated measurement sphere
+  double primary_spread = 0.0;                 // its reading's spread over positions 1 d_max inside
+  CoreMeasurement core;
+  std::vector<ProfileLayer> height_profile, wall_profile;
   std::vector<SphereMeasurement> rev;          // one per REV diameter
   CoordinationStats coordination;              // centres inside the stated sphere
   CoordinationStats coordination_all;          // every particle
   CnSizeRelation cn_size;                      // centres inside the stated sphere
 };
 
+// `layout`: the core's sub-blocks; empty chooses them from this specimen (block_dmax). States of
+// one loose bed pass the loose state's layout, so that their blocks can be paired.
 PackingAnalysis analyze_packing(std::span<const Vec3> positions, std::span<const double> radii,
-                                const AnalysisSettings& settings);
+                                const AnalysisSettings& settings, const SpecimenBounds& bounds,
+                                std::optional<BlockLayout> layout = std::nullopt);
+
+// The core region of a specimen under these settings.
+Box3 core_of(std::span<const Vec3> positions, std::span<const double> radii, const AnalysisSettings& settings,
+             const SpecimenBounds& bounds);
 
 // Porosity and mean CN in the stated sphere only: the cheap measurement used in time series.
 SphereMeasurement measure_primary(std::span<const Vec3> positions, std::span<const double> radii,

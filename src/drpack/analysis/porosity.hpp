@@ -1,11 +1,18 @@
 #pragma once
 // Bulk porosity of a whole specimen: the container volume below a height (the platen, or a
 // stated level of a free-surface bed) against the solid volume below it (caps for cut spheres).
+#include <limits>
 #include <span>
 
 #include "drpack/core/vec3.hpp"
 
 namespace drpack {
+
+// A measured porosity with its standard error (NaN where nothing measures it).
+struct PorosityEstimate {
+  double value = std::numeric_limits<double>::quiet_NaN();
+  double standard_error = std::numeric_limits<double>::quiet_NaN();
+};
 
 struct Container {
   double lx = 0.1, ly = 0.1, lz = 0.3;  // m, walls at 0 and l on each axis

@@ -363,9 +363,17 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
   a.sphere_diameter_dmax = r.number("measurement.diameter_dmax", 4.5, positive(), none, "the stated measurement sphere's diameter, x d_max (the paper's REV)");
   a.rev_diameters_dmax = r.numbers("measurement.rev_dmax", {1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0, 6.5, 7.0, 7.5}, positive(), none, "REV study diameters, x d_max");
   a.cn_tolerance_dmin = r.number("measurement.cn_tolerance_dmin", 0.02, non_negative(), none, "contact gap tolerance, x d_min (paper: 0.02)");
-  c.porosity_measure = r.text("measurement.porosity", "sphere", {"sphere", "bulk"},
-                              "porosity used for Dr: the stated measurement sphere (the paper) or the bulk below the platen") == "sphere"
-                           ? PorosityMeasure::sphere : PorosityMeasure::bulk;
+  a.core_margin_dmax = r.number("measurement.core_margin_dmax", 1.0, positive(), none,
+                                "core inset from the side walls, the floor and the top, x d_max (docs/RESULTS.md: the wall layer)");
+  a.block_dmax = r.number("measurement.block_dmax", 2.0, positive(), none,
+                          "smallest side of the core's sub-blocks whose spread gives the core porosity's error, x d_max");
+  a.profile_layer_dmax = r.number("measurement.profile_layer_dmax", 0.25, positive(), none,
+                                  "layer thickness of the porosity profiles, x d_max");
+  a.sphere_positions = static_cast<int>(r.integer("measurement.sphere_positions", 256, {2, 100000},
+                                                  "positions of the measurement sphere for its reading's spread"));
+  const std::string dr_from = r.text("measurement.dr_from", "core", {"core", "sphere", "bulk"},
+                                     "porosity Dr is taken from: the core (default), the stated measurement sphere (the paper's) or the bulk below the platen");
+  c.porosity_measure = dr_from == "core" ? PorosityMeasure::core : dr_from == "sphere" ? PorosityMeasure::sphere : PorosityMeasure::bulk;
 
   c.output.formats = r.texts("output.formats", c.output.formats, {"csv", "vtp", "lammps", "yade"}, "specimen exports");
   c.output.figures = r.boolean("output.figures", true, "gnuplot figures (skipped with a note when gnuplot is missing)");

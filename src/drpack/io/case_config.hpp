@@ -18,7 +18,8 @@
 
 namespace drpack {
 
-enum class PorosityMeasure { sphere, bulk };
+// Where the porosity that Dr is computed from is measured.
+enum class PorosityMeasure { core, sphere, bulk };
 
 struct CalibrationSettings {
   std::vector<double> frictions{0.0, 0.02, 0.05, 0.1, 0.2, 0.4, 0.8};
@@ -56,7 +57,7 @@ struct CaseConfig {
   bool vibration_enabled = false;
   VibrationSettings vibration;
   AnalysisSettings analysis;
-  PorosityMeasure porosity_measure = PorosityMeasure::sphere;
+  PorosityMeasure porosity_measure = PorosityMeasure::core;
   OutputSettings output;
 
   nlohmann::json resolved;  // every option with the value used, SI, for the outputs and hashes

@@ -39,7 +39,7 @@ std::string hash_text(const std::string& text) {
 namespace {
 
 std::string hash_of(std::initializer_list<json> parts) {
-  json all = json::array();
+  json all = json::array({physics_version});
   for (const auto& p : parts) all.push_back(p);
   return hash_text(all.dump());
 }
@@ -59,6 +59,20 @@ std::optional<Checkpoint> try_read(const std::string& path) {
   }
 }
 
+// A result.json is only believed when it parses and names the inputs of the state beside it.
+std::optional<json> try_read_result(const std::string& path, const std::string& hash) {
+  if (!readable(path)) return std::nullopt;
+  try {
+    std::ifstream in(path);
+    json j = json::parse(in);
+    if (j.value("inputs_hash", std::string()) == hash) return j;
+    spdlog::warn("not reusing {}: it belongs to other inputs than the state beside it", path);
+  } catch (const json::exception& e) {
+    spdlog::warn("not reusing {}: {}", path, e.what());
+  }
+  return std::nullopt;
+}
+
 json read_json(const std::string& path) {
   std::ifstream in(path);
   return json::parse(in);
@@ -66,6 +80,45 @@ json read_json(const std::string& path) {
 
 void write_json(const std::string& path, const json& j) {
   write_atomically(path, [&](std::ostream& out) { out << j.dump(2) << "\n"; });
+}
+
+void write_profile(const std::string& path, const char* column, const std::vector<ProfileLayer>& layers) {
+  write_atomically(path, [&](std::ostream& out) {
+    out << column << "_from_mm," << column << "_to_mm,porosity\n";
+    for (const auto& l : layers) out << fmt::format("{:.4f},{:.4f},{:.6f}\n", l.from / units::mm, l.to / units::mm, l.porosity);
+  });
+}
+
+json vec_json(const Vec3& v) { return {v.x, v.y, v.z}; }
+Vec3 vec_of(const json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
+
+json core_json(const CoreMeasurement& m, double margin_dmax) {
+  return {{"porosity", m.porosity.value},
+          {"standard_error", m.porosity.standard_error},
+          {"cn", m.coordination_number},
+          {"particles", m.particles},
+          {"margin_dmax", margin_dmax},
+          {"region_m", {{"lo", vec_json(m.region.lo)}, {"hi", vec_json(m.region.hi)}}},
+          {"blocks", {m.layout.nx, m.layout.ny, m.layout.nz}},
+          {"block_porosity", m.block_porosity}};
+}
+
+CoreMeasurement core_of_json(const json& j) {
+  CoreMeasurement m;
+  m.porosity = {j["porosity"].get<double>(), j["standard_error"].is_number() ? j["standard_error"].get<double>() : NAN};
+  m.coordination_number = j["cn"].get<double>();
+  m.particles = j["particles"].get<std::size_t>();
+  m.region = {vec_of(j["region_m"]["lo"]), vec_of(j["region_m"]["hi"])};
+  m.layout = {j["blocks"][0].get<int>(), j["blocks"][1].get<int>(), j["blocks"][2].get<int>()};
+  m.block_porosity = j["block_porosity"].get<std::vector<double>>();
+  return m;
+}
+
+SpecimenBounds bounds_of(const System& s, const Container& box) {
+  SpecimenBounds b{box, std::nullopt};
+  for (const Wall& w : s.walls)
+    if (w.name == platen_wall) b.platen = -w.offset;
+  return b;
 }
 
 }  // namespace
@@ -77,10 +130,13 @@ Pipeline::Pipeline(CaseConfig config, std::string case_text, std::string out_dir
   write_json(out_ + "/resolved_config.json", config_.resolved);
 }
 
-json Pipeline::analysis_json(const System& s) const {
+json Pipeline::analyse(const System& s, std::optional<BlockLayout> layout, const std::string& dir) const {
   const auto& pos = s.particles.position;
   const auto& rad = s.particles.radius;
-  const PackingAnalysis a = analyze_packing(pos, rad, config_.analysis);
+  const SpecimenBounds bounds = bounds_of(s, config_.box);
+  const PackingAnalysis a = analyze_packing(pos, rad, config_.analysis, bounds, layout);
+  write_profile(dir + "/profile_height.csv", "height", a.height_profile);
+  write_profile(dir + "/profile_wall.csv", "wall_distance", a.wall_profile);
   const auto sphere = [](const SphereMeasurement& m) {
     return json{{"diameter_m", m.diameter}, {"porosity", m.porosity}, {"cn", m.coordination_number},
                 {"particles", m.particles}};
@@ -95,18 +151,20 @@ json Pipeline::analysis_json(const System& s) const {
   for (const auto& b : a.cn_size.bins)
     bins.push_back({{"d_ratio_mid", b.d_ratio_mid}, {"particles", b.particles}, {"mean_cn", b.mean_cn},
                     {"used_in_fit", b.used_in_fit}});
-  double top = bed_height(pos, rad);
-  for (const Wall& w : s.walls)
-    if (w.name == platen_wall) top = -w.offset;
+  const double top = bounds.platen ? *bounds.platen : bed_height(pos, rad);
   const double bulk = bulk_porosity(pos, rad, config_.box, top);
   json primary = sphere(a.primary);
+  primary["spread"] = std::isfinite(a.primary_spread) ? json(a.primary_spread) : json(nullptr);
   primary["diameter_dmax"] = config_.analysis.sphere_diameter_dmax;
-  primary["centre_m"] = {config_.analysis.sphere_centre.x, config_.analysis.sphere_centre.y,
-                         config_.analysis.sphere_centre.z};
+  primary["centre_m"] = vec_json(config_.analysis.sphere_centre);
   primary["mechanical_cn"] = a.coordination.mechanical;
   primary["cn_histogram"] = a.coordination.histogram;
   primary["dry_density_g_cm3"] = dry_density(a.primary.porosity, config_.material.density) / units::g_per_cm3;
-  return {{"measurement_sphere", primary},
+  json core = core_json(a.core, config_.analysis.core_margin_dmax);
+  core["dry_density_g_cm3"] = dry_density(a.core.porosity.value, config_.material.density) / units::g_per_cm3;
+  return {{"analysis_version", analysis_version},
+          {"core", core},
+          {"measurement_sphere", primary},
           {"rev", rev},
           {"bulk", {{"porosity", bulk}, {"height_m", top},
                     {"dry_density_g_cm3", dry_density(bulk, config_.material.density) / units::g_per_cm3}}},
@@ -116,30 +174,65 @@ json Pipeline::analysis_json(const System& s) const {
           {"particles", s.particles.size()}};
 }
 
-double Pipeline::dr_porosity(const System&, const json& analysis) const {
-  return config_.porosity_measure == PorosityMeasure::sphere
-             ? analysis["measurement_sphere"]["porosity"].get<double>()
-             : analysis["bulk"]["porosity"].get<double>();
+void Pipeline::read_measures(StageResult& r) const {
+  const json& a = r.result["analysis"];
+  r.core = core_of_json(a["core"]);
+  const json& ms = a["measurement_sphere"];
+  switch (config_.porosity_measure) {
+    case PorosityMeasure::core:
+      r.porosity = r.core.porosity;
+      r.cn = r.core.coordination_number;
+      break;
+    case PorosityMeasure::sphere:
+      r.porosity = {ms["porosity"].get<double>(), ms["spread"].is_number() ? ms["spread"].get<double>() : NAN};
+      r.cn = ms["cn"].get<double>();
+      break;
+    case PorosityMeasure::bulk:
+      r.porosity = {a["bulk"]["porosity"].get<double>(), NAN};  // no error estimate for the bulk
+      r.cn = ms["cn"].get<double>();
+      break;
+  }
+}
+
+double Pipeline::covariance(const StageResult& a, const StageResult& b) const {
+  return config_.porosity_measure == PorosityMeasure::core ? porosity_covariance(a.core, b.core) : 0.0;
+}
+
+MeasuredCompaction Pipeline::measured(const StageResult& lo, const StageResult& dense, const StageResult& r,
+                                      double friction) const {
+  const PorosityCovariances cov{covariance(lo, dense), covariance(lo, r), covariance(dense, r)};
+  return {friction, r.porosity, r.cn, relative_density(lo.porosity, dense.porosity, r.porosity, cov)};
+}
+
+std::optional<StageResult> Pipeline::reuse(const std::string& name, const std::string& dir_rel,
+                                           const std::string& hash, std::optional<BlockLayout> layout) const {
+  const std::string dir = out_ + "/" + dir_rel;
+  std::optional<Checkpoint> done = try_read(dir + "/state.drpk");
+  if (!done || !done->finished || done->inputs_hash != hash) return std::nullopt;
+  std::optional<json> result = try_read_result(dir + "/result.json", hash);
+  if (!result) return std::nullopt;
+  StageResult r{dir, hash, std::move(*done), std::move(*result), {}, 0.0, {}};
+  if (r.result["analysis"].value("analysis_version", 0) != analysis_version) {
+    spdlog::info("{}: analysing {} again (its analysis is from an older drpack)", name, dir_rel);
+    r.result["analysis"] = analyse(r.state.system, layout, dir);
+    write_json(dir + "/result.json", r.result);
+  } else {
+    spdlog::info("{}: reusing {} (inputs unchanged)", name, dir_rel);
+  }
+  if (!readable(dir + "/series.csv")) write_series_csv(dir + "/series.csv", r.state.stage_state.series);
+  read_measures(r);
+  return r;
 }
 
 StageResult Pipeline::run_stage_cached(
     const std::string& name, const std::string& dir_rel, const std::string& hash,
     const std::function<System()>& prepare,
-    const std::function<StageOutcome(System&, const StageHooks&, StageState&)>& run, int threads) {
+    const std::function<StageOutcome(System&, const StageHooks&, StageState&)>& run, int threads,
+    std::optional<BlockLayout> layout) {
+  if (std::optional<StageResult> kept = reuse(name, dir_rel, hash, layout)) return std::move(*kept);
   const std::string dir = out_ + "/" + dir_rel;
   const std::string state_path = dir + "/state.drpk", ckpt_path = dir + "/checkpoint.drpk";
-  StageResult r{dir, hash, {}, {}};
-  std::optional<Checkpoint> done = readable(dir + "/result.json") ? try_read(state_path) : std::nullopt;
-  if (done) {
-    if (done->finished && done->inputs_hash == hash) {
-      spdlog::info("{}: reusing {} (inputs unchanged)", name, dir_rel);
-      r.state = std::move(*done);
-      r.result = read_json(dir + "/result.json");
-      r.porosity = r.result["porosity_for_dr"];
-      r.cn = r.result["analysis"]["measurement_sphere"]["cn"];
-      return r;
-    }
-  }
+  StageResult r{dir, hash, {}, {}, {}, 0.0, {}};
   System system;
   StageState state;
   double prior_wall = 0.0;
@@ -171,24 +264,27 @@ StageResult Pipeline::run_stage_cached(
     omp_set_num_threads(saved);
   }
   if (::isatty(2)) std::fprintf(stderr, "\n");
+  fs::create_directories(dir);
   r.result = {{"stage", name},
+              {"inputs_hash", hash},
               {"converged", outcome.converged},
               {"simulated_time_s", outcome.time},
               {"steps", system.steps()},
               {"time_step_s", system.time_step()},
               {"wall_seconds", elapsed()},
               {"threads", threads},
-              {"analysis", analysis_json(system)}};
-  r.porosity = dr_porosity(system, r.result["analysis"]);
-  r.cn = r.result["analysis"]["measurement_sphere"]["cn"];
-  r.result["porosity_for_dr"] = r.porosity;
-  spdlog::info("{}: {} after {:.3f} s simulated ({:.0f} s wall): n = {:.4f}, CN = {:.3f}", name,
+              {"analysis", analyse(system, layout, dir)}};
+  read_measures(r);
+  r.result["porosity_for_dr"] = r.porosity.value;
+  r.result["porosity_for_dr_standard_error"] = std::isfinite(r.porosity.standard_error) ? json(r.porosity.standard_error) : json(nullptr);
+  spdlog::info("{}: {} after {:.3f} s simulated ({:.0f} s wall): n = {:.4f} +- {:.4f}, CN = {:.3f}", name,
                outcome.converged ? "converged" : "stopped at max_time", outcome.time, elapsed(),
-               r.porosity, r.cn);
+               r.porosity.value, r.porosity.standard_error, r.cn);
   write_series_csv(dir + "/series.csv", state.series);
-  write_json(dir + "/result.json", r.result);
   r.state = {name, hash, true, elapsed(), std::move(system), std::move(state)};
+  // The state first: a result.json is only ever beside the state it describes.
   write_checkpoint(state_path, r.state);
+  write_json(dir + "/result.json", r.result);
   fs::remove(ckpt_path);
   return r;
 }
@@ -216,7 +312,8 @@ StageResult Pipeline::loose(std::uint64_t seed) {
   const auto run = [&](System& s, const StageHooks& h, StageState& st) {
     return run_deposition(s, c.deposition, c.analysis, h, st);
   };
-  StageResult r = run_stage_cached(fmt::format("deposit seed {}", seed), dir, hash, prepare, run, omp_get_max_threads());
+  StageResult r = run_stage_cached(fmt::format("deposit seed {}", seed), dir, hash, prepare, run,
+                                   omp_get_max_threads(), std::nullopt);
   if (!omp_in_parallel()) loose_cache_[seed] = r;
   return r;
 }
@@ -224,6 +321,13 @@ StageResult Pipeline::loose(std::uint64_t seed) {
 namespace {
 std::string compact_hash(const std::string& loose_hash, const json& cfg, double mu) {
   return hash_of({loose_hash, cfg["compaction"], cfg["measurement"], mu});
+}
+
+std::vector<CompactionPoint> points_of(const std::vector<double>& frictions, const std::vector<StageResult>& runs) {
+  std::vector<CompactionPoint> points;
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    points.push_back({frictions[k], runs[k].porosity.value, runs[k].cn, runs[k].porosity.standard_error});
+  return points;
 }
 }  // namespace
 
@@ -242,7 +346,7 @@ StageResult Pipeline::compact(double mu) {
     return run_compaction(s, config_.box, cs, config_.analysis, h, st);
   };
   return run_stage_cached(fmt::format("compact mu={:.4f}", mu), friction_dir(mu),
-                          compact_hash(base.hash, config_.resolved, mu), prepare, run, threads);
+                          compact_hash(base.hash, config_.resolved, mu), prepare, run, threads, base.core.layout);
 }
 
 std::vector<StageResult> Pipeline::sweep() {
@@ -265,46 +369,36 @@ std::vector<StageResult> Pipeline::sweep() {
 }
 
 CalibrationFits Pipeline::calibrate(const std::vector<StageResult>& sweep) {
-  std::vector<CompactionPoint> points;
-  for (std::size_t k = 0; k < sweep.size(); ++k)
-    points.push_back({config_.calibration.frictions[k], sweep[k].porosity, sweep[k].cn});
-  if (points.size() < 3)
+  if (sweep.size() < 3)
     throw InputError("calibration.frictions", "needs at least 3 values to fit n = a - b exp(-c mu)");
-  return fit_sweep(points);
+  return fit_sweep(points_of(config_.calibration.frictions, sweep));
 }
 
 StageResult Pipeline::target(double dr) {
   const StageResult base = loose();
   const auto sweep_results = sweep();
   const CalibrationFits fits = calibrate(sweep_results);
-  std::vector<CompactionPoint> points;
-  for (std::size_t k = 0; k < sweep_results.size(); ++k)
-    points.push_back({config_.calibration.frictions[k], sweep_results[k].porosity, sweep_results[k].cn});
-  const PorosityLimits limits{base.porosity, sweep_results.front().porosity};
-  const double n_target = porosity_for_relative_density(limits, dr);
-  double mu = friction_from_fit(fits, points, n_target);
-  iterations_.clear();
-  std::optional<StageResult> best;
-  for (int k = 1; k <= config_.target.max_iterations; ++k) {
+  const StageResult& dense = sweep_results.front();
+  std::vector<MeasuredCompaction> swept;
+  for (std::size_t k = 1; k < sweep_results.size(); ++k)  // the densest is Dr = 1 by definition
+    swept.push_back(measured(base, dense, sweep_results[k], config_.calibration.frictions[k]));
+  const double resolution = target_resolution_ = dr_resolution(swept);
+  if (config_.target.tolerance < resolution)
+    spdlog::warn("target.tolerance {:g} is finer than this case resolves: one compaction's Dr has a standard error "
+                 "of {:.3f} (n_max, n_min and n each measured on the core). The loop may stop on noise; a larger "
+                 "box (the error falls as one over the square root of the core's volume) resolves more.",
+                 config_.target.tolerance, resolution);
+  std::map<double, StageResult> runs;
+  const auto compact_at = [&](double mu) {
     StageResult r = compact(mu);
-    const double achieved = relative_density(limits, r.porosity);
-    iterations_.push_back({k, mu, r.porosity, achieved, r.cn});
-    spdlog::info("target Dr {:.3f}: iteration {} mu_c = {:.5f} gives n = {:.4f}, Dr = {:.3f}", dr, k, mu,
-                 r.porosity, achieved);
-    if (!best || std::fabs(achieved - dr) < std::fabs(relative_density(limits, best->porosity) - dr))
-      best = std::move(r);
-    if (std::fabs(achieved - dr) <= config_.target.tolerance) break;
-    points.push_back({mu, iterations_.back().porosity, iterations_.back().cn});
-    const double next = next_friction(fits, points, n_target);
-    const bool repeat = std::any_of(points.begin(), points.end(),
-                                    [&](const CompactionPoint& p) { return std::fabs(p.friction - next) < 1e-6; });
-    if (repeat) {
-      spdlog::warn("target: the closed loop proposes an already measured mu_c = {:.5f}; stopping", next);
-      break;
-    }
-    mu = next;
-  }
-  return *best;
+    const MeasuredCompaction m = measured(base, dense, r, mu);
+    runs.insert_or_assign(mu, std::move(r));
+    return m;
+  };
+  const TargetRequest request{dr, config_.target.tolerance, config_.target.max_iterations};
+  target_outcome_ = find_friction_for_dr(request, {base.porosity.value, dense.porosity.value}, fits,
+                                         points_of(config_.calibration.frictions, sweep_results), compact_at);
+  return runs.at(target_outcome_.iterations[target_outcome_.best].friction);
 }
 
 StageResult Pipeline::reequilibrate(const StageResult& tgt) {
@@ -320,7 +414,7 @@ StageResult Pipeline::reequilibrate(const StageResult& tgt) {
     return run_compaction(s, config_.box, cs, config_.analysis, h, st);
   };
   return run_stage_cached("re-equilibrate", "target/reequilibrated", hash_of({tgt.hash, "reequilibrate"}),
-                          prepare, run, omp_get_max_threads());
+                          prepare, run, omp_get_max_threads(), tgt.core.layout);
 }
 
 StageResult Pipeline::vibrate() {
@@ -334,7 +428,7 @@ StageResult Pipeline::vibrate() {
     return run_vibration(s, config_.box, config_.vibration, config_.analysis, h, st);
   };
   return run_stage_cached("vibrate", "vibration", hash_of({base.hash, config_.resolved["vibration"], config_.resolved["compaction"]}),
-                          prepare, run, omp_get_max_threads());
+                          prepare, run, omp_get_max_threads(), base.core.layout);
 }
 
 void Pipeline::export_specimen(const StageResult& s, const std::string& basename) const {
@@ -355,33 +449,55 @@ void Pipeline::write_summary(const json& summary) const { write_json(out_ + "/su
 
 namespace {
 
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
 json state_json(const StageResult& r) {
   const auto& a = r.result["analysis"];
-  return json{{"porosity", r.porosity}, {"cn", r.cn},
-              {"sphere_porosity", a["measurement_sphere"]["porosity"]},
+  const auto& ms = a["measurement_sphere"];
+  return json{{"porosity", r.porosity.value},
+              {"porosity_standard_error", number_or_null(r.porosity.standard_error)},
+              {"cn", r.cn},
+              {"core_porosity", r.core.porosity.value},
+              {"core_porosity_standard_error", number_or_null(r.core.porosity.standard_error)},
+              {"core_cn", r.core.coordination_number},
+              {"core_particles", r.core.particles},
+              {"sphere_porosity", ms["porosity"]},
+              {"sphere_porosity_spread", ms["spread"]},
+              {"sphere_cn", ms["cn"]},
               {"bulk_porosity", a["bulk"]["porosity"]},
-              {"mechanical_cn", a["measurement_sphere"]["mechanical_cn"]},
-              {"dry_density_g_cm3", a["measurement_sphere"]["dry_density_g_cm3"]},
+              {"mechanical_cn", ms["mechanical_cn"]},
+              {"dry_density_g_cm3", a["core"]["dry_density_g_cm3"]},
+              {"sphere_dry_density_g_cm3", ms["dry_density_g_cm3"]},
               {"converged", r.result["converged"]},
               {"simulated_time_s", r.result["simulated_time_s"]}};
 }
 
-json fit_json(const char* form, const PaperFit& f) {
-  return {{"form", form}, {"a", f.a}, {"b", f.b}, {"c", f.c}, {"r2", f.r2}};
+json fit_json(const char* form, const PaperFit& f, const ExponentialFit& raw) {
+  return {{"form", form}, {"a", f.a}, {"b", f.b}, {"c", f.c}, {"r2", f.r2},
+          {"a_standard_error", number_or_null(raw.sa)}, {"b_standard_error", number_or_null(raw.sb)},
+          {"c_standard_error", number_or_null(raw.sc)}, {"chi2", raw.chi2}, {"dof", raw.dof}};
 }
+
+json dr_json(const DrEstimate& d) { return {{"dr", d.value}, {"dr_standard_error", number_or_null(d.standard_error)}}; }
 
 }  // namespace
 
 json Pipeline::summary_header() const {
   const Vec3& c = config_.analysis.sphere_centre;
+  const auto sphere = fmt::format("measurement sphere of {} x d_max centred at ({:.2f}, {:.2f}, {:.2f}) mm",
+                                  config_.analysis.sphere_diameter_dmax, c.x / units::mm, c.y / units::mm, c.z / units::mm);
+  const auto core = fmt::format("core: the box inset by {} x d_max from the side walls, the floor and the top "
+                                "(platen, or free surface less one d_max), errors from its sub-blocks",
+                                config_.analysis.core_margin_dmax);
+  const auto measure = config_.porosity_measure == PorosityMeasure::core     ? core
+                       : config_.porosity_measure == PorosityMeasure::sphere ? sphere
+                       : std::string("bulk: container volume below the platen (loose: below the highest sphere)");
   return {{"drpack_version", DRPACK_VERSION},
+          {"physics_version", physics_version},
           {"case", config_.name},
           {"case_file_hash", case_hash_},
-          {"porosity_measure",
-           config_.porosity_measure == PorosityMeasure::sphere
-               ? fmt::format("measurement sphere of {} x d_max centred at ({:.2f}, {:.2f}, {:.2f}) mm",
-                             config_.analysis.sphere_diameter_dmax, c.x / units::mm, c.y / units::mm, c.z / units::mm)
-               : std::string("bulk: container volume below the platen (loose: below the highest sphere)")},
+          {"threads", omp_get_max_threads()},
+          {"porosity_measure", measure},
           {"wall_seconds", json::object()}};
 }
 
@@ -389,44 +505,63 @@ CalibrationFits Pipeline::summarize_sweep(json& summary, const std::vector<Stage
   const CalibrationFits fits = calibrate(results);
   summary["dense"] = state_json(results.front());
   export_specimen(results.front(), "dense");
+  const StageResult lo = loose();
   json rows = json::array();
   double wall = 0.0;
   for (std::size_t k = 0; k < results.size(); ++k) {
     const json& r = results[k].result;
-    rows.push_back({{"mu_c", config_.calibration.frictions[k]}, {"porosity", results[k].porosity},
-                    {"cn", results[k].cn}, {"converged", r["converged"]},
-                    {"simulated_time_s", r["simulated_time_s"]}, {"wall_seconds", r["wall_seconds"]}});
+    json row = {{"mu_c", config_.calibration.frictions[k]}, {"porosity", results[k].porosity.value},
+                {"porosity_standard_error", number_or_null(results[k].porosity.standard_error)},
+                {"cn", results[k].cn}, {"sphere_porosity", r["analysis"]["measurement_sphere"]["porosity"]},
+                {"converged", r["converged"]}, {"simulated_time_s", r["simulated_time_s"]},
+                {"wall_seconds", r["wall_seconds"]}};
+    row.update(dr_json(measured(lo, results.front(), results[k], config_.calibration.frictions[k]).dr));
+    rows.push_back(row);
     wall += r["wall_seconds"].get<double>();
   }
   summary["sweep"] = rows;
   summary["wall_seconds"]["sweep_cpu_wall_sum"] = wall;
-  summary["fit"] = fit_json("n = a - b exp(-c mu_c)", porosity_fit_in_paper_form(fits.porosity));
-  summary["cn_fit"] = fit_json("CN = a + b exp(-c mu_c)", cn_fit_in_paper_form(fits.cn));
+  summary["fit"] = fit_json("n = a - b exp(-c mu_c)", porosity_fit_in_paper_form(fits.porosity), fits.porosity);
+  summary["cn_fit"] = fit_json("CN = a + b exp(-c mu_c)", cn_fit_in_paper_form(fits.cn), fits.cn);
+  summary["loose_dense_correlation"] = number_or_null(
+      covariance(lo, results.front()) / (lo.porosity.standard_error * results.front().porosity.standard_error));
   return fits;
 }
 
-void Pipeline::summarize_target(json& summary, const PorosityLimits& limits, const CalibrationFits& fits) {
+void Pipeline::summarize_target(json& summary, const StageResult& lo, const StageResult& dense,
+                                const CalibrationFits& fits) {
   const double dr = *config_.target.dr;
   const StageResult t = target(dr);
+  const TargetOutcome& outcome = target_outcome_;
   json its = json::array();
-  double wall = 0.0, mu_best = iterations_.front().friction;
-  for (const auto& it : iterations_) {
-    its.push_back({{"iteration", it.iteration}, {"mu_c", it.friction}, {"porosity", it.porosity},
-                   {"dr", it.dr}, {"cn", it.cn}});
+  double wall = 0.0;
+  for (std::size_t k = 0; k < outcome.iterations.size(); ++k) {
+    const MeasuredCompaction& it = outcome.iterations[k];
+    json row = {{"iteration", k + 1}, {"mu_c", it.friction}, {"porosity", it.porosity.value},
+                {"porosity_standard_error", number_or_null(it.porosity.standard_error)}, {"cn", it.cn}};
+    row.update(dr_json(it.dr));
+    its.push_back(row);
     wall += read_json(out_ + "/" + friction_dir(it.friction) + "/result.json")["wall_seconds"].get<double>();
-    if (it.porosity == t.porosity) mu_best = it.friction;
   }
-  const double achieved = relative_density(limits, t.porosity);
+  const MeasuredCompaction& best = outcome.iterations[outcome.best];
+  const PorosityLimits limits{lo.porosity.value, dense.porosity.value};
+  const double resolution = target_resolution_;
   summary["target"] = {{"dr_requested", dr},
                        {"porosity_requested", porosity_for_relative_density(limits, dr)},
-                       {"dr_achieved", achieved},
-                       {"porosity", t.porosity},
-                       {"cn", t.cn},
-                       {"cn_predicted_by_fit", fits.cn(mu_best)},
-                       {"mu_c", mu_best},
-                       {"mu_c_from_fit", iterations_.front().friction},
-                       {"within_tolerance", std::fabs(achieved - dr) <= config_.target.tolerance},
+                       {"dr_achieved", best.dr.value},
+                       {"dr_standard_error", number_or_null(best.dr.standard_error)},
+                       {"porosity", best.porosity.value},
+                       {"porosity_standard_error", number_or_null(best.porosity.standard_error)},
+                       {"cn", best.cn},
+                       {"cn_predicted_by_fit", fits.cn(best.friction)},
+                       {"mu_c", best.friction},
+                       {"mu_c_from_fit", outcome.iterations.front().friction},
+                       {"within_tolerance", outcome.reached},
                        {"tolerance", config_.target.tolerance},
+                       {"dr_resolution", number_or_null(resolution)},
+                       {"tolerance_resolvable", !(config_.target.tolerance < resolution)},
+                       {"stop_reason", outcome.stop_reason},
+                       {"compactions_after_sweep", outcome.iterations.size()},
                        {"iterations", its}};
   summary["wall_seconds"]["target_iterations"] = wall;
   export_specimen(t, "target");
@@ -434,7 +569,7 @@ void Pipeline::summarize_target(json& summary, const PorosityLimits& limits, con
   if (!config_.reequilibrate) return;
   const StageResult re = reequilibrate(t);
   summary["target"]["reequilibrated"] = state_json(re);
-  summary["target"]["reequilibrated"]["dr"] = relative_density(limits, re.porosity);
+  summary["target"]["reequilibrated"].update(dr_json(measured(lo, dense, re, best.friction).dr));
   summary["wall_seconds"]["reequilibrate"] = re.result["wall_seconds"];
   export_specimen(re, "target_reequilibrated");
 }
@@ -447,11 +582,13 @@ void Pipeline::summarize_repeatability(json& summary) {
   double lo = INFINITY, hi = -INFINITY;
   for (std::uint64_t seed : seeds) {
     const StageResult r = loose(seed);
-    const double rho = r.result["analysis"]["measurement_sphere"]["dry_density_g_cm3"];
+    const double rho = r.result["analysis"]["core"]["dry_density_g_cm3"];
     lo = std::min(lo, rho);
     hi = std::max(hi, rho);
-    runs.push_back({{"seed", seed}, {"porosity", r.porosity}, {"cn", r.cn}, {"dry_density_g_cm3", rho},
-                    {"particles", r.state.system.particles.size()}, {"wall_seconds", r.result["wall_seconds"]}});
+    runs.push_back({{"seed", seed}, {"porosity", r.porosity.value},
+                    {"porosity_standard_error", number_or_null(r.porosity.standard_error)}, {"cn", r.cn},
+                    {"dry_density_g_cm3", rho}, {"particles", r.state.system.particles.size()},
+                    {"wall_seconds", r.result["wall_seconds"]}});
   }
   // GB/T 50123 asks two parallel determinations to differ by at most 0.03 g/cm3.
   summary["repeatability"] = {{"runs", runs}, {"max_dry_density_difference_g_cm3", hi - lo},
@@ -463,12 +600,13 @@ void Pipeline::run_all() {
   const StageResult lo = loose();
   summary["particles"] = lo.state.system.particles.size();
   summary["loose"] = state_json(lo);
+  summary["core_margin_mm"] = lo.core.region.lo.x / units::mm;
   summary["wall_seconds"]["deposit"] = lo.result["wall_seconds"];
   export_specimen(lo, "loose");
 
   const auto sweep_results = sweep();
   const CalibrationFits fits = summarize_sweep(summary, sweep_results);
-  if (config_.target.dr) summarize_target(summary, {lo.porosity, sweep_results.front().porosity}, fits);
+  if (config_.target.dr) summarize_target(summary, lo, sweep_results.front(), fits);
   write_summary(summary);  // partial summary and report while the longer stages run
   write_report(out_, config_, summary);
 
@@ -477,6 +615,7 @@ void Pipeline::run_all() {
   if (config_.vibration_enabled) {
     const StageResult v = vibrate();
     summary["vibration"] = state_json(v);
+    summary["vibration"].update(dr_json(measured(lo, sweep_results.front(), v, 0.0).dr));
     summary["wall_seconds"]["vibration"] = v.result["wall_seconds"];
   }
   write_summary(summary);

@@ -2,6 +2,7 @@
 // The whole method for one case file, stage by stage, under an output directory. Every stage
 // writes its results into its own folder; a rerun reuses a stage whose inputs (hashed) have not
 // changed and resumes an interrupted one from its last checkpoint.
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -12,6 +13,7 @@
 #include "drpack/io/case_config.hpp"
 #include "drpack/io/checkpoint.hpp"
 #include "drpack/protocol/calibrate.hpp"
+#include "drpack/protocol/target.hpp"
 
 namespace drpack {
 
@@ -20,13 +22,17 @@ struct StageResult {
   std::string hash;              // of its inputs
   Checkpoint state;              // the finished state
   nlohmann::json result;         // analysis + outcome, as in result.json
-  double porosity = 0, cn = 0;   // the Dr porosity (sphere or bulk, per config) and sphere CN
+  PorosityEstimate porosity;     // on the measure Dr is taken from (measurement.dr_from)
+  double cn = 0;                 // on the same measure
+  CoreMeasurement core;          // its blocks pair the states of one loose bed
 };
 
-struct TargetIteration {
-  int iteration = 0;
-  double friction = 0, porosity = 0, dr = 0, cn = 0;
-};
+// Bumped whenever a change of the engine or a protocol changes any stage's state: part of every
+// stage's input hash, so a rerun after such a change recomputes instead of reusing.
+inline constexpr int physics_version = 2;
+// Bumped whenever result.json's analysis changes: a stage whose state is current but whose
+// analysis is older is analysed again from its state, without rerunning it.
+inline constexpr int analysis_version = 2;
 
 class Pipeline {
  public:
@@ -38,6 +44,7 @@ class Pipeline {
   std::vector<StageResult> sweep();         // every calibration friction, in parallel
   CalibrationFits calibrate(const std::vector<StageResult>& sweep);
   StageResult target(double dr);            // closed loop; writes target/
+  const TargetOutcome& target_outcome() const { return target_outcome_; }
   StageResult vibrate();
   void run_all();                           // everything the case asks for, then summary + report
 
@@ -48,21 +55,28 @@ class Pipeline {
   StageResult run_stage_cached(const std::string& name, const std::string& dir, const std::string& hash,
                                const std::function<System()>& prepare,
                                const std::function<StageOutcome(System&, const StageHooks&, StageState&)>& run,
-                               int threads);
+                               int threads, std::optional<BlockLayout> layout);
+  std::optional<StageResult> reuse(const std::string& name, const std::string& dir_rel, const std::string& hash,
+                                   std::optional<BlockLayout> layout) const;
   StageResult reequilibrate(const StageResult& target);
   void export_specimen(const StageResult& s, const std::string& basename) const;
-  nlohmann::json analysis_json(const System& s) const;
-  double dr_porosity(const System& s, const nlohmann::json& analysis) const;
+  nlohmann::json analyse(const System& s, std::optional<BlockLayout> layout, const std::string& dir) const;
+  void read_measures(StageResult& r) const;
+  MeasuredCompaction measured(const StageResult& loose, const StageResult& dense, const StageResult& r,
+                              double friction) const;
+  double covariance(const StageResult& a, const StageResult& b) const;
   void write_summary(const nlohmann::json& summary) const;
   nlohmann::json summary_header() const;
   CalibrationFits summarize_sweep(nlohmann::json& summary, const std::vector<StageResult>& sweep);
-  void summarize_target(nlohmann::json& summary, const PorosityLimits& limits, const CalibrationFits& fits);
+  void summarize_target(nlohmann::json& summary, const StageResult& loose, const StageResult& dense,
+                        const CalibrationFits& fits);
   void summarize_repeatability(nlohmann::json& summary);
 
   CaseConfig config_;
   std::string case_hash_;
   std::string out_;
-  std::vector<TargetIteration> iterations_;
+  TargetOutcome target_outcome_;
+  double target_resolution_ = 0.0;  // one compaction's Dr standard error, from the sweep
   // Loose states by seed: compact() needs one per call, and the sweep calls it from several
   // threads; loose() fills this before the parallel loop, so those threads only read it.
   std::map<std::uint64_t, StageResult> loose_cache_;

@@ -115,6 +115,16 @@ void make_figures(const std::string& out, const json& summary) {
   plot(fig, "deposition", "set xlabel 'time (s)'\nset ylabel 'porosity'\nset y2label 'kinetic energy (J)'\nset logscale y2\nset y2tics\n"
                           "set datafile separator ','\nplot '../loose/series.csv' using 1:3 with lines title 'porosity', "
                           "'' using 1:2 axes x1y2 with lines title 'kinetic energy'");
+  // Layer porosity against its mid-height or mid-distance; the core margin is drawn as a line.
+  const double margin = summary.value("core_margin_mm", 0.0);
+  for (const auto& [name, label] : {std::pair{"height", "height above the floor"}, {"wall", "distance from the side walls"}})
+    plot(fig, fmt::format("profile_{}", name),
+         fmt::format("set xlabel '{} (mm)'\nset ylabel 'layer porosity'\nset datafile separator ','\nset yrange [0.2:1]\n"
+                     "set arrow from {},graph 0 to {},graph 1 nohead dt 2\n"
+                     "plot '../loose/profile_{}.csv' using (($1+$2)/2):3 with linespoints title 'loose', "
+                     "'../compact/mu_0.000000/profile_{}.csv' using (($1+$2)/2):3 with linespoints title 'densest', "
+                     "{} with lines dt 3 title 'loose core'",
+                     label, margin, margin, name, name, summary["loose"]["porosity"].get<double>()));
   rev_data(fig, out);
   plot(fig, "rev_porosity", "set xlabel 'measurement sphere diameter / d_max'\nset ylabel 'porosity'\n"
                             "plot 'rev.dat' index 0 with linespoints title 'loose', '' index 1 with linespoints title 'densest (mu_c = 0)'");
@@ -214,26 +224,49 @@ void write_report(const std::string& out, const CaseConfig& config, const json& 
                                "Porosity used for Dr: {}.\n\n",
                                config.name, s["drpack_version"].get<std::string>(), s["case_file_hash"].get<std::string>(),
                                s["particles"].get<long>(), s["porosity_measure"].get<std::string>());
-  md += "| state | porosity | CN | paper porosity | paper CN |\n|---|---|---|---|---|\n";
-  md += fmt::format("| loose (deposited) | {:.4f} | {:.3f} | 0.408 | 5.35 |\n", s["loose"]["porosity"].get<double>(), s["loose"]["cn"].get<double>());
-  md += fmt::format("| densest (QVC, mu_c = 0) | {:.4f} | {:.3f} | 0.338 | 6.86 |\n", s["dense"]["porosity"].get<double>(), s["dense"]["cn"].get<double>());
-  if (s.contains("target"))
-    md += fmt::format("| target Dr = {:.2f} (mu_c = {:.4f}) | {:.4f} (Dr {:.3f}) | {:.3f} | 0.357 (asked 0.353) | 6.491 |\n",
-                      s["target"]["dr_requested"].get<double>(), s["target"]["mu_c"].get<double>(),
-                      s["target"]["porosity"].get<double>(), s["target"]["dr_achieved"].get<double>(), s["target"]["cn"].get<double>());
-  if (s.contains("vibration"))
-    md += fmt::format("| vibration table | {:.4f} | {:.3f} | 0.340 | 6.69 |\n", s["vibration"]["porosity"].get<double>(), s["vibration"]["cn"].get<double>());
-  const auto& f = s["fit"];
-  md += fmt::format("\nFit: n = {:.4f} - {:.4f} exp(-{:.3f} mu_c), R2 = {:.4f} (paper: 0.4016 - 0.0634 exp(-6.008 mu_c), R2 0.997)\n\n",
-                    f["a"].get<double>(), f["b"].get<double>(), f["c"].get<double>(), f["r2"].get<double>());
+  const auto pm = [](const json& v, const char* fmt_value) {
+    return v.is_number() ? fmt::format(fmt::runtime(fmt_value), v.get<double>()) : std::string("n/a");
+  };
+  const auto row = [&](const std::string& label, const json& st, const char* paper_n, const char* paper_cn) {
+    return fmt::format("| {} | {} +- {} | {:.3f} | {} +- {} | {:.3f} | {} | {} |\n", label, pm(st["porosity"], "{:.4f}"),
+                       pm(st["porosity_standard_error"], "{:.4f}"), st["cn"].get<double>(), pm(st["sphere_porosity"], "{:.4f}"),
+                       pm(st["sphere_porosity_spread"], "{:.4f}"), st["sphere_cn"].get<double>(), paper_n, paper_cn);
+  };
+  md += "Errors are one standard error measured on the specimen: for the core, the spread of its sub-blocks; for the "
+        "sphere, the spread of its reading over positions one d_max inside the walls.\n\n"
+        "| state | porosity (Dr measure) | CN | sphere porosity (paper's measure) | sphere CN | paper porosity | paper CN |\n"
+        "|---|---|---|---|---|---|---|\n";
+  md += row("loose (deposited)", s["loose"], "0.408", "5.35");
+  md += row("densest (QVC, mu_c = 0)", s["dense"], "0.338", "6.86");
   if (s.contains("target")) {
+    const auto& t = s["target"];
+    md += row(fmt::format("target Dr = {:.2f} (mu_c = {:.4f}): Dr {} +- {}", t["dr_requested"].get<double>(),
+                          t["mu_c"].get<double>(), pm(t["dr_achieved"], "{:.3f}"), pm(t["dr_standard_error"], "{:.3f}")),
+              t.contains("reequilibrated") ? t["reequilibrated"] : s["loose"], "0.357 (asked 0.353)", "6.491");
+  }
+  if (s.contains("vibration")) md += row("vibration table", s["vibration"], "0.340", "6.69");
+  if (s.contains("target") && s["target"].contains("reequilibrated"))
+    md += "\nThe target row shows the specimen after re-equilibration at the material friction.\n";
+  const auto& f = s["fit"];
+  md += fmt::format("\nFit: n = {} (+- {}) - {} (+- {}) exp(-{} (+- {}) mu_c), R2 = {:.4f} (paper: 0.4016 - 0.0634 "
+                    "exp(-6.008 mu_c), R2 0.997)\n\n",
+                    pm(f["a"], "{:.4f}"), pm(f["a_standard_error"], "{:.4f}"), pm(f["b"], "{:.4f}"),
+                    pm(f["b_standard_error"], "{:.4f}"), pm(f["c"], "{:.3f}"), pm(f["c_standard_error"], "{:.3f}"),
+                    f["r2"].get<double>());
+  if (s.contains("target")) {
+    const auto& t = s["target"];
+    md += fmt::format("Closed loop: {}; one compaction resolves Dr to +- {} (tolerance {:g}{}).\n\n",
+                      t["stop_reason"].get<std::string>(), pm(t["dr_resolution"], "{:.3f}"), t["tolerance"].get<double>(),
+                      t["tolerance_resolvable"].get<bool>() ? "" : ": finer than the case resolves");
     md += "| iteration | mu_c | porosity | Dr | CN |\n|---|---|---|---|---|\n";
-    for (const auto& it : s["target"]["iterations"])
-      md += fmt::format("| {} | {:.5f} | {:.4f} | {:.3f} | {:.3f} |\n", it["iteration"].get<int>(), it["mu_c"].get<double>(),
-                        it["porosity"].get<double>(), it["dr"].get<double>(), it["cn"].get<double>());
+    for (const auto& it : t["iterations"])
+      md += fmt::format("| {} | {:.5f} | {} +- {} | {} +- {} | {:.3f} |\n", it["iteration"].get<int>(), it["mu_c"].get<double>(),
+                        pm(it["porosity"], "{:.4f}"), pm(it["porosity_standard_error"], "{:.4f}"), pm(it["dr"], "{:.3f}"),
+                        pm(it["dr_standard_error"], "{:.3f}"), it["cn"].get<double>());
   }
   md += "\n## Figures\n\n";
-  for (const char* name : {"grading", "deposition", "porosity_vs_time", "rev_porosity", "rev_cn", "cn_histogram",
+  for (const char* name : {"grading", "deposition", "porosity_vs_time", "profile_height", "profile_wall",
+                           "rev_porosity", "rev_cn", "cn_histogram",
                            "cn_vs_size", "porosity_vs_friction", "cn_vs_friction", "render_loose", "render_dense",
                            "render_target"})
     if (fs::exists(out + "/figures/" + name + ".png")) md += fmt::format("![{}](figures/{}.png)\n\n", name, name);

@@ -13,13 +13,17 @@ PaperFit porosity_fit_in_paper_form(const ExponentialFit& f) { return {f.a, -f.b
 PaperFit cn_fit_in_paper_form(const ExponentialFit& f) { return {f.a, f.b, -f.c, f.r2}; }
 
 CalibrationFits fit_sweep(std::span<const CompactionPoint> sweep) {
-  std::vector<double> mu, n, cn;
+  std::vector<double> mu, n, cn, sigma;
+  bool weighted = true;
   for (const auto& p : sweep) {
     mu.push_back(p.friction);
     n.push_back(p.porosity);
     cn.push_back(p.cn);
+    sigma.push_back(p.porosity_standard_error);
+    weighted = weighted && std::isfinite(p.porosity_standard_error) && p.porosity_standard_error > 0.0;
   }
-  return {fit_exponential(mu, n), fit_exponential(mu, cn)};
+  if (!weighted) sigma.clear();
+  return {fit_exponential(mu, n, sigma), fit_exponential(mu, cn)};
 }
 
 namespace {

@@ -1,6 +1,7 @@
 #pragma once
 // Paper 3.3-3.4: the sweep of compactions over mu_c, the fits n = a - b exp(-c mu_c) and
 // CN = a' + b' exp(-c' mu_c), and the closed loop that finds the mu_c giving a requested Dr.
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -13,6 +14,7 @@ struct CompactionPoint {
   double friction = 0.0;   // mu_c
   double porosity = 0.0;   // the porosity used for Dr
   double cn = 0.0;
+  double porosity_standard_error = std::numeric_limits<double>::quiet_NaN();
 };
 
 // In the paper's sign convention: n = a - b exp(-c mu), CN = a' + b' exp(-c' mu).
@@ -26,6 +28,8 @@ struct CalibrationFits {
   ExponentialFit porosity;  // y = a + b exp(c mu)
   ExponentialFit cn;
 };
+// The porosity fit is weighted by the points' standard errors when every point has one (the
+// coefficients' errors then come from them); the CN fit is unweighted.
 CalibrationFits fit_sweep(std::span<const CompactionPoint> sweep);
 
 // The first guess for a target porosity: the fit's inverse, clamped to the swept mu range.

@@ -1,0 +1,92 @@
+#include "drpack/analysis/core_porosity.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "drpack/core/error.hpp"
+
+namespace drpack {
+
+BlockLayout block_layout(const Box3& region, double side) {
+  const auto fit = [&](int axis) {
+    return std::max(1, static_cast<int>(std::floor((region.hi[axis] - region.lo[axis]) / side)));
+  };
+  return {fit(0), fit(1), fit(2)};
+}
+
+Box3 core_region(const Container& box, double top, double margin) {
+  const Box3 core{{margin, margin, margin}, {box.lx - margin, box.ly - margin, top - margin}};
+  for (int axis = 0; axis < 3; ++axis)
+    if (!(core.hi[axis] > core.lo[axis]))
+      throw InputError("measurement.core_margin_dmax",
+                       fmt::format("a margin of {:.2f} mm leaves no core in a {:.1f} x {:.1f} mm box under a "
+                                   "bed top at {:.1f} mm", margin * 1e3, box.lx * 1e3, box.ly * 1e3, top * 1e3));
+  return core;
+}
+
+double free_surface_level(std::span<const Vec3> positions, std::span<const double> radii) {
+  const double d_max = 2.0 * *std::max_element(radii.begin(), radii.end());
+  return bed_height(positions, radii) - d_max;
+}
+
+namespace {
+
+Box3 block(const Box3& region, const BlockLayout& l, int i, int j, int k) {
+  const Vec3 size{(region.hi.x - region.lo.x) / l.nx, (region.hi.y - region.lo.y) / l.ny,
+                  (region.hi.z - region.lo.z) / l.nz};
+  const Vec3 lo{region.lo.x + i * size.x, region.lo.y + j * size.y, region.lo.z + k * size.z};
+  // The last block ends exactly on the region's face, so the blocks tile it without a gap.
+  const Vec3 hi{i + 1 == l.nx ? region.hi.x : lo.x + size.x, j + 1 == l.ny ? region.hi.y : lo.y + size.y,
+                k + 1 == l.nz ? region.hi.z : lo.z + size.z};
+  return {lo, hi};
+}
+
+double mean(std::span<const double> v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+}  // namespace
+
+CoreMeasurement measure_core(std::span<const Vec3> positions, std::span<const double> radii,
+                             std::span<const int> contacts, const Box3& region, const BlockLayout& layout) {
+  CoreMeasurement m;
+  m.region = region;
+  m.layout = layout;
+  for (int k = 0; k < layout.nz; ++k)
+    for (int j = 0; j < layout.ny; ++j)
+      for (int i = 0; i < layout.nx; ++i) {
+        const Box3 b = block(region, layout, i, j, k);
+        m.block_porosity.push_back(1.0 - solid_volume_in_box(positions, radii, b) / b.volume());
+      }
+  m.porosity.value = 1.0 - solid_volume_in_box(positions, radii, region) / region.volume();
+  const std::size_t blocks = m.block_porosity.size();
+  if (blocks > 1) {
+    const double mb = mean(m.block_porosity);
+    double ss = 0.0;
+    for (double p : m.block_porosity) ss += (p - mb) * (p - mb);
+    m.porosity.standard_error = std::sqrt(ss / static_cast<double>((blocks - 1) * blocks));
+  }
+  long cn = 0;
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    if (region.contains(positions[i])) {
+      ++m.particles;
+      if (!contacts.empty()) cn += contacts[i];
+    }
+  if (m.particles > 0) m.coordination_number = static_cast<double>(cn) / static_cast<double>(m.particles);
+  return m;
+}
+
+double porosity_covariance(const CoreMeasurement& a, const CoreMeasurement& b) {
+  const std::size_t blocks = a.block_porosity.size();
+  if (!(a.layout == b.layout) || blocks < 2 || b.block_porosity.size() != blocks) return 0.0;
+  const double ma = mean(a.block_porosity), mb = mean(b.block_porosity);
+  double s = 0.0;
+  for (std::size_t k = 0; k < blocks; ++k) s += (a.block_porosity[k] - ma) * (b.block_porosity[k] - mb);
+  return s / static_cast<double>((blocks - 1) * blocks);
+}
+
+}  // namespace drpack

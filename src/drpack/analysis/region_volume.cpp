@@ -1,0 +1,173 @@
+#include "drpack/analysis/region_volume.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "drpack/core/units.hpp"
+
+namespace drpack {
+
+double Box3::volume() const { return (hi.x - lo.x) * (hi.y - lo.y) * (hi.z - lo.z); }
+
+bool Box3::contains(const Vec3& p) const {
+  for (int axis = 0; axis < 3; ++axis)
+    if (p[axis] < lo[axis] || !(p[axis] < hi[axis])) return false;
+  return true;
+}
+
+namespace {
+
+double ball_volume(double r) { return 4.0 / 3.0 * units::pi * r * r * r; }
+
+// Coordinates below are relative to the sphere's centre.
+
+// The part of the ball below the plane u = t: a cap, written with the cap height so it is exact at the poles.
+double ball_below(double t, double r) {
+  const double h = std::clamp(t + r, 0.0, 2.0 * r);
+  return units::pi * h * h * (3.0 * r - h) / 3.0;
+}
+
+double ball_slab(double lo, double hi, double r) {
+  // A slab that holds a pole is one cap, taken from that pole so that a thin cap keeps its digits.
+  if (hi >= r) return ball_below(-lo, r);
+  if (lo <= -r) return ball_below(hi, r);
+  return ball_below(hi, r) - ball_below(lo, r);
+}
+
+// Area of the disk (radius rho) on the side x >= c of a line.
+double disk_beyond_line(double c, double rho) {
+  if (c >= rho) return 0.0;
+  if (c <= -rho) return units::pi * rho * rho;
+  const double s = std::sqrt((rho - c) * (rho + c));
+  return rho * rho * std::atan2(s, c) - c * s;
+}
+
+// Area of the disk (radius rho) in the quadrant x >= a, y >= b; a negative bound reflects to a positive one.
+double disk_beyond_corner(double a, double b, double rho) {
+  if (a < 0.0) return disk_beyond_line(b, rho) - disk_beyond_corner(-a, b, rho);
+  if (b < 0.0) return disk_beyond_line(a, rho) - disk_beyond_corner(a, -b, rho);
+  if (a * a + b * b >= rho * rho) return 0.0;
+  const double xm = std::sqrt((rho - b) * (rho + b));  // where the arc meets y = b
+  const double ym = std::sqrt((rho - a) * (rho + a));  // where the arc meets x = a
+  const double angle = std::atan2(xm, b) - std::atan2(a, ym);
+  return 0.5 * rho * rho * angle - 0.5 * (xm * b + a * ym) + a * b;
+}
+
+struct Rect {
+  double x0, x1, y0, y1;
+};
+
+double disk_rect_area(const Rect& q, double rho) {
+  if (rho <= 0.0) return 0.0;
+  return disk_beyond_corner(q.x0, q.y0, rho) - disk_beyond_corner(q.x1, q.y0, rho) -
+         disk_beyond_corner(q.x0, q.y1, rho) + disk_beyond_corner(q.x1, q.y1, rho);
+}
+
+// Tanh-sinh nodes on [-1, 1] at the finest step 1/64, kept as distances from the end so that nodes near
+// it keep their digits. t <= 3.5 reaches weights below 1e-20.
+constexpr int finest = 64;
+constexpr int nodes = 224;
+
+struct TanhSinh {
+  std::array<double, nodes + 1> gap{}, weight{};
+  TanhSinh() {
+    for (int k = 0; k <= nodes; ++k) {
+      const double t = static_cast<double>(k) / finest;
+      const double s = 0.5 * units::pi * std::sinh(t);
+      gap[k] = std::exp(-s) / std::cosh(s);
+      weight[k] = 0.5 * units::pi * std::cosh(t) / (std::cosh(s) * std::cosh(s));
+    }
+  }
+};
+
+const TanhSinh& tanh_sinh() {
+  static const TanhSinh table;
+  return table;
+}
+
+// The integrand's only non-smooth points are the ends, so the double-exponential rule converges
+// quadratically with level; stop once a halving of the step changes the sum by less than tol.
+template <class F>
+double integrate(const F& f, double a, double b, double tol) {
+  const TanhSinh& ts = tanh_sinh();
+  const double half = 0.5 * (b - a);
+  const auto both_ends = [&](int k) {
+    return ts.weight[k] * (f(a + half * ts.gap[k]) + f(b - half * ts.gap[k]));
+  };
+  double sum = ts.weight[0] * f(a + half);
+  for (int k = finest; k <= nodes; k += finest) sum += both_ends(k);
+  double estimate = half * sum;
+  for (int stride = finest / 2; stride >= 1; stride /= 2) {
+    for (int k = stride; k <= nodes; k += 2 * stride) sum += both_ends(k);
+    const double next = half * sum * stride / finest;
+    const bool done = stride <= finest / 8 && std::abs(next - estimate) <= tol;
+    estimate = next;
+    if (done) break;
+  }
+  return estimate;
+}
+
+// Heights u where the slice's disk reaches one of the rectangle's edge lines or corners: A(u) has a
+// sqrt-type kink there and is smooth between them.
+std::vector<double> breakpoints(const Rect& q, double r, double u_lo, double u_hi) {
+  std::vector<double> u{u_lo, u_hi};
+  const auto add = [&](double d2) {
+    if (d2 >= r * r) return;
+    const double s = std::sqrt(r * r - d2);
+    for (double v : {-s, s})
+      if (v > u_lo && v < u_hi) u.push_back(v);
+  };
+  for (double e : {q.x0, q.x1, q.y0, q.y1}) add(e * e);
+  for (double x : {q.x0, q.x1})
+    for (double y : {q.y0, q.y1}) add(x * x + y * y);
+  std::sort(u.begin(), u.end());
+  u.erase(std::unique(u.begin(), u.end()), u.end());
+  return u;
+}
+
+// The general case: slices across `axis`, each the exact area of a disk inside the other two axes' rectangle.
+double sliced_volume(const Vec3& lo, const Vec3& hi, double r, int axis) {
+  const int p = (axis + 1) % 3, q = (axis + 2) % 3;
+  const Rect rect{lo[p], hi[p], lo[q], hi[q]};
+  const double u_lo = std::max(lo[axis], -r), u_hi = std::min(hi[axis], r);
+  const auto area = [&](double u) {
+    return disk_rect_area(rect, std::sqrt(std::max(0.0, (r - u) * (r + u))));
+  };
+  const std::vector<double> u = breakpoints(rect, r, u_lo, u_hi);
+  const double tol = 1e-15 * ball_volume(r);
+  double v = 0.0;
+  for (std::size_t i = 0; i + 1 < u.size(); ++i) v += integrate(area, u[i], u[i + 1], tol);
+  return v;
+}
+
+}  // namespace
+
+double sphere_box_volume(const Vec3& centre, double radius, const Box3& box) {
+  const double r = radius;
+  if (!(r > 0.0)) return 0.0;
+  const Vec3 lo = box.lo - centre, hi = box.hi - centre;
+  double gap2 = 0.0;  // squared distance from the centre to the box
+  int cut_axes = 0, cut_axis = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double gap = std::max({lo[axis], -hi[axis], 0.0});
+    gap2 += gap * gap;
+    if (lo[axis] > -r || hi[axis] < r) {
+      ++cut_axes;
+      cut_axis = axis;
+    }
+  }
+  if (gap2 >= r * r) return 0.0;
+  if (cut_axes == 0) return ball_volume(r);
+  if (cut_axes == 1) return ball_slab(lo[cut_axis], hi[cut_axis], r);
+  return sliced_volume(lo, hi, r, cut_axis);
+}
+
+double solid_volume_in_box(std::span<const Vec3> positions, std::span<const double> radii, const Box3& box) {
+  double v = 0.0;
+  for (std::size_t i = 0; i < positions.size(); ++i) v += sphere_box_volume(positions[i], radii[i], box);
+  return v;
+}
+
+}  // namespace drpack
