@@ -1,16 +1,20 @@
 // The shipped quick case end to end (reduced box, about 1 800 spheres): generate, deposit,
 // sweep, fit, Dr = 0.8 closed loop, re-equilibration; checked against tolerance bands.
 //
-// Bands and why:
-// - loose porosity (measurement sphere) 0.39-0.42: the paper's 0.406-0.408 for the full box;
-//   the half-size box and our reconstructed grading move it by about 0.01.
-// - densest 0.33-0.36: the paper's 0.338, the reference's "0.33-0.35" plus the smaller sphere.
-// - the sweep's porosity rises with mu_c (monotonic, 0.002 of slack for the sampling noise of a
-//   few hundred spheres in the measurement sphere), the fit R2 > 0.9.
-// - the closed loop reaches |Dr - 0.8| within the case's tolerance (0.05: one compaction of this
-//   small box scatters by about that much, examples/quick.toml) and says so.
+// Bands and why (porosities are the core's, the default Dr measure):
+// - loose 0.39-0.42: the paper's 0.406-0.408 for the full box; the core leaves out the looser
+//   wall layers, and our reconstructed grading moves it by about 0.01. Its standard error is
+//   0.002-0.004 here (docs/RESULTS.md); finite and below 0.006 is asked.
+// - densest 0.34-0.37: the paper's 0.338 in its sphere; the core of the half-size box is 0.355.
+// - the sweep's porosity rises with mu_c (0.003 of slack: about one standard error), the
+//   weighted fit has R2 > 0.98 (the paper: 0.997; ours 0.998) and reports finite errors.
+// - the closed loop ends within max(tolerance, 2 standard errors of Dr) of 0.8: the tolerance
+//   is 0.02, but one compaction of this box resolves Dr to about 0.04, so stopping inside
+//   0.02 is partly luck (the run says so, and the test asks it to).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +28,7 @@ TEST(QuickPipeline, ReachesTheRequestedRelativeDensity) {
   const std::string out = std::filesystem::temp_directory_path().string() + "/drpack-quick-regression";
   const std::string cmd = std::string(DRPACK_BINARY) + " run " DRPACK_SOURCE_DIR "/examples/quick.toml -o " + out +
                           " > " + out + ".log 2>&1";
+  std::filesystem::remove_all(out);  // a fresh run: results left by an older binary must not pass
   std::filesystem::create_directories(out);
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out << ".log";
   std::ifstream in(out + "/summary.json");
@@ -34,25 +39,38 @@ TEST(QuickPipeline, ReachesTheRequestedRelativeDensity) {
   const double loose = s["loose"]["porosity"], dense = s["dense"]["porosity"];
   EXPECT_GT(loose, 0.39);
   EXPECT_LT(loose, 0.42);
-  EXPECT_GT(dense, 0.33);
-  EXPECT_LT(dense, 0.36);
+  EXPECT_GT(dense, 0.34);
+  EXPECT_LT(dense, 0.37);
+  for (const char* state : {"loose", "dense"}) {
+    EXPECT_GT(s[state]["porosity_standard_error"].get<double>(), 0.0) << state;
+    EXPECT_LT(s[state]["porosity_standard_error"].get<double>(), 0.006) << state;
+    EXPECT_GT(s[state]["core_particles"].get<int>(), 500) << state;
+  }
   EXPECT_GT(s["dense"]["cn"].get<double>(), s["loose"]["cn"].get<double>());
 
   double previous = 0.0;
   for (const auto& p : s["sweep"]) {
-    EXPECT_GT(p["porosity"].get<double>(), previous - 0.002) << "mu_c = " << p["mu_c"];
+    EXPECT_GT(p["porosity"].get<double>(), previous - 0.003) << "mu_c = " << p["mu_c"];
     previous = p["porosity"];
     EXPECT_TRUE(p["converged"].get<bool>()) << "mu_c = " << p["mu_c"];
   }
-  EXPECT_GT(s["fit"]["r2"].get<double>(), 0.9);
-  EXPECT_GT(s["fit"]["b"].get<double>(), 0.0);
-  EXPECT_GT(s["fit"]["c"].get<double>(), 0.0);
+  const auto& fit = s["fit"];
+  EXPECT_GT(fit["r2"].get<double>(), 0.98);
+  EXPECT_GT(fit["b"].get<double>(), 0.0);
+  EXPECT_GT(fit["c"].get<double>(), 0.0);
+  for (const char* e : {"a_standard_error", "b_standard_error", "c_standard_error"}) EXPECT_GT(fit[e].get<double>(), 0.0) << e;
 
   const auto& t = s["target"];
   EXPECT_DOUBLE_EQ(t["dr_requested"].get<double>(), 0.8);
-  EXPECT_DOUBLE_EQ(t["tolerance"].get<double>(), 0.05);
-  EXPECT_LE(std::fabs(t["dr_achieved"].get<double>() - 0.8), 0.05);
-  EXPECT_TRUE(t["within_tolerance"].get<bool>());
+  EXPECT_DOUBLE_EQ(t["tolerance"].get<double>(), 0.02);
+  const double dr_se = t["dr_standard_error"].get<double>();
+  EXPECT_GT(dr_se, 0.0);
+  EXPECT_LT(dr_se, 0.08);
+  EXPECT_LE(std::fabs(t["dr_achieved"].get<double>() - 0.8), std::max(0.02, 2.0 * dr_se));
+  EXPECT_EQ(t["within_tolerance"].get<bool>(), std::fabs(t["dr_achieved"].get<double>() - 0.8) <= 0.02);
+  EXPECT_FALSE(t["tolerance_resolvable"].get<bool>());  // this box resolves about 0.04: it must say so
+  EXPECT_TRUE(std::filesystem::exists(out + "/loose/profile_height.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/loose/profile_wall.csv"));
   EXPECT_TRUE(std::filesystem::exists(out + "/exports/target.data"));
   EXPECT_TRUE(std::filesystem::exists(out + "/report.md"));
 

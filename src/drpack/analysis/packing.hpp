@@ -18,7 +18,7 @@ struct AnalysisSettings {
   std::vector<double> rev_diameters_dmax;      // the REV study, x d_max
   double cn_tolerance_dmin = 0.02;             // contact gap tolerance, x d_min
   double core_margin_dmax = 1.0;               // core inset from walls, floor and top, x d_max
-  double block_dmax = 2.0;                     // smallest side of the core's sub-blocks, x d_max
+  double block_dmax = 1.5;                     // smallest side of the core's sub-blocks, x d_max
   double profile_layer_dmax = 0.25;            // profile layer thickness, x d_max
   int sphere_positions = 256;                  // positions of the sphere for its reading's spread
 };

@@ -365,7 +365,7 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
   a.cn_tolerance_dmin = r.number("measurement.cn_tolerance_dmin", 0.02, non_negative(), none, "contact gap tolerance, x d_min (paper: 0.02)");
   a.core_margin_dmax = r.number("measurement.core_margin_dmax", 1.0, positive(), none,
                                 "core inset from the side walls, the floor and the top, x d_max (docs/RESULTS.md: the wall layer)");
-  a.block_dmax = r.number("measurement.block_dmax", 2.0, positive(), none,
+  a.block_dmax = r.number("measurement.block_dmax", 1.5, positive(), none,
                           "smallest side of the core's sub-blocks whose spread gives the core porosity's error, x d_max");
   a.profile_layer_dmax = r.number("measurement.profile_layer_dmax", 0.25, positive(), none,
                                   "layer thickness of the porosity profiles, x d_max");

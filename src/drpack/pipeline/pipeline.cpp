@@ -44,6 +44,13 @@ std::string hash_of(std::initializer_list<json> parts) {
   return hash_text(all.dump());
 }
 
+// The measurement keys that shape a stage's state files (the time series samples the stated
+// sphere); the others only change the analysis, which is redone from the state when they change.
+json measurement_for_state(const json& cfg) {
+  const json& m = cfg["measurement"];
+  return {{"centre", m["centre"]}, {"diameter_dmax", m["diameter_dmax"]}, {"cn_tolerance_dmin", m["cn_tolerance_dmin"]}};
+}
+
 std::string friction_dir(double mu) { return fmt::format("compact/mu_{:.6f}", mu); }
 
 bool readable(const std::string& path) { return fs::exists(path); }
@@ -130,6 +137,10 @@ Pipeline::Pipeline(CaseConfig config, std::string case_text, std::string out_dir
   write_json(out_ + "/resolved_config.json", config_.resolved);
 }
 
+std::string Pipeline::analysis_key() const {
+  return hash_text(json::array({analysis_version, config_.resolved["measurement"]}).dump());
+}
+
 json Pipeline::analyse(const System& s, std::optional<BlockLayout> layout, const std::string& dir) const {
   const auto& pos = s.particles.position;
   const auto& rad = s.particles.radius;
@@ -162,7 +173,7 @@ json Pipeline::analyse(const System& s, std::optional<BlockLayout> layout, const
   primary["dry_density_g_cm3"] = dry_density(a.primary.porosity, config_.material.density) / units::g_per_cm3;
   json core = core_json(a.core, config_.analysis.core_margin_dmax);
   core["dry_density_g_cm3"] = dry_density(a.core.porosity.value, config_.material.density) / units::g_per_cm3;
-  return {{"analysis_version", analysis_version},
+  return {{"analysis_key", analysis_key()},
           {"core", core},
           {"measurement_sphere", primary},
           {"rev", rev},
@@ -212,8 +223,8 @@ std::optional<StageResult> Pipeline::reuse(const std::string& name, const std::s
   std::optional<json> result = try_read_result(dir + "/result.json", hash);
   if (!result) return std::nullopt;
   StageResult r{dir, hash, std::move(*done), std::move(*result), {}, 0.0, {}};
-  if (r.result["analysis"].value("analysis_version", 0) != analysis_version) {
-    spdlog::info("{}: analysing {} again (its analysis is from an older drpack)", name, dir_rel);
+  if (r.result["analysis"].value("analysis_key", std::string()) != analysis_key()) {
+    spdlog::info("{}: analysing {} again (the measurement settings or drpack's analysis changed)", name, dir_rel);
     r.result["analysis"] = analyse(r.state.system, layout, dir);
     write_json(dir + "/result.json", r.result);
   } else {
@@ -296,7 +307,7 @@ StageResult Pipeline::loose(std::uint64_t seed) {
   json placement = cfg["placement"];
   placement["seed"] = seed;
   const std::string hash = hash_of({cfg["container"], cfg["grading"], cfg["material"], cfg["engine"],
-                                    placement, cfg["deposition"], cfg["measurement"]});
+                                    placement, cfg["deposition"], measurement_for_state(cfg)});
   const std::string dir = seed == c.placement.seed ? "loose" : fmt::format("loose_seed_{}", seed);
   const auto prepare = [&, seed] {
     PlacementSettings ps = c.placement;
@@ -320,7 +331,7 @@ StageResult Pipeline::loose(std::uint64_t seed) {
 
 namespace {
 std::string compact_hash(const std::string& loose_hash, const json& cfg, double mu) {
-  return hash_of({loose_hash, cfg["compaction"], cfg["measurement"], mu});
+  return hash_of({loose_hash, cfg["compaction"], measurement_for_state(cfg), mu});
 }
 
 std::vector<CompactionPoint> points_of(const std::vector<double>& frictions, const std::vector<StageResult>& runs) {

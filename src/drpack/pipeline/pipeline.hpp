@@ -31,7 +31,8 @@ struct StageResult {
 // stage's input hash, so a rerun after such a change recomputes instead of reusing.
 inline constexpr int physics_version = 2;
 // Bumped whenever result.json's analysis changes: a stage whose state is current but whose
-// analysis is older is analysed again from its state, without rerunning it.
+// analysis is older (or was made with other measurement settings) is analysed again from its
+// state, without rerunning it.
 inline constexpr int analysis_version = 2;
 
 class Pipeline {
@@ -62,6 +63,7 @@ class Pipeline {
   void export_specimen(const StageResult& s, const std::string& basename) const;
   nlohmann::json analyse(const System& s, std::optional<BlockLayout> layout, const std::string& dir) const;
   void read_measures(StageResult& r) const;
+  std::string analysis_key() const;  // analysis_version and the measurement settings
   MeasuredCompaction measured(const StageResult& loose, const StageResult& dense, const StageResult& r,
                               double friction) const;
   double covariance(const StageResult& a, const StageResult& b) const;
