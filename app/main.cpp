@@ -1,8 +1,10 @@
 // drpack: the command line. Parses, calls the library, maps errors to exit codes:
-// 0 done, 2 bad input (names the field), 3 the simulation could not go on, 1 anything else.
+// 0 done, 2 bad input (names the field), 3 the simulation could not go on, 130 stopped by SIGINT or
+// SIGTERM after a checkpoint, 1 anything else.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -10,6 +12,19 @@
 
 #include "commands.hpp"
 #include "drpack/core/error.hpp"
+#include "drpack/protocol/stage.hpp"
+
+namespace {
+// The first SIGINT or SIGTERM asks the running stage to checkpoint and stop; a second one, for a
+// user who does not want to wait, ends the process at once (the last checkpoint still resumes).
+void on_stop_signal(int sig) {
+  if (drpack::stop_requested()) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+  drpack::request_stop();
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"drpack: granular specimens at any relative density (Huang et al. 2015, QVC)"};
@@ -21,8 +36,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   try {
     drpack::cli::dispatch(app);
+  } catch (const drpack::Interrupted& e) {
+    spdlog::warn("interrupted: {}. Run the same command again to resume.", e.what());
+    return 130;
   } catch (const drpack::InputError& e) {
     spdlog::error("invalid input: {}", e.what());
     return 2;

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <thread>
 
+#include <sys/wait.h>
+
 #include "drpack/io/checkpoint.hpp"
 
 namespace drpack {
@@ -52,6 +54,68 @@ TEST(Resume, KillNineThenRerunContinuesFromTheCheckpointBitwise) {
   EXPECT_EQ(a.system.steps(), b.system.steps());
   EXPECT_EQ(a.system.particles.position, b.system.particles.position);
   EXPECT_FALSE(fs::exists(ckpt));  // a finished stage removes its checkpoint
+  fs::remove_all(base);
+}
+
+// Starts `cmd` in the background; returns its pid once `ready` exists. Its exit code lands in
+// `rc_file` when it ends (it is a grandchild of this process, so it is not waited for here).
+long start_in_background(const std::string& cmd, const std::string& dir, const std::string& ready) {
+  const std::string job = "(" + cmd + " & echo $! > " + dir + "/pid; wait $!; echo $? > " + dir + "/rc) &";
+  if (std::system(job.c_str()) != 0) return 0;
+  for (int k = 0; k < 600 && !fs::exists(ready); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  long pid = 0;
+  std::ifstream(dir + "/pid") >> pid;
+  return pid;
+}
+
+std::string text_of(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+int exit_code(const std::string& dir) {
+  for (int k = 0; k < 1200 && !fs::exists(dir + "/rc"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  return std::stoi(text_of(dir + "/rc"));
+}
+
+TEST(Resume, SigintWritesACheckpointAndExitsWithAMessageAndTheRerunResumes) {
+  const std::string base = fs::temp_directory_path().string() + "/drpack-sigint-" + std::to_string(::getpid());
+  fs::remove_all(base);
+  fs::create_directories(base);
+  // The stage is signalled after its first regular checkpoint; the state it stops in is the one
+  // the signal's checkpoint holds, which the rerun resumes from.
+  const std::string run = command(base + "/out") + " > " + base + "/first.log 2>&1";
+  const long pid = start_in_background(run, base, base + "/out/loose/checkpoint.drpk");
+  ASSERT_GT(pid, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ASSERT_FALSE(fs::exists(base + "/rc")) << "the stage finished before the signal; make it longer";
+  ::kill(static_cast<pid_t>(pid), SIGINT);
+  EXPECT_EQ(exit_code(base), 130);
+  const std::string log = text_of(base + "/first.log");
+  EXPECT_NE(log.find("interrupted"), std::string::npos) << log;
+  EXPECT_NE(log.find("checkpoint is written"), std::string::npos) << log;
+  EXPECT_TRUE(fs::exists(base + "/out/loose/checkpoint.drpk"));
+  EXPECT_FALSE(fs::exists(base + "/out/loose/state.drpk"));
+
+  ASSERT_EQ(std::system((command(base + "/out") + " > " + base + "/second.log 2>&1").c_str()), 0);
+  EXPECT_NE(text_of(base + "/second.log").find("resuming from the checkpoint"), std::string::npos);
+  EXPECT_TRUE(fs::exists(base + "/out/loose/state.drpk"));
+  fs::remove_all(base);
+}
+
+TEST(Resume, ASecondRunIntoTheSameFolderIsRefusedWhileTheFirstRuns) {
+  const std::string base = fs::temp_directory_path().string() + "/drpack-lock-" + std::to_string(::getpid());
+  fs::remove_all(base);
+  fs::create_directories(base);
+  const std::string run = command(base + "/out") + " > " + base + "/first.log 2>&1";
+  const long pid = start_in_background(run, base, base + "/out/loose/checkpoint.drpk");
+  ASSERT_GT(pid, 0);
+  const int rc = std::system((command(base + "/out") + " > " + base + "/second.log 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_NE(text_of(base + "/second.log").find("another drpack run"), std::string::npos) << text_of(base + "/second.log");
+  ::kill(static_cast<pid_t>(pid), SIGKILL);
+  exit_code(base);
   fs::remove_all(base);
 }
 

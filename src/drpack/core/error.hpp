@@ -28,4 +28,11 @@ class SimulationError : public Error {
   using Error::Error;
 };
 
+// The user asked the run to stop (SIGINT, SIGTERM): the running stage wrote its checkpoint, so
+// the same command resumes it.
+class Interrupted : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace drpack

@@ -56,6 +56,7 @@ class Reader {
       const auto d = value->value<double>();
       if (!d || value->is_boolean()) fail(used_key, fmt::format("must be a number, got {}", show(*value)));
       v = *d * (used_key == key ? 1.0 : unit.alt_factor);
+      if (!std::isfinite(v)) fail(used_key, fmt::format("must be a finite number, got {}", show(*value)));
     }
     if (!range.contains(v))
       fail(used_key, fmt::format("{} is out of range {}{}", show_value(value, v), range.text(),
@@ -118,6 +119,8 @@ class Reader {
         if (!d || (*arr)[k].is_boolean())
           fail(fmt::format("{}[{}]", used_key, k), fmt::format("must be a number, got {}", show((*arr)[k])));
         const double x = *d * (used_key == key ? 1.0 : unit.alt_factor);
+        if (!std::isfinite(x))
+          fail(fmt::format("{}[{}]", used_key, k), fmt::format("must be a finite number, got {}", show((*arr)[k])));
         if (!range.contains(x))
           fail(fmt::format("{}[{}]", used_key, k), fmt::format("{} is out of range {}", *d, range.text()));
         v.push_back(x);
@@ -270,6 +273,42 @@ void read_grading(Reader& r, CaseConfig& c, const std::string& base_dir) {
   r.record_resolved("grading.points_m_percent", pts);
 }
 
+// Whether a measurement sphere of this diameter (x d_max) at the stated centre lies in the box.
+bool sphere_fits(const CaseConfig& c, double diameter_dmax) {
+  const double r = 0.5 * diameter_dmax * Grading(c.grading_points, c.interpolation).max_size();
+  const Vec3& o = c.analysis.sphere_centre;
+  return o.x - r >= 0.0 && o.x + r <= c.box.lx && o.y - r >= 0.0 && o.y + r <= c.box.ly && o.z - r >= 0.0 &&
+         o.z + r <= c.box.lz;
+}
+
+// What the container must hold, known before any work: the largest sphere, a core, and every
+// measurement sphere (which must lie in the box, above the floor, or its porosity counts the
+// walls' outside as pores).
+void check_geometry(const CaseConfig& c) {
+  const double d_max = Grading(c.grading_points, c.interpolation).max_size();
+  for (auto [key, l] : {std::pair{"container.x", c.box.lx}, {"container.y", c.box.ly}, {"container.z", c.box.lz}})
+    if (l <= d_max)
+      Reader::fail(key, fmt::format("{} mm is not larger than the largest diameter {} mm", l / units::mm, d_max / units::mm));
+  const AnalysisSettings& a = c.analysis;
+  const double margin = a.core_margin_dmax * d_max;
+  if (2.0 * margin >= std::min(c.box.lx, c.box.ly))
+    Reader::fail("measurement.core_margin_dmax",
+                 fmt::format("{} x d_max = {:.2f} mm on each side leaves no core in a {:.1f} x {:.1f} mm box", a.core_margin_dmax,
+                             margin / units::mm, c.box.lx / units::mm, c.box.ly / units::mm));
+  const Vec3& o = a.sphere_centre;
+  const auto fits = [&](double diameter_dmax) { return sphere_fits(c, diameter_dmax); };
+  const auto outside = [&](double diameter_dmax) {
+    return fmt::format("a sphere of {} x d_max = {:.2f} mm centred at ({:.2f}, {:.2f}, {:.2f}) mm reaches outside the "
+                       "{:.1f} x {:.1f} x {:.1f} mm container", diameter_dmax, diameter_dmax * d_max / units::mm,
+                       o.x / units::mm, o.y / units::mm, o.z / units::mm, c.box.lx / units::mm, c.box.ly / units::mm,
+                       c.box.lz / units::mm);
+  };
+  if (!fits(a.sphere_diameter_dmax)) Reader::fail("measurement.diameter_dmax", outside(a.sphere_diameter_dmax));
+  for (std::size_t k = 0; k < a.rev_diameters_dmax.size(); ++k)
+    if (!fits(a.rev_diameters_dmax[k]))
+      Reader::fail(fmt::format("measurement.rev_dmax[{}]", k), outside(a.rev_diameters_dmax[k]));
+}
+
 CaseConfig read(const toml::table& root, const std::string& base_dir, bool document) {
   Reader r(root, document);
   CaseConfig c;
@@ -361,7 +400,12 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
   if (centre.size() != 3) Reader::fail("measurement.centre", fmt::format("needs 3 coordinates, got {}", centre.size()));
   a.sphere_centre = {centre[0], centre[1], centre[2]};
   a.sphere_diameter_dmax = r.number("measurement.diameter_dmax", 4.5, positive(), none, "the stated measurement sphere's diameter, x d_max (the paper's REV)");
-  a.rev_diameters_dmax = r.numbers("measurement.rev_dmax", {1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0, 6.5, 7.0, 7.5}, positive(), none, "REV study diameters, x d_max");
+  // The paper's REV study (1 to 7.5 d_max) by default, up to the largest sphere the box holds;
+  // values given explicitly must all fit (check_geometry).
+  std::vector<double> rev{1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0, 6.5, 7.0, 7.5};
+  if (!document) std::erase_if(rev, [&](double k) { return !sphere_fits(c, k); });
+  a.rev_diameters_dmax = r.numbers("measurement.rev_dmax", rev, positive(), none,
+                                   "REV study diameters, x d_max (default: the paper's 1 to 7.5, those that fit in the box)");
   a.cn_tolerance_dmin = r.number("measurement.cn_tolerance_dmin", 0.02, non_negative(), none, "contact gap tolerance, x d_min (paper: 0.02)");
   a.core_margin_dmax = r.number("measurement.core_margin_dmax", 1.0, positive(), none,
                                 "core inset from the side walls, the floor and the top, x d_max (docs/RESULTS.md: the wall layer)");
@@ -382,12 +426,7 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
                                           "wall-clock time between the checkpoints of a running stage");
 
   r.reject_unknown();
-  if (!document) {
-    const double d_max = Grading(c.grading_points, c.interpolation).max_size();
-    for (auto [key, l] : {std::pair{"container.x", c.box.lx}, {"container.y", c.box.ly}, {"container.z", c.box.lz}})
-      if (l <= d_max)
-        Reader::fail(key, fmt::format("{} mm is not larger than the largest diameter {} mm", l / units::mm, d_max / units::mm));
-  }
+  if (!document) check_geometry(c);
   c.resolved = std::move(r.resolved);
   if (document) {
     std::string doc;

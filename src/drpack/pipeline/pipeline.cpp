@@ -1,7 +1,12 @@
 #include "drpack/pipeline/pipeline.hpp"
 
+#include <fcntl.h>
 #include <omp.h>
+#include <sys/file.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <chrono>
 #include <cmath>
@@ -130,10 +135,31 @@ SpecimenBounds bounds_of(const System& s, const Container& box) {
 
 }  // namespace
 
+OutputLock::OutputLock(const std::string& dir) {
+  const std::string path = dir + "/.drpack.lock";
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw Error(fmt::format("{}: cannot create the lock file: {}", path, std::strerror(errno)));
+  // flock is released by the kernel when the process ends, kill -9 included: no stale locks.
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    char pid[32] = {};
+    const ssize_t n = ::pread(fd_, pid, sizeof(pid) - 1, 0);
+    ::close(fd_);
+    throw InputError("-o", fmt::format("another drpack run (pid {}) is writing into {}; wait for it to end or "
+                                       "choose another folder", n > 0 ? std::string(pid, n) : "?", dir));
+  }
+  const std::string me = std::to_string(::getpid());
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, me.data(), me.size(), 0) < 0)
+    spdlog::warn("{}: could not record this run's pid", path);
+}
+
+OutputLock::~OutputLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
 Pipeline::Pipeline(CaseConfig config, std::string case_text, std::string out_dir)
-    : config_(std::move(config)), case_hash_(hash_text(case_text)), out_(std::move(out_dir)) {
+    : config_(std::move(config)), case_hash_(hash_text(case_text)), out_(std::move(out_dir)),
+      lock_((fs::create_directories(out_), out_)) {
   if (config_.threads > 0) omp_set_num_threads(config_.threads);
-  fs::create_directories(out_);
   write_json(out_ + "/resolved_config.json", config_.resolved);
 }
 

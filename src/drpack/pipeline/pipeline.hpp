@@ -35,6 +35,19 @@ inline constexpr int physics_version = 2;
 // state, without rerunning it.
 inline constexpr int analysis_version = 2;
 
+// Holds an exclusive lock on an output folder for the life of a run, so that two runs into one
+// folder do not both do (and overwrite) the same work. Throws InputError("-o") when it is held.
+class OutputLock {
+ public:
+  explicit OutputLock(const std::string& dir);
+  ~OutputLock();
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 class Pipeline {
  public:
   Pipeline(CaseConfig config, std::string case_text, std::string out_dir);
@@ -77,6 +90,7 @@ class Pipeline {
   CaseConfig config_;
   std::string case_hash_;
   std::string out_;
+  OutputLock lock_;
   TargetOutcome target_outcome_;
   double target_resolution_ = 0.0;  // one compaction's Dr standard error, from the sweep
   // Loose states by seed: compact() needs one per call, and the sweep calls it from several

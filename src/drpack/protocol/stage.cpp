@@ -1,16 +1,26 @@
 #include "drpack/protocol/stage.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+
+#include <fmt/format.h>
+
+#include "drpack/core/error.hpp"
 
 namespace drpack {
 
 namespace {
+std::atomic<bool> stop_flag{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "request_stop() must be async-signal-safe");
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 }  // namespace
+
+void request_stop() { stop_flag.store(true); }
+bool stop_requested() { return stop_flag.load(std::memory_order_relaxed); }
 
 StageOutcome run_stage(const char* name, System& system, StopCriterion& criterion,
                        const std::function<std::vector<double>(const System&)>& sample,
@@ -39,6 +49,12 @@ StageOutcome run_stage(const char* name, System& system, StopCriterion& criterio
       break;
     }
     if (k % 256 != 0) continue;  // clocks are read rarely, away from the hot loop
+    if (stop_requested()) {
+      state.criterion = criterion.state();
+      if (hooks.checkpoint) hooks.checkpoint(system, state);
+      throw Interrupted(fmt::format("{} stopped at t = {:.4f} s on request{}", name, system.time(),
+                                    hooks.checkpoint ? "; its checkpoint is written" : ""));
+    }
     if (hooks.progress && since(last_progress) >= hooks.progress_every_wall_seconds) {
       last_progress = Clock::now();
       StageProgress p{name, system.time(), limits.max_time, system.kinetic_energy()};

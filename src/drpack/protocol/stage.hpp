@@ -65,6 +65,11 @@ struct StageOutcome {
   std::uint64_t steps = 0;
 };
 
+// A process-wide request to stop, safe to make from a signal handler: the running stage writes
+// its checkpoint at the next clock read (every 256 steps) and throws Interrupted.
+void request_stop();
+bool stop_requested();
+
 // sample(system) returns one row of `state.series` (columns set by the caller); its column
 // "porosity", when present, is shown in progress lines. The stage clock is system.time().
 StageOutcome run_stage(const char* name, System& system, StopCriterion& criterion,

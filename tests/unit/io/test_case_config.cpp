@@ -1,4 +1,6 @@
 #include <gtest/gtest.h>
+#include <fstream>
+#include <iterator>
 
 #include "drpack/core/error.hpp"
 #include "drpack/io/case_config.hpp"
@@ -49,6 +51,20 @@ TEST(CaseConfig, ErrorsNameTheKey) {
   EXPECT_EQ(field_of(grading + "[output]\nformats = [\"pdf\"]\n"), "output.formats[0]");
 }
 
+TEST(CaseConfig, EveryNumberIsFiniteAndTheGeometryHoldsBeforeAnyWork) {
+  EXPECT_EQ(field_of(grading + "[container]\nx_mm = inf\n"), "container.x_mm");
+  EXPECT_EQ(field_of(grading + "[compaction]\nmax_time = inf\n"), "compaction.max_time");
+  EXPECT_EQ(field_of(grading + "[measurement]\ncentre_mm = [50.0, nan, 42.5]\n"), "measurement.centre_mm[1]");
+  // The paper's 4.5 d_max sphere (29.25 mm) centred 10 mm from a wall reaches outside the box.
+  EXPECT_EQ(field_of(grading + "[measurement]\ncentre_mm = [10.0, 50.0, 42.5]\n"), "measurement.diameter_dmax");
+  EXPECT_EQ(field_of(grading + "[measurement]\nrev_dmax = [1.0, 20.0]\n"), "measurement.rev_dmax[1]");
+  EXPECT_EQ(field_of(grading + "[measurement]\ncore_margin_dmax = 8.0\n"), "measurement.core_margin_dmax");
+  // Left to their defaults, the REV spheres are the paper's list cut to those the box holds.
+  const CaseConfig small = parse(grading + "[container]\nx_mm = 50\ny_mm = 50\n");
+  ASSERT_FALSE(small.analysis.rev_diameters_dmax.empty());
+  EXPECT_LT(small.analysis.rev_diameters_dmax.back(), 7.5);
+}
+
 TEST(CaseConfig, MessageSaysValueAndReason) {
   try {
     parse(grading + "[placement]\ninitial_porosity = 1.2\n");
@@ -85,6 +101,19 @@ TEST(CaseConfig, ReferenceListsEveryKey) {
   const std::string ref = case_config_reference();
   for (const char* key : {"container.x", "compaction.stress", "target.dr", "measurement.rev_dmax", "grading.csv"})
     EXPECT_NE(ref.find(key), std::string::npos) << key;
+}
+
+}  // namespace
+}  // namespace drpack
+
+namespace drpack {
+namespace {
+
+TEST(CaseConfigReference, DocsConfigMdIsTheGeneratedReference) {
+  std::ifstream in(DRPACK_SOURCE_DIR "/docs/config.md");
+  const std::string doc((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(doc.find(case_config_reference()), std::string::npos)
+      << "docs/config.md is stale: regenerate its table with `drpack config-reference`";
 }
 
 }  // namespace
