@@ -70,6 +70,7 @@ SpecimenData load_specimen(const std::string& path, std::optional<double>* plate
       if (w.name == lid_wall || w.name == platen_wall) d.box.lz = -w.offset;
       if (w.name == platen_wall && platen) *platen = -w.offset;
     }
+    validate_specimen(d, path);
     return d;
   }
   if (ext == ".csv") return read_specimen(path, ExportFormat::csv);

@@ -3,7 +3,11 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <iterator>
+#include <string_view>
 #include <type_traits>
+
+#include <fmt/format.h>
 
 #include "drpack/core/error.hpp"
 #include "drpack/io/atomic_file.hpp"
@@ -12,77 +16,136 @@ namespace drpack {
 
 namespace {
 
-constexpr char magic[8] = {'D', 'R', 'P', 'A', 'C', 'K', 'C', '2'};
+// Version 3 added the checksum and writes structs field by field.
+constexpr char magic[8] = {'D', 'R', 'P', 'A', 'C', 'K', 'C', '3'};
+
+// FNV-1a 64 over the whole file before the checksum (magic included): a flipped or lost byte in a
+// finished stage's file must not silently change the results that are built on it.
+constexpr std::uint64_t fnv_offset = 14695981039346656037ULL, fnv_prime = 1099511628211ULL;
+
+std::uint64_t fnv1a(std::uint64_t h, std::string_view bytes) {
+  for (unsigned char b : bytes) h = (h ^ b) * fnv_prime;
+  return h;
+}
+
+// Only types without padding are written as raw bytes, so that the same state always gives the
+// same file (padding bytes are uninitialised). Structs with padding are written field by field.
+template <class T>
+constexpr bool raw_ok = std::is_arithmetic_v<T> || std::is_same_v<T, Vec3> ||
+                        std::is_same_v<T, System::PairHistory> || std::is_same_v<T, System::WallHistory>;
+static_assert(sizeof(Vec3) == 3 * sizeof(double));
+static_assert(sizeof(System::PairHistory) == 2 * sizeof(std::uint32_t) + sizeof(Vec3));
+static_assert(sizeof(System::WallHistory) == 2 * sizeof(std::uint32_t) + sizeof(Vec3));
 
 class Writer {
  public:
   explicit Writer(std::ostream& out) : out_(out) {}
   template <class T>
   void pod(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    out_.write(reinterpret_cast<const char*>(&v), sizeof(T));
+    static_assert(raw_ok<T>, "write this struct field by field");
+    bytes(&v, sizeof(T));
   }
   template <class T>
   void vec(const std::vector<T>& v) {
+    static_assert(raw_ok<T>, "write this struct field by field");
     pod<std::uint64_t>(v.size());
-    out_.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
+    bytes(v.data(), v.size() * sizeof(T));
   }
   void str(const std::string& s) {
     pod<std::uint64_t>(s.size());
-    out_.write(s.data(), static_cast<std::streamsize>(s.size()));
+    bytes(s.data(), s.size());
+  }
+  void bytes(const void* p, std::size_t n) {
+    const std::string_view b(static_cast<const char*>(p), n);
+    hash_ = fnv1a(hash_, b);
+    out_.write(b.data(), static_cast<std::streamsize>(n));
+  }
+  // Ends the file with the checksum of everything written before it.
+  void finish() {
+    const std::uint64_t h = hash_;
+    out_.write(reinterpret_cast<const char*>(&h), sizeof h);
   }
 
  private:
   std::ostream& out_;
+  std::uint64_t hash_ = fnv_offset;
 };
 
+// Reads the payload of a file already in memory, checking every length against what is left, so a
+// damaged length is an error and never a huge allocation.
 class Reader {
  public:
-  Reader(std::istream& in, const std::string& path) : in_(in), path_(path) {}
+  Reader(std::string_view payload, const std::string& path) : data_(payload), path_(path) {}
   template <class T>
   T pod() {
+    static_assert(raw_ok<T>);
     T v;
-    in_.read(reinterpret_cast<char*>(&v), sizeof(T));
-    check();
+    std::memcpy(&v, take(sizeof(T)), sizeof(T));
     return v;
   }
   template <class T>
   std::vector<T> vec() {
+    static_assert(raw_ok<T>);
     const auto n = pod<std::uint64_t>();
-    if (n > (1ULL << 34) / sizeof(T)) fail("an array length is implausible");
+    if (n > left() / sizeof(T)) fail(fmt::format("damaged file: array length {} exceeds the file", n));
     std::vector<T> v(n);
-    in_.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-    check();
+    std::memcpy(v.data(), take(n * sizeof(T)), n * sizeof(T));
     return v;
   }
   std::string str() {
     const auto n = pod<std::uint64_t>();
-    if (n > (1ULL << 20)) fail("a string length is implausible");
-    std::string s(n, '\0');
-    in_.read(s.data(), static_cast<std::streamsize>(n));
-    check();
-    return s;
+    if (n > left() || n > (1ULL << 20)) fail(fmt::format("damaged file: string length {} is implausible", n));
+    return std::string(take(n), n);
   }
-  [[noreturn]] void fail(const std::string& why) const {
-    throw InputError(path_, "not a readable drpack checkpoint: " + why);
-  }
+  std::size_t left() const { return data_.size() - at_; }
+  [[noreturn]] void fail(const std::string& why) const { throw InputError(path_, why); }
 
  private:
-  void check() const {
-    if (!in_) fail("the file ends early");
+  const char* take(std::size_t n) {
+    if (n > left()) fail("damaged file: it ends early");
+    const char* p = data_.data() + at_;
+    at_ += n;
+    return p;
   }
-  std::istream& in_;
+  std::string_view data_;
+  std::size_t at_ = 0;
   std::string path_;
 };
 
-void write_params(Writer& w, const ContactParams& p) { w.pod(p); }
+void write_params(Writer& w, const ContactParams& p) {
+  w.pod(p.normal_stiffness); w.pod(p.shear_stiffness); w.pod(p.friction);
+  w.pod(p.normal_damping_ratio); w.pod(p.shear_damping_ratio);
+  w.pod<std::uint8_t>(p.no_tension);
+}
+
+ContactParams read_params(Reader& r) {
+  ContactParams p;
+  p.normal_stiffness = r.pod<double>(); p.shear_stiffness = r.pod<double>(); p.friction = r.pod<double>();
+  p.normal_damping_ratio = r.pod<double>(); p.shear_damping_ratio = r.pod<double>();
+  p.no_tension = r.pod<std::uint8_t>() != 0;
+  return p;
+}
+
+// The whole file, its magic and checksum checked; returns the payload between them.
+std::string_view checked_payload(const std::string& bytes, const std::string& path) {
+  if (bytes.size() < sizeof magic || std::memcmp(bytes.data(), magic, sizeof magic) != 0)
+    throw InputError(path, "not a drpack state file, or one from another drpack version (wrong magic)");
+  if (bytes.size() < sizeof magic + sizeof(std::uint64_t))
+    throw InputError(path, "damaged file: it ends early");
+  const std::size_t end = bytes.size() - sizeof(std::uint64_t);
+  std::uint64_t stored;
+  std::memcpy(&stored, bytes.data() + end, sizeof stored);
+  if (fnv1a(fnv_offset, std::string_view(bytes).substr(0, end)) != stored)
+    throw InputError(path, "damaged file: its checksum does not match (bytes changed or lost)");
+  return std::string_view(bytes).substr(sizeof magic, end - sizeof magic);
+}
 
 }  // namespace
 
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
   write_atomically(path, [&](std::ostream& out) {
     Writer w(out);
-    out.write(magic, sizeof magic);
+    w.bytes(magic, sizeof magic);
     w.str(c.stage);
     w.str(c.inputs_hash);
     w.pod<std::uint8_t>(c.finished);
@@ -100,7 +163,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
       w.pod(wall.force); w.pod(wall.contacts); w.pod(wall.area);
     }
     write_params(w, s.particle_contact());
-    w.pod(s.gravity); w.pod(s.limits); w.pod(s.skin()); w.pod(s.time_step());
+    w.pod(s.gravity); w.pod(s.limits.max_overlap_fraction); w.pod(s.skin()); w.pod(s.time_step());
     w.pod(s.time()); w.pod(s.steps());
     const System::NeighborState ns = s.neighbor_state();
     w.vec(ns.pairs);
@@ -112,16 +175,16 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     for (const auto& col : c.stage_state.series.columns) w.str(col);
     w.pod<std::uint64_t>(c.stage_state.series.rows.size());
     for (const auto& row : c.stage_state.series.rows) w.vec(row);
+    w.finish();
   }, true);
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "cannot open the checkpoint file");
-  Reader r(in, path);
-  char m[sizeof magic];
-  in.read(m, sizeof m);
-  if (!in || std::memcmp(m, magic, sizeof m) != 0) r.fail("wrong magic (not a drpack file, or another version)");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  if (in.bad()) throw InputError(path, "cannot read the checkpoint file");
+  Reader r(checked_payload(bytes, path), path);
   Checkpoint c;
   c.stage = r.str();
   c.inputs_hash = r.str();
@@ -137,20 +200,20 @@ Checkpoint read_checkpoint(const std::string& path) {
   for (std::size_t len : {p.position.size(), p.velocity.size(), p.angular_velocity.size(),
                           p.force.size(), p.torque.size(), p.mass.size(), p.inv_mass.size(),
                           p.inv_inertia.size(), p.id.size()})
-    if (len != n) r.fail("particle arrays of different lengths");
+    if (len != n) r.fail("damaged file: particle arrays of different lengths");
   const auto walls = r.pod<std::uint64_t>();
-  if (walls > 64) r.fail("too many walls");
+  if (walls > 64) r.fail("damaged file: too many walls");
   for (std::uint64_t k = 0; k < walls; ++k) {
     Wall wall;
     wall.name = r.str();
     wall.normal = r.pod<Vec3>(); wall.offset = r.pod<double>(); wall.velocity = r.pod<double>();
-    wall.law = LinearSpringDashpot(r.pod<ContactParams>());
+    wall.law = LinearSpringDashpot(read_params(r));
     wall.force = r.pod<Vec3>(); wall.contacts = r.pod<int>(); wall.area = r.pod<double>();
     s.walls.push_back(std::move(wall));
   }
-  s.set_particle_contact(r.pod<ContactParams>());
+  s.set_particle_contact(read_params(r));
   s.gravity = r.pod<Vec3>();
-  s.limits = r.pod<SafetyLimits>();
+  s.limits.max_overlap_fraction = r.pod<double>();
   s.set_skin(r.pod<double>());
   const double dt = r.pod<double>();
   const double time = r.pod<double>();
@@ -165,11 +228,13 @@ Checkpoint read_checkpoint(const std::string& path) {
   if (n > 0 && !ns.position_at_build.empty()) s.restore_neighbor_state(ns);
   c.stage_state.criterion = r.vec<double>();
   const auto cols = r.pod<std::uint64_t>();
-  if (cols > 1024) r.fail("too many time-series columns");
+  if (cols > 1024) r.fail("damaged file: too many time-series columns");
   for (std::uint64_t k = 0; k < cols; ++k) c.stage_state.series.columns.push_back(r.str());
   const auto rows = r.pod<std::uint64_t>();
-  if (rows > (1ULL << 26)) r.fail("too many time-series rows");
+  if (rows > r.left() / sizeof(std::uint64_t))  // each row holds at least its length
+    r.fail(fmt::format("damaged file: array length {} exceeds the file", rows));
   for (std::uint64_t k = 0; k < rows; ++k) c.stage_state.series.rows.push_back(r.vec<double>());
+  if (r.left() != 0) r.fail(fmt::format("damaged file: {} bytes after the end of the state", r.left()));
   return c;
 }
 

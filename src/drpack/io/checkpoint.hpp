@@ -3,6 +3,9 @@
 // the state of the stage that was running. It is both the checkpoint of a long stage and the
 // result of a finished one; loading it continues bitwise where it stopped. Wall motions are not
 // stored: the stage that resumes attaches them again.
+// The file ends with a checksum (FNV-1a 64) of all before it: a damaged, truncated or older file
+// is refused with InputError (naming the file), never read as other numbers. The same state always
+// gives the same bytes (no struct padding is written).
 #include <string>
 
 #include "drpack/engine/system.hpp"

@@ -1,6 +1,8 @@
 #include "drpack/io/exports.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -82,9 +84,28 @@ void write_yade(std::ostream& out, const SpecimenData& s) {
   throw InputError(fmt::format("{}:{}", path, line), why);
 }
 
+// A number of a text file, the whole word. Unlike operator>>, it takes nan and inf (and an
+// overflow as inf), so that validate_specimen refuses such a value with its reason, not as a
+// malformed line.
+bool parse_number(const std::string& word, double& v) {
+  char* end = nullptr;
+  v = std::strtod(word.c_str(), &end);
+  return !word.empty() && end == word.c_str() + word.size();
+}
+
+bool read_number(std::istream& in, double& v) {
+  std::string word;
+  return in >> word && parse_number(word, v);
+}
+
+bool read_position(std::istream& in, Vec3& x) {
+  return read_number(in, x.x) && read_number(in, x.y) && read_number(in, x.z);
+}
+
 // Both text formats are one sphere per line: x y z r, then (CSV only) cn.
 SpecimenData read_sphere_lines(std::istream& in, const std::string& path, bool csv) {
   SpecimenData s;
+  std::vector<int> lines;
   std::string line;
   int no = 0;
   while (std::getline(in, line)) {
@@ -94,19 +115,23 @@ SpecimenData read_sphere_lines(std::istream& in, const std::string& path, bool c
     std::istringstream row(line);
     Vec3 x;
     double r;
-    if (!(row >> x.x >> x.y >> x.z >> r)) bad_line(path, no, csv ? "expected x,y,z,r[,cn]" : "expected x y z r");
+    if (!(read_position(row, x) && read_number(row, r)))
+      bad_line(path, no, csv ? "expected x,y,z,r[,cn]" : "expected x y z r");
     s.position.push_back(x);
     s.radius.push_back(r);
+    lines.push_back(no);
     if (!csv) continue;
     int cn = 0;
     row >> cn;
     s.coordination.push_back(cn);
   }
+  validate_specimen(s, path, lines);
   return s;
 }
 
 SpecimenData read_lammps(std::istream& in, const std::string& path) {
   SpecimenData s;
+  std::vector<int> lines;
   std::string line;
   int no = 0;
   std::size_t atoms = 0;
@@ -130,14 +155,17 @@ SpecimenData read_lammps(std::istream& in, const std::string& path) {
     long id, type;
     double d, rho;
     Vec3 x;
-    if (!(row >> id >> type >> d >> rho >> x.x >> x.y >> x.z)) bad_line(path, no, "expected id type diameter density x y z");
+    if (!(row >> id >> type && read_number(row, d) && read_number(row, rho) && read_position(row, x)))
+      bad_line(path, no, "expected id type diameter density x y z");
     s.position.push_back(x);
     s.radius.push_back(0.5 * d);
     s.density = rho;
+    lines.push_back(no);
     if (s.position.size() == atoms) break;
   }
   if (s.position.size() != atoms)
     throw InputError(path, fmt::format("declares {} atoms but lists {}", atoms, s.position.size()));
+  validate_specimen(s, path, lines);
   return s;
 }
 
@@ -149,7 +177,13 @@ std::vector<double> vtp_array(const std::string& text, const std::string& name, 
   const std::size_t end = text.find("</DataArray>", begin);
   std::istringstream in(text.substr(begin, end - begin));
   std::vector<double> v;
-  for (double x; in >> x;) v.push_back(x);
+  for (std::string word; in >> word;) {
+    double x;
+    if (!parse_number(word, x))
+      throw InputError(path, fmt::format("DataArray {}: '{}' is not a number", name.empty() ? "Points" : name,
+                                         word));
+    v.push_back(x);
+  }
   return v;
 }
 
@@ -163,12 +197,32 @@ SpecimenData read_vtp(std::istream& in, const std::string& path) {
   s.radius = radius;
   for (std::size_t i = 0; i < radius.size(); ++i) {
     s.position.push_back({points[3 * i], points[3 * i + 1], points[3 * i + 2]});
+    if (!(std::abs(cn[i]) < 1e6))  // NaN too: the cast below would be undefined
+      throw InputError(fmt::format("{} (particle {})", path, i), "the cn is not a count");
     s.coordination.push_back(static_cast<int>(cn[i]));
   }
+  validate_specimen(s, path);
   return s;
 }
 
 }  // namespace
+
+void validate_specimen(const SpecimenData& s, const std::string& source, std::span<const int> lines) {
+  if (s.radius.empty()) throw InputError(source, "the file holds no spheres");
+  if (s.position.size() != s.radius.size())
+    throw InputError(source, fmt::format("{} positions but {} radii", s.position.size(), s.radius.size()));
+  const auto sphere = [&](std::size_t i) {
+    if (i < lines.size()) return fmt::format("{}:{}", source, lines[i]);
+    return fmt::format("{} (particle {})", source, i);
+  };
+  for (std::size_t i = 0; i < s.radius.size(); ++i) {
+    const Vec3& x = s.position[i];
+    if (!(std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z)))
+      throw InputError(sphere(i), fmt::format("the position must be finite, not ({}, {}, {})", x.x, x.y, x.z));
+    if (!(std::isfinite(s.radius[i]) && s.radius[i] > 0.0))
+      throw InputError(sphere(i), fmt::format("the radius must be finite and > 0, not {} m", s.radius[i]));
+  }
+}
 
 void write_specimen(const std::string& path, const SpecimenData& s, ExportFormat format) {
   write_atomically(path, [&](std::ostream& out) {

@@ -3,6 +3,7 @@
 // ParaView glyphs, a LAMMPS data file (atom_style sphere; LIGGGHTS reads it too) and YADE's
 // text (x y z r). SI units throughout; numbers written with 17 significant digits so that a
 // file read back gives the identical doubles.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,13 @@ ExportFormat parse_export_format(const std::string& name);  // throws InputError
 const char* extension(ExportFormat f);
 
 void write_specimen(const std::string& path, const SpecimenData& s, ExportFormat format);
-// Reads back any of them.
+// Reads back any of them, validated as below.
 SpecimenData read_specimen(const std::string& path, ExportFormat format);
+
+// Refuses a specimen that no tool downstream can use, before it loops, crashes or gives zeros:
+// no spheres, a radius that is not finite and > 0, a coordinate that is not finite. Throws
+// InputError naming `source` and the sphere: its line when `lines` (one per sphere) is given,
+// else its index.
+void validate_specimen(const SpecimenData& s, const std::string& source, std::span<const int> lines = {});
 
 }  // namespace drpack
