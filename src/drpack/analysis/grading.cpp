@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -138,6 +139,14 @@ SampleGrading compare_sample(const Grading& curve, std::vector<double> d) {
 }
 
 std::vector<GradingPoint> read_grading_csv(const std::string& path) {
+  // A grading has tens of sieves: a folder, a device or an endless stream is refused before reading.
+  constexpr std::uintmax_t max_bytes = 1 << 20;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a folder, not a grading CSV file");
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError(path, "is not a regular file (a device or a pipe?), not a grading CSV file");
+  if (std::filesystem::exists(path, ec) && std::filesystem::file_size(path, ec) > max_bytes)
+    throw InputError(path, "is larger than 1 MiB: a grading curve has tens of sieves, not millions");
   std::ifstream in(path);
   if (!in) throw InputError(path, "cannot open the grading CSV file");
   std::vector<GradingPoint> points;

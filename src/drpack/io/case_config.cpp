@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "drpack/core/error.hpp"
+#include "drpack/core/rng.hpp"
 #include "drpack/core/units.hpp"
 #include "drpack/physics/time_step.hpp"
 
@@ -289,6 +290,19 @@ void check_geometry(const CaseConfig& c) {
   for (auto [key, l] : {std::pair{"container.x", c.box.lx}, {"container.y", c.box.ly}, {"container.z", c.box.lz}})
     if (l <= d_max)
       Reader::fail(key, fmt::format("{} mm is not larger than the largest diameter {} mm", l / units::mm, d_max / units::mm));
+  // The sphere count the placement will need, from the grading's mean sphere volume (sampled
+  // with a fixed seed), checked before memory grows with no message.
+  const Grading grading(c.grading_points, c.interpolation);
+  Rng rng(1);
+  double mean_d3 = 0.0;
+  for (int k = 0; k < 4096; ++k) mean_d3 += std::pow(grading.sample_diameter(rng), 3) / 4096.0;
+  const double spheres = (1.0 - c.placement.initial_porosity) * c.box.lx * c.box.ly * c.box.lz / (units::pi / 6.0 * mean_d3);
+  if (spheres > static_cast<double>(c.placement.max_spheres))
+    Reader::fail("placement.max_spheres",
+                 fmt::format("the {:.0f} x {:.0f} x {:.0f} mm container at porosity {} needs about {:.3g} spheres of this grading, "
+                             "more than {}: use a smaller container or a coarser grading, or raise placement.max_spheres",
+                             c.box.lx / units::mm, c.box.ly / units::mm, c.box.lz / units::mm, c.placement.initial_porosity,
+                             spheres, c.placement.max_spheres));
   const AnalysisSettings& a = c.analysis;
   const double margin = a.core_margin_dmax * d_max;
   if (2.0 * margin >= std::min(c.box.lx, c.box.ly))
@@ -335,6 +349,8 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
   c.placement.initial_porosity = r.number("placement.initial_porosity", 0.8, fraction_open(), none,
                                           "porosity of the random placement (paper: 0.8)");
   c.placement.seed = static_cast<std::uint64_t>(r.integer("placement.seed", 1, {0, 9.0e15}, "random seed"));
+  c.placement.max_spheres = r.integer("placement.max_spheres", 20000000, {1, 1e12},
+                                      "refuse a case that needs more spheres than this (checked before any work)");
   c.placement.max_attempts_per_sphere = r.integer("placement.max_attempts", 200000, {1, 1e12}, "tries per sphere before placement is declared stalled");
   for (double s : r.numbers("placement.repeat_seeds", {}, {0, 9.0e15}, none,
                             "extra seeds for the repeatability check of the loose state (paper: 3 runs)"))

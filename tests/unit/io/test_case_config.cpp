@@ -59,6 +59,10 @@ TEST(CaseConfig, EveryNumberIsFiniteAndTheGeometryHoldsBeforeAnyWork) {
   EXPECT_EQ(field_of(grading + "[measurement]\ncentre_mm = [10.0, 50.0, 42.5]\n"), "measurement.diameter_dmax");
   EXPECT_EQ(field_of(grading + "[measurement]\nrev_dmax = [1.0, 20.0]\n"), "measurement.rev_dmax[1]");
   EXPECT_EQ(field_of(grading + "[measurement]\ncore_margin_dmax = 8.0\n"), "measurement.core_margin_dmax");
+  // A 10 m box of this grading would need about 1e10 spheres: refused up front.
+  EXPECT_EQ(field_of(grading + "[container]\nx = 10.0\ny = 10.0\nz = 10.0\n"), "placement.max_spheres");
+  EXPECT_EQ(field_of("[grading]\ncsv = \"" DRPACK_SOURCE_DIR "/data\"\n"), DRPACK_SOURCE_DIR "/data");  // a folder
+  EXPECT_EQ(field_of("[grading]\ncsv = \"/dev/zero\"\n"), "/dev/zero");                                  // endless
   // Left to their defaults, the REV spheres are the paper's list cut to those the box holds.
   const CaseConfig small = parse(grading + "[container]\nx_mm = 50\ny_mm = 50\n");
   ASSERT_FALSE(small.analysis.rev_diameters_dmax.empty());
