@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The unit and verification tests under AddressSanitizer and UndefinedBehaviorSanitizer (g++).
+#   scripts/asan.sh [BUILD_DIR]
+# Any report fails the run: UBSan is made fatal, ASan is fatal already. Leak checking stays on.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build-asan}
+scripts/deps.sh
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DDRPACK_BUILD_BENCH=OFF >/dev/null
+ninja -C "$build" drpack_unit_tests drpack_verification_tests
+export OMP_NUM_THREADS=2
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:exitcode=67"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+"$build"/tests/drpack_unit_tests --gtest_brief=1
+"$build"/tests/drpack_verification_tests --gtest_brief=1
+echo "ASan+UBSan: unit and verification tests passed with no report"
