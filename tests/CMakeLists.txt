@@ -18,3 +18,12 @@ endfunction()
 drpack_test_tier(unit)
 drpack_test_tier(verification)
 drpack_test_tier(regression)
+
+# The readers' mutation fuzzer (tests/fuzz): a short smoke run of each reader per CTest run;
+# scripts/fuzz.sh runs each for as long as asked (10 minutes for the record in docs/).
+add_executable(drpack_fuzz ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_readers.cpp)
+target_link_libraries(drpack_fuzz PRIVATE drpack_lib)
+foreach(kind case csv lammps yade vtp drpk)
+  add_test(NAME fuzz_${kind} COMMAND drpack_fuzz ${kind} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${kind} 3)
+  set_tests_properties(fuzz_${kind} PROPERTIES LABELS fuzz TIMEOUT 60)
+endforeach()

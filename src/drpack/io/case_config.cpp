@@ -309,6 +309,15 @@ void check_geometry(const CaseConfig& c) {
     Reader::fail("measurement.core_margin_dmax",
                  fmt::format("{} x d_max = {:.2f} mm on each side leaves no core in a {:.1f} x {:.1f} mm box", a.core_margin_dmax,
                              margin / units::mm, c.box.lx / units::mm, c.box.ly / units::mm));
+  // The bed the deposition leaves: the placed solid at a loose porosity of at most 0.48 (looser
+  // than any deposited bed measured here), so the estimate errs shallow only for odd gradings.
+  const double bed = (1.0 - c.placement.initial_porosity) / (1.0 - 0.48) * c.box.lz;
+  if (bed - d_max - 2.0 * margin <= 0.0)
+    Reader::fail("container.z",
+                 fmt::format("the deposited bed will be about {:.0f} mm deep, too shallow for a core {} x d_max = {:.2f} mm from "
+                             "the floor and from its surface (itself one d_max below the highest sphere): make the container "
+                             "taller or lower measurement.core_margin_dmax", bed / units::mm, a.core_margin_dmax,
+                             margin / units::mm));
   const Vec3& o = a.sphere_centre;
   const auto fits = [&](double diameter_dmax) { return sphere_fits(c, diameter_dmax); };
   const auto outside = [&](double diameter_dmax) {

@@ -59,6 +59,9 @@ TEST(CaseConfig, EveryNumberIsFiniteAndTheGeometryHoldsBeforeAnyWork) {
   EXPECT_EQ(field_of(grading + "[measurement]\ncentre_mm = [10.0, 50.0, 42.5]\n"), "measurement.diameter_dmax");
   EXPECT_EQ(field_of(grading + "[measurement]\nrev_dmax = [1.0, 20.0]\n"), "measurement.rev_dmax[1]");
   EXPECT_EQ(field_of(grading + "[measurement]\ncore_margin_dmax = 8.0\n"), "measurement.core_margin_dmax");
+  // A 30 mm tall box leaves a bed of about 12 mm: no room for a core one d_max (6.5 mm) in.
+  EXPECT_EQ(field_of(grading + "[container]\nz_mm = 30\n[measurement]\ncentre_mm = [50, 50, 10]\ndiameter_dmax = 2\n"),
+            "container.z");
   // A 10 m box of this grading would need about 1e10 spheres: refused up front.
   EXPECT_EQ(field_of(grading + "[container]\nx = 10.0\ny = 10.0\nz = 10.0\n"), "placement.max_spheres");
   EXPECT_EQ(field_of("[grading]\ncsv = \"" DRPACK_SOURCE_DIR "/data\"\n"), DRPACK_SOURCE_DIR "/data");  // a folder
