@@ -29,12 +29,22 @@ void ParticleStore::reserve(std::size_t n) {
   id.reserve(n);
 }
 
-double ParticleStore::total_mass() const { return std::accumulate(mass.begin(), mass.end(), 0.0); }
+namespace {
+// Sums in ascending order, so the result does not depend on the order the particles are stored
+// in: a resumed stage (whose store may be ordered differently) sees bitwise the same totals, and
+// a stop decision at a tolerance's edge cannot flip on the last bit.
+double order_free_sum(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return std::accumulate(v.begin(), v.end(), 0.0);
+}
+}  // namespace
+
+double ParticleStore::total_mass() const { return order_free_sum(mass); }
 
 double ParticleStore::solid_volume() const {
-  double v = 0.0;
-  for (double r : radius) v += r * r * r;
-  return 4.0 / 3.0 * units::pi * v;
+  std::vector<double> cubes(radius.size());
+  std::transform(radius.begin(), radius.end(), cubes.begin(), [](double r) { return r * r * r; });
+  return 4.0 / 3.0 * units::pi * order_free_sum(std::move(cubes));
 }
 
 double ParticleStore::min_radius() const {
