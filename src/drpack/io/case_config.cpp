@@ -66,6 +66,16 @@ class Reader {
     return v;
   }
 
+  // A number with no default: absent means the option is off.
+  std::optional<double> optional_number(const std::string& key, Range range, Unit unit, const std::string& help) {
+    const auto [value, used_key] = lookup(key, unit);
+    if (!value) {
+      record(key, nullptr, unit, "none", range.text(), help);
+      return std::nullopt;
+    }
+    return number(key, 0.0, range, unit, help);
+  }
+
   long integer(const std::string& key, long def, Range range, const std::string& help) {
     const auto [value, used] = lookup(key, none);
     long v = def;
@@ -335,11 +345,12 @@ void check_geometry(const CaseConfig& c) {
 CaseConfig read(const toml::table& root, const std::string& base_dir, bool document) {
   Reader r(root, document);
   CaseConfig c;
-  const Material m0;
-  c.name = r.text("case.name", "case", {}, "a name for the reports");
-  c.box.lx = r.number("container.x", 0.1, positive(), length, "container width");
-  c.box.ly = r.number("container.y", 0.1, positive(), length, "container depth");
-  c.box.lz = r.number("container.z", 0.3, positive(), length, "container height");
+  const CaseConfig d0;  // the structs' defaults: each default is written once, in its struct
+  const Material& m0 = d0.material;
+  c.name = r.text("case.name", d0.name, {}, "a name for the reports");
+  c.box.lx = r.number("container.x", d0.box.lx, positive(), length, "container width");
+  c.box.ly = r.number("container.y", d0.box.ly, positive(), length, "container depth");
+  c.box.lz = r.number("container.z", d0.box.lz, positive(), length, "container height");
   read_grading(r, c, base_dir);
 
   c.material.density = r.number("material.density", m0.density, positive(), {"kg/m3", nullptr, 1}, "particle density");
@@ -347,68 +358,66 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
   c.material.particle_particle = read_contact(r, "material.particle", m0.particle_particle);
   c.material.particle_wall = read_contact(r, "material.wall", m0.particle_wall);
 
-  c.engine.time_step = r.number("engine.time_step", 0.0, non_negative(), seconds, "time step; 0 chooses it from the stability limit");
-  c.engine.time_step_safety = r.number("engine.time_step_safety", default_time_step_safety, {0, 1, true, false}, none,
+  c.engine.time_step = r.number("engine.time_step", d0.engine.time_step, non_negative(), seconds, "time step; 0 chooses it from the stability limit");
+  c.engine.time_step_safety = r.number("engine.time_step_safety", d0.engine.time_step_safety, {0, 1, true, false}, none,
                                        "automatic step = this x the stability limit of the stiffest, lightest contact");
-  c.engine.skin_dmin = r.number("engine.skin_dmin", 0.1, positive(), none, "neighbour-list skin, x d_min");
-  c.engine.max_overlap_fraction = r.number("engine.max_overlap_fraction", 0.25, fraction_open(), none,
+  c.engine.skin_dmin = r.number("engine.skin_dmin", d0.engine.skin_dmin, positive(), none, "neighbour-list skin, x d_min");
+  c.engine.max_overlap_fraction = r.number("engine.max_overlap_fraction", d0.engine.max_overlap_fraction, fraction_open(), none,
                                            "stop the run when an overlap exceeds this fraction of a radius");
-  c.threads = static_cast<int>(r.integer("engine.threads", 0, {0, 1024}, "OpenMP threads; 0: all cores"));
+  c.threads = static_cast<int>(r.integer("engine.threads", d0.threads, {0, 1024}, "OpenMP threads; 0: all cores"));
 
-  c.placement.initial_porosity = r.number("placement.initial_porosity", 0.8, fraction_open(), none,
+  c.placement.initial_porosity = r.number("placement.initial_porosity", d0.placement.initial_porosity, fraction_open(), none,
                                           "porosity of the random placement (paper: 0.8)");
   c.placement.seed = static_cast<std::uint64_t>(r.integer("placement.seed", 1, {0, 9.0e15}, "random seed"));
-  c.placement.max_spheres = r.integer("placement.max_spheres", 20000000, {1, 1e12},
+  c.placement.max_spheres = r.integer("placement.max_spheres", d0.placement.max_spheres, {1, 1e12},
                                       "refuse a case that needs more spheres than this (checked before any work)");
-  c.placement.max_attempts_per_sphere = r.integer("placement.max_attempts", 200000, {1, 1e12}, "tries per sphere before placement is declared stalled");
+  c.placement.max_attempts_per_sphere = r.integer("placement.max_attempts", d0.placement.max_attempts_per_sphere, {1, 1e12}, "tries per sphere before placement is declared stalled");
   for (double s : r.numbers("placement.repeat_seeds", {}, {0, 9.0e15}, none,
                             "extra seeds for the repeatability check of the loose state (paper: 3 runs)"))
     c.repeat_seeds.push_back(static_cast<std::uint64_t>(s));
 
   auto& d = c.deposition;
-  d.initial_speed = r.number("deposition.initial_speed", 0.8, non_negative(), {"m/s", nullptr, 1}, "initial downward speed (paper: 0.8)");
-  d.limits.max_time = r.number("deposition.max_time", 3.0, positive(), seconds, "safety net on simulated time");
-  d.limits.sample_interval = r.number("deposition.sample_interval", 5e-3, positive(), seconds, "time-series interval");
-  d.rest.kinetic_energy_fraction = r.number("deposition.kinetic_energy_fraction", 1e-6, fraction_open(), none,
+  d.initial_speed = r.number("deposition.initial_speed", d0.deposition.initial_speed, non_negative(), {"m/s", nullptr, 1}, "initial downward speed (paper: 0.8)");
+  d.limits.max_time = r.number("deposition.max_time", d0.deposition.limits.max_time, positive(), seconds, "safety net on simulated time");
+  d.limits.sample_interval = r.number("deposition.sample_interval", d0.deposition.limits.sample_interval, positive(), seconds, "time-series interval");
+  d.rest.kinetic_energy_fraction = r.number("deposition.kinetic_energy_fraction", d0.deposition.rest.kinetic_energy_fraction, fraction_open(), none,
                                             "at rest: kinetic energy below this fraction of its peak");
-  d.rest.max_unbalanced_force_ratio = r.number("deposition.unbalanced_force_ratio", 1e-2, positive(), none,
+  d.rest.max_unbalanced_force_ratio = r.number("deposition.unbalanced_force_ratio", d0.deposition.rest.max_unbalanced_force_ratio, positive(), none,
                                                "at rest: mean unbalanced force below this fraction of the mean weight");
-  d.rest.hold_time = r.number("deposition.hold_time", 0.02, non_negative(), seconds, "both held for this long");
+  d.rest.hold_time = r.number("deposition.hold_time", d0.deposition.rest.hold_time, non_negative(), seconds, "both held for this long");
 
   auto& cp = c.compaction;
-  cp.servo.target_stress = r.number("compaction.stress", 14e3, positive(), stress, "platen stress (paper: 14 kPa)");
-  cp.servo.relaxation = r.number("compaction.servo_relaxation", 0.5, {0, 1, true, false}, none,
+  cp.servo.target_stress = r.number("compaction.stress", d0.compaction.servo.target_stress, positive(), stress, "platen stress (paper: 14 kPa)");
+  cp.servo.relaxation = r.number("compaction.servo_relaxation", d0.compaction.servo.relaxation, {0, 1, true, false}, none,
                                  "fraction of the stress error the servo removes per step, were the platen contacts rigid-backed");
-  cp.servo.max_speed = r.number("compaction.servo_max_speed", 0.1, positive(), {"m/s", nullptr, 1}, "platen speed cap (also below skin / (2 dt))");
-  cp.limits.max_time = r.number("compaction.max_time", 2.0, positive(), seconds, "safety net on simulated time per compaction");
-  cp.limits.sample_interval = r.number("compaction.sample_interval", 5e-3, positive(), seconds, "time-series interval");
-  cp.steady.window = r.number("compaction.window", 0.05, positive(), seconds, "steady: porosity compared over this window");
-  cp.steady.porosity_tolerance = r.number("compaction.porosity_tolerance", 1e-4, positive(), none, "steady: bulk porosity change over the window below this");
-  cp.steady.stress_tolerance = r.number("compaction.stress_tolerance", 0.01, positive(), none, "steady: mean platen stress within this fraction of the target");
-  cp.steady.max_specific_kinetic_energy = r.number("compaction.max_specific_kinetic_energy", 1e-6, positive(), {"J/kg", nullptr, 1},
+  cp.servo.max_speed = r.number("compaction.servo_max_speed", d0.compaction.servo.max_speed, positive(), {"m/s", nullptr, 1}, "platen speed cap (also below skin / (2 dt))");
+  cp.limits.max_time = r.number("compaction.max_time", d0.compaction.limits.max_time, positive(), seconds, "safety net on simulated time per compaction");
+  cp.limits.sample_interval = r.number("compaction.sample_interval", d0.compaction.limits.sample_interval, positive(), seconds, "time-series interval");
+  cp.steady.window = r.number("compaction.window", d0.compaction.steady.window, positive(), seconds, "steady: porosity compared over this window");
+  cp.steady.porosity_tolerance = r.number("compaction.porosity_tolerance", d0.compaction.steady.porosity_tolerance, positive(), none, "steady: bulk porosity change over the window below this");
+  cp.steady.stress_tolerance = r.number("compaction.stress_tolerance", d0.compaction.steady.stress_tolerance, positive(), none, "steady: mean platen stress within this fraction of the target");
+  cp.steady.max_specific_kinetic_energy = r.number("compaction.max_specific_kinetic_energy", d0.compaction.steady.max_specific_kinetic_energy, positive(), {"J/kg", nullptr, 1},
                                                    "steady: translational kinetic energy per unit mass below this");
-  c.reequilibrate = r.boolean("compaction.reequilibrate", true, "after the target, restore the material friction and re-equilibrate under the same stress");
+  c.reequilibrate = r.boolean("compaction.reequilibrate", d0.reequilibrate, "after the target, restore the material friction and re-equilibrate under the same stress");
 
   c.calibration.frictions = r.numbers("calibration.frictions", c.calibration.frictions, non_negative(), none, "mu_c values of the sweep (0 is always run: it is the densest state)");
   if (std::find(c.calibration.frictions.begin(), c.calibration.frictions.end(), 0.0) == c.calibration.frictions.end())
     c.calibration.frictions.insert(c.calibration.frictions.begin(), 0.0);
   std::sort(c.calibration.frictions.begin(), c.calibration.frictions.end());
   c.calibration.frictions.erase(std::unique(c.calibration.frictions.begin(), c.calibration.frictions.end()), c.calibration.frictions.end());
-  c.calibration.parallel_runs = static_cast<int>(r.integer("calibration.parallel_runs", 2, {1, 64}, "sweep compactions run side by side (one thread each)"));
+  c.calibration.parallel_runs = static_cast<int>(r.integer("calibration.parallel_runs", d0.calibration.parallel_runs, {1, 64}, "sweep compactions run side by side (one thread each)"));
 
-  const double dr = r.number("target.dr", -1.0, {-1, 1}, none, "requested relative density in [0, 1]; absent: no target stage");
-  if (root.at_path("target.dr").node() && dr < 0.0) Reader::fail("target.dr", fmt::format("must be in [0, 1], got {}", dr));
-  if (dr >= 0.0) c.target.dr = dr;
-  c.target.tolerance = r.number("target.tolerance", 0.02, positive(), none, "closed loop stops when |Dr achieved - Dr requested| <= this");
-  c.target.max_iterations = static_cast<int>(r.integer("target.max_iterations", 5, {1, 50}, "closed-loop compactions at most"));
+  c.target.dr = r.optional_number("target.dr", {0, 1}, none, "requested relative density in [0, 1]; absent: no target stage");
+  c.target.tolerance = r.number("target.tolerance", d0.target.tolerance, positive(), none, "closed loop stops when |Dr achieved - Dr requested| <= this");
+  c.target.max_iterations = static_cast<int>(r.integer("target.max_iterations", d0.target.max_iterations, {1, 50}, "closed-loop compactions at most"));
 
-  c.vibration_enabled = r.boolean("vibration.enabled", false, "run the vibration-table comparison");
+  c.vibration_enabled = r.boolean("vibration.enabled", d0.vibration_enabled, "run the vibration-table comparison");
   auto& v = c.vibration;
-  v.amplitude = r.number("vibration.amplitude", 0.64e-3, positive(), length, "floor amplitude (paper: 0.64 mm)");
-  v.frequency = r.number("vibration.frequency", 60.0, positive(), {"Hz", nullptr, 1}, "floor frequency (paper: 60 Hz)");
-  v.limits.max_time = r.number("vibration.max_time", 5.0, positive(), seconds, "simulated time at most (the paper needed about 25 s)");
-  v.steady.window = r.number("vibration.window", 1.0, positive(), seconds, "steady: cycle-averaged porosity compared over this window");
-  v.steady.porosity_tolerance = r.number("vibration.porosity_tolerance", 5e-4, positive(), none, "steady: change over the window below this");
+  v.amplitude = r.number("vibration.amplitude", d0.vibration.amplitude, positive(), length, "floor amplitude (paper: 0.64 mm)");
+  v.frequency = r.number("vibration.frequency", d0.vibration.frequency, positive(), {"Hz", nullptr, 1}, "floor frequency (paper: 60 Hz)");
+  v.limits.max_time = r.number("vibration.max_time", d0.vibration.limits.max_time, positive(), seconds, "simulated time at most (the paper needed about 25 s)");
+  v.steady.window = r.number("vibration.window", d0.vibration.steady.window, positive(), seconds, "steady: cycle-averaged porosity compared over this window");
+  v.steady.porosity_tolerance = r.number("vibration.porosity_tolerance", d0.vibration.steady.porosity_tolerance, positive(), none, "steady: change over the window below this");
   v.limits.check_interval = 1.0 / v.frequency;  // the criterion averages over whole periods
   v.limits.sample_interval = 0.25 / v.frequency;  // the series sees every phase, not one
   const std::string platen = r.text("vibration.platen", "riding_servo", {"riding_servo", "dead_load", "servo"},
@@ -424,30 +433,30 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
                                 "measurement-sphere centre (paper: 50, 50, 42.5 mm; default: box centre in x, y and 0.425 x width up)");
   if (centre.size() != 3) Reader::fail("measurement.centre", fmt::format("needs 3 coordinates, got {}", centre.size()));
   a.sphere_centre = {centre[0], centre[1], centre[2]};
-  a.sphere_diameter_dmax = r.number("measurement.diameter_dmax", 4.5, positive(), none, "the stated measurement sphere's diameter, x d_max (the paper's REV)");
+  a.sphere_diameter_dmax = r.number("measurement.diameter_dmax", d0.analysis.sphere_diameter_dmax, positive(), none, "the stated measurement sphere's diameter, x d_max (the paper's REV)");
   // The paper's REV study (1 to 7.5 d_max) by default, up to the largest sphere the box holds;
   // values given explicitly must all fit (check_geometry).
   std::vector<double> rev{1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0, 6.5, 7.0, 7.5};
   if (!document) std::erase_if(rev, [&](double k) { return !sphere_fits(c, k); });
   a.rev_diameters_dmax = r.numbers("measurement.rev_dmax", rev, positive(), none,
                                    "REV study diameters, x d_max (default: the paper's 1 to 7.5, those that fit in the box)");
-  a.cn_tolerance_dmin = r.number("measurement.cn_tolerance_dmin", 0.02, non_negative(), none, "contact gap tolerance, x d_min (paper: 0.02)");
-  a.core_margin_dmax = r.number("measurement.core_margin_dmax", 1.0, positive(), none,
+  a.cn_tolerance_dmin = r.number("measurement.cn_tolerance_dmin", d0.analysis.cn_tolerance_dmin, non_negative(), none, "contact gap tolerance, x d_min (paper: 0.02)");
+  a.core_margin_dmax = r.number("measurement.core_margin_dmax", d0.analysis.core_margin_dmax, positive(), none,
                                 "core inset from the side walls, the floor and the top, x d_max (docs/RESULTS.md: the wall layer)");
-  a.block_dmax = r.number("measurement.block_dmax", 1.5, positive(), none,
+  a.block_dmax = r.number("measurement.block_dmax", d0.analysis.block_dmax, positive(), none,
                           "smallest side of the core's sub-blocks whose spread gives the core porosity's error, x d_max");
-  a.profile_layer_dmax = r.number("measurement.profile_layer_dmax", 0.25, positive(), none,
+  a.profile_layer_dmax = r.number("measurement.profile_layer_dmax", d0.analysis.profile_layer_dmax, positive(), none,
                                   "layer thickness of the porosity profiles, x d_max");
-  a.sphere_positions = static_cast<int>(r.integer("measurement.sphere_positions", 256, {2, 100000},
+  a.sphere_positions = static_cast<int>(r.integer("measurement.sphere_positions", d0.analysis.sphere_positions, {2, 100000},
                                                   "positions of the measurement sphere for its reading's spread"));
   const std::string dr_from = r.text("measurement.dr_from", "core", {"core", "sphere", "bulk"},
                                      "porosity Dr is taken from: the core (default), the stated measurement sphere (the paper's) or the bulk below the platen");
   c.porosity_measure = dr_from == "core" ? PorosityMeasure::core : dr_from == "sphere" ? PorosityMeasure::sphere : PorosityMeasure::bulk;
 
   c.output.formats = r.texts("output.formats", c.output.formats, {"csv", "vtp", "lammps", "yade"}, "specimen exports");
-  c.output.figures = r.boolean("output.figures", true, "gnuplot figures (skipped with a note when gnuplot is missing)");
-  c.output.render = r.boolean("output.render", true, "POV-Ray renders (skipped with a note when povray is missing)");
-  c.output.checkpoint_interval = r.number("output.checkpoint_interval", 60.0, positive(), seconds,
+  c.output.figures = r.boolean("output.figures", d0.output.figures, "gnuplot figures (skipped with a note when gnuplot is missing)");
+  c.output.render = r.boolean("output.render", d0.output.render, "POV-Ray renders (skipped with a note when povray is missing)");
+  c.output.checkpoint_interval = r.number("output.checkpoint_interval", d0.output.checkpoint_interval, positive(), seconds,
                                           "wall-clock time between the checkpoints of a running stage");
 
   r.reject_unknown();

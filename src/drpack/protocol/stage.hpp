@@ -47,7 +47,7 @@ struct StageProgress {
 
 struct StageHooks {
   std::function<void(const System&, const StageState&)> checkpoint;
-  double checkpoint_every_wall_seconds = 120.0;
+  double checkpoint_every_wall_seconds = 60.0;  // as output.checkpoint_interval's default
   std::function<void(const StageProgress&)> progress;
   double progress_every_wall_seconds = 1.0;
 };
