@@ -6,19 +6,17 @@
 // move them, regenerate: DRPACK_REGENERATE_GOLDEN=1 build/tests/drpack_regression_tests
 // --gtest_filter='Golden*', and bump physics_version (pipeline.hpp) if states changed.
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <cstdlib>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
 
-#include "drpack/analysis/grading.hpp"
 #include "drpack/analysis/packing.hpp"
 #include "drpack/protocol/compact.hpp"
 #include "drpack/protocol/deposit.hpp"
-#include "drpack/protocol/generate.hpp"
 #include "drpack/protocol/specimen.hpp"
+#include "support/small_box.hpp"
 
 namespace drpack {
 namespace {
@@ -26,16 +24,9 @@ namespace {
 const char* golden_path = DRPACK_SOURCE_DIR "/tests/regression/data/golden.json";
 
 nlohmann::json run_small_case() {
-  struct OneThread {
-    int saved = omp_get_max_threads();
-    OneThread() { omp_set_num_threads(1); }
-    ~OneThread() { omp_set_num_threads(saved); }
-  } one_thread;
-  const Grading g(read_grading_csv(DRPACK_SOURCE_DIR "/data/grading-U153.csv"), GradingInterpolation::log_size);
-  const Container box{0.025, 0.025, 0.06};
-  PlacementSettings ps;
-  ps.initial_porosity = 0.75;
-  System s = make_box_system(place_spheres(g, box, 2650.0, ps), box, Material{}, EngineSettings{});
+  const test::OneThread one_thread;
+  const Container& box = test::small_box;
+  System s = test::small_box_system();
   DepositionSettings ds;
   ds.limits.max_time = 0.15;
   AnalysisSettings as;

@@ -1,13 +1,11 @@
 // The servo platen holds 14 kPa on a small deposited specimen within 1 % and stays there
 // without oscillating (every 1 ms average of the platen stress inside the band for 0.05 s).
 #include <gtest/gtest.h>
-#include <omp.h>
 
-#include "drpack/analysis/grading.hpp"
 #include "drpack/protocol/compact.hpp"
 #include "drpack/protocol/deposit.hpp"
-#include "drpack/protocol/generate.hpp"
 #include "drpack/protocol/specimen.hpp"
+#include "support/small_box.hpp"
 
 namespace drpack {
 namespace {
@@ -17,16 +15,9 @@ TEST(ServoPlaten, HoldsTheTargetStressOnASmallSpecimen) {
   // order of sums is another specimen, and the 2-thread one (with the chunk cuts of 2026-12-14)
   // still slips twice after the steady-state check (1-ms means down to 13 816 Pa, -1.3 %, for
   // about 15 ms before the servo restores 14 kPa), which this 1 % band would report.
-  struct OneThread {
-    int saved = omp_get_max_threads();
-    OneThread() { omp_set_num_threads(1); }
-    ~OneThread() { omp_set_num_threads(saved); }
-  } one_thread;
-  const Grading g(read_grading_csv(DRPACK_SOURCE_DIR "/data/grading-U153.csv"), GradingInterpolation::log_size);
-  const Container box{0.025, 0.025, 0.06};
-  PlacementSettings ps;
-  ps.initial_porosity = 0.75;
-  System s = make_box_system(place_spheres(g, box, 2650.0, ps), box, Material{}, EngineSettings{});
+  const test::OneThread one_thread;
+  const Container& box = test::small_box;
+  System s = test::small_box_system();
   ASSERT_GT(s.particles.size(), 150u);
   DepositionSettings ds;
   ds.rest.kinetic_energy_fraction = 1e-4;

@@ -1,0 +1,30 @@
+#pragma once
+// A small U153 specimen in a 25 x 25 x 60 mm box (about 160 spheres placed at porosity 0.75),
+// run at one thread: on so few spheres another order of sums is another specimen, so the
+// trajectory is only the same on every machine at one thread.
+#include <omp.h>
+
+#include "drpack/analysis/grading.hpp"
+#include "drpack/protocol/generate.hpp"
+#include "drpack/protocol/specimen.hpp"
+
+namespace drpack::test {
+
+struct OneThread {
+  int saved = omp_get_max_threads();
+  OneThread() { omp_set_num_threads(1); }
+  ~OneThread() { omp_set_num_threads(saved); }
+  OneThread(const OneThread&) = delete;
+  OneThread& operator=(const OneThread&) = delete;
+};
+
+inline const Container small_box{0.025, 0.025, 0.06};
+
+inline System small_box_system() {
+  const Grading g(read_grading_csv(DRPACK_SOURCE_DIR "/data/grading-U153.csv"), GradingInterpolation::log_size);
+  PlacementSettings ps;
+  ps.initial_porosity = 0.75;
+  return make_box_system(place_spheres(g, small_box, 2650.0, ps), small_box, Material{}, EngineSettings{});
+}
+
+}  // namespace drpack::test
