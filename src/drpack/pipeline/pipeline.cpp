@@ -600,6 +600,7 @@ void Pipeline::summarize_target(json& summary, const StageResult& lo, const Stag
                        {"stop_reason", outcome.stop_reason},
                        {"compactions_after_sweep", outcome.iterations.size()},
                        {"iterations", its}};
+  summary["target"]["specimen"] = state_json(t);
   summary["wall_seconds"]["target_iterations"] = wall;
   export_specimen(t, "target");
   write_checkpoint(out_ + "/target/state.drpk", t.state);

@@ -242,7 +242,7 @@ void write_report(const std::string& out, const CaseConfig& config, const json& 
     const auto& t = s["target"];
     md += row(fmt::format("target Dr = {:.2f} (mu_c = {:.4f}): Dr {} +- {}", t["dr_requested"].get<double>(),
                           t["mu_c"].get<double>(), pm(t["dr_achieved"], "{:.3f}"), pm(t["dr_standard_error"], "{:.3f}")),
-              t.contains("reequilibrated") ? t["reequilibrated"] : s["loose"], "0.357 (asked 0.353)", "6.491");
+              t.contains("reequilibrated") ? t["reequilibrated"] : t["specimen"], "0.357 (asked 0.353)", "6.491");
   }
   if (s.contains("vibration")) md += row("vibration table", s["vibration"], "0.340", "6.69");
   if (s.contains("target") && s["target"].contains("reequilibrated"))
