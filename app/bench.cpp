@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include "drpack/analysis/coordination.hpp"
 #include "drpack/core/error.hpp"
@@ -64,9 +64,13 @@ void run_bench(const BenchOptions& o) {
   s.run(static_cast<std::uint64_t>(o.steps));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double rate = static_cast<double>(s.particles.size()) * o.steps / wall;
-  nlohmann::json j = {{"particles", s.particles.size()}, {"steps", o.steps}, {"threads", o.threads},
-                      {"wall_seconds", wall}, {"particle_steps_per_second", rate},
-                      {"time_step_s", s.time_step()}, {"neighbor_pairs", s.neighbor_pairs()},
+  nlohmann::json j = {{"particles", s.particles.size()},
+                      {"steps", o.steps},
+                      {"threads", o.threads},
+                      {"wall_seconds", wall},
+                      {"particle_steps_per_second", rate},
+                      {"time_step_s", s.time_step()},
+                      {"neighbor_pairs", s.neighbor_pairs()},
                       {"neighbor_rebuilds", s.neighbor_rebuilds() - rebuilds0},
                       {"box_m", {box.lx, box.ly, box.lz}}};  // what a peer must use too
   // That the bed stayed settled: its contacts held and it did not move.

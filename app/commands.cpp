@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include "bench.hpp"
 #include "drpack/analysis/packing.hpp"
@@ -86,25 +86,39 @@ void analyze_file() {
   AnalysisSettings a;
   if (!opt.case_file.empty()) a = read_case_file(opt.case_file).analysis;
   const PackingAnalysis p = analyze_packing(d.position, d.radius, a, {d.box, platen});
-  const auto or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  nlohmann::json j = {{"particles", d.radius.size()},
-                      {"core", {{"porosity", p.core.porosity.value}, {"standard_error", or_null(p.core.porosity.standard_error)},
-                                {"cn", p.core.coordination_number}, {"particles", p.core.particles},
-                                {"blocks", {p.core.layout.nx, p.core.layout.ny, p.core.layout.nz}},
-                                {"top", platen ? "platen" : "free surface"}}},
-                      {"measurement_sphere", {{"porosity", p.primary.porosity}, {"spread", or_null(p.primary_spread)},
-                                              {"cn", p.primary.coordination_number},
-                                              {"particles", p.primary.particles}, {"mechanical_cn", p.coordination.mechanical},
-                                              {"cn_histogram", p.coordination.histogram}}},
-                      {"all_particles", {{"mean_cn", p.coordination_all.mean}, {"mechanical_cn", p.coordination_all.mechanical}}},
-                      {"cn_vs_size", {{"a", p.cn_size.a}, {"b", p.cn_size.b}, {"r2", p.cn_size.r2}}}};
+  const auto or_null = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  };
+  nlohmann::json j = {
+      {"particles", d.radius.size()},
+      {"core",
+       {{"porosity", p.core.porosity.value},
+        {"standard_error", or_null(p.core.porosity.standard_error)},
+        {"cn", p.core.coordination_number},
+        {"particles", p.core.particles},
+        {"blocks", {p.core.layout.nx, p.core.layout.ny, p.core.layout.nz}},
+        {"top", platen ? "platen" : "free surface"}}},
+      {"measurement_sphere",
+       {{"porosity", p.primary.porosity},
+        {"spread", or_null(p.primary_spread)},
+        {"cn", p.primary.coordination_number},
+        {"particles", p.primary.particles},
+        {"mechanical_cn", p.coordination.mechanical},
+        {"cn_histogram", p.coordination.histogram}}},
+      {"all_particles",
+       {{"mean_cn", p.coordination_all.mean}, {"mechanical_cn", p.coordination_all.mechanical}}},
+      {"cn_vs_size", {{"a", p.cn_size.a}, {"b", p.cn_size.b}, {"r2", p.cn_size.r2}}}};
   nlohmann::json rev = nlohmann::json::array();
   for (std::size_t k = 0; k < p.rev.size(); ++k)
-    rev.push_back({{"diameter_dmax", a.rev_diameters_dmax[k]}, {"porosity", p.rev[k].porosity}, {"cn", p.rev[k].coordination_number}});
+    rev.push_back({{"diameter_dmax", a.rev_diameters_dmax[k]},
+                   {"porosity", p.rev[k].porosity},
+                   {"cn", p.rev[k].coordination_number}});
   j["rev"] = rev;
-  for (const auto& [key, layers] : {std::pair{"profile_height", &p.height_profile}, {"profile_wall", &p.wall_profile}}) {
+  for (const auto& [key, layers] :
+       {std::pair{"profile_height", &p.height_profile}, {"profile_wall", &p.wall_profile}}) {
     nlohmann::json rows = nlohmann::json::array();
-    for (const auto& l : *layers) rows.push_back({{"from_mm", l.from * 1e3}, {"to_mm", l.to * 1e3}, {"porosity", l.porosity}});
+    for (const auto& l : *layers)
+      rows.push_back({{"from_mm", l.from * 1e3}, {"to_mm", l.to * 1e3}, {"porosity", l.porosity}});
     j[key] = rows;
   }
   std::cout << j.dump(2) << "\n";
@@ -112,7 +126,8 @@ void analyze_file() {
 
 void export_file() {
   SpecimenData d = load_specimen(opt.file);
-  d.coordination = contact_counts(d.position, d.radius, 0.02 * 2.0 * *std::min_element(d.radius.begin(), d.radius.end()));
+  d.coordination =
+      contact_counts(d.position, d.radius, 0.02 * 2.0 * *std::min_element(d.radius.begin(), d.radius.end()));
   const ExportFormat f = parse_export_format(opt.format);
   std::string out = opt.output;
   if (out.empty()) out = std::filesystem::path(opt.file).replace_extension(extension(f)).string();
@@ -128,7 +143,9 @@ void register_commands(CLI::App& app) {
   add_case(app.add_subcommand("deposit", "the loose state (generate + gravity deposition)"));
   auto* compact = app.add_subcommand("compact", "quasi-vibration compaction of the loose state at one mu_c");
   add_case(compact);
-  compact->add_option("--mu", opt.mu, "inter-particle friction during compaction")->required()->check(CLI::NonNegativeNumber);
+  compact->add_option("--mu", opt.mu, "inter-particle friction during compaction")
+      ->required()
+      ->check(CLI::NonNegativeNumber);
   add_case(app.add_subcommand("vibrate", "vibration-table compaction of the loose state"));
   add_case(app.add_subcommand("calibrate", "the mu_c sweep and the n(mu_c), CN(mu_c) fits"));
   auto* target = app.add_subcommand("target", "a specimen at a requested relative density (closed loop)");

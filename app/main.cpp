@@ -1,8 +1,8 @@
 // drpack: the command line. Parses, calls the library, maps errors to exit codes:
 // 0 done, 2 bad input (names the field), 3 the simulation could not go on, 130 stopped by SIGINT or
 // SIGTERM after a checkpoint, 1 anything else.
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <csignal>
 #include <cstdio>

@@ -1,8 +1,9 @@
 // The checks of the core porosity's standard error in docs/RESULTS.md ("How good is the error
 // estimate?"). Build (after scripts/build.sh) and run:
-//   g++ -O2 -std=c++20 -fopenmp -Isrc scripts/core_error_checks.cpp -Lbuild -ldrpack_lib -lfmt -o build/core_error_checks
-//   build/core_error_checks lattice                                   # estimator on a packing of known variance
-//   build/core_error_checks subcores bench/data/u153_full_settled.csv 0.1   # sub-cores of a bed (CSV x,y,z,r; box side m)
+//   g++ -O2 -std=c++20 -fopenmp -Isrc scripts/core_error_checks.cpp -Lbuild -ldrpack_lib -lfmt -o
+//   build/core_error_checks build/core_error_checks lattice                                   # estimator on
+//   a packing of known variance build/core_error_checks subcores bench/data/u153_full_settled.csv 0.1   #
+//   sub-cores of a bed (CSV x,y,z,r; box side m)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -47,7 +48,8 @@ void lattice() {
       const double se = measure_core(x, r, {}, region, layout).porosity.standard_error;
       se2 += se * se / sets;
     }
-    std::printf("blocks %.0f diameters (%d): estimated / known variance %.3f\n", side, layout.count(), se2 / known);
+    std::printf("blocks %.0f diameters (%d): estimated / known variance %.3f\n", side, layout.count(),
+                se2 / known);
   }
 }
 
@@ -69,7 +71,8 @@ void subcores(const char* path, double side) {
   const Box3 core = core_region({side, side, 1.0}, free_surface_level(x, r), d_max);
   for (int split : {2, 3}) {
     std::vector<double> values, errors;
-    const Vec3 size{(core.hi.x - core.lo.x) / split, (core.hi.y - core.lo.y) / split, (core.hi.z - core.lo.z) / 2};
+    const Vec3 size{(core.hi.x - core.lo.x) / split, (core.hi.y - core.lo.y) / split,
+                    (core.hi.z - core.lo.z) / 2};
     for (int i = 0; i < split; ++i)
       for (int j = 0; j < split; ++j)
         for (int k = 0; k < 2; ++k) {

@@ -2,7 +2,7 @@
 # Installs the Debian packages drpack builds and runs with, when some are missing.
 set -euo pipefail
 packages=(cmake ninja-build g++ libgtest-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev
-          libspdlog-dev libfmt-dev libeigen3-dev nlohmann-json3-dev gnuplot-nox povray)
+          libspdlog-dev libfmt-dev libeigen3-dev nlohmann-json3-dev gnuplot-nox povray clang-format)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

@@ -1,8 +1,8 @@
 // Continues a settled state at a fraction of the stability limit and prints the mean unbalanced
 // force and the worst sphere: the table "why the automatic time step is 0.5" in
 // docs/verification.md. Build and run (after scripts/build.sh):
-//   g++ -O2 -std=c++20 -fopenmp -Isrc scripts/timestep_ringing.cpp -Lbuild -ldrpack_lib -lfmt -o build/timestep_ringing
-//   OMP_NUM_THREADS=1 build/timestep_ringing runs/quick/loose/checkpoint.drpk 0.7
+//   g++ -O2 -std=c++20 -fopenmp -Isrc scripts/timestep_ringing.cpp -Lbuild -ldrpack_lib -lfmt -o
+//   build/timestep_ringing OMP_NUM_THREADS=1 build/timestep_ringing runs/quick/loose/checkpoint.drpk 0.7
 #include <cstdio>
 #include <cstdlib>
 
@@ -23,10 +23,11 @@ int main(int argc, char** argv) {
     double worst = 0.0;
     std::size_t worst_i = 0;
     for (std::size_t i = 0; i < s.particles.size(); ++i) {
-      const double u = norm(s.particles.force[i] + s.gravity * s.particles.mass[i]) / (s.particles.mass[i] * norm(s.gravity));
+      const double u = norm(s.particles.force[i] + s.gravity * s.particles.mass[i]) /
+                       (s.particles.mass[i] * norm(s.gravity));
       if (u > worst) worst = u, worst_i = i;
     }
-    std::printf("fraction %s t %.4f unbalanced/weight %.4f worst sphere r %.3g mm: %.3g x its weight\n", argv[2],
-                s.time(), s.unbalanced_force_ratio(), 1e3 * s.particles.radius[worst_i], worst);
+    std::printf("fraction %s t %.4f unbalanced/weight %.4f worst sphere r %.3g mm: %.3g x its weight\n",
+                argv[2], s.time(), s.unbalanced_force_ratio(), 1e3 * s.particles.radius[worst_i], worst);
   }
 }

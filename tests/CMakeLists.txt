@@ -10,6 +10,7 @@ function(drpack_test_tier tier)
   add_executable(drpack_${tier}_tests ${sources})
   target_include_directories(drpack_${tier}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(drpack_${tier}_tests PRIVATE drpack_lib GTest::gtest_main)
+  target_compile_options(drpack_${tier}_tests PRIVATE -Wall -Wextra -Wpedantic)
   target_compile_definitions(drpack_${tier}_tests PRIVATE
     DRPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DRPACK_BINARY="$<TARGET_FILE:drpack>")
   gtest_discover_tests(drpack_${tier}_tests PROPERTIES LABELS ${tier} DISCOVERY_TIMEOUT 60)
@@ -23,7 +24,15 @@ drpack_test_tier(regression)
 # scripts/fuzz.sh runs each for as long as asked (10 minutes for the record in docs/).
 add_executable(drpack_fuzz ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_readers.cpp)
 target_link_libraries(drpack_fuzz PRIVATE drpack_lib)
+target_compile_options(drpack_fuzz PRIVATE -Wall -Wextra -Wpedantic)
 foreach(kind case csv lammps yade vtp drpk)
   add_test(NAME fuzz_${kind} COMMAND drpack_fuzz ${kind} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${kind} 3)
   set_tests_properties(fuzz_${kind} PROPERTIES LABELS fuzz TIMEOUT 60)
 endforeach()
+
+# The layout of every C++ file, where clang-format is installed (Debian clang-format).
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
+  set_tests_properties(format PROPERTIES LABELS unit)
+endif()

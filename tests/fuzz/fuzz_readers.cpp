@@ -10,8 +10,8 @@
 
 #include <chrono>
 #include <csignal>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -56,8 +56,8 @@ std::string mutate(std::string s, const std::vector<std::string>& corpus, Rng& r
     if (kind < 0.3 && !s.empty()) {
       s[std::min(at, s.size() - 1)] ^= static_cast<char>(1 << pick(8));
     } else if (kind < 0.45) {
-      static const char* tokens[] = {"nan", "inf", "-1", "0", "1e308", "-0", "[", "]", "=", "\"", ",", "\n", "#",
-                                     "999999999999", "1e-320", "[[", "{", " "};
+      static const char* tokens[] = {"nan", "inf", "-1", "0", "1e308",        "-0",     "[",  "]", "=",
+                                     "\"",  ",",   "\n", "#", "999999999999", "1e-320", "[[", "{", " "};
       s.insert(std::min(at, s.size()), tokens[pick(std::size(tokens))]);
     } else if (kind < 0.6 && !s.empty()) {
       s.erase(std::min(at, s.size() - 1), 1 + pick(16));
@@ -67,7 +67,8 @@ std::string mutate(std::string s, const std::vector<std::string>& corpus, Rng& r
     } else if (kind < 0.9) {
       const std::string& other = corpus[pick(corpus.size())];
       if (!other.empty()) {
-        const std::size_t from = pick(other.size()), len = std::min<std::size_t>(1 + pick(256), other.size() - from);
+        const std::size_t from = pick(other.size()),
+                          len = std::min<std::size_t>(1 + pick(256), other.size() - from);
         s.insert(std::min(at, s.size()), other.substr(from, len));
       }
     } else {
@@ -82,7 +83,8 @@ std::string mutate(std::string s, const std::vector<std::string>& corpus, Rng& r
 std::string reseal(std::string s) {
   if (s.size() < 16) return s;
   std::uint64_t h = 14695981039346656037ULL;
-  for (std::size_t i = 0; i < s.size() - 8; ++i) h = (h ^ static_cast<unsigned char>(s[i])) * 1099511628211ULL;
+  for (std::size_t i = 0; i < s.size() - 8; ++i)
+    h = (h ^ static_cast<unsigned char>(s[i])) * 1099511628211ULL;
   std::memcpy(s.data() + s.size() - 8, &h, 8);
   return s;
 }
@@ -90,7 +92,8 @@ std::string reseal(std::string s) {
 using Target = std::function<void(const std::string& input, const std::string& path)>;
 
 Target target_for(const std::string& kind, const std::string& scratch) {
-  if (kind == "case") return [scratch](const std::string& text, const std::string&) { parse_case(text, "fuzz.toml", scratch); };
+  if (kind == "case")
+    return [scratch](const std::string& text, const std::string&) { parse_case(text, "fuzz.toml", scratch); };
   if (kind == "drpk") return [](const std::string&, const std::string& path) { read_checkpoint(path); };
   const ExportFormat f = parse_export_format(kind);
   return [f](const std::string&, const std::string& path) { read_specimen(path, f); };
@@ -109,7 +112,8 @@ int main(int argc, char** argv) {
   Rng rng(argc > 4 ? std::strtoull(argv[4], nullptr, 10) : 1);
   std::vector<std::string> corpus;
   for (const auto& e : fs::directory_iterator(corpus_dir))
-    if (e.is_regular_file() && e.path().filename().string().rfind("crash-", 0) != 0) corpus.push_back(read_file(e.path()));
+    if (e.is_regular_file() && e.path().filename().string().rfind("crash-", 0) != 0)
+      corpus.push_back(read_file(e.path()));
   if (corpus.empty()) {
     std::fprintf(stderr, "drpack_fuzz: no corpus files in %s\n", corpus_dir.c_str());
     return 2;
@@ -140,7 +144,7 @@ int main(int argc, char** argv) {
     ++inputs;
   }
   fs::remove_all(scratch);
-  std::printf("%s: %ld inputs in %.0f s, %ld refused with a named error, %ld findings\n", kind.c_str(), inputs, seconds,
-              refused, findings);
+  std::printf("%s: %ld inputs in %.0f s, %ld refused with a named error, %ld findings\n", kind.c_str(),
+              inputs, seconds, refused, findings);
   return findings == 0 ? 0 : 1;
 }

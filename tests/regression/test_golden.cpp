@@ -44,7 +44,8 @@ nlohmann::json run_small_case() {
   StageState cst;
   run_compaction(s, box, cs, as, {}, cst);
   const Wall* platen = find_wall(s, platen_wall);
-  const PackingAnalysis a = analyze_packing(s.particles.position, s.particles.radius, as, {box, -platen->offset});
+  const PackingAnalysis a =
+      analyze_packing(s.particles.position, s.particles.radius, as, {box, -platen->offset});
   double sum_z = 0.0;
   for (const Vec3& p : s.particles.position) sum_z += p.z;
   return {{"particles", s.particles.size()},

@@ -17,7 +17,8 @@ namespace {
 
 TEST(LammpsImport, RealLammpsReadsCountAndVolume) {
   if (std::system("command -v lmp >/dev/null 2>&1") != 0) GTEST_SKIP() << "lmp not installed";
-  const std::string dir = std::filesystem::temp_directory_path().string() + "/drpack-lmp-" + std::to_string(::getpid());
+  const std::string dir =
+      std::filesystem::temp_directory_path().string() + "/drpack-lmp-" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   SpecimenData s;
   Rng rng(2);
@@ -33,10 +34,13 @@ TEST(LammpsImport, RealLammpsReadsCountAndVolume) {
   {
     std::ofstream in(dir + "/in.check");
     in << "units si\natom_style sphere\nboundary f f f\nread_data " << dir << "/specimen.data\n"
-       << "compute r all property/atom radius\nvariable v atom 4.0/3.0*PI*c_r^3\ncompute total all reduce sum v_v\n"
+       << "compute r all property/atom radius\nvariable v atom 4.0/3.0*PI*c_r^3\ncompute total all reduce "
+          "sum v_v\n"
        << "thermo_style custom step atoms c_total\nthermo_modify format float %.12e\nrun 0\n";
   }
-  const std::string cmd = "cd " + dir + " && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 lmp -in in.check -log none > out.txt 2>&1";
+  const std::string cmd = "cd " + dir +
+                          " && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 lmp -in in.check "
+                          "-log none > out.txt 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   std::ifstream out(dir + "/out.txt");
   const std::string text((std::istreambuf_iterator<char>(out)), {});

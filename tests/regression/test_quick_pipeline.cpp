@@ -26,8 +26,8 @@ namespace {
 
 TEST(QuickPipeline, ReachesTheRequestedRelativeDensity) {
   const std::string out = std::filesystem::temp_directory_path().string() + "/drpack-quick-regression";
-  const std::string cmd = std::string(DRPACK_BINARY) + " run " DRPACK_SOURCE_DIR "/examples/quick.toml -o " + out +
-                          " > " + out + ".log 2>&1";
+  const std::string cmd = std::string(DRPACK_BINARY) + " run " DRPACK_SOURCE_DIR "/examples/quick.toml -o " +
+                          out + " > " + out + ".log 2>&1";
   std::filesystem::remove_all(out);  // a fresh run: results left by an older binary must not pass
   std::filesystem::create_directories(out);
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out << ".log";
@@ -58,7 +58,8 @@ TEST(QuickPipeline, ReachesTheRequestedRelativeDensity) {
   EXPECT_GT(fit["r2"].get<double>(), 0.98);
   EXPECT_GT(fit["b"].get<double>(), 0.0);
   EXPECT_GT(fit["c"].get<double>(), 0.0);
-  for (const char* e : {"a_standard_error", "b_standard_error", "c_standard_error"}) EXPECT_GT(fit[e].get<double>(), 0.0) << e;
+  for (const char* e : {"a_standard_error", "b_standard_error", "c_standard_error"})
+    EXPECT_GT(fit[e].get<double>(), 0.0) << e;
 
   const auto& t = s["target"];
   EXPECT_DOUBLE_EQ(t["dr_requested"].get<double>(), 0.8);
@@ -75,8 +76,9 @@ TEST(QuickPipeline, ReachesTheRequestedRelativeDensity) {
   EXPECT_TRUE(std::filesystem::exists(out + "/report.md"));
 
   // A rerun reuses every stage: it must be fast and give the same summary.
-  const std::string again = std::string(DRPACK_BINARY) + " run " DRPACK_SOURCE_DIR "/examples/quick.toml -o " + out +
-                            " > " + out + ".rerun.log 2>&1";
+  const std::string again = std::string(DRPACK_BINARY) +
+                            " run " DRPACK_SOURCE_DIR "/examples/quick.toml -o " + out + " > " + out +
+                            ".rerun.log 2>&1";
   ASSERT_EQ(std::system(again.c_str()), 0);
   std::ifstream in2(out + "/summary.json");
   const auto s2 = nlohmann::json::parse(in2);

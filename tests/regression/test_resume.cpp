@@ -20,12 +20,13 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string command(const std::string& out) {
-  return std::string("OMP_NUM_THREADS=1 ") + DRPACK_BINARY + " deposit " DRPACK_SOURCE_DIR
-         "/tests/regression/data/resume.toml -o " + out;
+  return std::string("OMP_NUM_THREADS=1 ") + DRPACK_BINARY +
+         " deposit " DRPACK_SOURCE_DIR "/tests/regression/data/resume.toml -o " + out;
 }
 
 TEST(Resume, KillNineThenRerunContinuesFromTheCheckpointBitwise) {
-  const std::string base = fs::temp_directory_path().string() + "/drpack-resume-" + std::to_string(::getpid());
+  const std::string base =
+      fs::temp_directory_path().string() + "/drpack-resume-" + std::to_string(::getpid());
   fs::remove_all(base);
   ASSERT_EQ(std::system((command(base + "/straight") + " > " + base + "-straight.log 2>&1").c_str()), 0);
 
@@ -33,7 +34,8 @@ TEST(Resume, KillNineThenRerunContinuesFromTheCheckpointBitwise) {
   const std::string start = command(killed) + " > " + base + "-killed.log 2>&1 & echo $! > " + base + ".pid";
   ASSERT_EQ(std::system(start.c_str()), 0);
   const std::string ckpt = killed + "/loose/checkpoint.drpk";
-  for (int k = 0; k < 600 && !fs::exists(ckpt); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  for (int k = 0; k < 600 && !fs::exists(ckpt); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   ASSERT_TRUE(fs::exists(ckpt)) << "no checkpoint was written";
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   long pid = 0;
@@ -41,7 +43,8 @@ TEST(Resume, KillNineThenRerunContinuesFromTheCheckpointBitwise) {
   ASSERT_GT(pid, 0);
   ::kill(static_cast<pid_t>(pid), SIGKILL);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  ASSERT_FALSE(fs::exists(killed + "/loose/state.drpk")) << "the stage finished before the kill; make it longer";
+  ASSERT_FALSE(fs::exists(killed + "/loose/state.drpk"))
+      << "the stage finished before the kill; make it longer";
 
   ASSERT_EQ(std::system((command(killed) + " > " + base + "-resumed.log 2>&1").c_str()), 0);
   std::ifstream log(base + "-resumed.log");
@@ -62,7 +65,8 @@ TEST(Resume, KillNineThenRerunContinuesFromTheCheckpointBitwise) {
 long start_in_background(const std::string& cmd, const std::string& dir, const std::string& ready) {
   const std::string job = "(" + cmd + " & echo $! > " + dir + "/pid; wait $!; echo $? > " + dir + "/rc) &";
   if (std::system(job.c_str()) != 0) return 0;
-  for (int k = 0; k < 600 && !fs::exists(ready); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  for (int k = 0; k < 600 && !fs::exists(ready); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   long pid = 0;
   std::ifstream(dir + "/pid") >> pid;
   return pid;
@@ -74,13 +78,15 @@ std::string text_of(const std::string& path) {
 }
 
 int exit_code(const std::string& dir) {
-  for (int k = 0; k < 1200 && !fs::exists(dir + "/rc"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  for (int k = 0; k < 1200 && !fs::exists(dir + "/rc"); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   return std::stoi(text_of(dir + "/rc"));
 }
 
 TEST(Resume, SigintWritesACheckpointAndExitsWithAMessageAndTheRerunResumes) {
-  const std::string base = fs::temp_directory_path().string() + "/drpack-sigint-" + std::to_string(::getpid());
+  const std::string base =
+      fs::temp_directory_path().string() + "/drpack-sigint-" + std::to_string(::getpid());
   fs::remove_all(base);
   fs::create_directories(base);
   // The stage is signalled after its first regular checkpoint; the state it stops in is the one
@@ -113,7 +119,8 @@ TEST(Resume, ASecondRunIntoTheSameFolderIsRefusedWhileTheFirstRuns) {
   ASSERT_GT(pid, 0);
   const int rc = std::system((command(base + "/out") + " > " + base + "/second.log 2>&1").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);
-  EXPECT_NE(text_of(base + "/second.log").find("another drpack run"), std::string::npos) << text_of(base + "/second.log");
+  EXPECT_NE(text_of(base + "/second.log").find("another drpack run"), std::string::npos)
+      << text_of(base + "/second.log");
   ::kill(static_cast<pid_t>(pid), SIGKILL);
   exit_code(base);
   fs::remove_all(base);

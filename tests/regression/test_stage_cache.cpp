@@ -24,7 +24,9 @@ struct StageRun {
 // One deposition for the suite; each test starts from a copy of it.
 class StageCache : public ::testing::Test {
  protected:
-  static std::string root() { return fs::temp_directory_path().string() + "/drpack-cache-" + std::to_string(::getpid()); }
+  static std::string root() {
+    return fs::temp_directory_path().string() + "/drpack-cache-" + std::to_string(::getpid());
+  }
   static void SetUpTestSuite() {
     StageCache first;
     first.base_ = root() + "/first";
@@ -45,7 +47,8 @@ class StageCache : public ::testing::Test {
     fs::create_directories(base_);
     std::ifstream in(DRPACK_SOURCE_DIR "/tests/regression/data/resume.toml");
     case_text_.assign(std::istreambuf_iterator<char>(in), {});
-    case_text_ = std::regex_replace(case_text_, std::regex("\\.\\./\\.\\./\\.\\./data"), DRPACK_SOURCE_DIR "/data");
+    case_text_ =
+        std::regex_replace(case_text_, std::regex("\\.\\./\\.\\./\\.\\./data"), DRPACK_SOURCE_DIR "/data");
     write_case(case_text_);
   }
   void TestBody() override {}
@@ -53,8 +56,8 @@ class StageCache : public ::testing::Test {
   void write_case(const std::string& text) const { std::ofstream(base_ + "/case.toml") << text; }
   StageRun deposit() const {
     const std::string log = base_ + "/run.log";
-    const std::string cmd = std::string("OMP_NUM_THREADS=1 ") + DRPACK_BINARY + " deposit " + base_ + "/case.toml -o " +
-                            base_ + "/out > " + log + " 2>&1";
+    const std::string cmd = std::string("OMP_NUM_THREADS=1 ") + DRPACK_BINARY + " deposit " + base_ +
+                            "/case.toml -o " + base_ + "/out > " + log + " 2>&1";
     EXPECT_EQ(std::system(cmd.c_str()), 0);
     std::ifstream l(log), r(result_path());
     StageRun run{std::string(std::istreambuf_iterator<char>(l), {}), nlohmann::json::parse(r)};
@@ -89,7 +92,8 @@ TEST_F(StageCache, RecomputesAStageWhoseResultIsGarbageOrBelongsToOtherInputs) {
 
 TEST_F(StageCache, NewMeasurementSettingsAnalyseTheKeptStateWithoutRerunningIt) {
   const StageRun& first = first_;
-  write_case(std::regex_replace(case_text_, std::regex("\\[measurement\\]"), "[measurement]\ncore_margin_dmax = 1.5"));
+  write_case(std::regex_replace(case_text_, std::regex("\\[measurement\\]"),
+                                "[measurement]\ncore_margin_dmax = 1.5"));
   const StageRun again = deposit();
   EXPECT_FALSE(recomputed(again)) << again.log;
   EXPECT_NE(again.log.find("analysing"), std::string::npos) << again.log;

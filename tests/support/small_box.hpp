@@ -21,7 +21,8 @@ struct OneThread {
 inline const Container small_box{0.025, 0.025, 0.06};
 
 inline System small_box_system() {
-  const Grading g(read_grading_csv(DRPACK_SOURCE_DIR "/data/grading-U153.csv"), GradingInterpolation::log_size);
+  const Grading g(read_grading_csv(DRPACK_SOURCE_DIR "/data/grading-U153.csv"),
+                  GradingInterpolation::log_size);
   PlacementSettings ps;
   ps.initial_porosity = 0.75;
   return make_box_system(place_spheres(g, small_box, 2650.0, ps), small_box, Material{}, EngineSettings{});

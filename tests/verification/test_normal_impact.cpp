@@ -68,8 +68,7 @@ TEST_P(NormalImpact, SphereOnWallMatchesClosedForm) {
   const double b = GetParam();
   const Impact imp = sphere_on_wall(b, false);
   const double m = test::density * 4.0 / 3.0 * M_PI * 8e-9;
-  EXPECT_NEAR(imp.restitution, restitution_from_damping_ratio(b),
-              0.01 * restitution_from_damping_ratio(b));
+  EXPECT_NEAR(imp.restitution, restitution_from_damping_ratio(b), 0.01 * restitution_from_damping_ratio(b));
   EXPECT_NEAR(imp.duration, contact_duration(1.0e7, m, b), 0.01 * contact_duration(1.0e7, m, b));
 }
 
@@ -80,8 +79,7 @@ TEST_P(NormalImpact, SphereOnSphereMatchesClosedFormAndConservesMomentum) {
   const double m1 = test::density * 4.0 / 3.0 * M_PI * 8e-9;
   const double m2 = test::density * 4.0 / 3.0 * M_PI * 27e-9;
   const double tc = contact_duration(1.0e6, m1 * m2 / (m1 + m2), b);
-  EXPECT_NEAR(imp.restitution, restitution_from_damping_ratio(b),
-              0.01 * restitution_from_damping_ratio(b));
+  EXPECT_NEAR(imp.restitution, restitution_from_damping_ratio(b), 0.01 * restitution_from_damping_ratio(b));
   EXPECT_NEAR(imp.duration, tc, 0.01 * tc);
   EXPECT_LT(dp, 1e-13);  // equal and opposite pair forces: round-off only
 }

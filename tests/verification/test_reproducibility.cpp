@@ -16,8 +16,8 @@ std::vector<Vec3> falling_pile(int threads) {
   Rng rng(11);
   for (int i = 0; i < 400; ++i) {
     const Vec3 x{0.0025 + 0.004 * (i % 4), 0.0025 + 0.004 * ((i / 4) % 4), 0.003 + 0.004 * (i / 16)};
-    s.particles.add(x + Vec3{rng.uniform(-4e-4, 4e-4), rng.uniform(-4e-4, 4e-4), 0}, 1.5e-3,
-                    test::density, {0, 0, -0.8});
+    s.particles.add(x + Vec3{rng.uniform(-4e-4, 4e-4), rng.uniform(-4e-4, 4e-4), 0}, 1.5e-3, test::density,
+                    {0, 0, -0.8});
   }
   s.set_time_step(1.0e-6);
   s.run(20000);

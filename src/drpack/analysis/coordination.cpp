@@ -32,8 +32,7 @@ void for_each_in(std::span<const std::size_t> subset, std::size_t n, Fn&& fn) {
 }
 }  // namespace
 
-CoordinationStats coordination_stats(std::span<const int> contacts,
-                                     std::span<const std::size_t> subset) {
+CoordinationStats coordination_stats(std::span<const int> contacts, std::span<const std::size_t> subset) {
   CoordinationStats s;
   long sum = 0, n0 = 0, n1 = 0;
   for_each_in(subset, contacts.size(), [&](std::size_t i) {
@@ -53,8 +52,7 @@ CoordinationStats coordination_stats(std::span<const int> contacts,
 }
 
 CnSizeRelation cn_versus_size(std::span<const double> radii, std::span<const int> contacts,
-                              std::span<const std::size_t> subset, int bins,
-                              std::size_t min_particles) {
+                              std::span<const std::size_t> subset, int bins, std::size_t min_particles) {
   CnSizeRelation out;
   if (radii.empty() || bins < 1) return out;
   double r_min = radii[0], r_max = radii[0];

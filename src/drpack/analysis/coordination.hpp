@@ -22,8 +22,7 @@ struct CoordinationStats {
 };
 
 // Over the particles listed in `subset` (all when empty).
-CoordinationStats coordination_stats(std::span<const int> contacts,
-                                     std::span<const std::size_t> subset = {});
+CoordinationStats coordination_stats(std::span<const int> contacts, std::span<const std::size_t> subset = {});
 
 struct SizeBin {
   double d_ratio_lo = 0, d_ratio_hi = 0, d_ratio_mid = 0;

@@ -22,7 +22,8 @@ Box3 core_region(const Container& box, double top, double margin) {
     if (!(core.hi[axis] > core.lo[axis]))
       throw InputError("measurement.core_margin_dmax",
                        fmt::format("a margin of {:.2f} mm leaves no core in a {:.1f} x {:.1f} mm box under a "
-                                   "bed top at {:.1f} mm", margin * 1e3, box.lx * 1e3, box.ly * 1e3, top * 1e3));
+                                   "bed top at {:.1f} mm",
+                                   margin * 1e3, box.lx * 1e3, box.ly * 1e3, top * 1e3));
   return core;
 }
 

@@ -32,10 +32,10 @@ double free_surface_level(std::span<const Vec3> positions, std::span<const doubl
 struct CoreMeasurement {
   Box3 region;
   BlockLayout layout;
-  PorosityEstimate porosity;          // exact solid volume in the region; error from the blocks
-  std::vector<double> block_porosity; // x fastest, then y, then z
-  double coordination_number = 0.0;   // mean CN of the centres inside (0 when contacts are empty)
-  std::size_t particles = 0;          // centres inside
+  PorosityEstimate porosity;           // exact solid volume in the region; error from the blocks
+  std::vector<double> block_porosity;  // x fastest, then y, then z
+  double coordination_number = 0.0;    // mean CN of the centres inside (0 when contacts are empty)
+  std::size_t particles = 0;           // centres inside
 };
 
 // The blocks divide the region evenly, so the core porosity is their mean and its standard error

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
 #include <Eigen/Core>
 #include <Eigen/LU>
-#include <fmt/format.h>
 #include <unsupported/Eigen/NonLinearOptimization>
 
 #include "drpack/core/error.hpp"
@@ -19,7 +19,8 @@ double ExponentialFit::inverse(double y) const {
   const double q = (y - a) / b;
   if (!(q > 0.0) || c == 0.0)
     throw InputError("porosity", fmt::format("{:.4f} is outside the range of the fitted curve "
-                                             "y = {:.4f} + {:.4f} exp({:.3f} x)", y, a, b, c));
+                                             "y = {:.4f} + {:.4f} exp({:.3f} x)",
+                                             y, a, b, c));
   return std::log(q) / c;
 }
 
@@ -86,8 +87,7 @@ double sum_sq(const Eigen::VectorXd& r) { return r.squaredNorm(); }
 
 }  // namespace
 
-ExponentialFit fit_exponential(std::span<const double> x, std::span<const double> y,
-                               bool with_offset) {
+ExponentialFit fit_exponential(std::span<const double> x, std::span<const double> y, bool with_offset) {
   return fit_exponential(x, y, std::span<const double>{}, with_offset);
 }
 
@@ -103,7 +103,8 @@ ExponentialFit fit_exponential(std::span<const double> x, std::span<const double
   for (std::size_t i = 0; i < sigma.size(); ++i)
     if (!(std::isfinite(sigma[i]) && sigma[i] > 0.0))
       throw InputError("fit", fmt::format("standard error {} of point {} is not finite and "
-                                          "positive", sigma[i], i));
+                                          "positive",
+                                          sigma[i], i));
   Residuals f{x, y, with_offset, sigma};
   ExponentialFit best;
   double best_cost = INFINITY;

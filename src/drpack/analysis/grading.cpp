@@ -17,30 +17,28 @@ Grading::Grading(std::vector<GradingPoint> points, GradingInterpolation interpol
                  const std::string& field)
     : points_(std::move(points)), interpolation_(interpolation) {
   if (points_.size() < 2)
-    throw InputError(field, fmt::format("needs at least two (size, passing) points, got {}",
-                                        points_.size()));
+    throw InputError(field, fmt::format("needs at least two (size, passing) points, got {}", points_.size()));
   for (std::size_t k = 0; k < points_.size(); ++k) {
     const auto& p = points_[k];
     const std::string at = fmt::format("{}[{}]", field, k);
     if (!(p.size > 0.0) || !std::isfinite(p.size))
       throw InputError(at, fmt::format("size must be positive, got {} m", p.size));
     if (!(p.percent_passing >= 0.0 && p.percent_passing <= 100.0))
-      throw InputError(at, fmt::format("percent passing must be in [0, 100], got {}",
-                                       p.percent_passing));
+      throw InputError(at, fmt::format("percent passing must be in [0, 100], got {}", p.percent_passing));
     if (k > 0 && !(p.size > points_[k - 1].size))
       throw InputError(at, fmt::format("sizes must increase: {} mm after {} mm", p.size / units::mm,
                                        points_[k - 1].size / units::mm));
     if (k > 0 && p.percent_passing < points_[k - 1].percent_passing)
-      throw InputError(at, fmt::format("percent passing must not decrease: {} after {}",
-                                       p.percent_passing, points_[k - 1].percent_passing));
+      throw InputError(at, fmt::format("percent passing must not decrease: {} after {}", p.percent_passing,
+                                       points_[k - 1].percent_passing));
   }
   if (points_.front().percent_passing != 0.0)
     throw InputError(field + "[0]", fmt::format("the smallest size must have 0 % passing, got {}",
                                                 points_.front().percent_passing));
   if (points_.back().percent_passing != 100.0)
-    throw InputError(fmt::format("{}[{}]", field, points_.size() - 1),
-                     fmt::format("the largest size must have 100 % passing, got {}",
-                                 points_.back().percent_passing));
+    throw InputError(
+        fmt::format("{}[{}]", field, points_.size() - 1),
+        fmt::format("the largest size must have 100 % passing, got {}", points_.back().percent_passing));
   cumulative_number_.assign(points_.size() - 1, 0.0);
   double total = 0.0;
   for (std::size_t s = 0; s + 1 < points_.size(); ++s) cumulative_number_[s] = total += number_weight(s);
@@ -106,8 +104,8 @@ double Grading::number_weight(std::size_t s) const {
 
 double Grading::sample_diameter(Rng& rng) const {
   const double u = rng.uniform();
-  std::size_t s = std::upper_bound(cumulative_number_.begin(), cumulative_number_.end(), u) -
-                  cumulative_number_.begin();
+  std::size_t s =
+      std::upper_bound(cumulative_number_.begin(), cumulative_number_.end(), u) - cumulative_number_.begin();
   s = std::min(s, cumulative_number_.size() - 1);
   const double a = points_[s].size, b = points_[s + 1].size;
   // Inverse CDF of d^-q on [a, b].
@@ -127,8 +125,8 @@ SampleGrading compare_sample(const Grading& curve, std::vector<double> d) {
     const double before = (i == 0 ? 0.0 : cumulative[i - 1]) / total * 100.0;
     const double after = cumulative[i] / total * 100.0;
     const double expected = curve.percent_passing(d[i]);
-    out.max_gap_percent = std::max({out.max_gap_percent, std::fabs(before - expected),
-                                    std::fabs(after - expected)});
+    out.max_gap_percent =
+        std::max({out.max_gap_percent, std::fabs(before - expected), std::fabs(after - expected)});
   }
   out.stats = stats_from([&](double p) {
     const double target = p / 100.0 * total;

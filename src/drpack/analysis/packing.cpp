@@ -32,7 +32,8 @@ PackingAnalysis analyze_packing(std::span<const Vec3> positions, std::span<const
   const MeasurementSphere primary{s.sphere_centre, 0.5 * s.sphere_diameter_dmax * dm};
   out.primary = measure(positions, radii, cn, primary);
   const Box3 core = core_of(positions, radii, s, bounds);
-  out.core = measure_core(positions, radii, cn, core, layout ? *layout : block_layout(core, s.block_dmax * dm));
+  out.core =
+      measure_core(positions, radii, cn, core, layout ? *layout : block_layout(core, s.block_dmax * dm));
   // The sphere's positions keep it one d_max from every wall and the top, as the paper's sphere is.
   const double top = bounds.platen ? *bounds.platen : bed_height(positions, radii);
   const double sphere_top = bounds.platen ? top : free_surface_level(positions, radii);

@@ -13,14 +13,14 @@
 namespace drpack {
 
 struct AnalysisSettings {
-  Vec3 sphere_centre{0.05, 0.05, 0.0425};      // m (paper: 5, 5, 4.25 cm)
-  double sphere_diameter_dmax = 4.5;           // the stated measurement sphere, x d_max
-  std::vector<double> rev_diameters_dmax;      // the REV study, x d_max
-  double cn_tolerance_dmin = 0.02;             // contact gap tolerance, x d_min
-  double core_margin_dmax = 1.0;               // core inset from walls, floor and top, x d_max
-  double block_dmax = 1.5;                     // smallest side of the core's sub-blocks, x d_max
-  double profile_layer_dmax = 0.25;            // profile layer thickness, x d_max
-  int sphere_positions = 256;                  // positions of the sphere for its reading's spread
+  Vec3 sphere_centre{0.05, 0.05, 0.0425};  // m (paper: 5, 5, 4.25 cm)
+  double sphere_diameter_dmax = 4.5;       // the stated measurement sphere, x d_max
+  std::vector<double> rev_diameters_dmax;  // the REV study, x d_max
+  double cn_tolerance_dmin = 0.02;         // contact gap tolerance, x d_min
+  double core_margin_dmax = 1.0;           // core inset from walls, floor and top, x d_max
+  double block_dmax = 1.5;                 // smallest side of the core's sub-blocks, x d_max
+  double profile_layer_dmax = 0.25;        // profile layer thickness, x d_max
+  int sphere_positions = 256;              // positions of the sphere for its reading's spread
 };
 
 // Where a specimen lies: its box, and the platen's height when one holds it (else the bed has a
@@ -31,14 +31,14 @@ struct SpecimenBounds {
 };
 
 struct PackingAnalysis {
-  SphereMeasurement primary;                   // the stated measurement sphere
-  double primary_spread = 0.0;                 // its reading's spread over positions 1 d_max inside
+  SphereMeasurement primary;    // the stated measurement sphere
+  double primary_spread = 0.0;  // its reading's spread over positions 1 d_max inside
   CoreMeasurement core;
   std::vector<ProfileLayer> height_profile, wall_profile;
-  std::vector<SphereMeasurement> rev;          // one per REV diameter
-  CoordinationStats coordination;              // centres inside the stated sphere
-  CoordinationStats coordination_all;          // every particle
-  CnSizeRelation cn_size;                      // centres inside the stated sphere
+  std::vector<SphereMeasurement> rev;  // one per REV diameter
+  CoordinationStats coordination;      // centres inside the stated sphere
+  CoordinationStats coordination_all;  // every particle
+  CnSizeRelation cn_size;              // centres inside the stated sphere
 };
 
 // `layout`: the core's sub-blocks; empty chooses them from this specimen (block_dmax). States of

@@ -6,8 +6,7 @@
 
 namespace drpack {
 
-double solid_volume_below(std::span<const Vec3> positions, std::span<const double> radii,
-                          double height) {
+double solid_volume_below(std::span<const Vec3> positions, std::span<const double> radii, double height) {
   double v = 0.0;
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const double r = radii[i];
@@ -17,8 +16,8 @@ double solid_volume_below(std::span<const Vec3> positions, std::span<const doubl
   return v;
 }
 
-double bulk_porosity(std::span<const Vec3> positions, std::span<const double> radii,
-                     const Container& box, double height) {
+double bulk_porosity(std::span<const Vec3> positions, std::span<const double> radii, const Container& box,
+                     double height) {
   return 1.0 - solid_volume_below(positions, radii, height) / (box.lx * box.ly * height);
 }
 

@@ -18,10 +18,9 @@ struct Container {
   double lx = 0.1, ly = 0.1, lz = 0.3;  // m, walls at 0 and l on each axis
 };
 
-double solid_volume_below(std::span<const Vec3> positions, std::span<const double> radii,
-                          double height);
-double bulk_porosity(std::span<const Vec3> positions, std::span<const double> radii,
-                     const Container& box, double height);
+double solid_volume_below(std::span<const Vec3> positions, std::span<const double> radii, double height);
+double bulk_porosity(std::span<const Vec3> positions, std::span<const double> radii, const Container& box,
+                     double height);
 // The top of the bed: the highest sphere top.
 double bed_height(std::span<const Vec3> positions, std::span<const double> radii);
 

@@ -11,14 +11,15 @@ std::vector<ProfileLayer> height_profile(std::span<const Vec3> positions, std::s
   std::vector<ProfileLayer> out;
   for (double z = 0.0; z < top - 1e-12 * top; z += thickness) {
     const Box3 layer{{0.0, 0.0, z}, {box.lx, box.ly, std::min(z + thickness, top)}};
-    out.push_back({layer.lo.z, layer.hi.z, 1.0 - solid_volume_in_box(positions, radii, layer) / layer.volume()});
+    out.push_back(
+        {layer.lo.z, layer.hi.z, 1.0 - solid_volume_in_box(positions, radii, layer) / layer.volume()});
   }
   return out;
 }
 
-std::vector<ProfileLayer> wall_distance_profile(std::span<const Vec3> positions, std::span<const double> radii,
-                                                const Container& box, double z_lo, double z_hi,
-                                                double thickness) {
+std::vector<ProfileLayer> wall_distance_profile(std::span<const Vec3> positions,
+                                                std::span<const double> radii, const Container& box,
+                                                double z_lo, double z_hi, double thickness) {
   const auto inset = [&](double d) { return Box3{{d, d, z_lo}, {box.lx - d, box.ly - d, z_hi}}; };
   const double half = 0.5 * std::min(box.lx, box.ly);
   std::vector<ProfileLayer> out;

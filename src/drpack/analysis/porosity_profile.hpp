@@ -20,8 +20,8 @@ std::vector<ProfileLayer> height_profile(std::span<const Vec3> positions, std::s
 
 // Shells of `thickness` from the side walls inwards, between heights z_lo and z_hi, up to the
 // box's half width.
-std::vector<ProfileLayer> wall_distance_profile(std::span<const Vec3> positions, std::span<const double> radii,
-                                                const Container& box, double z_lo, double z_hi,
-                                                double thickness);
+std::vector<ProfileLayer> wall_distance_profile(std::span<const Vec3> positions,
+                                                std::span<const double> radii, const Container& box,
+                                                double z_lo, double z_hi, double thickness);
 
 }  // namespace drpack

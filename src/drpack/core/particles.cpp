@@ -7,8 +7,7 @@
 
 namespace drpack {
 
-std::size_t ParticleStore::add(const Vec3& pos, double sphere_radius, double density,
-                               const Vec3& vel) {
+std::size_t ParticleStore::add(const Vec3& pos, double sphere_radius, double density, const Vec3& vel) {
   const double m = density * 4.0 / 3.0 * units::pi * sphere_radius * sphere_radius * sphere_radius;
   position.push_back(pos);
   velocity.push_back(vel);

@@ -50,7 +50,8 @@ class ChunkQueue {
       const std::uint64_t f = v & 0xffffffffu, b = v >> 32;
       if (f >= b) return -1;
       const std::uint64_t next = front ? pack(f + 1, b) : pack(f, b - 1);
-      if (fb.compare_exchange_weak(v, next, std::memory_order_relaxed)) return static_cast<int>(front ? f : b - 1);
+      if (fb.compare_exchange_weak(v, next, std::memory_order_relaxed))
+        return static_cast<int>(front ? f : b - 1);
     }
   }
 

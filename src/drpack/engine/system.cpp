@@ -27,7 +27,9 @@ std::size_t System::row_at_work_fraction(double fraction) const {
   const auto& start = pairs_.start;
   const std::size_t rows = pairs_.rows();
   if (fraction >= 1.0) return rows;
-  const auto cost = [&](std::size_t i) { return static_cast<double>(start[i]) + particle_cost * static_cast<double>(i); };
+  const auto cost = [&](std::size_t i) {
+    return static_cast<double>(start[i]) + particle_cost * static_cast<double>(i);
+  };
   const double target = cost(rows) * fraction;
   const auto all = std::views::iota(std::size_t{0}, rows);
   return *std::ranges::partition_point(all, [&](std::size_t i) { return cost(i) < target; });
@@ -79,13 +81,12 @@ void System::set_skin(double skin) {
 
 double System::critical_time_step() const {
   TimeStepInputs in;
-  in.min_mass = particles.mass.empty() ? 0.0
-                                       : *std::min_element(particles.mass.begin(), particles.mass.end());
+  in.min_mass =
+      particles.mass.empty() ? 0.0 : *std::min_element(particles.mass.begin(), particles.mass.end());
   in.particle_particle = particle_law_.params();
   in.has_walls = !walls.empty();
   double dt = drpack::critical_time_step(in);
-  for (const Wall& w : walls)
-    dt = std::min(dt, contact_critical_time_step(w.law.params(), in.min_mass));
+  for (const Wall& w : walls) dt = std::min(dt, contact_critical_time_step(w.law.params(), in.min_mass));
   return dt;
 }
 
@@ -125,9 +126,9 @@ void System::compute_forces() {
 }
 
 [[noreturn]] void System::throw_not_finite() const {
-  throw SimulationError(fmt::format(
-      "the run blew up at t = {:.6g} s (step {}): a velocity is not finite; reduce the time step",
-      time_, steps_));
+  throw SimulationError(
+      fmt::format("the run blew up at t = {:.6g} s (step {}): a velocity is not finite; reduce the time step",
+                  time_, steps_));
 }
 
 void System::kick_and_drift() {
@@ -214,9 +215,8 @@ void System::reorder_spatially(std::vector<PairHistory>& pairs, std::vector<Wall
       h.spring = -h.spring;
     }
   }
-  std::sort(pairs.begin(), pairs.end(), [](const PairHistory& a, const PairHistory& b) {
-    return a.i != b.i ? a.i < b.i : a.j < b.j;
-  });
+  std::sort(pairs.begin(), pairs.end(),
+            [](const PairHistory& a, const PairHistory& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
   for (WallHistory& h : wall_records) h.i = new_index[h.i];
 }
 
@@ -278,8 +278,8 @@ std::vector<System::WallHistory> System::wall_history() const {
   for (std::size_t w = 0; w < wall_contacts_.size(); ++w)
     for (std::size_t c = 0; c < wall_contacts_[w].candidates.size(); ++c)
       if (wall_contacts_[w].spring[c] != Vec3{})
-        out.push_back({static_cast<std::uint32_t>(w), wall_contacts_[w].candidates[c],
-                       wall_contacts_[w].spring[c]});
+        out.push_back(
+            {static_cast<std::uint32_t>(w), wall_contacts_[w].candidates[c], wall_contacts_[w].spring[c]});
   return out;
 }
 
@@ -357,10 +357,10 @@ double System::max_overlap_ratio() const {
 }
 
 [[noreturn]] void System::throw_too_deep() const {
-  throw SimulationError(fmt::format(
-      "the run blew up at t = {:.6g} s (step {}): an overlap reached {:.3g} of a radius (limit "
-      "{:.3g}); reduce the time step or the loading rate",
-      time_, steps_, max_overlap_ratio(), limits.max_overlap_fraction));
+  throw SimulationError(
+      fmt::format("the run blew up at t = {:.6g} s (step {}): an overlap reached {:.3g} of a radius (limit "
+                  "{:.3g}); reduce the time step or the loading rate",
+                  time_, steps_, max_overlap_ratio(), limits.max_overlap_fraction));
 }
 
 void System::pair_forces(int t, int chunk) {
@@ -458,10 +458,9 @@ void System::wall_forces(int t, int chunk) {
         wc.spring[c] = {};
         continue;
       }
-      const Vec3 v_rel = contact_relative_velocity(g, particles.velocity[i],
-                                                   particles.angular_velocity[i], wall_velocity, {});
-      const ContactResult res =
-          wall.law.evaluate(g, v_rel, wc.sqrt_mass[c], wc.spring[c], dt_);
+      const Vec3 v_rel = contact_relative_velocity(g, particles.velocity[i], particles.angular_velocity[i],
+                                                   wall_velocity, {});
+      const ContactResult res = wall.law.evaluate(g, v_rel, wc.sqrt_mass[c], wc.spring[c], dt_);
       f[i] += res.force;
       tq[i] += cross(g.normal, res.force) * g.arm_i;
       wall_force -= res.force;
@@ -533,14 +532,13 @@ double System::elastic_energy() const {
   const double kn = particle_law_.params().normal_stiffness;
   for (std::size_t i = 0; i < pairs_.rows(); ++i)
     for (std::uint32_t j : pairs_.row(i)) {
-      const double overlap = particles.radius[i] + particles.radius[j] -
-                             norm(particles.position[j] - particles.position[i]);
+      const double overlap =
+          particles.radius[i] + particles.radius[j] - norm(particles.position[j] - particles.position[i]);
       if (overlap > 0.0) e += 0.5 * kn * overlap * overlap;
     }
   for (const Wall& w : walls)
     for (std::size_t i = 0; i < particles.size(); ++i) {
-      const double overlap =
-          particles.radius[i] - (dot(w.normal, particles.position[i]) - w.offset);
+      const double overlap = particles.radius[i] - (dot(w.normal, particles.position[i]) - w.offset);
       if (overlap > 0.0) e += 0.5 * w.law.params().normal_stiffness * overlap * overlap;
     }
   return e;

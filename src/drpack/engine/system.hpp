@@ -51,10 +51,15 @@ class System {
 
   double time() const { return time_; }
   std::uint64_t steps() const { return steps_; }
-  void set_clock(double time, std::uint64_t steps) { time_ = time; steps_ = steps; }
+  void set_clock(double time, std::uint64_t steps) {
+    time_ = time;
+    steps_ = steps;
+  }
 
   void step();
-  void run(std::uint64_t n) { for (std::uint64_t k = 0; k < n; ++k) step(); }
+  void run(std::uint64_t n) {
+    for (std::uint64_t k = 0; k < n; ++k) step();
+  }
 
   // Translational plus rotational kinetic energy, J.
   double kinetic_energy() const;

@@ -10,8 +10,7 @@
 
 namespace drpack {
 
-void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,
-                      bool binary) {
+void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, bool binary) {
   const std::filesystem::path target(path);
   if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <set>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -35,9 +35,7 @@ struct Range {
   std::string text() const {
     return fmt::format("{}{}, {}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]");
   }
-  bool contains(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
+  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
 };
 constexpr double inf = INFINITY;
 Range positive() { return {0, inf, true, false}; }
@@ -67,7 +65,8 @@ class Reader {
   }
 
   // A number with no default: absent means the option is off.
-  std::optional<double> optional_number(const std::string& key, Range range, Unit unit, const std::string& help) {
+  std::optional<double> optional_number(const std::string& key, Range range, Unit unit,
+                                        const std::string& help) {
     const auto [value, used_key] = lookup(key, unit);
     if (!value) {
       record(key, nullptr, unit, "none", range.text(), help);
@@ -102,8 +101,8 @@ class Reader {
     return v;
   }
 
-  std::string text(const std::string& key, const std::string& def,
-                   const std::vector<std::string>& choices, const std::string& help) {
+  std::string text(const std::string& key, const std::string& def, const std::vector<std::string>& choices,
+                   const std::string& help) {
     const auto [value, used] = lookup(key, none);
     std::string v = def;
     if (value) {
@@ -113,12 +112,13 @@ class Reader {
     }
     if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end())
       fail(key, fmt::format("'{}' is not one of {}", v, fmt::join(choices, ", ")));
-    record(key, v, none, "\"" + def + "\"", choices.empty() ? "text" : fmt::format("{}", fmt::join(choices, " | ")), help);
+    record(key, v, none, "\"" + def + "\"",
+           choices.empty() ? "text" : fmt::format("{}", fmt::join(choices, " | ")), help);
     return v;
   }
 
-  std::vector<double> numbers(const std::string& key, const std::vector<double>& def, Range range,
-                              Unit unit, const std::string& help) {
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& def, Range range, Unit unit,
+                              const std::string& help) {
     const auto [value, used_key] = lookup(key, unit);
     std::vector<double> v = def;
     if (value) {
@@ -131,7 +131,8 @@ class Reader {
           fail(fmt::format("{}[{}]", used_key, k), fmt::format("must be a number, got {}", show((*arr)[k])));
         const double x = *d * (used_key == key ? 1.0 : unit.alt_factor);
         if (!std::isfinite(x))
-          fail(fmt::format("{}[{}]", used_key, k), fmt::format("must be a finite number, got {}", show((*arr)[k])));
+          fail(fmt::format("{}[{}]", used_key, k),
+               fmt::format("must be a finite number, got {}", show((*arr)[k])));
         if (!range.contains(x))
           fail(fmt::format("{}[{}]", used_key, k), fmt::format("{} is out of range {}", *d, range.text()));
         v.push_back(x);
@@ -153,11 +154,13 @@ class Reader {
         const auto s = (*arr)[k].value_exact<std::string>();
         if (!s) fail(fmt::format("{}[{}]", key, k), "must be a string");
         if (std::find(choices.begin(), choices.end(), *s) == choices.end())
-          fail(fmt::format("{}[{}]", key, k), fmt::format("'{}' is not one of {}", *s, fmt::join(choices, ", ")));
+          fail(fmt::format("{}[{}]", key, k),
+               fmt::format("'{}' is not one of {}", *s, fmt::join(choices, ", ")));
         v.push_back(*s);
       }
     }
-    record(key, v, none, fmt::format("[{}]", fmt::join(def, ", ")), fmt::format("{}", fmt::join(choices, " | ")), help);
+    record(key, v, none, fmt::format("[{}]", fmt::join(def, ", ")),
+           fmt::format("{}", fmt::join(choices, " | ")), help);
     return v;
   }
 
@@ -170,7 +173,9 @@ class Reader {
   }
   void record_resolved(const std::string& key, nlohmann::json v) { set(key, std::move(v)); }
 
-  [[noreturn]] static void fail(const std::string& key, const std::string& why) { throw InputError(key, why); }
+  [[noreturn]] static void fail(const std::string& key, const std::string& why) {
+    throw InputError(key, why);
+  }
 
   // Every key in the file must have been read.
   void reject_unknown() const { walk(root_, ""); }
@@ -194,8 +199,8 @@ class Reader {
   }
 
   template <class T>
-  void record(const std::string& key, const T& v, Unit unit, const std::string& def,
-              const std::string& range, const std::string& help) {
+  void record(const std::string& key, const T& v, Unit unit, const std::string& def, const std::string& range,
+              const std::string& help) {
     set(key, v);
     if (!document_) return;
     std::string u = unit.si;
@@ -237,21 +242,26 @@ class Reader {
 
 ContactParams read_contact(Reader& r, const std::string& prefix, const ContactParams& def) {
   ContactParams p;
-  p.normal_stiffness = r.number(prefix + ".kn", def.normal_stiffness, positive(), {"N/m", nullptr, 1}, "normal stiffness k_n");
-  p.shear_stiffness = r.number(prefix + ".ks", def.shear_stiffness, positive(), {"N/m", nullptr, 1}, "shear stiffness k_s");
-  p.friction = r.number(prefix + ".friction", def.friction, non_negative(), none, "Coulomb friction coefficient");
-  p.normal_damping_ratio = r.number(prefix + ".damping_normal", def.normal_damping_ratio, {0, 1, false, true}, none,
-                                    "critical damping ratio of the normal dashpot (0.5: e = 0.163)");
-  p.shear_damping_ratio = r.number(prefix + ".damping_shear", def.shear_damping_ratio, {0, 1, false, true}, none,
-                                   "critical damping ratio of the shear dashpot");
+  p.normal_stiffness =
+      r.number(prefix + ".kn", def.normal_stiffness, positive(), {"N/m", nullptr, 1}, "normal stiffness k_n");
+  p.shear_stiffness =
+      r.number(prefix + ".ks", def.shear_stiffness, positive(), {"N/m", nullptr, 1}, "shear stiffness k_s");
+  p.friction =
+      r.number(prefix + ".friction", def.friction, non_negative(), none, "Coulomb friction coefficient");
+  p.normal_damping_ratio = r.number(prefix + ".damping_normal", def.normal_damping_ratio, {0, 1, false, true},
+                                    none, "critical damping ratio of the normal dashpot (0.5: e = 0.163)");
+  p.shear_damping_ratio = r.number(prefix + ".damping_shear", def.shear_damping_ratio, {0, 1, false, true},
+                                   none, "critical damping ratio of the shear dashpot");
   p.no_tension = r.boolean(prefix + ".no_tension", def.no_tension,
                            "clamp the normal force at zero (no dashpot pull at the end of an impact)");
   return p;
 }
 
 void read_grading(Reader& r, CaseConfig& c, const std::string& base_dir) {
-  const toml::node* csv = r.raw("grading.csv", "path", "CSV of size_mm,percent_passing (relative to the case file)");
-  const toml::node* points = r.raw("grading.points", "[[mm, %], ...]", "inline grading table: sieve size in mm, percent passing by mass");
+  const toml::node* csv =
+      r.raw("grading.csv", "path", "CSV of size_mm,percent_passing (relative to the case file)");
+  const toml::node* points = r.raw("grading.points", "[[mm, %], ...]",
+                                   "inline grading table: sieve size in mm, percent passing by mass");
   const std::string interp = r.text("grading.interpolation", "log", {"log", "linear"},
                                     "interpolation between sieve sizes: linear in log(size) or in size");
   c.interpolation = interp == "log" ? GradingInterpolation::log_size : GradingInterpolation::linear;
@@ -297,46 +307,58 @@ bool sphere_fits(const CaseConfig& c, double diameter_dmax) {
 // walls' outside as pores).
 void check_geometry(const CaseConfig& c) {
   const double d_max = Grading(c.grading_points, c.interpolation).max_size();
-  for (auto [key, l] : {std::pair{"container.x", c.box.lx}, {"container.y", c.box.ly}, {"container.z", c.box.lz}})
+  for (auto [key, l] :
+       {std::pair{"container.x", c.box.lx}, {"container.y", c.box.ly}, {"container.z", c.box.lz}})
     if (l <= d_max)
-      Reader::fail(key, fmt::format("{} mm is not larger than the largest diameter {} mm", l / units::mm, d_max / units::mm));
+      Reader::fail(key, fmt::format("{} mm is not larger than the largest diameter {} mm", l / units::mm,
+                                    d_max / units::mm));
   // The sphere count the placement will need, from the grading's mean sphere volume (sampled
   // with a fixed seed), checked before memory grows with no message.
   const Grading grading(c.grading_points, c.interpolation);
   Rng rng(1);
   double mean_d3 = 0.0;
   for (int k = 0; k < 4096; ++k) mean_d3 += std::pow(grading.sample_diameter(rng), 3) / 4096.0;
-  const double spheres = (1.0 - c.placement.initial_porosity) * c.box.lx * c.box.ly * c.box.lz / (units::pi / 6.0 * mean_d3);
+  const double spheres =
+      (1.0 - c.placement.initial_porosity) * c.box.lx * c.box.ly * c.box.lz / (units::pi / 6.0 * mean_d3);
   if (spheres > static_cast<double>(c.placement.max_spheres))
-    Reader::fail("placement.max_spheres",
-                 fmt::format("the {:.0f} x {:.0f} x {:.0f} mm container at porosity {} needs about {:.3g} spheres of this grading, "
-                             "more than {}: use a smaller container or a coarser grading, or raise placement.max_spheres",
-                             c.box.lx / units::mm, c.box.ly / units::mm, c.box.lz / units::mm, c.placement.initial_porosity,
-                             spheres, c.placement.max_spheres));
+    Reader::fail(
+        "placement.max_spheres",
+        fmt::format(
+            "the {:.0f} x {:.0f} x {:.0f} mm container at porosity {} needs about {:.3g} spheres of this "
+            "grading, "
+            "more than {}: use a smaller container or a coarser grading, or raise placement.max_spheres",
+            c.box.lx / units::mm, c.box.ly / units::mm, c.box.lz / units::mm, c.placement.initial_porosity,
+            spheres, c.placement.max_spheres));
   const AnalysisSettings& a = c.analysis;
   const double margin = a.core_margin_dmax * d_max;
   if (2.0 * margin >= std::min(c.box.lx, c.box.ly))
-    Reader::fail("measurement.core_margin_dmax",
-                 fmt::format("{} x d_max = {:.2f} mm on each side leaves no core in a {:.1f} x {:.1f} mm box", a.core_margin_dmax,
-                             margin / units::mm, c.box.lx / units::mm, c.box.ly / units::mm));
+    Reader::fail(
+        "measurement.core_margin_dmax",
+        fmt::format("{} x d_max = {:.2f} mm on each side leaves no core in a {:.1f} x {:.1f} mm box",
+                    a.core_margin_dmax, margin / units::mm, c.box.lx / units::mm, c.box.ly / units::mm));
   // The bed the deposition leaves: the placed solid at a loose porosity of at most 0.48 (looser
   // than any deposited bed measured here), so the estimate errs shallow only for odd gradings.
   const double bed = (1.0 - c.placement.initial_porosity) / (1.0 - 0.48) * c.box.lz;
   if (bed - d_max - 2.0 * margin <= 0.0)
-    Reader::fail("container.z",
-                 fmt::format("the deposited bed will be about {:.0f} mm deep, too shallow for a core {} x d_max = {:.2f} mm from "
-                             "the floor and from its surface (itself one d_max below the highest sphere): make the container "
-                             "taller or lower measurement.core_margin_dmax", bed / units::mm, a.core_margin_dmax,
-                             margin / units::mm));
+    Reader::fail(
+        "container.z",
+        fmt::format(
+            "the deposited bed will be about {:.0f} mm deep, too shallow for a core {} x d_max = {:.2f} mm "
+            "from "
+            "the floor and from its surface (itself one d_max below the highest sphere): make the container "
+            "taller or lower measurement.core_margin_dmax",
+            bed / units::mm, a.core_margin_dmax, margin / units::mm));
   const Vec3& o = a.sphere_centre;
   const auto fits = [&](double diameter_dmax) { return sphere_fits(c, diameter_dmax); };
   const auto outside = [&](double diameter_dmax) {
-    return fmt::format("a sphere of {} x d_max = {:.2f} mm centred at ({:.2f}, {:.2f}, {:.2f}) mm reaches outside the "
-                       "{:.1f} x {:.1f} x {:.1f} mm container", diameter_dmax, diameter_dmax * d_max / units::mm,
-                       o.x / units::mm, o.y / units::mm, o.z / units::mm, c.box.lx / units::mm, c.box.ly / units::mm,
-                       c.box.lz / units::mm);
+    return fmt::format(
+        "a sphere of {} x d_max = {:.2f} mm centred at ({:.2f}, {:.2f}, {:.2f}) mm reaches outside the "
+        "{:.1f} x {:.1f} x {:.1f} mm container",
+        diameter_dmax, diameter_dmax * d_max / units::mm, o.x / units::mm, o.y / units::mm, o.z / units::mm,
+        c.box.lx / units::mm, c.box.ly / units::mm, c.box.lz / units::mm);
   };
-  if (!fits(a.sphere_diameter_dmax)) Reader::fail("measurement.diameter_dmax", outside(a.sphere_diameter_dmax));
+  if (!fits(a.sphere_diameter_dmax))
+    Reader::fail("measurement.diameter_dmax", outside(a.sphere_diameter_dmax));
   for (std::size_t k = 0; k < a.rev_diameters_dmax.size(); ++k)
     if (!fits(a.rev_diameters_dmax[k]))
       Reader::fail(fmt::format("measurement.rev_dmax[{}]", k), outside(a.rev_diameters_dmax[k]));
@@ -353,111 +375,176 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
   c.box.lz = r.number("container.z", d0.box.lz, positive(), length, "container height");
   read_grading(r, c, base_dir);
 
-  c.material.density = r.number("material.density", m0.density, positive(), {"kg/m3", nullptr, 1}, "particle density");
-  c.material.gravity = r.number("material.gravity", m0.gravity, non_negative(), {"m/s2", nullptr, 1}, "gravity");
+  c.material.density =
+      r.number("material.density", m0.density, positive(), {"kg/m3", nullptr, 1}, "particle density");
+  c.material.gravity =
+      r.number("material.gravity", m0.gravity, non_negative(), {"m/s2", nullptr, 1}, "gravity");
   c.material.particle_particle = read_contact(r, "material.particle", m0.particle_particle);
   c.material.particle_wall = read_contact(r, "material.wall", m0.particle_wall);
 
-  c.engine.time_step = r.number("engine.time_step", d0.engine.time_step, non_negative(), seconds, "time step; 0 chooses it from the stability limit");
-  c.engine.time_step_safety = r.number("engine.time_step_safety", d0.engine.time_step_safety, {0, 1, true, false}, none,
-                                       "automatic step = this x the stability limit of the stiffest, lightest contact");
-  c.engine.skin_dmin = r.number("engine.skin_dmin", d0.engine.skin_dmin, positive(), none, "neighbour-list skin, x d_min");
-  c.engine.max_overlap_fraction = r.number("engine.max_overlap_fraction", d0.engine.max_overlap_fraction, fraction_open(), none,
-                                           "stop the run when an overlap exceeds this fraction of a radius");
-  c.threads = static_cast<int>(r.integer("engine.threads", d0.threads, {0, 1024}, "OpenMP threads; 0: all cores"));
+  c.engine.time_step = r.number("engine.time_step", d0.engine.time_step, non_negative(), seconds,
+                                "time step; 0 chooses it from the stability limit");
+  c.engine.time_step_safety =
+      r.number("engine.time_step_safety", d0.engine.time_step_safety, {0, 1, true, false}, none,
+               "automatic step = this x the stability limit of the stiffest, lightest contact");
+  c.engine.skin_dmin =
+      r.number("engine.skin_dmin", d0.engine.skin_dmin, positive(), none, "neighbour-list skin, x d_min");
+  c.engine.max_overlap_fraction =
+      r.number("engine.max_overlap_fraction", d0.engine.max_overlap_fraction, fraction_open(), none,
+               "stop the run when an overlap exceeds this fraction of a radius");
+  c.threads =
+      static_cast<int>(r.integer("engine.threads", d0.threads, {0, 1024}, "OpenMP threads; 0: all cores"));
 
-  c.placement.initial_porosity = r.number("placement.initial_porosity", d0.placement.initial_porosity, fraction_open(), none,
-                                          "porosity of the random placement (paper: 0.8)");
+  c.placement.initial_porosity =
+      r.number("placement.initial_porosity", d0.placement.initial_porosity, fraction_open(), none,
+               "porosity of the random placement (paper: 0.8)");
   c.placement.seed = static_cast<std::uint64_t>(r.integer("placement.seed", 1, {0, 9.0e15}, "random seed"));
-  c.placement.max_spheres = r.integer("placement.max_spheres", d0.placement.max_spheres, {1, 1e12},
-                                      "refuse a case that needs more spheres than this (checked before any work)");
-  c.placement.max_attempts_per_sphere = r.integer("placement.max_attempts", d0.placement.max_attempts_per_sphere, {1, 1e12}, "tries per sphere before placement is declared stalled");
+  c.placement.max_spheres =
+      r.integer("placement.max_spheres", d0.placement.max_spheres, {1, 1e12},
+                "refuse a case that needs more spheres than this (checked before any work)");
+  c.placement.max_attempts_per_sphere =
+      r.integer("placement.max_attempts", d0.placement.max_attempts_per_sphere, {1, 1e12},
+                "tries per sphere before placement is declared stalled");
   for (double s : r.numbers("placement.repeat_seeds", {}, {0, 9.0e15}, none,
                             "extra seeds for the repeatability check of the loose state (paper: 3 runs)"))
     c.repeat_seeds.push_back(static_cast<std::uint64_t>(s));
 
   auto& d = c.deposition;
-  d.initial_speed = r.number("deposition.initial_speed", d0.deposition.initial_speed, non_negative(), {"m/s", nullptr, 1}, "initial downward speed (paper: 0.8)");
-  d.limits.max_time = r.number("deposition.max_time", d0.deposition.limits.max_time, positive(), seconds, "safety net on simulated time");
-  d.limits.sample_interval = r.number("deposition.sample_interval", d0.deposition.limits.sample_interval, positive(), seconds, "time-series interval");
-  d.rest.kinetic_energy_fraction = r.number("deposition.kinetic_energy_fraction", d0.deposition.rest.kinetic_energy_fraction, fraction_open(), none,
-                                            "at rest: kinetic energy below this fraction of its peak");
-  d.rest.max_unbalanced_force_ratio = r.number("deposition.unbalanced_force_ratio", d0.deposition.rest.max_unbalanced_force_ratio, positive(), none,
-                                               "at rest: mean unbalanced force below this fraction of the mean weight");
-  d.rest.hold_time = r.number("deposition.hold_time", d0.deposition.rest.hold_time, non_negative(), seconds, "both held for this long");
+  d.initial_speed = r.number("deposition.initial_speed", d0.deposition.initial_speed, non_negative(),
+                             {"m/s", nullptr, 1}, "initial downward speed (paper: 0.8)");
+  d.limits.max_time = r.number("deposition.max_time", d0.deposition.limits.max_time, positive(), seconds,
+                               "safety net on simulated time");
+  d.limits.sample_interval = r.number("deposition.sample_interval", d0.deposition.limits.sample_interval,
+                                      positive(), seconds, "time-series interval");
+  d.rest.kinetic_energy_fraction =
+      r.number("deposition.kinetic_energy_fraction", d0.deposition.rest.kinetic_energy_fraction,
+               fraction_open(), none, "at rest: kinetic energy below this fraction of its peak");
+  d.rest.max_unbalanced_force_ratio =
+      r.number("deposition.unbalanced_force_ratio", d0.deposition.rest.max_unbalanced_force_ratio, positive(),
+               none, "at rest: mean unbalanced force below this fraction of the mean weight");
+  d.rest.hold_time = r.number("deposition.hold_time", d0.deposition.rest.hold_time, non_negative(), seconds,
+                              "both held for this long");
 
   auto& cp = c.compaction;
-  cp.servo.target_stress = r.number("compaction.stress", d0.compaction.servo.target_stress, positive(), stress, "platen stress (paper: 14 kPa)");
-  cp.servo.relaxation = r.number("compaction.servo_relaxation", d0.compaction.servo.relaxation, {0, 1, true, false}, none,
-                                 "fraction of the stress error the servo removes per step, were the platen contacts rigid-backed");
-  cp.servo.max_speed = r.number("compaction.servo_max_speed", d0.compaction.servo.max_speed, positive(), {"m/s", nullptr, 1}, "platen speed cap (also below skin / (2 dt))");
-  cp.limits.max_time = r.number("compaction.max_time", d0.compaction.limits.max_time, positive(), seconds, "safety net on simulated time per compaction");
-  cp.limits.sample_interval = r.number("compaction.sample_interval", d0.compaction.limits.sample_interval, positive(), seconds, "time-series interval");
-  cp.steady.window = r.number("compaction.window", d0.compaction.steady.window, positive(), seconds, "steady: porosity compared over this window");
-  cp.steady.porosity_tolerance = r.number("compaction.porosity_tolerance", d0.compaction.steady.porosity_tolerance, positive(), none, "steady: bulk porosity change over the window below this");
-  cp.steady.stress_tolerance = r.number("compaction.stress_tolerance", d0.compaction.steady.stress_tolerance, positive(), none, "steady: mean platen stress within this fraction of the target");
-  cp.steady.max_specific_kinetic_energy = r.number("compaction.max_specific_kinetic_energy", d0.compaction.steady.max_specific_kinetic_energy, positive(), {"J/kg", nullptr, 1},
-                                                   "steady: translational kinetic energy per unit mass below this");
-  c.reequilibrate = r.boolean("compaction.reequilibrate", d0.reequilibrate, "after the target, restore the material friction and re-equilibrate under the same stress");
+  cp.servo.target_stress = r.number("compaction.stress", d0.compaction.servo.target_stress, positive(),
+                                    stress, "platen stress (paper: 14 kPa)");
+  cp.servo.relaxation = r.number(
+      "compaction.servo_relaxation", d0.compaction.servo.relaxation, {0, 1, true, false}, none,
+      "fraction of the stress error the servo removes per step, were the platen contacts rigid-backed");
+  cp.servo.max_speed = r.number("compaction.servo_max_speed", d0.compaction.servo.max_speed, positive(),
+                                {"m/s", nullptr, 1}, "platen speed cap (also below skin / (2 dt))");
+  cp.limits.max_time = r.number("compaction.max_time", d0.compaction.limits.max_time, positive(), seconds,
+                                "safety net on simulated time per compaction");
+  cp.limits.sample_interval = r.number("compaction.sample_interval", d0.compaction.limits.sample_interval,
+                                       positive(), seconds, "time-series interval");
+  cp.steady.window = r.number("compaction.window", d0.compaction.steady.window, positive(), seconds,
+                              "steady: porosity compared over this window");
+  cp.steady.porosity_tolerance =
+      r.number("compaction.porosity_tolerance", d0.compaction.steady.porosity_tolerance, positive(), none,
+               "steady: bulk porosity change over the window below this");
+  cp.steady.stress_tolerance =
+      r.number("compaction.stress_tolerance", d0.compaction.steady.stress_tolerance, positive(), none,
+               "steady: mean platen stress within this fraction of the target");
+  cp.steady.max_specific_kinetic_energy = r.number(
+      "compaction.max_specific_kinetic_energy", d0.compaction.steady.max_specific_kinetic_energy, positive(),
+      {"J/kg", nullptr, 1}, "steady: translational kinetic energy per unit mass below this");
+  c.reequilibrate =
+      r.boolean("compaction.reequilibrate", d0.reequilibrate,
+                "after the target, restore the material friction and re-equilibrate under the same stress");
 
-  c.calibration.frictions = r.numbers("calibration.frictions", c.calibration.frictions, non_negative(), none, "mu_c values of the sweep (0 is always run: it is the densest state)");
-  if (std::find(c.calibration.frictions.begin(), c.calibration.frictions.end(), 0.0) == c.calibration.frictions.end())
+  c.calibration.frictions = r.numbers("calibration.frictions", c.calibration.frictions, non_negative(), none,
+                                      "mu_c values of the sweep (0 is always run: it is the densest state)");
+  if (std::find(c.calibration.frictions.begin(), c.calibration.frictions.end(), 0.0) ==
+      c.calibration.frictions.end())
     c.calibration.frictions.insert(c.calibration.frictions.begin(), 0.0);
   std::sort(c.calibration.frictions.begin(), c.calibration.frictions.end());
-  c.calibration.frictions.erase(std::unique(c.calibration.frictions.begin(), c.calibration.frictions.end()), c.calibration.frictions.end());
-  c.calibration.parallel_runs = static_cast<int>(r.integer("calibration.parallel_runs", d0.calibration.parallel_runs, {1, 64}, "sweep compactions run side by side (one thread each)"));
+  c.calibration.frictions.erase(std::unique(c.calibration.frictions.begin(), c.calibration.frictions.end()),
+                                c.calibration.frictions.end());
+  c.calibration.parallel_runs =
+      static_cast<int>(r.integer("calibration.parallel_runs", d0.calibration.parallel_runs, {1, 64},
+                                 "sweep compactions run side by side (one thread each)"));
 
-  c.target.dr = r.optional_number("target.dr", {0, 1}, none, "requested relative density in [0, 1]; absent: no target stage");
-  c.target.tolerance = r.number("target.tolerance", d0.target.tolerance, positive(), none, "closed loop stops when |Dr achieved - Dr requested| <= this");
-  c.target.max_iterations = static_cast<int>(r.integer("target.max_iterations", d0.target.max_iterations, {1, 50}, "closed-loop compactions at most"));
+  c.target.dr = r.optional_number("target.dr", {0, 1}, none,
+                                  "requested relative density in [0, 1]; absent: no target stage");
+  c.target.tolerance = r.number("target.tolerance", d0.target.tolerance, positive(), none,
+                                "closed loop stops when |Dr achieved - Dr requested| <= this");
+  c.target.max_iterations = static_cast<int>(r.integer("target.max_iterations", d0.target.max_iterations,
+                                                       {1, 50}, "closed-loop compactions at most"));
 
-  c.vibration_enabled = r.boolean("vibration.enabled", d0.vibration_enabled, "run the vibration-table comparison");
+  c.vibration_enabled =
+      r.boolean("vibration.enabled", d0.vibration_enabled, "run the vibration-table comparison");
   auto& v = c.vibration;
-  v.amplitude = r.number("vibration.amplitude", d0.vibration.amplitude, positive(), length, "floor amplitude (paper: 0.64 mm)");
-  v.frequency = r.number("vibration.frequency", d0.vibration.frequency, positive(), {"Hz", nullptr, 1}, "floor frequency (paper: 60 Hz)");
-  v.limits.max_time = r.number("vibration.max_time", d0.vibration.limits.max_time, positive(), seconds, "simulated time at most (the paper needed about 25 s)");
-  v.steady.window = r.number("vibration.window", d0.vibration.steady.window, positive(), seconds, "steady: cycle-averaged porosity compared over this window");
-  v.steady.porosity_tolerance = r.number("vibration.porosity_tolerance", d0.vibration.steady.porosity_tolerance, positive(), none, "steady: change over the window below this");
-  v.limits.check_interval = 1.0 / v.frequency;  // the criterion averages over whole periods
+  v.amplitude = r.number("vibration.amplitude", d0.vibration.amplitude, positive(), length,
+                         "floor amplitude (paper: 0.64 mm)");
+  v.frequency = r.number("vibration.frequency", d0.vibration.frequency, positive(), {"Hz", nullptr, 1},
+                         "floor frequency (paper: 60 Hz)");
+  v.limits.max_time = r.number("vibration.max_time", d0.vibration.limits.max_time, positive(), seconds,
+                               "simulated time at most (the paper needed about 25 s)");
+  v.steady.window = r.number("vibration.window", d0.vibration.steady.window, positive(), seconds,
+                             "steady: cycle-averaged porosity compared over this window");
+  v.steady.porosity_tolerance =
+      r.number("vibration.porosity_tolerance", d0.vibration.steady.porosity_tolerance, positive(), none,
+               "steady: change over the window below this");
+  v.limits.check_interval = 1.0 / v.frequency;    // the criterion averages over whole periods
   v.limits.sample_interval = 0.25 / v.frequency;  // the series sees every phase, not one
-  const std::string platen = r.text("vibration.platen", "riding_servo", {"riding_servo", "dead_load", "servo"},
-                                    "surcharge: the servo riding with the table, a free platen of mass stress x area / g, or the plain servo");
-  v.platen = platen == "servo" ? PlatenKind::servo : platen == "dead_load" ? PlatenKind::dead_load : PlatenKind::riding_servo;
+  const std::string platen =
+      r.text("vibration.platen", "riding_servo", {"riding_servo", "dead_load", "servo"},
+             "surcharge: the servo riding with the table, a free platen of mass stress x area / g, or the "
+             "plain servo");
+  v.platen = platen == "servo"       ? PlatenKind::servo
+             : platen == "dead_load" ? PlatenKind::dead_load
+                                     : PlatenKind::riding_servo;
   v.servo = cp.servo;
   // The platen must be able to follow the table: at least twice its peak speed 2 pi f A
   // (0.24 m/s for the paper's table), else the bed is squeezed against it every cycle.
   v.servo.max_speed = std::max(cp.servo.max_speed, 2.0 * 2.0 * M_PI * v.frequency * v.amplitude);
 
   auto& a = c.analysis;
-  const auto centre = r.numbers("measurement.centre", {0.5 * c.box.lx, 0.5 * c.box.ly, 0.425 * c.box.lx}, {0, inf}, length,
-                                "measurement-sphere centre (paper: 50, 50, 42.5 mm; default: box centre in x, y and 0.425 x width up)");
-  if (centre.size() != 3) Reader::fail("measurement.centre", fmt::format("needs 3 coordinates, got {}", centre.size()));
+  const auto centre = r.numbers(
+      "measurement.centre", {0.5 * c.box.lx, 0.5 * c.box.ly, 0.425 * c.box.lx}, {0, inf}, length,
+      "measurement-sphere centre (paper: 50, 50, 42.5 mm; default: box centre in x, y and 0.425 x width up)");
+  if (centre.size() != 3)
+    Reader::fail("measurement.centre", fmt::format("needs 3 coordinates, got {}", centre.size()));
   a.sphere_centre = {centre[0], centre[1], centre[2]};
-  a.sphere_diameter_dmax = r.number("measurement.diameter_dmax", d0.analysis.sphere_diameter_dmax, positive(), none, "the stated measurement sphere's diameter, x d_max (the paper's REV)");
+  a.sphere_diameter_dmax =
+      r.number("measurement.diameter_dmax", d0.analysis.sphere_diameter_dmax, positive(), none,
+               "the stated measurement sphere's diameter, x d_max (the paper's REV)");
   // The paper's REV study (1 to 7.5 d_max) by default, up to the largest sphere the box holds;
   // values given explicitly must all fit (check_geometry).
   std::vector<double> rev{1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0, 6.5, 7.0, 7.5};
   if (!document) std::erase_if(rev, [&](double k) { return !sphere_fits(c, k); });
-  a.rev_diameters_dmax = r.numbers("measurement.rev_dmax", rev, positive(), none,
-                                   "REV study diameters, x d_max (default: the paper's 1 to 7.5, those that fit in the box)");
-  a.cn_tolerance_dmin = r.number("measurement.cn_tolerance_dmin", d0.analysis.cn_tolerance_dmin, non_negative(), none, "contact gap tolerance, x d_min (paper: 0.02)");
-  a.core_margin_dmax = r.number("measurement.core_margin_dmax", d0.analysis.core_margin_dmax, positive(), none,
-                                "core inset from the side walls, the floor and the top, x d_max (docs/RESULTS.md: the wall layer)");
-  a.block_dmax = r.number("measurement.block_dmax", d0.analysis.block_dmax, positive(), none,
-                          "smallest side of the core's sub-blocks whose spread gives the core porosity's error, x d_max");
-  a.profile_layer_dmax = r.number("measurement.profile_layer_dmax", d0.analysis.profile_layer_dmax, positive(), none,
-                                  "layer thickness of the porosity profiles, x d_max");
-  a.sphere_positions = static_cast<int>(r.integer("measurement.sphere_positions", d0.analysis.sphere_positions, {2, 100000},
-                                                  "positions of the measurement sphere for its reading's spread"));
+  a.rev_diameters_dmax =
+      r.numbers("measurement.rev_dmax", rev, positive(), none,
+                "REV study diameters, x d_max (default: the paper's 1 to 7.5, those that fit in the box)");
+  a.cn_tolerance_dmin = r.number("measurement.cn_tolerance_dmin", d0.analysis.cn_tolerance_dmin,
+                                 non_negative(), none, "contact gap tolerance, x d_min (paper: 0.02)");
+  a.core_margin_dmax = r.number(
+      "measurement.core_margin_dmax", d0.analysis.core_margin_dmax, positive(), none,
+      "core inset from the side walls, the floor and the top, x d_max (docs/RESULTS.md: the wall layer)");
+  a.block_dmax = r.number(
+      "measurement.block_dmax", d0.analysis.block_dmax, positive(), none,
+      "smallest side of the core's sub-blocks whose spread gives the core porosity's error, x d_max");
+  a.profile_layer_dmax = r.number("measurement.profile_layer_dmax", d0.analysis.profile_layer_dmax,
+                                  positive(), none, "layer thickness of the porosity profiles, x d_max");
+  a.sphere_positions =
+      static_cast<int>(r.integer("measurement.sphere_positions", d0.analysis.sphere_positions, {2, 100000},
+                                 "positions of the measurement sphere for its reading's spread"));
   const std::string dr_from = r.text("measurement.dr_from", "core", {"core", "sphere", "bulk"},
-                                     "porosity Dr is taken from: the core (default), the stated measurement sphere (the paper's) or the bulk below the platen");
-  c.porosity_measure = dr_from == "core" ? PorosityMeasure::core : dr_from == "sphere" ? PorosityMeasure::sphere : PorosityMeasure::bulk;
+                                     "porosity Dr is taken from: the core (default), the stated measurement "
+                                     "sphere (the paper's) or the bulk below the platen");
+  c.porosity_measure = dr_from == "core"     ? PorosityMeasure::core
+                       : dr_from == "sphere" ? PorosityMeasure::sphere
+                                             : PorosityMeasure::bulk;
 
-  c.output.formats = r.texts("output.formats", c.output.formats, {"csv", "vtp", "lammps", "yade"}, "specimen exports");
-  c.output.figures = r.boolean("output.figures", d0.output.figures, "gnuplot figures (skipped with a note when gnuplot is missing)");
-  c.output.render = r.boolean("output.render", d0.output.render, "POV-Ray renders (skipped with a note when povray is missing)");
-  c.output.checkpoint_interval = r.number("output.checkpoint_interval", d0.output.checkpoint_interval, positive(), seconds,
-                                          "wall-clock time between the checkpoints of a running stage");
+  c.output.formats =
+      r.texts("output.formats", c.output.formats, {"csv", "vtp", "lammps", "yade"}, "specimen exports");
+  c.output.figures = r.boolean("output.figures", d0.output.figures,
+                               "gnuplot figures (skipped with a note when gnuplot is missing)");
+  c.output.render = r.boolean("output.render", d0.output.render,
+                              "POV-Ray renders (skipped with a note when povray is missing)");
+  c.output.checkpoint_interval =
+      r.number("output.checkpoint_interval", d0.output.checkpoint_interval, positive(), seconds,
+               "wall-clock time between the checkpoints of a running stage");
 
   r.reject_unknown();
   if (!document) check_geometry(c);
@@ -495,7 +582,8 @@ CaseConfig read_case_file(const std::string& path) {
 std::string case_config_reference() {
   toml::table empty;
   const CaseConfig c = read(empty, ".", true);
-  return "| key | unit | default | range | meaning |\n|---|---|---|---|---|\n" + c.resolved.get<std::string>();
+  return "| key | unit | default | range | meaning |\n|---|---|---|---|---|\n" +
+         c.resolved.get<std::string>();
 }
 
 }  // namespace drpack

@@ -27,15 +27,15 @@ struct CalibrationSettings {
 };
 
 struct TargetSettings {
-  std::optional<double> dr;   // absent: no target stage
-  double tolerance = 0.02;    // |Dr achieved - Dr requested|
+  std::optional<double> dr;  // absent: no target stage
+  double tolerance = 0.02;   // |Dr achieved - Dr requested|
   int max_iterations = 5;
 };
 
 struct OutputSettings {
   std::vector<std::string> formats{"csv", "vtp", "lammps", "yade"};
-  bool figures = true;  // gnuplot, when installed
-  bool render = true;   // POV-Ray, when installed
+  bool figures = true;                // gnuplot, when installed
+  bool render = true;                 // POV-Ray, when installed
   double checkpoint_interval = 60.0;  // wall seconds between mid-stage checkpoints
 };
 
@@ -50,8 +50,8 @@ struct CaseConfig {
   PlacementSettings placement;
   std::vector<std::uint64_t> repeat_seeds;  // extra deposition seeds for the repeatability check
   DepositionSettings deposition;
-  CompactionSettings compaction;            // friction is set per run
-  bool reequilibrate = true;                // restore material friction after the target
+  CompactionSettings compaction;  // friction is set per run
+  bool reequilibrate = true;      // restore material friction after the target
   CalibrationSettings calibration;
   TargetSettings target;
   bool vibration_enabled = false;

@@ -113,15 +113,21 @@ class Reader {
 };
 
 void write_params(Writer& w, const ContactParams& p) {
-  w.pod(p.normal_stiffness); w.pod(p.shear_stiffness); w.pod(p.friction);
-  w.pod(p.normal_damping_ratio); w.pod(p.shear_damping_ratio);
+  w.pod(p.normal_stiffness);
+  w.pod(p.shear_stiffness);
+  w.pod(p.friction);
+  w.pod(p.normal_damping_ratio);
+  w.pod(p.shear_damping_ratio);
   w.pod<std::uint8_t>(p.no_tension);
 }
 
 ContactParams read_params(Reader& r) {
   ContactParams p;
-  p.normal_stiffness = r.pod<double>(); p.shear_stiffness = r.pod<double>(); p.friction = r.pod<double>();
-  p.normal_damping_ratio = r.pod<double>(); p.shear_damping_ratio = r.pod<double>();
+  p.normal_stiffness = r.pod<double>();
+  p.shear_stiffness = r.pod<double>();
+  p.friction = r.pod<double>();
+  p.normal_damping_ratio = r.pod<double>();
+  p.shear_damping_ratio = r.pod<double>();
   p.no_tension = r.pod<std::uint8_t>() != 0;
   return p;
 }
@@ -143,40 +149,58 @@ std::string_view checked_payload(const std::string& bytes, const std::string& pa
 }  // namespace
 
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
-  write_atomically(path, [&](std::ostream& out) {
-    Writer w(out);
-    w.bytes(magic, sizeof magic);
-    w.str(c.stage);
-    w.str(c.inputs_hash);
-    w.pod<std::uint8_t>(c.finished);
-    w.pod(c.wall_seconds);
-    const System& s = c.system;
-    const ParticleStore& p = s.particles;
-    w.vec(p.position); w.vec(p.velocity); w.vec(p.angular_velocity);
-    w.vec(p.force); w.vec(p.torque); w.vec(p.radius); w.vec(p.mass);
-    w.vec(p.inv_mass); w.vec(p.inv_inertia); w.vec(p.id);
-    w.pod<std::uint64_t>(s.walls.size());
-    for (const Wall& wall : s.walls) {
-      w.str(wall.name);
-      w.pod(wall.normal); w.pod(wall.offset); w.pod(wall.velocity);
-      write_params(w, wall.law.params());
-      w.pod(wall.force); w.pod(wall.contacts); w.pod(wall.area);
-    }
-    write_params(w, s.particle_contact());
-    w.pod(s.gravity); w.pod(s.limits.max_overlap_fraction); w.pod(s.skin()); w.pod(s.time_step());
-    w.pod(s.time()); w.pod(s.steps());
-    const System::NeighborState ns = s.neighbor_state();
-    w.vec(ns.pairs);
-    w.vec(ns.walls);
-    w.vec(ns.position_at_build);
-    w.vec(ns.wall_offset_at_build);
-    w.vec(c.stage_state.criterion);
-    w.pod<std::uint64_t>(c.stage_state.series.columns.size());
-    for (const auto& col : c.stage_state.series.columns) w.str(col);
-    w.pod<std::uint64_t>(c.stage_state.series.rows.size());
-    for (const auto& row : c.stage_state.series.rows) w.vec(row);
-    w.finish();
-  }, true);
+  write_atomically(
+      path,
+      [&](std::ostream& out) {
+        Writer w(out);
+        w.bytes(magic, sizeof magic);
+        w.str(c.stage);
+        w.str(c.inputs_hash);
+        w.pod<std::uint8_t>(c.finished);
+        w.pod(c.wall_seconds);
+        const System& s = c.system;
+        const ParticleStore& p = s.particles;
+        w.vec(p.position);
+        w.vec(p.velocity);
+        w.vec(p.angular_velocity);
+        w.vec(p.force);
+        w.vec(p.torque);
+        w.vec(p.radius);
+        w.vec(p.mass);
+        w.vec(p.inv_mass);
+        w.vec(p.inv_inertia);
+        w.vec(p.id);
+        w.pod<std::uint64_t>(s.walls.size());
+        for (const Wall& wall : s.walls) {
+          w.str(wall.name);
+          w.pod(wall.normal);
+          w.pod(wall.offset);
+          w.pod(wall.velocity);
+          write_params(w, wall.law.params());
+          w.pod(wall.force);
+          w.pod(wall.contacts);
+          w.pod(wall.area);
+        }
+        write_params(w, s.particle_contact());
+        w.pod(s.gravity);
+        w.pod(s.limits.max_overlap_fraction);
+        w.pod(s.skin());
+        w.pod(s.time_step());
+        w.pod(s.time());
+        w.pod(s.steps());
+        const System::NeighborState ns = s.neighbor_state();
+        w.vec(ns.pairs);
+        w.vec(ns.walls);
+        w.vec(ns.position_at_build);
+        w.vec(ns.wall_offset_at_build);
+        w.vec(c.stage_state.criterion);
+        w.pod<std::uint64_t>(c.stage_state.series.columns.size());
+        for (const auto& col : c.stage_state.series.columns) w.str(col);
+        w.pod<std::uint64_t>(c.stage_state.series.rows.size());
+        for (const auto& row : c.stage_state.series.rows) w.vec(row);
+        w.finish();
+      },
+      true);
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
@@ -192,23 +216,33 @@ Checkpoint read_checkpoint(const std::string& path) {
   c.wall_seconds = r.pod<double>();
   System& s = c.system;
   ParticleStore& p = s.particles;
-  p.position = r.vec<Vec3>(); p.velocity = r.vec<Vec3>(); p.angular_velocity = r.vec<Vec3>();
-  p.force = r.vec<Vec3>(); p.torque = r.vec<Vec3>(); p.radius = r.vec<double>();
-  p.mass = r.vec<double>(); p.inv_mass = r.vec<double>(); p.inv_inertia = r.vec<double>();
+  p.position = r.vec<Vec3>();
+  p.velocity = r.vec<Vec3>();
+  p.angular_velocity = r.vec<Vec3>();
+  p.force = r.vec<Vec3>();
+  p.torque = r.vec<Vec3>();
+  p.radius = r.vec<double>();
+  p.mass = r.vec<double>();
+  p.inv_mass = r.vec<double>();
+  p.inv_inertia = r.vec<double>();
   p.id = r.vec<std::uint32_t>();
   const std::size_t n = p.radius.size();
-  for (std::size_t len : {p.position.size(), p.velocity.size(), p.angular_velocity.size(),
-                          p.force.size(), p.torque.size(), p.mass.size(), p.inv_mass.size(),
-                          p.inv_inertia.size(), p.id.size()})
+  for (std::size_t len :
+       {p.position.size(), p.velocity.size(), p.angular_velocity.size(), p.force.size(), p.torque.size(),
+        p.mass.size(), p.inv_mass.size(), p.inv_inertia.size(), p.id.size()})
     if (len != n) r.fail("damaged file: particle arrays of different lengths");
   const auto walls = r.pod<std::uint64_t>();
   if (walls > 64) r.fail("damaged file: too many walls");
   for (std::uint64_t k = 0; k < walls; ++k) {
     Wall wall;
     wall.name = r.str();
-    wall.normal = r.pod<Vec3>(); wall.offset = r.pod<double>(); wall.velocity = r.pod<double>();
+    wall.normal = r.pod<Vec3>();
+    wall.offset = r.pod<double>();
+    wall.velocity = r.pod<double>();
     wall.law = LinearSpringDashpot(read_params(r));
-    wall.force = r.pod<Vec3>(); wall.contacts = r.pod<int>(); wall.area = r.pod<double>();
+    wall.force = r.pod<Vec3>();
+    wall.contacts = r.pod<int>();
+    wall.area = r.pod<double>();
     s.walls.push_back(std::move(wall));
   }
   s.set_particle_contact(read_params(r));

@@ -14,10 +14,10 @@
 namespace drpack {
 
 struct Checkpoint {
-  std::string stage;         // which stage wrote it ("deposit", "compact mu=0.05", ...)
-  std::string inputs_hash;   // of the inputs that produced it (reuse only when equal)
-  bool finished = false;     // the stage ended; otherwise a mid-stage checkpoint
-  double wall_seconds = 0.0; // spent on the stage so far, over every session
+  std::string stage;          // which stage wrote it ("deposit", "compact mu=0.05", ...)
+  std::string inputs_hash;    // of the inputs that produced it (reuse only when equal)
+  bool finished = false;      // the stage ended; otherwise a mid-stage checkpoint
+  double wall_seconds = 0.0;  // spent on the stage so far, over every session
   System system;
   StageState stage_state;
 };

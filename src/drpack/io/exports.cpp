@@ -25,25 +25,27 @@ ExportFormat parse_export_format(const std::string& name) {
 
 const char* extension(ExportFormat f) {
   switch (f) {
-    case ExportFormat::csv: return ".csv";
-    case ExportFormat::vtp: return ".vtp";
-    case ExportFormat::lammps: return ".data";
-    case ExportFormat::yade: return ".txt";
+    case ExportFormat::csv:
+      return ".csv";
+    case ExportFormat::vtp:
+      return ".vtp";
+    case ExportFormat::lammps:
+      return ".data";
+    case ExportFormat::yade:
+      return ".txt";
   }
   return "";
 }
 
 namespace {
 
-int cn_of(const SpecimenData& s, std::size_t i) {
-  return s.coordination.empty() ? 0 : s.coordination[i];
-}
+int cn_of(const SpecimenData& s, std::size_t i) { return s.coordination.empty() ? 0 : s.coordination[i]; }
 
 void write_csv(std::ostream& out, const SpecimenData& s) {
   out << "x,y,z,r,cn\n";
   for (std::size_t i = 0; i < s.radius.size(); ++i)
-    fmt::print(out, "{:.17g},{:.17g},{:.17g},{:.17g},{}\n", s.position[i].x, s.position[i].y,
-               s.position[i].z, s.radius[i], cn_of(s, i));
+    fmt::print(out, "{:.17g},{:.17g},{:.17g},{:.17g},{}\n", s.position[i].x, s.position[i].y, s.position[i].z,
+               s.radius[i], cn_of(s, i));
 }
 
 void write_vtp(std::ostream& out, const SpecimenData& s) {
@@ -64,20 +66,21 @@ void write_vtp(std::ostream& out, const SpecimenData& s) {
 }
 
 void write_lammps(std::ostream& out, const SpecimenData& s) {
-  fmt::print(out, "LAMMPS data file written by drpack (atom_style sphere: id type diameter density x y z)\n\n");
+  fmt::print(out,
+             "LAMMPS data file written by drpack (atom_style sphere: id type diameter density x y z)\n\n");
   fmt::print(out, "{} atoms\n1 atom types\n\n", s.radius.size());
-  fmt::print(out, "0 {:.17g} xlo xhi\n0 {:.17g} ylo yhi\n0 {:.17g} zlo zhi\n\nAtoms # sphere\n\n",
-             s.box.lx, s.box.ly, s.box.lz);
+  fmt::print(out, "0 {:.17g} xlo xhi\n0 {:.17g} ylo yhi\n0 {:.17g} zlo zhi\n\nAtoms # sphere\n\n", s.box.lx,
+             s.box.ly, s.box.lz);
   for (std::size_t i = 0; i < s.radius.size(); ++i)
-    fmt::print(out, "{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, 2.0 * s.radius[i],
-               s.density, s.position[i].x, s.position[i].y, s.position[i].z);
+    fmt::print(out, "{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, 2.0 * s.radius[i], s.density,
+               s.position[i].x, s.position[i].y, s.position[i].z);
 }
 
 void write_yade(std::ostream& out, const SpecimenData& s) {
   out << "# x y z r (m), for yade's ymport.text\n";
   for (std::size_t i = 0; i < s.radius.size(); ++i)
-    fmt::print(out, "{:.17g} {:.17g} {:.17g} {:.17g}\n", s.position[i].x, s.position[i].y,
-               s.position[i].z, s.radius[i]);
+    fmt::print(out, "{:.17g} {:.17g} {:.17g} {:.17g}\n", s.position[i].x, s.position[i].y, s.position[i].z,
+               s.radius[i]);
 }
 
 [[noreturn]] void bad_line(const std::string& path, int line, const std::string& why) {
@@ -180,8 +183,8 @@ std::vector<double> vtp_array(const std::string& text, const std::string& name, 
   for (std::string word; in >> word;) {
     double x;
     if (!parse_number(word, x))
-      throw InputError(path, fmt::format("DataArray {}: '{}' is not a number", name.empty() ? "Points" : name,
-                                         word));
+      throw InputError(
+          path, fmt::format("DataArray {}: '{}' is not a number", name.empty() ? "Points" : name, word));
     v.push_back(x);
   }
   return v;
@@ -218,7 +221,8 @@ void validate_specimen(const SpecimenData& s, const std::string& source, std::sp
   for (std::size_t i = 0; i < s.radius.size(); ++i) {
     const Vec3& x = s.position[i];
     if (!(std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z)))
-      throw InputError(sphere(i), fmt::format("the position must be finite, not ({}, {}, {})", x.x, x.y, x.z));
+      throw InputError(sphere(i),
+                       fmt::format("the position must be finite, not ({}, {}, {})", x.x, x.y, x.z));
     if (!(std::isfinite(s.radius[i]) && s.radius[i] > 0.0))
       throw InputError(sphere(i), fmt::format("the radius must be finite and > 0, not {} m", s.radius[i]));
   }
@@ -227,10 +231,18 @@ void validate_specimen(const SpecimenData& s, const std::string& source, std::sp
 void write_specimen(const std::string& path, const SpecimenData& s, ExportFormat format) {
   write_atomically(path, [&](std::ostream& out) {
     switch (format) {
-      case ExportFormat::csv: write_csv(out, s); break;
-      case ExportFormat::vtp: write_vtp(out, s); break;
-      case ExportFormat::lammps: write_lammps(out, s); break;
-      case ExportFormat::yade: write_yade(out, s); break;
+      case ExportFormat::csv:
+        write_csv(out, s);
+        break;
+      case ExportFormat::vtp:
+        write_vtp(out, s);
+        break;
+      case ExportFormat::lammps:
+        write_lammps(out, s);
+        break;
+      case ExportFormat::yade:
+        write_yade(out, s);
+        break;
     }
   });
 }
@@ -239,10 +251,14 @@ SpecimenData read_specimen(const std::string& path, ExportFormat format) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "cannot open the specimen file");
   switch (format) {
-    case ExportFormat::csv: return read_sphere_lines(in, path, true);
-    case ExportFormat::lammps: return read_lammps(in, path);
-    case ExportFormat::yade: return read_sphere_lines(in, path, false);
-    case ExportFormat::vtp: return read_vtp(in, path);
+    case ExportFormat::csv:
+      return read_sphere_lines(in, path, true);
+    case ExportFormat::lammps:
+      return read_lammps(in, path);
+    case ExportFormat::yade:
+      return read_sphere_lines(in, path, false);
+    case ExportFormat::vtp:
+      return read_vtp(in, path);
   }
   throw InputError("format", "unknown format");
 }

@@ -13,11 +13,11 @@
 namespace drpack {
 
 struct SpecimenData {
-  std::vector<Vec3> position;        // m
-  std::vector<double> radius;        // m
-  std::vector<int> coordination;     // may be empty
-  double density = 2650.0;           // kg/m3 (LAMMPS data needs it)
-  Container box;                     // the container (LAMMPS needs a box)
+  std::vector<Vec3> position;     // m
+  std::vector<double> radius;     // m
+  std::vector<int> coordination;  // may be empty
+  double density = 2650.0;        // kg/m3 (LAMMPS data needs it)
+  Container box;                  // the container (LAMMPS needs a box)
 };
 
 enum class ExportFormat { csv, vtp, lammps, yade };

@@ -46,15 +46,14 @@ void build_half_list(std::span<const Vec3> positions, std::span<const double> ra
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t k = out.start[i];
     grid.for_each_near(positions[i], [&](std::uint32_t j) {
-      if (j > i && within(positions[i], radii[i], positions[j], radii[j], skin))
-        out.index[k++] = j;
+      if (j > i && within(positions[i], radii[i], positions[j], radii[j], skin)) out.index[k++] = j;
     });
     std::sort(out.index.begin() + out.start[i], out.index.begin() + out.start[i + 1]);
   }
 }
 
-void build_half_list_brute_force(std::span<const Vec3> positions, std::span<const double> radii,
-                                 double skin, NeighborList& out) {
+void build_half_list_brute_force(std::span<const Vec3> positions, std::span<const double> radii, double skin,
+                                 NeighborList& out) {
   const std::size_t n = positions.size();
   out.start.assign(n + 1, 0);
   out.index.clear();

@@ -28,7 +28,7 @@ void build_half_list(std::span<const Vec3> positions, std::span<const double> ra
                      NeighborList& out);
 
 // All pairs, O(N^2): the reference the tests compare the cell-list build against.
-void build_half_list_brute_force(std::span<const Vec3> positions, std::span<const double> radii,
-                                 double skin, NeighborList& out);
+void build_half_list_brute_force(std::span<const Vec3> positions, std::span<const double> radii, double skin,
+                                 NeighborList& out);
 
 }  // namespace drpack

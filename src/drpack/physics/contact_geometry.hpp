@@ -8,10 +8,10 @@
 namespace drpack {
 
 struct ContactGeometry {
-  Vec3 normal;          // unit, from i to j (for a wall: into the wall)
-  double overlap = 0;   // > 0 when touching
-  double arm_i = 0;     // distance from centre i to the contact point, along +normal
-  double arm_j = 0;     // distance from centre j to the contact point, along -normal
+  Vec3 normal;         // unit, from i to j (for a wall: into the wall)
+  double overlap = 0;  // > 0 when touching
+  double arm_i = 0;    // distance from centre i to the contact point, along +normal
+  double arm_j = 0;    // distance from centre j to the contact point, along -normal
 };
 
 // Sphere-sphere from the centre offset d = xj - xi and |d|^2 (already known to a pair loop);
@@ -32,8 +32,7 @@ inline ContactGeometry sphere_sphere(const Vec3& xi, double ri, const Vec3& xj, 
 }
 
 // Sphere-plane; the plane is {x : n.x = offset} with n pointing into the domain.
-inline ContactGeometry sphere_plane(const Vec3& x, double r, const Vec3& plane_normal,
-                                    double offset) {
+inline ContactGeometry sphere_plane(const Vec3& x, double r, const Vec3& plane_normal, double offset) {
   const double gap = dot(plane_normal, x) - offset;
   ContactGeometry g;
   g.normal = -plane_normal;

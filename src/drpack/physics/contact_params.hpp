@@ -6,12 +6,12 @@
 namespace drpack {
 
 struct ContactParams {
-  double normal_stiffness = 1.0e6;      // k_n, N/m
-  double shear_stiffness = 4.0e5;       // k_s, N/m
-  double friction = 0.8;                // Coulomb mu
-  double normal_damping_ratio = 0.5;    // beta_n: eta_n = 2 beta_n sqrt(m_eff k_n)
-  double shear_damping_ratio = 0.5;     // beta_s: eta_s = 2 beta_s sqrt(m_eff k_s)
-  bool no_tension = false;              // clamp the total normal force at zero
+  double normal_stiffness = 1.0e6;    // k_n, N/m
+  double shear_stiffness = 4.0e5;     // k_s, N/m
+  double friction = 0.8;              // Coulomb mu
+  double normal_damping_ratio = 0.5;  // beta_n: eta_n = 2 beta_n sqrt(m_eff k_n)
+  double shear_damping_ratio = 0.5;   // beta_s: eta_s = 2 beta_s sqrt(m_eff k_s)
+  bool no_tension = false;            // clamp the total normal force at zero
 };
 
 // Restitution of a normal impact when the dashpot may pull (contact lasts while overlapping):

@@ -9,12 +9,10 @@ namespace {
 
 // The rare contact whose spring must be turned by more than the series allows (see evaluate()):
 // the scalar path, from the inputs the batch kept for it.
-void evaluate_one(const LinearSpringDashpot& law, ContactBatch& b, int c, const Vec3& spring_in,
-                  double dt) {
+void evaluate_one(const LinearSpringDashpot& law, ContactBatch& b, int c, const Vec3& spring_in, double dt) {
   const ContactGeometry g = sphere_sphere({b.dx[c], b.dy[c], b.dz[c]}, b.d2[c], b.ri[c], b.rj[c]);
-  const Vec3 v_rel = contact_relative_velocity(g, {b.dvx[c], b.dvy[c], b.dvz[c]},
-                                               {b.wix[c], b.wiy[c], b.wiz[c]}, {},
-                                               {b.wjx[c], b.wjy[c], b.wjz[c]});
+  const Vec3 v_rel = contact_relative_velocity(
+      g, {b.dvx[c], b.dvy[c], b.dvz[c]}, {b.wix[c], b.wiy[c], b.wiz[c]}, {}, {b.wjx[c], b.wjy[c], b.wjz[c]});
   Vec3 spring = spring_in;
   const ContactResult r = law.evaluate(g, v_rel, b.sqrt_m_eff[c], spring, dt);
   const Vec3 n_x_f = cross(g.normal, r.force);
@@ -33,9 +31,8 @@ struct BatchConstants {
 };
 
 [[gnu::always_inline]] inline void evaluate_batch(const BatchConstants& k, ContactBatch& b, double dt,
-                                                   double overlap_limit, double* turn_exactly,
-                                                   double* in_x, double* in_y, double* in_z,
-                                                   double& exact_turns) {
+                                                  double overlap_limit, double* turn_exactly, double* in_x,
+                                                  double* in_y, double* in_z, double& exact_turns) {
   const double kn = k.kn, ks = k.ks, mu = k.mu, cn = k.cn, cs = k.cs, inv_ks = k.inv_ks;
   const bool no_tension = k.no_tension;
   double worst = b.worst_excess;
@@ -100,8 +97,8 @@ struct BatchConstants {
   exact_turns = turns;
 }
 
-using BatchKernel = void (*)(const BatchConstants&, ContactBatch&, double, double, double*, double*,
-                             double*, double*, double&);
+using BatchKernel = void (*)(const BatchConstants&, ContactBatch&, double, double, double*, double*, double*,
+                             double*, double&);
 
 void evaluate_batch_baseline(const BatchConstants& k, ContactBatch& b, double dt, double limit, double* turn,
                              double* x, double* y, double* z, double& turns) {
@@ -109,8 +106,9 @@ void evaluate_batch_baseline(const BatchConstants& k, ContactBatch& b, double dt
 }
 
 #if defined(__x86_64__)
-[[gnu::target("avx2")]] void evaluate_batch_avx2(const BatchConstants& k, ContactBatch& b, double dt, double limit,
-                                                 double* turn, double* x, double* y, double* z, double& turns) {
+[[gnu::target("avx2")]] void evaluate_batch_avx2(const BatchConstants& k, ContactBatch& b, double dt,
+                                                 double limit, double* turn, double* x, double* y, double* z,
+                                                 double& turns) {
   evaluate_batch(k, b, dt, limit, turn, x, y, z, turns);
 }
 

@@ -12,8 +12,8 @@
 namespace drpack {
 
 struct ContactResult {
-  Vec3 force;            // on body i
-  double normal_force;   // signed: > 0 pushes apart, < 0 is dashpot tension
+  Vec3 force;           // on body i
+  double normal_force;  // signed: > 0 pushes apart, < 0 is dashpot tension
 };
 
 class LinearSpringDashpot {
@@ -28,8 +28,8 @@ class LinearSpringDashpot {
 
   // spring: the tangential displacement delta_s kept for this contact, updated in place.
   // v_rel: velocity of i's contact point relative to j's. m_eff: m_i m_j/(m_i+m_j), or m_i.
-  ContactResult evaluate(const ContactGeometry& g, const Vec3& v_rel, double sqrt_m_eff,
-                         Vec3& spring, double dt) const {
+  ContactResult evaluate(const ContactGeometry& g, const Vec3& v_rel, double sqrt_m_eff, Vec3& spring,
+                         double dt) const {
     const Vec3& n = g.normal;
     const double v_n = dot(v_rel, n);  // > 0 approaching
     double f_n = params_.normal_stiffness * g.overlap + normal_damping_factor_ * sqrt_m_eff * v_n;

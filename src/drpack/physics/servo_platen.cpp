@@ -10,8 +10,7 @@ double ServoPlatenMotion::commanded_velocity(const Wall& wall, double dt) const 
   if (wall.contacts == 0) return cap;  // nothing to push on yet: approach the bed
   const ContactParams& p = wall.law.params();
   const double eta = 2.0 * p.normal_damping_ratio * std::sqrt(settings_.contact_mass * p.normal_stiffness);
-  const double gain =
-      settings_.relaxation * wall.area / (wall.contacts * (p.normal_stiffness * dt + eta));
+  const double gain = settings_.relaxation * wall.area / (wall.contacts * (p.normal_stiffness * dt + eta));
   const double v = gain * (settings_.target_stress - wall.normal_stress());
   return std::clamp(v, -cap, cap);
 }

@@ -6,8 +6,7 @@
 namespace drpack {
 
 double contact_critical_time_step(const ContactParams& p, double effective_mass) {
-  const double normal =
-      critical_time_step(p.normal_stiffness, effective_mass, p.normal_damping_ratio);
+  const double normal = critical_time_step(p.normal_stiffness, effective_mass, p.normal_damping_ratio);
   const double tangential_mass = 2.0 / 7.0 * effective_mass;
   const double b_t = p.shear_damping_ratio * std::sqrt(effective_mass / tangential_mass);
   const double tangential = critical_time_step(p.shear_stiffness, tangential_mass, b_t);

@@ -7,7 +7,7 @@
 namespace drpack {
 
 struct TimeStepInputs {
-  double min_mass = 0.0;            // lightest particle, kg
+  double min_mass = 0.0;  // lightest particle, kg
   ContactParams particle_particle;
   ContactParams particle_wall;
   bool has_walls = true;

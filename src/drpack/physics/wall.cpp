@@ -9,8 +9,7 @@ void ConstantVelocityMotion::advance(Wall& wall, double /*t_new*/, double dt) co
   wall.offset += velocity_ * dt;
 }
 
-SinusoidalMotion::SinusoidalMotion(double base_offset, double amplitude, double frequency,
-                                   double start_time)
+SinusoidalMotion::SinusoidalMotion(double base_offset, double amplitude, double frequency, double start_time)
     : base_(base_offset), amplitude_(amplitude), omega_(2.0 * M_PI * frequency), t0_(start_time) {}
 
 void SinusoidalMotion::advance(Wall& wall, double t_new, double /*dt*/) const {

@@ -23,14 +23,14 @@ class WallMotion {
 
 struct Wall {
   std::string name;
-  Vec3 normal{0, 0, 1};      // unit, into the domain
-  double offset = 0.0;       // plane position along the normal, m
-  double velocity = 0.0;     // along the normal, m/s
+  Vec3 normal{0, 0, 1};   // unit, into the domain
+  double offset = 0.0;    // plane position along the normal, m
+  double velocity = 0.0;  // along the normal, m/s
   LinearSpringDashpot law;
   std::shared_ptr<const WallMotion> motion;  // null: fixed
-  Vec3 force{};              // total force of the particles on the wall, last step
-  int contacts = 0;          // particles touching it, last step
-  double area = 0.0;         // loaded area, m2, for stresses (0 when not needed)
+  Vec3 force{};                              // total force of the particles on the wall, last step
+  int contacts = 0;                          // particles touching it, last step
+  double area = 0.0;                         // loaded area, m2, for stresses (0 when not needed)
 
   // Normal stress the particles put on the wall (compression positive).
   double normal_stress() const { return area > 0.0 ? -dot(force, normal) / area : 0.0; }

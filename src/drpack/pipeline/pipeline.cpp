@@ -53,7 +53,9 @@ std::string hash_of(std::initializer_list<json> parts) {
 // sphere); the others only change the analysis, which is redone from the state when they change.
 json measurement_for_state(const json& cfg) {
   const json& m = cfg["measurement"];
-  return {{"centre", m["centre"]}, {"diameter_dmax", m["diameter_dmax"]}, {"cn_tolerance_dmin", m["cn_tolerance_dmin"]}};
+  return {{"centre", m["centre"]},
+          {"diameter_dmax", m["diameter_dmax"]},
+          {"cn_tolerance_dmin", m["cn_tolerance_dmin"]}};
 }
 
 std::string friction_dir(double mu) { return fmt::format("compact/mu_{:.6f}", mu); }
@@ -97,7 +99,8 @@ void write_json(const std::string& path, const json& j) {
 void write_profile(const std::string& path, const char* column, const std::vector<ProfileLayer>& layers) {
   write_atomically(path, [&](std::ostream& out) {
     out << column << "_from_mm," << column << "_to_mm,porosity\n";
-    for (const auto& l : layers) out << fmt::format("{:.4f},{:.4f},{:.6f}\n", l.from / units::mm, l.to / units::mm, l.porosity);
+    for (const auto& l : layers)
+      out << fmt::format("{:.4f},{:.4f},{:.6f}\n", l.from / units::mm, l.to / units::mm, l.porosity);
   });
 }
 
@@ -117,7 +120,8 @@ json core_json(const CoreMeasurement& m, double margin_dmax) {
 
 CoreMeasurement core_of_json(const json& j) {
   CoreMeasurement m;
-  m.porosity = {j["porosity"].get<double>(), j["standard_error"].is_number() ? j["standard_error"].get<double>() : NAN};
+  m.porosity = {j["porosity"].get<double>(),
+                j["standard_error"].is_number() ? j["standard_error"].get<double>() : NAN};
   m.coordination_number = j["cn"].get<double>();
   m.particles = j["particles"].get<std::size_t>();
   m.region = {vec_of(j["region_m"]["lo"]), vec_of(j["region_m"]["hi"])};
@@ -144,8 +148,10 @@ OutputLock::OutputLock(const std::string& dir) {
     char pid[32] = {};
     const ssize_t n = ::pread(fd_, pid, sizeof(pid) - 1, 0);
     ::close(fd_);
-    throw InputError("-o", fmt::format("another drpack run (pid {}) is writing into {}; wait for it to end or "
-                                       "choose another folder", n > 0 ? std::string(pid, n) : "?", dir));
+    throw InputError("-o",
+                     fmt::format("another drpack run (pid {}) is writing into {}; wait for it to end or "
+                                 "choose another folder",
+                                 n > 0 ? std::string(pid, n) : "?", dir));
   }
   const std::string me = std::to_string(::getpid());
   if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, me.data(), me.size(), 0) < 0)
@@ -157,7 +163,9 @@ OutputLock::~OutputLock() {
 }
 
 Pipeline::Pipeline(CaseConfig config, std::string case_text, std::string out_dir)
-    : config_(std::move(config)), case_hash_(hash_text(case_text)), out_(std::move(out_dir)),
+    : config_(std::move(config)),
+      case_hash_(hash_text(case_text)),
+      out_(std::move(out_dir)),
       lock_((fs::create_directories(out_), out_)) {
   if (config_.threads > 0) omp_set_num_threads(config_.threads);
   write_json(out_ + "/resolved_config.json", config_.resolved);
@@ -175,7 +183,9 @@ json Pipeline::analyse(const System& s, std::optional<BlockLayout> layout, const
   write_profile(dir + "/profile_height.csv", "height", a.height_profile);
   write_profile(dir + "/profile_wall.csv", "wall_distance", a.wall_profile);
   const auto sphere = [](const SphereMeasurement& m) {
-    return json{{"diameter_m", m.diameter}, {"porosity", m.porosity}, {"cn", m.coordination_number},
+    return json{{"diameter_m", m.diameter},
+                {"porosity", m.porosity},
+                {"cn", m.coordination_number},
                 {"particles", m.particles}};
   };
   json rev = json::array();
@@ -186,7 +196,9 @@ json Pipeline::analyse(const System& s, std::optional<BlockLayout> layout, const
   }
   json bins = json::array();
   for (const auto& b : a.cn_size.bins)
-    bins.push_back({{"d_ratio_mid", b.d_ratio_mid}, {"particles", b.particles}, {"mean_cn", b.mean_cn},
+    bins.push_back({{"d_ratio_mid", b.d_ratio_mid},
+                    {"particles", b.particles},
+                    {"mean_cn", b.mean_cn},
                     {"used_in_fit", b.used_in_fit}});
   const double top = bounds.platen ? *bounds.platen : bed_height(pos, rad);
   const double bulk = bulk_porosity(pos, rad, config_.box, top);
@@ -203,10 +215,14 @@ json Pipeline::analyse(const System& s, std::optional<BlockLayout> layout, const
           {"core", core},
           {"measurement_sphere", primary},
           {"rev", rev},
-          {"bulk", {{"porosity", bulk}, {"height_m", top},
-                    {"dry_density_g_cm3", dry_density(bulk, config_.material.density) / units::g_per_cm3}}},
-          {"all_particles", {{"mean_cn", a.coordination_all.mean}, {"mechanical_cn", a.coordination_all.mechanical},
-                             {"cn_histogram", a.coordination_all.histogram}}},
+          {"bulk",
+           {{"porosity", bulk},
+            {"height_m", top},
+            {"dry_density_g_cm3", dry_density(bulk, config_.material.density) / units::g_per_cm3}}},
+          {"all_particles",
+           {{"mean_cn", a.coordination_all.mean},
+            {"mechanical_cn", a.coordination_all.mechanical},
+            {"cn_histogram", a.coordination_all.histogram}}},
           {"cn_vs_size", {{"a", a.cn_size.a}, {"b", a.cn_size.b}, {"r2", a.cn_size.r2}, {"bins", bins}}},
           {"particles", s.particles.size()}};
 }
@@ -221,7 +237,8 @@ void Pipeline::read_measures(StageResult& r) const {
       r.cn = r.core.coordination_number;
       break;
     case PorosityMeasure::sphere:
-      r.porosity = {ms["porosity"].get<double>(), ms["spread"].is_number() ? ms["spread"].get<double>() : NAN};
+      r.porosity = {ms["porosity"].get<double>(),
+                    ms["spread"].is_number() ? ms["spread"].get<double>() : NAN};
       r.cn = ms["cn"].get<double>();
       break;
     case PorosityMeasure::bulk:
@@ -250,7 +267,8 @@ std::optional<StageResult> Pipeline::reuse(const std::string& name, const std::s
   if (!result) return std::nullopt;
   StageResult r{dir, hash, std::move(*done), std::move(*result), {}, 0.0, {}};
   if (r.result["analysis"].value("analysis_key", std::string()) != analysis_key()) {
-    spdlog::info("{}: analysing {} again (the measurement settings or drpack's analysis changed)", name, dir_rel);
+    spdlog::info("{}: analysing {} again (the measurement settings or drpack's analysis changed)", name,
+                 dir_rel);
     r.result["analysis"] = analyse(r.state.system, layout, dir);
     write_json(dir + "/result.json", r.result);
   } else {
@@ -313,7 +331,8 @@ StageResult Pipeline::run_stage_cached(
               {"analysis", analyse(system, layout, dir)}};
   read_measures(r);
   r.result["porosity_for_dr"] = r.porosity.value;
-  r.result["porosity_for_dr_standard_error"] = std::isfinite(r.porosity.standard_error) ? json(r.porosity.standard_error) : json(nullptr);
+  r.result["porosity_for_dr_standard_error"] =
+      std::isfinite(r.porosity.standard_error) ? json(r.porosity.standard_error) : json(nullptr);
   spdlog::info("{}: {} after {:.3f} s simulated ({:.0f} s wall): n = {:.4f} +- {:.4f}, CN = {:.3f}", name,
                outcome.converged ? "converged" : "stopped at max_time", outcome.time, elapsed(),
                r.porosity.value, r.porosity.standard_error, r.cn);
@@ -360,7 +379,8 @@ std::string compact_hash(const std::string& loose_hash, const json& cfg, double 
   return hash_of({loose_hash, cfg["compaction"], measurement_for_state(cfg), mu});
 }
 
-std::vector<CompactionPoint> points_of(const std::vector<double>& frictions, const std::vector<StageResult>& runs) {
+std::vector<CompactionPoint> points_of(const std::vector<double>& frictions,
+                                       const std::vector<StageResult>& runs) {
   std::vector<CompactionPoint> points;
   for (std::size_t k = 0; k < runs.size(); ++k)
     points.push_back({frictions[k], runs[k].porosity.value, runs[k].cn, runs[k].porosity.standard_error});
@@ -383,7 +403,8 @@ StageResult Pipeline::compact(double mu) {
     return run_compaction(s, config_.box, cs, config_.analysis, h, st);
   };
   return run_stage_cached(fmt::format("compact mu={:.4f}", mu), friction_dir(mu),
-                          compact_hash(base.hash, config_.resolved, mu), prepare, run, threads, base.core.layout);
+                          compact_hash(base.hash, config_.resolved, mu), prepare, run, threads,
+                          base.core.layout);
 }
 
 std::vector<StageResult> Pipeline::sweep() {
@@ -421,10 +442,11 @@ StageResult Pipeline::target(double dr) {
     swept.push_back(measured(base, dense, sweep_results[k], config_.calibration.frictions[k]));
   const double resolution = target_resolution_ = dr_resolution(swept);
   if (config_.target.tolerance < resolution)
-    spdlog::warn("target.tolerance {:g} is finer than this case resolves: one compaction's Dr has a standard error "
-                 "of {:.3f} (n_max, n_min and n each measured on the core). The loop may stop on noise; a larger "
-                 "box (the error falls as one over the square root of the core's volume) resolves more.",
-                 config_.target.tolerance, resolution);
+    spdlog::warn(
+        "target.tolerance {:g} is finer than this case resolves: one compaction's Dr has a standard error "
+        "of {:.3f} (n_max, n_min and n each measured on the core). The loop may stop on noise; a larger "
+        "box (the error falls as one over the square root of the core's volume) resolves more.",
+        config_.target.tolerance, resolution);
   std::map<double, StageResult> runs;
   const auto compact_at = [&](double mu) {
     StageResult r = compact(mu);
@@ -464,7 +486,8 @@ StageResult Pipeline::vibrate() {
   const auto run = [&](System& s, const StageHooks& h, StageState& st) {
     return run_vibration(s, config_.box, config_.vibration, config_.analysis, h, st);
   };
-  return run_stage_cached("vibrate", "vibration", hash_of({base.hash, config_.resolved["vibration"], config_.resolved["compaction"]}),
+  return run_stage_cached("vibrate", "vibration",
+                          hash_of({base.hash, config_.resolved["vibration"], config_.resolved["compaction"]}),
                           prepare, run, omp_get_max_threads(), base.core.layout);
 }
 
@@ -510,32 +533,42 @@ json state_json(const StageResult& r) {
 }
 
 json fit_json(const char* form, const PaperFit& f, const ExponentialFit& raw) {
-  return {{"form", form}, {"a", f.a}, {"b", f.b}, {"c", f.c}, {"r2", f.r2},
-          {"a_standard_error", number_or_null(raw.sa)}, {"b_standard_error", number_or_null(raw.sb)},
-          {"c_standard_error", number_or_null(raw.sc)}, {"chi2", raw.chi2}, {"dof", raw.dof}};
+  return {{"form", form},
+          {"a", f.a},
+          {"b", f.b},
+          {"c", f.c},
+          {"r2", f.r2},
+          {"a_standard_error", number_or_null(raw.sa)},
+          {"b_standard_error", number_or_null(raw.sb)},
+          {"c_standard_error", number_or_null(raw.sc)},
+          {"chi2", raw.chi2},
+          {"dof", raw.dof}};
 }
 
-json dr_json(const DrEstimate& d) { return {{"dr", d.value}, {"dr_standard_error", number_or_null(d.standard_error)}}; }
+json dr_json(const DrEstimate& d) {
+  return {{"dr", d.value}, {"dr_standard_error", number_or_null(d.standard_error)}};
+}
 
 }  // namespace
 
 json Pipeline::summary_header() const {
   const Vec3& c = config_.analysis.sphere_centre;
-  const auto sphere = fmt::format("measurement sphere of {} x d_max centred at ({:.2f}, {:.2f}, {:.2f}) mm",
-                                  config_.analysis.sphere_diameter_dmax, c.x / units::mm, c.y / units::mm, c.z / units::mm);
-  const auto core = fmt::format("core: the box inset by {} x d_max from the side walls, the floor and the top "
-                                "(platen, or free surface less one d_max), errors from its sub-blocks",
-                                config_.analysis.core_margin_dmax);
-  const auto measure = config_.porosity_measure == PorosityMeasure::core     ? core
-                       : config_.porosity_measure == PorosityMeasure::sphere ? sphere
-                       : std::string("bulk: container volume below the platen (loose: below the highest sphere)");
-  return {{"drpack_version", DRPACK_VERSION},
-          {"physics_version", physics_version},
-          {"case", config_.name},
-          {"case_file_hash", case_hash_},
-          {"threads", omp_get_max_threads()},
-          {"porosity_measure", measure},
-          {"wall_seconds", json::object()}};
+  const auto sphere =
+      fmt::format("measurement sphere of {} x d_max centred at ({:.2f}, {:.2f}, {:.2f}) mm",
+                  config_.analysis.sphere_diameter_dmax, c.x / units::mm, c.y / units::mm, c.z / units::mm);
+  const auto core = fmt::format(
+      "core: the box inset by {} x d_max from the side walls, the floor and the top "
+      "(platen, or free surface less one d_max), errors from its sub-blocks",
+      config_.analysis.core_margin_dmax);
+  const auto measure =
+      config_.porosity_measure == PorosityMeasure::core ? core
+      : config_.porosity_measure == PorosityMeasure::sphere
+          ? sphere
+          : std::string("bulk: container volume below the platen (loose: below the highest sphere)");
+  return {
+      {"drpack_version", DRPACK_VERSION}, {"physics_version", physics_version}, {"case", config_.name},
+      {"case_file_hash", case_hash_},     {"threads", omp_get_max_threads()},   {"porosity_measure", measure},
+      {"wall_seconds", json::object()}};
 }
 
 CalibrationFits Pipeline::summarize_sweep(json& summary, const std::vector<StageResult>& results) {
@@ -547,10 +580,13 @@ CalibrationFits Pipeline::summarize_sweep(json& summary, const std::vector<Stage
   double wall = 0.0;
   for (std::size_t k = 0; k < results.size(); ++k) {
     const json& r = results[k].result;
-    json row = {{"mu_c", config_.calibration.frictions[k]}, {"porosity", results[k].porosity.value},
+    json row = {{"mu_c", config_.calibration.frictions[k]},
+                {"porosity", results[k].porosity.value},
                 {"porosity_standard_error", number_or_null(results[k].porosity.standard_error)},
-                {"cn", results[k].cn}, {"sphere_porosity", r["analysis"]["measurement_sphere"]["porosity"]},
-                {"converged", r["converged"]}, {"simulated_time_s", r["simulated_time_s"]},
+                {"cn", results[k].cn},
+                {"sphere_porosity", r["analysis"]["measurement_sphere"]["porosity"]},
+                {"converged", r["converged"]},
+                {"simulated_time_s", r["simulated_time_s"]},
                 {"wall_seconds", r["wall_seconds"]}};
     row.update(dr_json(measured(lo, results.front(), results[k], config_.calibration.frictions[k]).dr));
     rows.push_back(row);
@@ -558,10 +594,12 @@ CalibrationFits Pipeline::summarize_sweep(json& summary, const std::vector<Stage
   }
   summary["sweep"] = rows;
   summary["wall_seconds"]["sweep_cpu_wall_sum"] = wall;
-  summary["fit"] = fit_json("n = a - b exp(-c mu_c)", porosity_fit_in_paper_form(fits.porosity), fits.porosity);
+  summary["fit"] =
+      fit_json("n = a - b exp(-c mu_c)", porosity_fit_in_paper_form(fits.porosity), fits.porosity);
   summary["cn_fit"] = fit_json("CN = a + b exp(-c mu_c)", cn_fit_in_paper_form(fits.cn), fits.cn);
-  summary["loose_dense_correlation"] = number_or_null(
-      covariance(lo, results.front()) / (lo.porosity.standard_error * results.front().porosity.standard_error));
+  summary["loose_dense_correlation"] =
+      number_or_null(covariance(lo, results.front()) /
+                     (lo.porosity.standard_error * results.front().porosity.standard_error));
   return fits;
 }
 
@@ -574,8 +612,11 @@ void Pipeline::summarize_target(json& summary, const StageResult& lo, const Stag
   double wall = 0.0;
   for (std::size_t k = 0; k < outcome.iterations.size(); ++k) {
     const MeasuredCompaction& it = outcome.iterations[k];
-    json row = {{"iteration", k + 1}, {"mu_c", it.friction}, {"porosity", it.porosity.value},
-                {"porosity_standard_error", number_or_null(it.porosity.standard_error)}, {"cn", it.cn}};
+    json row = {{"iteration", k + 1},
+                {"mu_c", it.friction},
+                {"porosity", it.porosity.value},
+                {"porosity_standard_error", number_or_null(it.porosity.standard_error)},
+                {"cn", it.cn}};
     row.update(dr_json(it.dr));
     its.push_back(row);
     wall += read_json(out_ + "/" + friction_dir(it.friction) + "/result.json")["wall_seconds"].get<double>();
@@ -623,14 +664,19 @@ void Pipeline::summarize_repeatability(json& summary) {
     const double rho = r.result["analysis"]["core"]["dry_density_g_cm3"];
     lo = std::min(lo, rho);
     hi = std::max(hi, rho);
-    runs.push_back({{"seed", seed}, {"porosity", r.porosity.value},
-                    {"porosity_standard_error", number_or_null(r.porosity.standard_error)}, {"cn", r.cn},
-                    {"dry_density_g_cm3", rho}, {"particles", r.state.system.particles.size()},
+    runs.push_back({{"seed", seed},
+                    {"porosity", r.porosity.value},
+                    {"porosity_standard_error", number_or_null(r.porosity.standard_error)},
+                    {"cn", r.cn},
+                    {"dry_density_g_cm3", rho},
+                    {"particles", r.state.system.particles.size()},
                     {"wall_seconds", r.result["wall_seconds"]}});
   }
   // GB/T 50123 asks two parallel determinations to differ by at most 0.03 g/cm3.
-  summary["repeatability"] = {{"runs", runs}, {"max_dry_density_difference_g_cm3", hi - lo},
-                              {"limit_g_cm3", 0.03}, {"within_limit", hi - lo <= 0.03}};
+  summary["repeatability"] = {{"runs", runs},
+                              {"max_dry_density_difference_g_cm3", hi - lo},
+                              {"limit_g_cm3", 0.03},
+                              {"within_limit", hi - lo <= 0.03}};
 }
 
 void Pipeline::run_all() {

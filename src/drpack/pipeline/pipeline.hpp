@@ -18,13 +18,13 @@
 namespace drpack {
 
 struct StageResult {
-  std::string dir;               // where its files are
-  std::string hash;              // of its inputs
-  Checkpoint state;              // the finished state
-  nlohmann::json result;         // analysis + outcome, as in result.json
-  PorosityEstimate porosity;     // on the measure Dr is taken from (measurement.dr_from)
-  double cn = 0;                 // on the same measure
-  CoreMeasurement core;          // its blocks pair the states of one loose bed
+  std::string dir;            // where its files are
+  std::string hash;           // of its inputs
+  Checkpoint state;           // the finished state
+  nlohmann::json result;      // analysis + outcome, as in result.json
+  PorosityEstimate porosity;  // on the measure Dr is taken from (measurement.dr_from)
+  double cn = 0;              // on the same measure
+  CoreMeasurement core;       // its blocks pair the states of one loose bed
 };
 
 // Bumped whenever a change of the engine or a protocol changes any stage's state: part of every
@@ -52,26 +52,27 @@ class Pipeline {
  public:
   Pipeline(CaseConfig config, std::string case_text, std::string out_dir);
 
-  StageResult loose(std::uint64_t seed);    // generate + deposit
+  StageResult loose(std::uint64_t seed);  // generate + deposit
   StageResult loose() { return loose(config_.placement.seed); }
-  StageResult compact(double friction);     // QVC from the loose state
-  std::vector<StageResult> sweep();         // every calibration friction, in parallel
+  StageResult compact(double friction);  // QVC from the loose state
+  std::vector<StageResult> sweep();      // every calibration friction, in parallel
   CalibrationFits calibrate(const std::vector<StageResult>& sweep);
-  StageResult target(double dr);            // closed loop; writes target/
+  StageResult target(double dr);  // closed loop; writes target/
   const TargetOutcome& target_outcome() const { return target_outcome_; }
   StageResult vibrate();
-  void run_all();                           // everything the case asks for, then summary + report
+  void run_all();  // everything the case asks for, then summary + report
 
   const CaseConfig& config() const { return config_; }
   const std::string& out_dir() const { return out_; }
 
  private:
-  StageResult run_stage_cached(const std::string& name, const std::string& dir, const std::string& hash,
-                               const std::function<System()>& prepare,
-                               const std::function<StageOutcome(System&, const StageHooks&, StageState&)>& run,
-                               int threads, std::optional<BlockLayout> layout);
-  std::optional<StageResult> reuse(const std::string& name, const std::string& dir_rel, const std::string& hash,
-                                   std::optional<BlockLayout> layout) const;
+  StageResult run_stage_cached(
+      const std::string& name, const std::string& dir, const std::string& hash,
+      const std::function<System()>& prepare,
+      const std::function<StageOutcome(System&, const StageHooks&, StageState&)>& run, int threads,
+      std::optional<BlockLayout> layout);
+  std::optional<StageResult> reuse(const std::string& name, const std::string& dir_rel,
+                                   const std::string& hash, std::optional<BlockLayout> layout) const;
   StageResult reequilibrate(const StageResult& target);
   void export_specimen(const StageResult& s, const std::string& basename) const;
   nlohmann::json analyse(const System& s, std::optional<BlockLayout> layout, const std::string& dir) const;

@@ -20,8 +20,12 @@ using nlohmann::json;
 namespace {
 
 json stats_json(const GradingStats& s) {
-  return {{"d10_mm", s.d10 / units::mm}, {"d30_mm", s.d30 / units::mm}, {"d50_mm", s.d50 / units::mm},
-          {"d60_mm", s.d60 / units::mm}, {"cu", s.cu}, {"cc", s.cc}};
+  return {{"d10_mm", s.d10 / units::mm},
+          {"d30_mm", s.d30 / units::mm},
+          {"d50_mm", s.d50 / units::mm},
+          {"d60_mm", s.d60 / units::mm},
+          {"cu", s.cu},
+          {"cc", s.cc}};
 }
 
 bool have(const char* tool) {
@@ -35,7 +39,8 @@ void write_text(const std::string& path, const std::string& text) {
 // One gnuplot figure: the script is kept beside the PNG so the figure can be remade by hand.
 void plot(const std::string& dir, const std::string& name, const std::string& body) {
   const std::string script = fmt::format(
-      "set terminal pngcairo size 800,560 font 'sans,11'\nset output '{}.png'\nset grid\nset key top right\n{}\n",
+      "set terminal pngcairo size 800,560 font 'sans,11'\nset output '{}.png'\nset grid\nset key top "
+      "right\n{}\n",
       name, body);
   write_text(dir + "/" + name + ".gp", script);
   const std::string cmd = fmt::format("cd '{}' && gnuplot '{}.gp' >/dev/null 2>&1", dir, name);
@@ -87,10 +92,12 @@ std::array<double, 3> histogram_and_size_data(const std::string& fig, const std:
     const auto& h = r["analysis"]["measurement_sphere"]["cn_histogram"];
     long total = 0;
     for (const auto& v : h) total += v.get<long>();
-    for (std::size_t k = 0; k < h.size(); ++k) hist += fmt::format("{} {}\n", k, 100.0 * h[k].get<long>() / std::max(total, 1L));
+    for (std::size_t k = 0; k < h.size(); ++k)
+      hist += fmt::format("{} {}\n", k, 100.0 * h[k].get<long>() / std::max(total, 1L));
     hist += "\n\n";
     const auto& cs = r["analysis"]["cn_vs_size"];
-    if (std::string(stage) == "loose") loose_fit = {cs["a"].get<double>(), cs["b"].get<double>(), cs["r2"].get<double>()};
+    if (std::string(stage) == "loose")
+      loose_fit = {cs["a"].get<double>(), cs["b"].get<double>(), cs["r2"].get<double>()};
     size += fmt::format("# {} a={} b={}\n", stage, cs["a"].get<double>(), cs["b"].get<double>());
     for (const auto& b : cs["bins"])
       if (b["particles"].get<long>() > 0)
@@ -111,55 +118,81 @@ void make_figures(const std::string& out, const json& summary) {
     return;
   }
   plot(fig, "porosity_vs_time",
-       "set xlabel 'time (s)'\nset ylabel 'porosity (measurement sphere)'\nset key outside right\nset datafile separator ','\nplot " + compaction_dirs(out));
-  plot(fig, "deposition", "set xlabel 'time (s)'\nset ylabel 'porosity'\nset y2label 'kinetic energy (J)'\nset logscale y2\nset y2tics\n"
-                          "set datafile separator ','\nplot '../loose/series.csv' using 1:3 with lines title 'porosity', "
-                          "'' using 1:2 axes x1y2 with lines title 'kinetic energy'");
+       "set xlabel 'time (s)'\nset ylabel 'porosity (measurement sphere)'\nset key outside right\nset "
+       "datafile separator ','\nplot " +
+           compaction_dirs(out));
+  plot(fig, "deposition",
+       "set xlabel 'time (s)'\nset ylabel 'porosity'\nset y2label 'kinetic energy (J)'\nset logscale y2\nset "
+       "y2tics\n"
+       "set datafile separator ','\nplot '../loose/series.csv' using 1:3 with lines title 'porosity', "
+       "'' using 1:2 axes x1y2 with lines title 'kinetic energy'");
   // Layer porosity against its mid-height or mid-distance; the core margin is drawn as a line.
   const double margin = summary.value("core_margin_mm", 0.0);
-  for (const auto& [name, label] : {std::pair{"height", "height above the floor"}, {"wall", "distance from the side walls"}})
+  for (const auto& [name, label] :
+       {std::pair{"height", "height above the floor"}, {"wall", "distance from the side walls"}})
     plot(fig, fmt::format("profile_{}", name),
-         fmt::format("set xlabel '{} (mm)'\nset ylabel 'layer porosity'\nset datafile separator ','\nset yrange [0.2:1]\n"
-                     "set arrow from {},graph 0 to {},graph 1 nohead dt 2\n"
-                     "plot '../loose/profile_{}.csv' using (($1+$2)/2):3 with linespoints title 'loose', "
-                     "'../compact/mu_0.000000/profile_{}.csv' using (($1+$2)/2):3 with linespoints title 'densest', "
-                     "{} with lines dt 3 title 'loose core'",
-                     label, margin, margin, name, name, summary["loose"]["porosity"].get<double>()));
+         fmt::format(
+             "set xlabel '{} (mm)'\nset ylabel 'layer porosity'\nset datafile separator ','\nset yrange "
+             "[0.2:1]\n"
+             "set arrow from {},graph 0 to {},graph 1 nohead dt 2\n"
+             "plot '../loose/profile_{}.csv' using (($1+$2)/2):3 with linespoints title 'loose', "
+             "'../compact/mu_0.000000/profile_{}.csv' using (($1+$2)/2):3 with linespoints title 'densest', "
+             "{} with lines dt 3 title 'loose core'",
+             label, margin, margin, name, name, summary["loose"]["porosity"].get<double>()));
   rev_data(fig, out);
-  plot(fig, "rev_porosity", "set xlabel 'measurement sphere diameter / d_max'\nset ylabel 'porosity'\n"
-                            "plot 'rev.dat' index 0 with linespoints title 'loose', '' index 1 with linespoints title 'densest (mu_c = 0)'");
-  plot(fig, "rev_cn", "set xlabel 'measurement sphere diameter / d_max'\nset ylabel 'mean CN'\n"
-                      "plot 'rev.dat' index 0 using 1:3 with linespoints title 'loose', '' index 1 using 1:3 with linespoints title 'densest (mu_c = 0)'");
+  plot(fig, "rev_porosity",
+       "set xlabel 'measurement sphere diameter / d_max'\nset ylabel 'porosity'\n"
+       "plot 'rev.dat' index 0 with linespoints title 'loose', '' index 1 with linespoints title 'densest "
+       "(mu_c = 0)'");
+  plot(fig, "rev_cn",
+       "set xlabel 'measurement sphere diameter / d_max'\nset ylabel 'mean CN'\n"
+       "plot 'rev.dat' index 0 using 1:3 with linespoints title 'loose', '' index 1 using 1:3 with "
+       "linespoints title 'densest (mu_c = 0)'");
   const auto [cs_a, cs_b, cs_r2] = histogram_and_size_data(fig, out);
-  plot(fig, "cn_histogram", "set xlabel 'CN'\nset ylabel 'particles (%)'\nset style fill solid 0.5\nset boxwidth 0.4\n"
-                            "plot 'cn_histogram.dat' index 0 using ($1-0.2):2 with boxes title 'loose', '' index 1 using ($1+0.2):2 with boxes title 'densest'");
-  plot(fig, "cn_vs_size",
-       fmt::format("set xlabel 'd / d_{{min}}'\nset ylabel 'mean CN'\nset key top left\n"
-                   "plot 'cn_size.dat' index 0 using 1:($3>0?$2:1/0) with points pt 7 title 'loose: bins in the fit', "
-                   "'' index 0 using 1:($3>0?1/0:$2) with points pt 6 title 'loose: bins with < 10 spheres', "
-                   "{0}*exp({1}*x) title 'CN = {0:.3f} exp({1:.3f} d/d_{{min}}), R^2 = {2:.3f}'",
-                   cs_a, cs_b, cs_r2));
+  plot(fig, "cn_histogram",
+       "set xlabel 'CN'\nset ylabel 'particles (%)'\nset style fill solid 0.5\nset boxwidth 0.4\n"
+       "plot 'cn_histogram.dat' index 0 using ($1-0.2):2 with boxes title 'loose', '' index 1 using "
+       "($1+0.2):2 with boxes title 'densest'");
+  plot(
+      fig, "cn_vs_size",
+      fmt::format(
+          "set xlabel 'd / d_{{min}}'\nset ylabel 'mean CN'\nset key top left\n"
+          "plot 'cn_size.dat' index 0 using 1:($3>0?$2:1/0) with points pt 7 title 'loose: bins in the fit', "
+          "'' index 0 using 1:($3>0?1/0:$2) with points pt 6 title 'loose: bins with < 10 spheres', "
+          "{0}*exp({1}*x) title 'CN = {0:.3f} exp({1:.3f} d/d_{{min}}), R^2 = {2:.3f}'",
+          cs_a, cs_b, cs_r2));
   std::string pts;
-  for (const auto& p : summary["sweep"]) pts += fmt::format("{} {} {}\n", p["mu_c"].get<double>(), p["porosity"].get<double>(), p["cn"].get<double>());
+  for (const auto& p : summary["sweep"])
+    pts += fmt::format("{} {} {}\n", p["mu_c"].get<double>(), p["porosity"].get<double>(),
+                       p["cn"].get<double>());
   write_text(fig + "/sweep.dat", pts);
   std::string target_pts;
   if (summary.contains("target"))
     for (const auto& it : summary["target"]["iterations"])
-      target_pts += fmt::format("{} {} {}\n", it["mu_c"].get<double>(), it["porosity"].get<double>(), it["cn"].get<double>());
+      target_pts += fmt::format("{} {} {}\n", it["mu_c"].get<double>(), it["porosity"].get<double>(),
+                                it["cn"].get<double>());
   write_text(fig + "/target.dat", target_pts.empty() ? "\n" : target_pts);
   const auto& f = summary["fit"];
   const auto& g = summary["cn_fit"];
   plot(fig, "porosity_vs_friction",
-       fmt::format("set xlabel 'mu_c'\nset ylabel 'porosity'\nset key bottom right\nplot 'sweep.dat' using 1:2 with points pt 7 title 'sweep', "
-                   "{} - {}*exp(-{}*x) title 'n = {:.4f} - {:.4f} exp(-{:.3f} mu_c)', 'target.dat' using 1:2 with points pt 9 ps 1.5 title 'target iterations'",
-                   f["a"].get<double>(), f["b"].get<double>(), f["c"].get<double>(), f["a"].get<double>(), f["b"].get<double>(), f["c"].get<double>()));
+       fmt::format("set xlabel 'mu_c'\nset ylabel 'porosity'\nset key bottom right\nplot 'sweep.dat' using "
+                   "1:2 with points pt 7 title 'sweep', "
+                   "{} - {}*exp(-{}*x) title 'n = {:.4f} - {:.4f} exp(-{:.3f} mu_c)', 'target.dat' using 1:2 "
+                   "with points pt 9 ps 1.5 title 'target iterations'",
+                   f["a"].get<double>(), f["b"].get<double>(), f["c"].get<double>(), f["a"].get<double>(),
+                   f["b"].get<double>(), f["c"].get<double>()));
   plot(fig, "cn_vs_friction",
-       fmt::format("set xlabel 'mu_c'\nset ylabel 'mean CN'\nset key top right\nplot 'sweep.dat' using 1:3 with points pt 7 title 'sweep', "
-                   "{} + {}*exp(-{}*x) title 'CN = {:.3f} + {:.3f} exp(-{:.3f} mu_c)', 'target.dat' using 1:3 with points pt 9 ps 1.5 title 'target iterations'",
-                   g["a"].get<double>(), g["b"].get<double>(), g["c"].get<double>(), g["a"].get<double>(), g["b"].get<double>(), g["c"].get<double>()));
+       fmt::format("set xlabel 'mu_c'\nset ylabel 'mean CN'\nset key top right\nplot 'sweep.dat' using 1:3 "
+                   "with points pt 7 title 'sweep', "
+                   "{} + {}*exp(-{}*x) title 'CN = {:.3f} + {:.3f} exp(-{:.3f} mu_c)', 'target.dat' using "
+                   "1:3 with points pt 9 ps 1.5 title 'target iterations'",
+                   g["a"].get<double>(), g["b"].get<double>(), g["c"].get<double>(), g["a"].get<double>(),
+                   g["b"].get<double>(), g["c"].get<double>()));
   if (fs::exists(out + "/loose/grading.csv"))
-    plot(fig, "grading", "set xlabel 'size (mm)'\nset ylabel 'percent passing'\nset logscale x\nset datafile separator ','\n"
-                         "plot '../loose/grading.csv' using 1:2 with lines lw 2 title 'requested', '' using 1:3 with lines title 'drawn'");
+    plot(fig, "grading",
+         "set xlabel 'size (mm)'\nset ylabel 'percent passing'\nset logscale x\nset datafile separator ','\n"
+         "plot '../loose/grading.csv' using 1:2 with lines lw 2 title 'requested', '' using 1:3 with lines "
+         "title 'drawn'");
 }
 
 }  // namespace
@@ -168,8 +201,10 @@ void write_grading_report(const std::string& path, const Grading& grading, const
   std::vector<double> d;
   for (double r : drawn.radius) d.push_back(2.0 * r);
   const SampleGrading sample = compare_sample(grading, d);
-  const json j = {{"curve", stats_json(grading.stats())}, {"sample", stats_json(sample.stats)},
-                  {"max_gap_percent", sample.max_gap_percent}, {"particles", drawn.size()}};
+  const json j = {{"curve", stats_json(grading.stats())},
+                  {"sample", stats_json(sample.stats)},
+                  {"max_gap_percent", sample.max_gap_percent},
+                  {"particles", drawn.size()}};
   write_atomically(path, [&](std::ostream& o) { o << j.dump(2) << "\n"; });
   std::sort(d.begin(), d.end());
   double total = 0.0;
@@ -181,7 +216,8 @@ void write_grading_report(const std::string& path, const Grading& grading, const
   for (int k = 0; k <= 100; ++k) {
     const double s = lo * std::pow(hi / lo, k / 100.0);
     while (i < d.size() && d[i] <= s) cum += d[i] * d[i] * d[i], ++i;
-    csv += fmt::format("{:.5f},{:.4f},{:.4f}\n", s / units::mm, grading.percent_passing(s), 100.0 * cum / total);
+    csv +=
+        fmt::format("{:.5f},{:.4f},{:.4f}\n", s / units::mm, grading.percent_passing(s), 100.0 * cum / total);
   }
   write_text(fs::path(path).replace_extension(".csv").string(), csv);
 }
@@ -195,13 +231,16 @@ void render_specimen(const std::string& path, const SpecimenData& sp, const std:
       "// {}: {} spheres, coloured by CN (blue 3 -> red 9+)\n#version 3.7;\n"
       "global_settings {{ assumed_gamma 1.0 }}\nbackground {{ color rgb <1, 1, 1> }}\n"
       "camera {{ location <{}, {}, {}> sky <0, 0, 1> look_at <{}, {}, {}> angle 32 right x * 0.8 }}\n"
-      "light_source {{ <{}, {}, {}> color rgb 1.0 }}\nlight_source {{ <{}, {}, {}> color rgb 0.5 shadowless }}\n",
+      "light_source {{ <{}, {}, {}> color rgb 1.0 }}\nlight_source {{ <{}, {}, {}> color rgb 0.5 shadowless "
+      "}}\n",
       title, sp.radius.size(), 2.2 * b.lx, -2.6 * b.ly, 1.4 * top, 0.5 * b.lx, 0.5 * b.ly, 0.45 * top,
       3 * b.lx, -2 * b.ly, 4 * top, -2 * b.lx, -3 * b.ly, 2 * top);
   for (int k = 0; k <= 9; ++k) {
     const double u = std::clamp((k - 3) / 6.0, 0.0, 1.0);
-    pov += fmt::format("#declare CN{} = texture {{ pigment {{ color rgb <{:.3f}, {:.3f}, {:.3f}> }} finish {{ phong 0.4 }} }}\n",
-                       k, u, 0.35 + 0.3 * (1 - std::fabs(2 * u - 1)), 1 - u);
+    pov += fmt::format(
+        "#declare CN{} = texture {{ pigment {{ color rgb <{:.3f}, {:.3f}, {:.3f}> }} finish {{ phong 0.4 }} "
+        "}}\n",
+        k, u, 0.35 + 0.3 * (1 - std::fabs(2 * u - 1)), 1 - u);
   }
   for (std::size_t i = 0; i < sp.radius.size(); ++i) {
     const int cn = sp.coordination.empty() ? 5 : std::min(sp.coordination[i], 9);
@@ -214,62 +253,74 @@ void render_specimen(const std::string& path, const SpecimenData& sp, const std:
     spdlog::warn("POV-Ray is not installed: {}.pov written, not rendered (apt-get install povray)", path);
     return;
   }
-  const std::string cmd = fmt::format("povray +I'{0}.pov' +O'{0}.png' +W640 +H800 +A0.2 -D +Q9 >/dev/null 2>&1", path);
+  const std::string cmd =
+      fmt::format("povray +I'{0}.pov' +O'{0}.png' +W640 +H800 +A0.2 -D +Q9 >/dev/null 2>&1", path);
   if (std::system(cmd.c_str()) != 0) spdlog::warn("render {}: povray failed", path);
 }
 
 void write_report(const std::string& out, const CaseConfig& config, const json& s) {
   if (config.output.figures) make_figures(out, s);
-  std::string md = fmt::format("# drpack report: {}\n\ndrpack {} - case file hash {} - {} particles\n\n"
-                               "Porosity used for Dr: {}.\n\n",
-                               config.name, s["drpack_version"].get<std::string>(), s["case_file_hash"].get<std::string>(),
-                               s["particles"].get<long>(), s["porosity_measure"].get<std::string>());
+  std::string md = fmt::format(
+      "# drpack report: {}\n\ndrpack {} - case file hash {} - {} particles\n\n"
+      "Porosity used for Dr: {}.\n\n",
+      config.name, s["drpack_version"].get<std::string>(), s["case_file_hash"].get<std::string>(),
+      s["particles"].get<long>(), s["porosity_measure"].get<std::string>());
   const auto pm = [](const json& v, const char* fmt_value) {
     return v.is_number() ? fmt::format(fmt::runtime(fmt_value), v.get<double>()) : std::string("n/a");
   };
   const auto row = [&](const std::string& label, const json& st, const char* paper_n, const char* paper_cn) {
-    return fmt::format("| {} | {} +- {} | {:.3f} | {} +- {} | {:.3f} | {} | {} |\n", label, pm(st["porosity"], "{:.4f}"),
-                       pm(st["porosity_standard_error"], "{:.4f}"), st["cn"].get<double>(), pm(st["sphere_porosity"], "{:.4f}"),
-                       pm(st["sphere_porosity_spread"], "{:.4f}"), st["sphere_cn"].get<double>(), paper_n, paper_cn);
+    return fmt::format("| {} | {} +- {} | {:.3f} | {} +- {} | {:.3f} | {} | {} |\n", label,
+                       pm(st["porosity"], "{:.4f}"), pm(st["porosity_standard_error"], "{:.4f}"),
+                       st["cn"].get<double>(), pm(st["sphere_porosity"], "{:.4f}"),
+                       pm(st["sphere_porosity_spread"], "{:.4f}"), st["sphere_cn"].get<double>(), paper_n,
+                       paper_cn);
   };
-  md += "Errors are one standard error measured on the specimen: for the core, the spread of its sub-blocks; for the "
-        "sphere, the spread of its reading over positions one d_max inside the walls.\n\n"
-        "| state | porosity (Dr measure) | CN | sphere porosity (paper's measure) | sphere CN | paper porosity | paper CN |\n"
-        "|---|---|---|---|---|---|---|\n";
+  md +=
+      "Errors are one standard error measured on the specimen: for the core, the spread of its sub-blocks; "
+      "for the "
+      "sphere, the spread of its reading over positions one d_max inside the walls.\n\n"
+      "| state | porosity (Dr measure) | CN | sphere porosity (paper's measure) | sphere CN | paper porosity "
+      "| paper CN |\n"
+      "|---|---|---|---|---|---|---|\n";
   md += row("loose (deposited)", s["loose"], "0.408", "5.35");
   md += row("densest (QVC, mu_c = 0)", s["dense"], "0.338", "6.86");
   if (s.contains("target")) {
     const auto& t = s["target"];
     md += row(fmt::format("target Dr = {:.2f} (mu_c = {:.4f}): Dr {} +- {}", t["dr_requested"].get<double>(),
-                          t["mu_c"].get<double>(), pm(t["dr_achieved"], "{:.3f}"), pm(t["dr_standard_error"], "{:.3f}")),
-              t.contains("reequilibrated") ? t["reequilibrated"] : t["specimen"], "0.357 (asked 0.353)", "6.491");
+                          t["mu_c"].get<double>(), pm(t["dr_achieved"], "{:.3f}"),
+                          pm(t["dr_standard_error"], "{:.3f}")),
+              t.contains("reequilibrated") ? t["reequilibrated"] : t["specimen"], "0.357 (asked 0.353)",
+              "6.491");
   }
   if (s.contains("vibration")) md += row("vibration table", s["vibration"], "0.340", "6.69");
   if (s.contains("target") && s["target"].contains("reequilibrated"))
     md += "\nThe target row shows the specimen after re-equilibration at the material friction.\n";
   const auto& f = s["fit"];
-  md += fmt::format("\nFit: n = {} (+- {}) - {} (+- {}) exp(-{} (+- {}) mu_c), R2 = {:.4f} (paper: 0.4016 - 0.0634 "
-                    "exp(-6.008 mu_c), R2 0.997)\n\n",
-                    pm(f["a"], "{:.4f}"), pm(f["a_standard_error"], "{:.4f}"), pm(f["b"], "{:.4f}"),
-                    pm(f["b_standard_error"], "{:.4f}"), pm(f["c"], "{:.3f}"), pm(f["c_standard_error"], "{:.3f}"),
-                    f["r2"].get<double>());
+  md += fmt::format(
+      "\nFit: n = {} (+- {}) - {} (+- {}) exp(-{} (+- {}) mu_c), R2 = {:.4f} (paper: 0.4016 - 0.0634 "
+      "exp(-6.008 mu_c), R2 0.997)\n\n",
+      pm(f["a"], "{:.4f}"), pm(f["a_standard_error"], "{:.4f}"), pm(f["b"], "{:.4f}"),
+      pm(f["b_standard_error"], "{:.4f}"), pm(f["c"], "{:.3f}"), pm(f["c_standard_error"], "{:.3f}"),
+      f["r2"].get<double>());
   if (s.contains("target")) {
     const auto& t = s["target"];
     md += fmt::format("Closed loop: {}; one compaction resolves Dr to +- {} (tolerance {:g}{}).\n\n",
-                      t["stop_reason"].get<std::string>(), pm(t["dr_resolution"], "{:.3f}"), t["tolerance"].get<double>(),
+                      t["stop_reason"].get<std::string>(), pm(t["dr_resolution"], "{:.3f}"),
+                      t["tolerance"].get<double>(),
                       t["tolerance_resolvable"].get<bool>() ? "" : ": finer than the case resolves");
     md += "| iteration | mu_c | porosity | Dr | CN |\n|---|---|---|---|---|\n";
     for (const auto& it : t["iterations"])
-      md += fmt::format("| {} | {:.5f} | {} +- {} | {} +- {} | {:.3f} |\n", it["iteration"].get<int>(), it["mu_c"].get<double>(),
-                        pm(it["porosity"], "{:.4f}"), pm(it["porosity_standard_error"], "{:.4f}"), pm(it["dr"], "{:.3f}"),
+      md += fmt::format("| {} | {:.5f} | {} +- {} | {} +- {} | {:.3f} |\n", it["iteration"].get<int>(),
+                        it["mu_c"].get<double>(), pm(it["porosity"], "{:.4f}"),
+                        pm(it["porosity_standard_error"], "{:.4f}"), pm(it["dr"], "{:.3f}"),
                         pm(it["dr_standard_error"], "{:.3f}"), it["cn"].get<double>());
   }
   md += "\n## Figures\n\n";
   for (const char* name : {"grading", "deposition", "porosity_vs_time", "profile_height", "profile_wall",
-                           "rev_porosity", "rev_cn", "cn_histogram",
-                           "cn_vs_size", "porosity_vs_friction", "cn_vs_friction", "render_loose", "render_dense",
-                           "render_target"})
-    if (fs::exists(out + "/figures/" + name + ".png")) md += fmt::format("![{}](figures/{}.png)\n\n", name, name);
+                           "rev_porosity", "rev_cn", "cn_histogram", "cn_vs_size", "porosity_vs_friction",
+                           "cn_vs_friction", "render_loose", "render_dense", "render_target"})
+    if (fs::exists(out + "/figures/" + name + ".png"))
+      md += fmt::format("![{}](figures/{}.png)\n\n", name, name);
   md += "\nAll numbers: `summary.json`; per stage: `*/result.json` and `*/series.csv`.\n";
   write_text(out + "/report.md", md);
 }

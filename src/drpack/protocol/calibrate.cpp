@@ -45,8 +45,7 @@ double fit_scale(const CalibrationFits& f, double porosity, double mu_hi) {
 }
 }  // namespace
 
-double friction_from_fit(const CalibrationFits& fits, std::span<const CompactionPoint> sweep,
-                         double target) {
+double friction_from_fit(const CalibrationFits& fits, std::span<const CompactionPoint> sweep, double target) {
   double n_lo = INFINITY, n_hi = -INFINITY;
   for (const auto& p : sweep) {
     n_lo = std::min(n_lo, p.porosity);
@@ -54,15 +53,15 @@ double friction_from_fit(const CalibrationFits& fits, std::span<const Compaction
   }
   if (target < n_lo || target > n_hi)
     throw InputError("target.dr", fmt::format("the porosity {:.4f} it asks for is outside what the "
-                                              "calibration covers ({:.4f} to {:.4f})", target, n_lo, n_hi));
+                                              "calibration covers ({:.4f} to {:.4f})",
+                                              target, n_lo, n_hi));
   const auto [mu_lo, mu_hi] = swept_range(sweep);
   double mu = mu_lo;
   if ((target - fits.porosity.a) / fits.porosity.b > 0.0) mu = fits.porosity.inverse(target);
   return std::clamp(mu, mu_lo, mu_hi);
 }
 
-double next_friction(const CalibrationFits& fits, std::span<const CompactionPoint> measured,
-                     double target) {
+double next_friction(const CalibrationFits& fits, std::span<const CompactionPoint> measured, double target) {
   const auto [mu_lo, mu_hi] = swept_range(measured);
   // Near mu_c = 0 one compaction scatters by more than the steps between nearby mu_c, so the
   // measured n(mu) need not be monotonic. A bracket is any point at or below the target porosity

@@ -11,8 +11,8 @@
 namespace drpack {
 
 struct CompactionPoint {
-  double friction = 0.0;   // mu_c
-  double porosity = 0.0;   // the porosity used for Dr
+  double friction = 0.0;  // mu_c
+  double porosity = 0.0;  // the porosity used for Dr
   double cn = 0.0;
   double porosity_standard_error = std::numeric_limits<double>::quiet_NaN();
 };

@@ -38,7 +38,6 @@ StageOutcome run_under_platen(const char* stage, System& system, const Container
                               const StageHooks& hooks, StageState& state);
 
 StageOutcome run_compaction(System& system, const Container& box, const CompactionSettings& settings,
-                            const AnalysisSettings& analysis, const StageHooks& hooks,
-                            StageState& state);
+                            const AnalysisSettings& analysis, const StageHooks& hooks, StageState& state);
 
 }  // namespace drpack

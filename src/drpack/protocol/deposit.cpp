@@ -20,9 +20,10 @@ bool RestCriterion::check(const System& system) {
 }
 
 std::string RestCriterion::describe() const {
-  return fmt::format("kinetic energy <= {:g} x its peak and mean unbalanced force <= {:g} x mean "
-                     "weight, held for {:g} s",
-                     s_.kinetic_energy_fraction, s_.max_unbalanced_force_ratio, s_.hold_time);
+  return fmt::format(
+      "kinetic energy <= {:g} x its peak and mean unbalanced force <= {:g} x mean "
+      "weight, held for {:g} s",
+      s_.kinetic_energy_fraction, s_.max_unbalanced_force_ratio, s_.hold_time);
 }
 
 void prepare_deposition(System& system, const DepositionSettings& settings) {
@@ -32,14 +33,15 @@ void prepare_deposition(System& system, const DepositionSettings& settings) {
 }
 
 StageOutcome run_deposition(System& system, const DepositionSettings& settings,
-                            const AnalysisSettings& analysis, const StageHooks& hooks,
-                            StageState& state) {
+                            const AnalysisSettings& analysis, const StageHooks& hooks, StageState& state) {
   RestCriterion criterion(settings.rest);
-  state.series.columns = {"time", "kinetic_energy", "porosity", "cn", "bed_height",
-                          "unbalanced_force_ratio"};
+  state.series.columns = {"time", "kinetic_energy", "porosity", "cn", "bed_height", "unbalanced_force_ratio"};
   const auto sample = [&](const System& s) {
     const auto m = measure_primary(s.particles.position, s.particles.radius, analysis);
-    return std::vector<double>{s.time(), s.kinetic_energy(), m.porosity, m.coordination_number,
+    return std::vector<double>{s.time(),
+                               s.kinetic_energy(),
+                               m.porosity,
+                               m.coordination_number,
                                bed_height(s.particles.position, s.particles.radius),
                                s.unbalanced_force_ratio()};
   };

@@ -19,7 +19,10 @@ class RestCriterion final : public StopCriterion {
   explicit RestCriterion(const RestCriterionSettings& s) : s_(s) {}
   bool check(const System& system) override;
   std::vector<double> state() const override { return {peak_, held_since_}; }
-  void restore(std::span<const double> st) override { peak_ = st[0]; held_since_ = st[1]; }
+  void restore(std::span<const double> st) override {
+    peak_ = st[0];
+    held_since_ = st[1];
+  }
   std::string describe() const override;
 
  private:
@@ -39,7 +42,6 @@ void prepare_deposition(System& system, const DepositionSettings& settings);
 
 // Columns: time, kinetic_energy, porosity, cn, bed_height, unbalanced_force_ratio.
 StageOutcome run_deposition(System& system, const DepositionSettings& settings,
-                            const AnalysisSettings& analysis, const StageHooks& hooks,
-                            StageState& state);
+                            const AnalysisSettings& analysis, const StageHooks& hooks, StageState& state);
 
 }  // namespace drpack

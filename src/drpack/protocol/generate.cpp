@@ -38,9 +38,7 @@ class PlacementGrid {
   }
 
  private:
-  int coord(double v, int axis) const {
-    return std::clamp(static_cast<int>(v / cell_), 0, n_[axis] - 1);
-  }
+  int coord(double v, int axis) const { return std::clamp(static_cast<int>(v / cell_), 0, n_[axis] - 1); }
   std::size_t flat(int i, int j, int k) const {
     return (static_cast<std::size_t>(k) * n_[1] + j) * n_[0] + i;
   }
@@ -53,8 +51,8 @@ void validate(const Grading& grading, const Container& box, const PlacementSetti
   const double d_max = grading.max_size();
   for (auto [name, l] : {std::pair{"container.x", box.lx}, {"container.y", box.ly}, {"container.z", box.lz}})
     if (!(l > d_max))
-      throw InputError(name, fmt::format("{} mm is not larger than the largest diameter {} mm",
-                                         l / units::mm, d_max / units::mm));
+      throw InputError(name, fmt::format("{} mm is not larger than the largest diameter {} mm", l / units::mm,
+                                         d_max / units::mm));
   if (!(s.initial_porosity > 0.0 && s.initial_porosity < 1.0))
     throw InputError("placement.initial_porosity",
                      fmt::format("must be in (0, 1), got {}", s.initial_porosity));
@@ -63,8 +61,8 @@ void validate(const Grading& grading, const Container& box, const PlacementSetti
                      fmt::format("{} is too dense for random placement without overlap: the solid "
                                  "fraction {:.2f} exceeds {:.2f} (random sequential addition jams "
                                  "near 0.38); use at least {:.2f}",
-                                 s.initial_porosity, 1.0 - s.initial_porosity,
-                                 max_random_solid_fraction, 1.0 - max_random_solid_fraction));
+                                 s.initial_porosity, 1.0 - s.initial_porosity, max_random_solid_fraction,
+                                 1.0 - max_random_solid_fraction));
 }
 
 }  // namespace

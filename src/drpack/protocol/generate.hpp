@@ -13,7 +13,7 @@ struct PlacementSettings {
   double initial_porosity = 0.8;
   std::uint64_t seed = 1;
   long max_attempts_per_sphere = 200000;
-  long max_spheres = 20000000;         // a case needing more is refused up front (config)
+  long max_spheres = 20000000;  // a case needing more is refused up front (config)
 };
 
 // Random sequential addition jams near a solid fraction of 0.38 for equal spheres; drpack refuses

@@ -15,9 +15,9 @@ struct Material {
 };
 
 struct EngineSettings {
-  double time_step = 0.0;          // s; 0: automatic
+  double time_step = 0.0;                              // s; 0: automatic
   double time_step_safety = default_time_step_safety;  // x the stability limit, when automatic
-  double skin_dmin = 0.1;          // neighbour skin, x d_min
+  double skin_dmin = 0.1;                              // neighbour skin, x d_min
   double max_overlap_fraction = 0.25;
 };
 

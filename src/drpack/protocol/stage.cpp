@@ -14,9 +14,7 @@ namespace {
 std::atomic<bool> stop_flag{false};
 static_assert(std::atomic<bool>::is_always_lock_free, "request_stop() must be async-signal-safe");
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 }  // namespace
 
 void request_stop() { stop_flag.store(true); }
@@ -35,7 +33,8 @@ StageOutcome run_stage(const char* name, System& system, StopCriterion& criterio
   const std::uint64_t check_every = every(limits.check_interval);
   const std::uint64_t sample_every = every(limits.sample_interval);
   const std::uint64_t first_step = system.steps();
-  const auto porosity_column = std::find(state.series.columns.begin(), state.series.columns.end(), "porosity");
+  const auto porosity_column =
+      std::find(state.series.columns.begin(), state.series.columns.end(), "porosity");
 
   StageOutcome out;
   if (state.series.rows.empty()) state.series.rows.push_back(sample(system));

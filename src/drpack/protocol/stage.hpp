@@ -40,9 +40,9 @@ struct StageProgress {
   const char* stage = "";
   double time = 0.0, max_time = 0.0;
   double kinetic_energy = 0.0;
-  double porosity = 0.0;           // last sample
+  double porosity = 0.0;  // last sample
   double wall_seconds = 0.0;
-  double eta_seconds = 0.0;        // to max_time at the current rate: an upper bound
+  double eta_seconds = 0.0;  // to max_time at the current rate: an upper bound
 };
 
 struct StageHooks {
@@ -53,15 +53,15 @@ struct StageHooks {
 };
 
 struct StageLimits {
-  double max_time = 1.0;           // s of simulated time (stage clock)
-  double check_interval = 1.0e-3;  // s between criterion checks
-  double sample_interval = 5.0e-3; // s between time-series rows
+  double max_time = 1.0;            // s of simulated time (stage clock)
+  double check_interval = 1.0e-3;   // s between criterion checks
+  double sample_interval = 5.0e-3;  // s between time-series rows
 };
 
 struct StageOutcome {
   bool converged = false;
-  double time = 0.0;               // simulated, at the end
-  double wall_seconds = 0.0;       // this run (not counting earlier sessions)
+  double time = 0.0;          // simulated, at the end
+  double wall_seconds = 0.0;  // this run (not counting earlier sessions)
   std::uint64_t steps = 0;
 };
 

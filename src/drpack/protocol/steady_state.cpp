@@ -42,12 +42,14 @@ bool SteadyStateCriterion::check(const System& system) {
   for (const Point& p : history_) mean_stress += p.stress / history_.size();
   const bool porosity_steady = std::fabs(last_porosity_ - history_.front().porosity) < s_.porosity_tolerance;
   const bool stress_held = std::fabs(mean_stress - target_stress_) <= s_.stress_tolerance * target_stress_;
-  const bool quiet = system.translational_kinetic_energy() / system.particles.total_mass() <= s_.max_specific_kinetic_energy;
+  const bool quiet =
+      system.translational_kinetic_energy() / system.particles.total_mass() <= s_.max_specific_kinetic_energy;
   return porosity_steady && stress_held && quiet;
 }
 
 std::vector<double> SteadyStateCriterion::state() const {
-  std::vector<double> st{sum_porosity_, sum_stress_, static_cast<double>(count_), last_porosity_, last_stress_};
+  std::vector<double> st{sum_porosity_, sum_stress_, static_cast<double>(count_), last_porosity_,
+                         last_stress_};
   for (const Point& p : history_) st.insert(st.end(), {p.time, p.porosity, p.stress});
   return st;
 }
@@ -63,10 +65,11 @@ void SteadyStateCriterion::restore(std::span<const double> st) {
 }
 
 std::string SteadyStateCriterion::describe() const {
-  return fmt::format("bulk porosity changing by < {:g} over {:g} s, mean platen stress within {:g} % "
-                     "of {:g} kPa, translational kinetic energy < {:g} J/kg",
-                     s_.porosity_tolerance, s_.window, 100 * s_.stress_tolerance,
-                     target_stress_ / 1e3, s_.max_specific_kinetic_energy);
+  return fmt::format(
+      "bulk porosity changing by < {:g} over {:g} s, mean platen stress within {:g} % "
+      "of {:g} kPa, translational kinetic energy < {:g} J/kg",
+      s_.porosity_tolerance, s_.window, 100 * s_.stress_tolerance, target_stress_ / 1e3,
+      s_.max_specific_kinetic_energy);
 }
 
 }  // namespace drpack

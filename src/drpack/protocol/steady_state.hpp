@@ -13,9 +13,9 @@
 namespace drpack {
 
 struct SteadyStateSettings {
-  double window = 0.05;                     // s
+  double window = 0.05;  // s
   double porosity_tolerance = 1.0e-4;
-  double stress_tolerance = 0.01;           // relative
+  double stress_tolerance = 0.01;               // relative
   double max_specific_kinetic_energy = 1.0e-6;  // J/kg; infinity to ignore
 };
 

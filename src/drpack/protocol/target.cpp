@@ -18,8 +18,9 @@ TargetOutcome find_friction_for_dr(const TargetRequest& request, const PorosityL
   for (int k = 1; k <= request.max_iterations; ++k) {
     const MeasuredCompaction m = compact(mu);
     out.iterations.push_back(m);
-    spdlog::info("target Dr {:.3f}: iteration {} mu_c = {:.5f} gives n = {:.4f} +- {:.4f}, Dr = {:.3f} +- {:.3f}",
-                 request.dr, k, mu, m.porosity.value, m.porosity.standard_error, m.dr.value, m.dr.standard_error);
+    spdlog::info(
+        "target Dr {:.3f}: iteration {} mu_c = {:.5f} gives n = {:.4f} +- {:.4f}, Dr = {:.3f} +- {:.3f}",
+        request.dr, k, mu, m.porosity.value, m.porosity.standard_error, m.dr.value, m.dr.standard_error);
     if (miss(m) < miss(out.iterations[out.best])) out.best = out.iterations.size() - 1;
     if (miss(m) <= request.tolerance) {
       out.reached = true;
@@ -28,8 +29,9 @@ TargetOutcome find_friction_for_dr(const TargetRequest& request, const PorosityL
     }
     points.push_back({mu, m.porosity.value, m.cn});
     const double next = next_friction(fits, points, n_target);
-    const bool repeat = std::any_of(points.begin(), points.end(),
-                                    [&](const CompactionPoint& p) { return std::fabs(p.friction - next) < 1e-6; });
+    const bool repeat = std::any_of(points.begin(), points.end(), [&](const CompactionPoint& p) {
+      return std::fabs(p.friction - next) < 1e-6;
+    });
     if (repeat) {
       out.stop_reason = fmt::format("the loop proposes an already measured mu_c = {:.5f}", next);
       spdlog::warn("target: {}; stopping", out.stop_reason);

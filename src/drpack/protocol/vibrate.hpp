@@ -26,7 +26,6 @@ std::shared_ptr<const WallMotion> platen_motion(System& system, const Container&
                                                 const VibrationSettings& settings);
 
 StageOutcome run_vibration(System& system, const Container& box, const VibrationSettings& settings,
-                           const AnalysisSettings& analysis, const StageHooks& hooks,
-                           StageState& state);
+                           const AnalysisSettings& analysis, const StageHooks& hooks, StageState& state);
 
 }  // namespace drpack

@@ -113,7 +113,8 @@ TEST(PorosityProfile, LayersOfALatticeAndTheWallLayerOfAFilledBox) {
   const std::vector<double> r(x.size(), 0.5);
   // Layers one lattice period thick hold the lattice's porosity whatever the box around them.
   for (const auto& l : height_profile(x, r, {8, 8, 8}, 8.0, 1.0)) EXPECT_NEAR(l.porosity, 1 - M_PI / 6, 1e-9);
-  for (const auto& l : wall_distance_profile(x, r, {8, 8, 8}, 1.0, 7.0, 1.0)) EXPECT_NEAR(l.porosity, 1 - M_PI / 6, 1e-9);
+  for (const auto& l : wall_distance_profile(x, r, {8, 8, 8}, 1.0, 7.0, 1.0))
+    EXPECT_NEAR(l.porosity, 1 - M_PI / 6, 1e-9);
   // Quarter-period layers see the lattice's structure: the layer at the centres' height is denser
   // than the one where the spheres touch, and the profile is symmetric about each centre.
   const auto quarter = height_profile(x, r, {8, 8, 8}, 8.0, 0.25);
@@ -128,11 +129,14 @@ TEST(RelativeDensityError, MatchesTheSpreadOfSampledPorosities) {
   const PorosityEstimate n_max{0.400, 0.002}, n_min{0.350, 0.0015}, n{0.360, 0.002};
   const DrEstimate d = relative_density(n_max, n_min, n);
   Rng rng(7);
-  const auto normal = [&] { return std::sqrt(-2 * std::log(1 - rng.uniform())) * std::cos(2 * M_PI * rng.uniform()); };
+  const auto normal = [&] {
+    return std::sqrt(-2 * std::log(1 - rng.uniform())) * std::cos(2 * M_PI * rng.uniform());
+  };
   double s = 0, s2 = 0;
   const int draws = 200000;
   for (int k = 0; k < draws; ++k) {
-    const PorosityLimits l{n_max.value + n_max.standard_error * normal(), n_min.value + n_min.standard_error * normal()};
+    const PorosityLimits l{n_max.value + n_max.standard_error * normal(),
+                           n_min.value + n_min.standard_error * normal()};
     const double dr = relative_density(l, n.value + n.standard_error * normal());
     s += dr;
     s2 += dr * dr;

@@ -21,8 +21,7 @@ double paper(double mu) { return kA + kB * std::exp(kC * mu); }
 
 std::vector<double> paper_points(std::span<const double> noise = {}) {
   std::vector<double> n;
-  for (std::size_t k = 0; k < kMu.size(); ++k)
-    n.push_back(paper(kMu[k]) + (noise.empty() ? 0.0 : noise[k]));
+  for (std::size_t k = 0; k < kMu.size(); ++k) n.push_back(paper(kMu[k]) + (noise.empty() ? 0.0 : noise[k]));
   return n;
 }
 
@@ -128,11 +127,9 @@ TEST(ExponentialFitErrors, BadSigmaIsRefusedNamingFit) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   const std::vector<std::vector<double>> bad{
-      std::vector<double>(kMu.size() - 1, 0.002), std::vector<double>(kMu.size() + 1, 0.002),
-      {0.002, 0.002, 0.0, 0.002, 0.002, 0.002, 0.002},
-      {0.002, -0.002, 0.002, 0.002, 0.002, 0.002, 0.002},
-      {0.002, 0.002, 0.002, nan, 0.002, 0.002, 0.002},
-      {0.002, 0.002, 0.002, 0.002, 0.002, 0.002, inf}};
+      std::vector<double>(kMu.size() - 1, 0.002),      std::vector<double>(kMu.size() + 1, 0.002),
+      {0.002, 0.002, 0.0, 0.002, 0.002, 0.002, 0.002}, {0.002, -0.002, 0.002, 0.002, 0.002, 0.002, 0.002},
+      {0.002, 0.002, 0.002, nan, 0.002, 0.002, 0.002}, {0.002, 0.002, 0.002, 0.002, 0.002, 0.002, inf}};
   for (const std::vector<double>& sigma : bad) {
     try {
       fit_exponential(kMu, n, sigma);
@@ -149,9 +146,9 @@ TEST(ExponentialFitErrors, UnweightedResultsAreUnchanged) {
   const ExponentialFit f = fit_exponential(kMu, n);
   const ExponentialFit g = fit_exponential(kMu, n, false);
   const double want[] = {0.40118317871803028, -0.062677532306198838, -6.0483220090996817,
-                         0.99717802441128689, 0.0012018263240237545,
-                         0.0, 0.35334872178802135, 0.19047402193620672,
-                         0.75275651151761291, 0.011249352283386572};
+                         0.99717802441128689, 0.0012018263240237545, 0.0,
+                         0.35334872178802135, 0.19047402193620672,   0.75275651151761291,
+                         0.011249352283386572};
   const double got[] = {f.a, f.b, f.c, f.r2, f.rms, g.a, g.b, g.c, g.r2, g.rms};
   for (int i = 0; i < 10; ++i) {
 #ifdef __AVX__
@@ -220,8 +217,7 @@ TEST(ExponentialFitErrors, WithoutOffsetAHasZeroVariance) {
 
 TEST(ExponentialFitErrors, InverseErrorIsTheCurveErrorOverItsSlope) {
   // Delta method: y = f(x; p) fixed gives dx/dp = -(df/dp) / f'(x), so se(x) = se(f(x)) / |f'(x)|.
-  const ExponentialFit f =
-      fit_exponential(kMu, paper_points(kNoise), std::vector<double>(kMu.size(), 0.002));
+  const ExponentialFit f = fit_exponential(kMu, paper_points(kNoise), std::vector<double>(kMu.size(), 0.002));
   for (double y : {0.345, 0.353, 0.37, 0.39}) {
     const double x = f.inverse(y);
     const double slope = f.b * f.c * std::exp(f.c * x);

@@ -8,7 +8,8 @@ namespace drpack {
 namespace {
 
 Grading u153() {
-  return Grading(read_grading_csv(DRPACK_SOURCE_DIR "/data/grading-U153.csv"), GradingInterpolation::log_size);
+  return Grading(read_grading_csv(DRPACK_SOURCE_DIR "/data/grading-U153.csv"),
+                 GradingInterpolation::log_size);
 }
 
 TEST(Grading, ReferenceCurveStatistics) {

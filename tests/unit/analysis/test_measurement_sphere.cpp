@@ -58,7 +58,8 @@ TEST(MeasurementSphere, SimpleCubicPorosity) {
   expect_porosity_converges({{0, 0, 0}}, 1.0, 1.0 - M_PI / 6.0);  // 0.4764
 }
 TEST(MeasurementSphere, BodyCentredCubicPorosity) {
-  expect_porosity_converges({{0, 0, 0}, {0.5, 0.5, 0.5}}, 2.0 / std::sqrt(3.0), 1.0 - M_PI * std::sqrt(3.0) / 8.0);  // 0.3198
+  expect_porosity_converges({{0, 0, 0}, {0.5, 0.5, 0.5}}, 2.0 / std::sqrt(3.0),
+                            1.0 - M_PI * std::sqrt(3.0) / 8.0);  // 0.3198
 }
 TEST(MeasurementSphere, FaceCentredCubicPorosity) {
   expect_porosity_converges({{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}}, std::sqrt(2.0),

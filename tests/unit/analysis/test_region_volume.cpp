@@ -65,9 +65,7 @@ void expect_matches_qmc(const Box3& box) {
 TEST(SphereBoxVolume, OneFaceMatchesQuasiMonteCarlo) {
   expect_matches_qmc(around({-2, -2, 0.35}, {2, 2, 2}));
 }
-TEST(SphereBoxVolume, EdgeMatchesQuasiMonteCarlo) {
-  expect_matches_qmc(around({0.3, -0.45, -2}, {2, 2, 2}));
-}
+TEST(SphereBoxVolume, EdgeMatchesQuasiMonteCarlo) { expect_matches_qmc(around({0.3, -0.45, -2}, {2, 2, 2})); }
 TEST(SphereBoxVolume, CornerMatchesQuasiMonteCarlo) {
   expect_matches_qmc(around({-0.2, 0.25, -0.4}, {2, 2, 2}));
 }
@@ -119,8 +117,9 @@ TEST(SphereBoxVolume, TilingBoxesSumToTheSphere) {
   for (std::size_t i = 0; i + 1 < cuts[0].size(); ++i)
     for (std::size_t j = 0; j + 1 < cuts[1].size(); ++j)
       for (std::size_t k = 0; k + 1 < cuts[2].size(); ++k)
-        sum += sphere_box_volume(c, r, around({cuts[0][i], cuts[1][j], cuts[2][k]},
-                                              {cuts[0][i + 1], cuts[1][j + 1], cuts[2][k + 1]}));
+        sum += sphere_box_volume(
+            c, r,
+            around({cuts[0][i], cuts[1][j], cuts[2][k]}, {cuts[0][i + 1], cuts[1][j + 1], cuts[2][k + 1]}));
   EXPECT_NEAR(sum, ball(r), 1e-13 * ball(r));
 }
 

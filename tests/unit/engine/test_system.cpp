@@ -95,10 +95,12 @@ System jittered_overlapping_block() {
   for (int ix = 0; ix < 8; ++ix)
     for (int iy = 0; iy < 8; ++iy)
       for (int iz = 0; iz < 8; ++iz) {
-        const Vec3 x{1e-3 + 1.98e-3 * ix + rng.uniform(-5e-5, 5e-5), 1e-3 + 1.98e-3 * iy + rng.uniform(-5e-5, 5e-5),
+        const Vec3 x{1e-3 + 1.98e-3 * ix + rng.uniform(-5e-5, 5e-5),
+                     1e-3 + 1.98e-3 * iy + rng.uniform(-5e-5, 5e-5),
                      1e-3 + 1.98e-3 * iz + rng.uniform(-5e-5, 5e-5)};
-        const std::size_t i = s.particles.add(x, rng.uniform(0.98e-3, 1.02e-3), test::density,
-                                              {rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)});
+        const std::size_t i =
+            s.particles.add(x, rng.uniform(0.98e-3, 1.02e-3), test::density,
+                            {rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)});
         s.particles.angular_velocity[i] = {rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(-50, 50)};
       }
   s.set_time_step(3e-7);
@@ -120,8 +122,10 @@ void expect_brute_force_sum(const System& s, const Springs& springs, const Sprin
       ++contacts;
       const auto it = springs.find({i, j});
       Vec3 spring = it == springs.end() ? Vec3{} : it->second;
-      const Vec3 v = contact_relative_velocity(g, p.velocity[i], p.angular_velocity[i], p.velocity[j], p.angular_velocity[j]);
-      const ContactResult c = law.evaluate(g, v, std::sqrt(p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j])), spring, s.time_step());
+      const Vec3 v = contact_relative_velocity(g, p.velocity[i], p.angular_velocity[i], p.velocity[j],
+                                               p.angular_velocity[j]);
+      const ContactResult c = law.evaluate(g, v, std::sqrt(p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j])),
+                                           spring, s.time_step());
       f[i] += c.force, f[j] -= c.force;
       t[i] += cross(g.normal, c.force) * g.arm_i, t[j] += cross(g.normal, c.force) * g.arm_j;
     }
@@ -139,7 +143,8 @@ void expect_brute_force_sum(const System& s, const Springs& springs, const Sprin
     }
   ASSERT_GT(contacts, 500u);  // a real multi-contact packing
   double scale_f = 0, scale_t = 0;
-  for (std::size_t i = 0; i < n; ++i) scale_f = std::max(scale_f, norm(f[i])), scale_t = std::max(scale_t, norm(t[i]));
+  for (std::size_t i = 0; i < n; ++i)
+    scale_f = std::max(scale_f, norm(f[i])), scale_t = std::max(scale_t, norm(t[i]));
   for (std::size_t i = 0; i < n; ++i) {
     ASSERT_LT(norm(p.force[i] - f[i]), 1e-12 * scale_f) << i;
     ASSERT_LT(norm(p.torque[i] - t[i]), 1e-12 * scale_t) << i;

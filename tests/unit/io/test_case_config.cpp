@@ -22,7 +22,8 @@ std::string field_of(const std::string& text) {
 }
 
 TEST(CaseConfig, UnitsConvertAtTheEdge) {
-  const CaseConfig c = parse(grading + "[container]\nx_mm = 50\ny = 0.05\nz_mm = 150\n[compaction]\nstress_kPa = 14\n");
+  const CaseConfig c =
+      parse(grading + "[container]\nx_mm = 50\ny = 0.05\nz_mm = 150\n[compaction]\nstress_kPa = 14\n");
   EXPECT_DOUBLE_EQ(c.box.lx, 0.05);
   EXPECT_DOUBLE_EQ(c.box.ly, 0.05);
   EXPECT_DOUBLE_EQ(c.box.lz, 0.15);
@@ -39,14 +40,15 @@ TEST(CaseConfig, ShippedExamplesParse) {
 }
 
 TEST(CaseConfig, ErrorsNameTheKey) {
-  EXPECT_EQ(field_of(grading + "[container]\nwidth = 3\n"), "container.width");          // unknown key
-  EXPECT_EQ(field_of(grading + "[container]\nx_mm = \"wide\"\n"), "container.x_mm");     // wrong type
-  EXPECT_EQ(field_of(grading + "[container]\nx_mm = -5\n"), "container.x_mm");           // negative
-  EXPECT_EQ(field_of(grading + "[container]\nx_mm = 5\n"), "container.x");               // smaller than d_max
-  EXPECT_EQ(field_of(grading + "[target]\ndr = 1.5\n"), "target.dr");                    // Dr outside [0, 1]
-  EXPECT_EQ(field_of(grading + "[container]\nx = 0.1\nx_mm = 100\n"), "container.x");    // given twice
-  EXPECT_EQ(field_of("[grading]\npoints = [[3.0, 0.0], [4.0, 70.0], [5.0, 50.0], [6.5, 100.0]]\n"), "grading[2]");
-  EXPECT_EQ(field_of(""), "grading");                                                    // missing
+  EXPECT_EQ(field_of(grading + "[container]\nwidth = 3\n"), "container.width");        // unknown key
+  EXPECT_EQ(field_of(grading + "[container]\nx_mm = \"wide\"\n"), "container.x_mm");   // wrong type
+  EXPECT_EQ(field_of(grading + "[container]\nx_mm = -5\n"), "container.x_mm");         // negative
+  EXPECT_EQ(field_of(grading + "[container]\nx_mm = 5\n"), "container.x");             // smaller than d_max
+  EXPECT_EQ(field_of(grading + "[target]\ndr = 1.5\n"), "target.dr");                  // Dr outside [0, 1]
+  EXPECT_EQ(field_of(grading + "[container]\nx = 0.1\nx_mm = 100\n"), "container.x");  // given twice
+  EXPECT_EQ(field_of("[grading]\npoints = [[3.0, 0.0], [4.0, 70.0], [5.0, 50.0], [6.5, 100.0]]\n"),
+            "grading[2]");
+  EXPECT_EQ(field_of(""), "grading");  // missing
   EXPECT_EQ(field_of(grading + "[material.particle]\nfriction = -0.1\n"), "material.particle.friction");
   EXPECT_EQ(field_of(grading + "[output]\nformats = [\"pdf\"]\n"), "output.formats[0]");
 }
@@ -56,16 +58,19 @@ TEST(CaseConfig, EveryNumberIsFiniteAndTheGeometryHoldsBeforeAnyWork) {
   EXPECT_EQ(field_of(grading + "[compaction]\nmax_time = inf\n"), "compaction.max_time");
   EXPECT_EQ(field_of(grading + "[measurement]\ncentre_mm = [50.0, nan, 42.5]\n"), "measurement.centre_mm[1]");
   // The paper's 4.5 d_max sphere (29.25 mm) centred 10 mm from a wall reaches outside the box.
-  EXPECT_EQ(field_of(grading + "[measurement]\ncentre_mm = [10.0, 50.0, 42.5]\n"), "measurement.diameter_dmax");
+  EXPECT_EQ(field_of(grading + "[measurement]\ncentre_mm = [10.0, 50.0, 42.5]\n"),
+            "measurement.diameter_dmax");
   EXPECT_EQ(field_of(grading + "[measurement]\nrev_dmax = [1.0, 20.0]\n"), "measurement.rev_dmax[1]");
   EXPECT_EQ(field_of(grading + "[measurement]\ncore_margin_dmax = 8.0\n"), "measurement.core_margin_dmax");
   // A 30 mm tall box leaves a bed of about 12 mm: no room for a core one d_max (6.5 mm) in.
-  EXPECT_EQ(field_of(grading + "[container]\nz_mm = 30\n[measurement]\ncentre_mm = [50, 50, 10]\ndiameter_dmax = 2\n"),
+  EXPECT_EQ(field_of(grading +
+                     "[container]\nz_mm = 30\n[measurement]\ncentre_mm = [50, 50, 10]\ndiameter_dmax = 2\n"),
             "container.z");
   // A 10 m box of this grading would need about 1e10 spheres: refused up front.
   EXPECT_EQ(field_of(grading + "[container]\nx = 10.0\ny = 10.0\nz = 10.0\n"), "placement.max_spheres");
-  EXPECT_EQ(field_of("[grading]\ncsv = \"" DRPACK_SOURCE_DIR "/data\"\n"), DRPACK_SOURCE_DIR "/data");  // a folder
-  EXPECT_EQ(field_of("[grading]\ncsv = \"/dev/zero\"\n"), "/dev/zero");                                  // endless
+  EXPECT_EQ(field_of("[grading]\ncsv = \"" DRPACK_SOURCE_DIR "/data\"\n"),
+            DRPACK_SOURCE_DIR "/data");                                  // a folder
+  EXPECT_EQ(field_of("[grading]\ncsv = \"/dev/zero\"\n"), "/dev/zero");  // endless
   // Left to their defaults, the REV spheres are the paper's list cut to those the box holds.
   const CaseConfig small = parse(grading + "[container]\nx_mm = 50\ny_mm = 50\n");
   ASSERT_FALSE(small.analysis.rev_diameters_dmax.empty());
@@ -106,7 +111,8 @@ TEST(CaseConfig, DensestFrictionIsAlwaysSwept) {
 
 TEST(CaseConfig, ReferenceListsEveryKey) {
   const std::string ref = case_config_reference();
-  for (const char* key : {"container.x", "compaction.stress", "target.dr", "measurement.rev_dmax", "grading.csv"})
+  for (const char* key :
+       {"container.x", "compaction.stress", "target.dr", "measurement.rev_dmax", "grading.csv"})
     EXPECT_NE(ref.find(key), std::string::npos) << key;
 }
 

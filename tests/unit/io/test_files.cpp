@@ -45,8 +45,12 @@ TEST_P(ExportRoundTrip, WriteReadBackIdentical) {
   const SpecimenData back = read_specimen(path, f);
   EXPECT_EQ(back.position, s.position);
   EXPECT_EQ(back.radius, s.radius);
-  if (f == ExportFormat::csv || f == ExportFormat::vtp) EXPECT_EQ(back.coordination, s.coordination);
-  if (f == ExportFormat::lammps) EXPECT_DOUBLE_EQ(back.box.lz, s.box.lz);
+  if (f == ExportFormat::csv || f == ExportFormat::vtp) {
+    EXPECT_EQ(back.coordination, s.coordination);
+  }
+  if (f == ExportFormat::lammps) {
+    EXPECT_DOUBLE_EQ(back.box.lz, s.box.lz);
+  }
   EXPECT_FALSE(fs::exists(path + ".tmp." + std::to_string(::getpid())));
 }
 
@@ -68,8 +72,8 @@ System small_pile() {
   System s = test::table1_box(0.02, 0.02, 0.1, 0.8);
   Rng rng(4);
   for (int i = 0; i < 150; ++i)
-    s.particles.add({0.003 + 0.0035 * (i % 4), 0.003 + 0.0035 * ((i / 4) % 4), 0.003 + 0.0035 * (i / 16)}, 1.5e-3,
-                    test::density, {rng.uniform(-0.1, 0.1), 0, -0.5});
+    s.particles.add({0.003 + 0.0035 * (i % 4), 0.003 + 0.0035 * ((i / 4) % 4), 0.003 + 0.0035 * (i / 16)},
+                    1.5e-3, test::density, {rng.uniform(-0.1, 0.1), 0, -0.5});
   s.set_time_step(1e-6);
   return s;
 }
@@ -92,7 +96,8 @@ TEST(Checkpoint, ResumedRunIsBitwiseTheUninterruptedOne) {
   EXPECT_GT(back.system.pair_history().size(), 0u);
   EXPECT_GT(back.system.pair_history().size() + back.system.wall_history().size(), 5u);
   back.system.run(5000);
-  for (std::size_t i = 0; i < a.particles.size(); ++i) ASSERT_EQ(back.system.particles.position[i], a.particles.position[i]) << i;
+  for (std::size_t i = 0; i < a.particles.size(); ++i)
+    ASSERT_EQ(back.system.particles.position[i], a.particles.position[i]) << i;
   EXPECT_EQ(back.system.time(), a.time());
 }
 

@@ -44,7 +44,8 @@ class SpecimenReader : public ::testing::TestWithParam<Format> {
   std::string path(const std::string& stem) const { return temp_path(stem + extension(format())); }
 
   // Writes `s` in this format and expects the reader to refuse it, naming the second sphere.
-  void expect_refused_second(const SpecimenData& s, const std::string& stem, const std::string& reason) const {
+  void expect_refused_second(const SpecimenData& s, const std::string& stem,
+                             const std::string& reason) const {
     const std::string p = path(stem);
     write_specimen(p, s, format());
     try {

@@ -13,10 +13,11 @@ struct Reference {
   Vec3 force, torque_i, torque_j, spring;
 };
 
-Reference scalar(const LinearSpringDashpot& law, const ContactBatch& b, int c, const Vec3& spring_in, double dt) {
+Reference scalar(const LinearSpringDashpot& law, const ContactBatch& b, int c, const Vec3& spring_in,
+                 double dt) {
   const ContactGeometry g = sphere_sphere({b.dx[c], b.dy[c], b.dz[c]}, b.d2[c], b.ri[c], b.rj[c]);
-  const Vec3 v_rel = contact_relative_velocity(g, {b.dvx[c], b.dvy[c], b.dvz[c]}, {b.wix[c], b.wiy[c], b.wiz[c]},
-                                               {}, {b.wjx[c], b.wjy[c], b.wjz[c]});
+  const Vec3 v_rel = contact_relative_velocity(
+      g, {b.dvx[c], b.dvy[c], b.dvz[c]}, {b.wix[c], b.wiy[c], b.wiz[c]}, {}, {b.wjx[c], b.wjy[c], b.wjz[c]});
   Vec3 spring = spring_in;
   const ContactResult r = law.evaluate(g, v_rel, b.sqrt_m_eff[c], spring, dt);
   const Vec3 u = cross(g.normal, r.force);
@@ -42,8 +43,10 @@ void fill_random(ContactBatch& b, Rng& rng, std::vector<Vec3>& springs) {
     // exact turn), the rest nearly tangential and of any length (sticking or sliding).
     Vec3 s{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
     s *= rng.uniform(1e-7, 1e-4);
-    if (c % 4 == 0) s = {};
-    else if (c % 4 != 1) s -= n * (dot(s, n) * rng.uniform(0.999, 1.0));
+    if (c % 4 == 0)
+      s = {};
+    else if (c % 4 != 1)
+      s -= n * (dot(s, n) * rng.uniform(0.999, 1.0));
     springs.push_back(s);
     b.sx[c] = s.x, b.sy[c] = s.y, b.sz[c] = s.z;
   }
@@ -72,10 +75,11 @@ TEST_P(ContactBatchLaw, IsTheScalarLawBitwise) {
       ASSERT_EQ((Vec3{b.sx[c], b.sy[c], b.sz[c]}), r.spring) << c;
       const Vec3 n = Vec3{in.dx[c], in.dy[c], in.dz[c]} * (1.0 / std::sqrt(in.d2[c]));
       exact += norm2(springs[c]) > 0 && dot(springs[c], n) * dot(springs[c], n) >= 1e-4 * norm2(springs[c]);
-      sliding += norm(r.spring) * p.shear_stiffness < 0.999 * norm(springs[c] - n * dot(springs[c], n)) * p.shear_stiffness;
+      sliding += norm(r.spring) * p.shear_stiffness <
+                 0.999 * norm(springs[c] - n * dot(springs[c], n)) * p.shear_stiffness;
     }
   }
-  EXPECT_GT(exact, 100);   // every branch was exercised
+  EXPECT_GT(exact, 100);  // every branch was exercised
   EXPECT_GT(sliding, 100);
 }
 

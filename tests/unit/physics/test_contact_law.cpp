@@ -38,7 +38,7 @@ TEST(LinearSpringDashpot, SlidingCapsAtMuTimesNormalAndResetsTheSpring) {
   EXPECT_NEAR(r.normal_force, 10.0, 1e-12);
   const Vec3 f_t = r.force - Vec3{0, 0, 1} * dot(r.force, Vec3{0, 0, 1});
   EXPECT_NEAR(norm(f_t), 0.3 * 10.0, 1e-12);
-  EXPECT_LT(f_t.x, 0.0);  // opposes the slip
+  EXPECT_LT(f_t.x, 0.0);                       // opposes the slip
   EXPECT_NEAR(norm(spring) * 4e5, 3.0, 1e-9);  // spring matches the cap, does not keep growing
 }
 

@@ -69,7 +69,7 @@ TEST(DeadLoadPlaten, FallsFreelyThenRestsWhereTheBedCarriesItsWeight) {
   const double mass = 14.0e3 * 0.01 / 9.81, dt = 1e-6;
   const DeadLoadMotion load(mass, 9.81, 1e3);
   for (int k = 0; k < 1000; ++k) load.advance(w, (k + 1) * dt, dt);
-  EXPECT_NEAR(w.velocity, 9.81 * 1000 * dt, 1e-12);  // along the normal: downwards
+  EXPECT_NEAR(w.velocity, 9.81 * 1000 * dt, 1e-12);                       // along the normal: downwards
   EXPECT_NEAR(-w.offset, 0.1 - 9.81 * dt * dt * 1000 * 1001 / 2, 1e-12);  // semi-implicit Euler
   // ... and a bed pushing back with exactly its weight leaves its velocity unchanged.
   w.force = {0, 0, mass * 9.81};

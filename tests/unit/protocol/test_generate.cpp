@@ -7,7 +7,8 @@ namespace drpack {
 namespace {
 
 Grading u153() {
-  return Grading(read_grading_csv(DRPACK_SOURCE_DIR "/data/grading-U153.csv"), GradingInterpolation::log_size);
+  return Grading(read_grading_csv(DRPACK_SOURCE_DIR "/data/grading-U153.csv"),
+                 GradingInterpolation::log_size);
 }
 
 TEST(Placement, ReachesTheInitialPorosityWithoutOverlaps) {
@@ -18,7 +19,9 @@ TEST(Placement, ReachesTheInitialPorosityWithoutOverlaps) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3& x = p.position[i];
     const double r = p.radius[i];
-    ASSERT_TRUE(x.x >= r && x.x <= box.lx - r && x.y >= r && x.y <= box.ly - r && x.z >= r && x.z <= box.lz - r) << i;
+    ASSERT_TRUE(x.x >= r && x.x <= box.lx - r && x.y >= r && x.y <= box.ly - r && x.z >= r &&
+                x.z <= box.lz - r)
+        << i;
     for (std::size_t j = i + 1; j < p.size(); ++j)
       ASSERT_GE(norm(p.position[j] - x), r + p.radius[j]) << i << " overlaps " << j;
   }
@@ -49,8 +52,9 @@ std::string refusal(const Container& box, double porosity) {
 }
 
 TEST(Placement, RefusesImpossibleTargetsClearly) {
-  EXPECT_EQ(refusal({0.05, 0.05, 0.15}, 0.5), "placement.initial_porosity");  // too dense for random placement
-  EXPECT_EQ(refusal({0.005, 0.05, 0.15}, 0.8), "container.x");               // smaller than d_max
+  EXPECT_EQ(refusal({0.05, 0.05, 0.15}, 0.5),
+            "placement.initial_porosity");                      // too dense for random placement
+  EXPECT_EQ(refusal({0.005, 0.05, 0.15}, 0.8), "container.x");  // smaller than d_max
   EXPECT_EQ(refusal({0.05, 0.05, 0.15}, 1.0), "placement.initial_porosity");
   // 0.71 is below the up-front limit but, in a box barely wider than d_max, stalls: an error, not a hang.
   EXPECT_EQ(refusal({0.0066, 0.0066, 0.02}, 0.71), "placement.initial_porosity");

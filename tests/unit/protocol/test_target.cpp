@@ -58,8 +58,11 @@ TEST(TargetLoop, ReachesATargetThatTheNoiseResolves) {
     reached += o.reached;
     compactions += m.compactions;
     const auto& best = o.iterations[o.best];
-    for (const auto& it : o.iterations) EXPECT_GE(std::fabs(it.dr.value - 0.8), std::fabs(best.dr.value - 0.8));
-    if (o.reached) EXPECT_LE(std::fabs(best.dr.value - 0.8), 0.02);
+    for (const auto& it : o.iterations)
+      EXPECT_GE(std::fabs(it.dr.value - 0.8), std::fabs(best.dr.value - 0.8));
+    if (o.reached) {
+      EXPECT_LE(std::fabs(best.dr.value - 0.8), 0.02);
+    }
   }
   EXPECT_GE(reached, 38);
   EXPECT_LE(compactions, 40 * 2.5);  // the fit's first guess usually lands
