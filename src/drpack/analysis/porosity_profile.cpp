@@ -1,6 +1,7 @@
 #include "drpack/analysis/porosity_profile.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "drpack/analysis/region_volume.hpp"
 
@@ -9,7 +10,9 @@ namespace drpack {
 std::vector<ProfileLayer> height_profile(std::span<const Vec3> positions, std::span<const double> radii,
                                          const Container& box, double top, double thickness) {
   std::vector<ProfileLayer> out;
-  for (double z = 0.0; z < top - 1e-12 * top; z += thickness) {
+  const int layers = static_cast<int>(std::ceil(top / thickness - 1e-9));  // the last one may be thinner
+  for (int k = 0; k < layers; ++k) {
+    const double z = k * thickness;
     const Box3 layer{{0.0, 0.0, z}, {box.lx, box.ly, std::min(z + thickness, top)}};
     out.push_back(
         {layer.lo.z, layer.hi.z, 1.0 - solid_volume_in_box(positions, radii, layer) / layer.volume()});
@@ -25,8 +28,9 @@ std::vector<ProfileLayer> wall_distance_profile(std::span<const Vec3> positions,
   std::vector<ProfileLayer> out;
   Box3 outer = inset(0.0);
   double solid_outer = solid_volume_in_box(positions, radii, outer);
-  for (double d = thickness; d - thickness < half - 1e-12 * half; d += thickness) {
-    const double to = std::min(d, half);
+  const int shells = static_cast<int>(std::ceil(half / thickness - 1e-9));
+  for (int k = 1; k <= shells; ++k) {
+    const double d = k * thickness, to = std::min(d, half);
     // Whatever is left at the centre when the shells meet is an empty box: volume and solid 0.
     const Box3 inner = inset(to);
     const bool empty = to >= half;

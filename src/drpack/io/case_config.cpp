@@ -288,7 +288,8 @@ void read_grading(Reader& r, CaseConfig& c, const std::string& base_dir) {
   } else {
     Reader::fail("grading", "missing: give 'csv' or 'points'");
   }
-  Grading(c.grading_points, c.interpolation, "grading");  // validates the curve
+  [[maybe_unused]] const Grading validated(c.grading_points, c.interpolation,
+                                           "grading");  // throws on a bad curve
   nlohmann::json pts = nlohmann::json::array();
   for (const auto& p : c.grading_points) pts.push_back({p.size, p.percent_passing});
   r.record_resolved("grading.points_m_percent", pts);

@@ -6,7 +6,8 @@
 
 namespace drpack {
 
-struct ContactBatch {
+// Each array starts on its own cache line for the SIMD law, whatever padding that costs.
+struct ContactBatch {  // NOLINT(clang-analyzer-optin.performance.Padding)
   static constexpr int capacity = 64;
   int size = 0;
 

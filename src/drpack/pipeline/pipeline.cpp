@@ -162,7 +162,7 @@ OutputLock::~OutputLock() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-Pipeline::Pipeline(CaseConfig config, std::string case_text, std::string out_dir)
+Pipeline::Pipeline(CaseConfig config, const std::string& case_text, std::string out_dir)
     : config_(std::move(config)),
       case_hash_(hash_text(case_text)),
       out_(std::move(out_dir)),

@@ -50,7 +50,7 @@ class OutputLock {
 
 class Pipeline {
  public:
-  Pipeline(CaseConfig config, std::string case_text, std::string out_dir);
+  Pipeline(CaseConfig config, const std::string& case_text, std::string out_dir);
 
   StageResult loose(std::uint64_t seed);  // generate + deposit
   StageResult loose() { return loose(config_.placement.seed); }
