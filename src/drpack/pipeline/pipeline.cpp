@@ -23,6 +23,7 @@
 #include "drpack/io/atomic_file.hpp"
 #include "drpack/io/exports.hpp"
 #include "drpack/io/series_csv.hpp"
+#include "drpack/pipeline/layout.hpp"
 #include "drpack/pipeline/progress.hpp"
 #include "drpack/pipeline/report.hpp"
 #include "drpack/protocol/steady_state.hpp"
@@ -57,8 +58,6 @@ json measurement_for_state(const json& cfg) {
           {"diameter_dmax", m["diameter_dmax"]},
           {"cn_tolerance_dmin", m["cn_tolerance_dmin"]}};
 }
-
-std::string friction_dir(double mu) { return fmt::format("compact/mu_{:.6f}", mu); }
 
 bool readable(const std::string& path) { return fs::exists(path); }
 
@@ -353,7 +352,8 @@ StageResult Pipeline::loose(std::uint64_t seed) {
   placement["seed"] = seed;
   const std::string hash = hash_of({cfg["container"], cfg["grading"], cfg["material"], cfg["engine"],
                                     placement, cfg["deposition"], measurement_for_state(cfg)});
-  const std::string dir = seed == c.placement.seed ? "loose" : fmt::format("loose_seed_{}", seed);
+  const std::string dir =
+      seed == c.placement.seed ? layout::loose : fmt::format("{}_seed_{}", layout::loose, seed);
   const auto prepare = [&, seed] {
     PlacementSettings ps = c.placement;
     ps.seed = seed;
@@ -402,7 +402,7 @@ StageResult Pipeline::compact(double mu) {
     cs.friction = mu;
     return run_compaction(s, config_.box, cs, config_.analysis, h, st);
   };
-  return run_stage_cached(fmt::format("compact mu={:.4f}", mu), friction_dir(mu),
+  return run_stage_cached(fmt::format("compact mu={:.4f}", mu), layout::compaction(mu),
                           compact_hash(base.hash, config_.resolved, mu), prepare, run, threads,
                           base.core.layout);
 }
@@ -472,7 +472,7 @@ StageResult Pipeline::reequilibrate(const StageResult& tgt) {
     cs.friction = config_.material.particle_particle.friction;
     return run_compaction(s, config_.box, cs, config_.analysis, h, st);
   };
-  return run_stage_cached("re-equilibrate", "target/reequilibrated", hash_of({tgt.hash, "reequilibrate"}),
+  return run_stage_cached("re-equilibrate", layout::reequilibrated, hash_of({tgt.hash, "reequilibrate"}),
                           prepare, run, omp_get_max_threads(), tgt.core.layout);
 }
 
@@ -486,7 +486,7 @@ StageResult Pipeline::vibrate() {
   const auto run = [&](System& s, const StageHooks& h, StageState& st) {
     return run_vibration(s, config_.box, config_.vibration, config_.analysis, h, st);
   };
-  return run_stage_cached("vibrate", "vibration",
+  return run_stage_cached("vibrate", layout::vibration,
                           hash_of({base.hash, config_.resolved["vibration"], config_.resolved["compaction"]}),
                           prepare, run, omp_get_max_threads(), base.core.layout);
 }
@@ -619,7 +619,8 @@ void Pipeline::summarize_target(json& summary, const StageResult& lo, const Stag
                 {"cn", it.cn}};
     row.update(dr_json(it.dr));
     its.push_back(row);
-    wall += read_json(out_ + "/" + friction_dir(it.friction) + "/result.json")["wall_seconds"].get<double>();
+    wall += read_json(out_ + "/" + layout::compaction(it.friction) + "/result.json")["wall_seconds"]
+                .get<double>();
   }
   const MeasuredCompaction& best = outcome.iterations[outcome.best];
   const PorosityLimits limits{lo.porosity.value, dense.porosity.value};
@@ -644,7 +645,7 @@ void Pipeline::summarize_target(json& summary, const StageResult& lo, const Stag
   summary["target"]["specimen"] = state_json(t);
   summary["wall_seconds"]["target_iterations"] = wall;
   export_specimen(t, "target");
-  write_checkpoint(out_ + "/target/state.drpk", t.state);
+  write_checkpoint(out_ + "/" + layout::target + "/state.drpk", t.state);
   if (!config_.reequilibrate) return;
   const StageResult re = reequilibrate(t);
   summary["target"]["reequilibrated"] = state_json(re);

@@ -11,6 +11,7 @@
 
 #include "drpack/core/units.hpp"
 #include "drpack/io/atomic_file.hpp"
+#include "drpack/pipeline/layout.hpp"
 
 namespace drpack {
 
@@ -49,21 +50,22 @@ void plot(const std::string& dir, const std::string& name, const std::string& bo
 
 std::string compaction_dirs(const std::string& out) {
   std::vector<std::string> dirs;
-  if (fs::exists(out + "/compact"))
-    for (const auto& e : fs::directory_iterator(out + "/compact"))
+  const std::string compact = out + "/" + layout::compactions;
+  if (fs::exists(compact))
+    for (const auto& e : fs::directory_iterator(compact))
       if (fs::exists(e.path() / "series.csv")) dirs.push_back(e.path().filename().string());
   std::sort(dirs.begin(), dirs.end());
   std::string plots;
   for (const auto& d : dirs)
-    plots += fmt::format("{}'../compact/{}/series.csv' using 1:2 with lines title '{}'",
-                         plots.empty() ? "" : ", ", d, d.substr(3));
+    plots += fmt::format("{}'../{}/{}/series.csv' using 1:2 with lines title '{}'", plots.empty() ? "" : ", ",
+                         layout::compactions, d, d.substr(3));
   return plots;
 }
 
 // fn(stage, result.json) for the loose and the densest state, where they exist.
 template <class Fn>
 void for_each_reported_state(const std::string& out, Fn&& fn) {
-  for (const char* stage : {"loose", "compact/mu_0.000000"}) {
+  for (const std::string& stage : {std::string(layout::loose), layout::densest()}) {
     const std::string path = out + "/" + stage + "/result.json";
     if (!fs::exists(path)) continue;
     std::ifstream in(path);
@@ -73,7 +75,7 @@ void for_each_reported_state(const std::string& out, Fn&& fn) {
 
 void rev_data(const std::string& fig, const std::string& out) {
   std::string text = "# diameter_dmax porosity cn (loose, then densest)\n";
-  for_each_reported_state(out, [&](const char* stage, const json& r) {
+  for_each_reported_state(out, [&](const std::string& stage, const json& r) {
     text += fmt::format("# {}\n", stage);
     for (const auto& row : r["analysis"]["rev"])
       text += fmt::format("{} {} {}\n", row["diameter_dmax"].get<double>(), row["porosity"].get<double>(),
@@ -87,7 +89,7 @@ void rev_data(const std::string& fig, const std::string& out) {
 std::array<double, 3> histogram_and_size_data(const std::string& fig, const std::string& out) {
   std::array<double, 3> loose_fit{0, 0, 0};
   std::string hist, size;
-  for_each_reported_state(out, [&](const char* stage, const json& r) {
+  for_each_reported_state(out, [&](const std::string& stage, const json& r) {
     hist += fmt::format("# {}\n", stage);
     const auto& h = r["analysis"]["measurement_sphere"]["cn_histogram"];
     long total = 0;
@@ -96,7 +98,7 @@ std::array<double, 3> histogram_and_size_data(const std::string& fig, const std:
       hist += fmt::format("{} {}\n", k, 100.0 * h[k].get<long>() / std::max(total, 1L));
     hist += "\n\n";
     const auto& cs = r["analysis"]["cn_vs_size"];
-    if (std::string(stage) == "loose")
+    if (stage == layout::loose)
       loose_fit = {cs["a"].get<double>(), cs["b"].get<double>(), cs["r2"].get<double>()};
     size += fmt::format("# {} a={} b={}\n", stage, cs["a"].get<double>(), cs["b"].get<double>());
     for (const auto& b : cs["bins"])
@@ -122,10 +124,11 @@ void make_figures(const std::string& out, const json& summary) {
        "datafile separator ','\nplot " +
            compaction_dirs(out));
   plot(fig, "deposition",
-       "set xlabel 'time (s)'\nset ylabel 'porosity'\nset y2label 'kinetic energy (J)'\nset logscale y2\nset "
-       "y2tics\n"
-       "set datafile separator ','\nplot '../loose/series.csv' using 1:3 with lines title 'porosity', "
-       "'' using 1:2 axes x1y2 with lines title 'kinetic energy'");
+       fmt::format(
+           "set xlabel 'time (s)'\nset ylabel 'porosity'\nset y2label 'kinetic energy (J)'\nset "
+           "logscale y2\nset y2tics\nset datafile separator ','\nplot '../{}/series.csv' using 1:3 with "
+           "lines title 'porosity', '' using 1:2 axes x1y2 with lines title 'kinetic energy'",
+           layout::loose));
   // Layer porosity against its mid-height or mid-distance; the core margin is drawn as a line.
   const double margin = summary.value("core_margin_mm", 0.0);
   for (const auto& [name, label] :
@@ -135,10 +138,11 @@ void make_figures(const std::string& out, const json& summary) {
              "set xlabel '{} (mm)'\nset ylabel 'layer porosity'\nset datafile separator ','\nset yrange "
              "[0.2:1]\n"
              "set arrow from {},graph 0 to {},graph 1 nohead dt 2\n"
-             "plot '../loose/profile_{}.csv' using (($1+$2)/2):3 with linespoints title 'loose', "
-             "'../compact/mu_0.000000/profile_{}.csv' using (($1+$2)/2):3 with linespoints title 'densest', "
+             "plot '../{}/profile_{}.csv' using (($1+$2)/2):3 with linespoints title 'loose', "
+             "'../{}/profile_{}.csv' using (($1+$2)/2):3 with linespoints title 'densest', "
              "{} with lines dt 3 title 'loose core'",
-             label, margin, margin, name, name, summary["loose"]["porosity"].get<double>()));
+             label, margin, margin, layout::loose, name, layout::densest(), name,
+             summary["loose"]["porosity"].get<double>()));
   rev_data(fig, out);
   plot(fig, "rev_porosity",
        "set xlabel 'measurement sphere diameter / d_max'\nset ylabel 'porosity'\n"
@@ -188,11 +192,13 @@ void make_figures(const std::string& out, const json& summary) {
                    "1:3 with points pt 9 ps 1.5 title 'target iterations'",
                    g["a"].get<double>(), g["b"].get<double>(), g["c"].get<double>(), g["a"].get<double>(),
                    g["b"].get<double>(), g["c"].get<double>()));
-  if (fs::exists(out + "/loose/grading.csv"))
-    plot(fig, "grading",
-         "set xlabel 'size (mm)'\nset ylabel 'percent passing'\nset logscale x\nset datafile separator ','\n"
-         "plot '../loose/grading.csv' using 1:2 with lines lw 2 title 'requested', '' using 1:3 with lines "
-         "title 'drawn'");
+  if (fs::exists(out + "/" + layout::loose + "/grading.csv"))
+    plot(
+        fig, "grading",
+        fmt::format("set xlabel 'size (mm)'\nset ylabel 'percent passing'\nset logscale x\nset datafile "
+                    "separator ','\nplot '../{}/grading.csv' using 1:2 with lines lw 2 title 'requested', '' "
+                    "using 1:3 with lines title 'drawn'",
+                    layout::loose));
 }
 
 }  // namespace
