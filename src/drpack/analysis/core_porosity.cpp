@@ -44,6 +44,34 @@ Box3 block(const Box3& region, const BlockLayout& l, int i, int j, int k) {
   return {lo, hi};
 }
 
+// The solid volume in every block, x fastest. Each sphere is added only to the blocks its bounding
+// box reaches (one more on each side, for rounding at the faces), in sphere order, so a block's
+// sum is the one solid_volume_in_box gives, at a cost linear in the spheres instead of spheres x
+// blocks.
+std::vector<double> block_solid(std::span<const Vec3> positions, std::span<const double> radii,
+                                const Box3& region, const BlockLayout& l) {
+  const int n[3] = {l.nx, l.ny, l.nz};
+  std::vector<double> solid(static_cast<std::size_t>(l.count()), 0.0);
+  for (std::size_t s = 0; s < positions.size(); ++s) {
+    int lo[3], hi[3];
+    bool outside = false;
+    for (int a = 0; a < 3; ++a) {
+      const double size = (region.hi[a] - region.lo[a]) / n[a];
+      const double c = positions[s][a], r = radii[s];
+      outside = outside || c + r <= region.lo[a] || c - r >= region.hi[a];
+      lo[a] = std::clamp(static_cast<int>(std::floor((c - r - region.lo[a]) / size)) - 1, 0, n[a] - 1);
+      hi[a] = std::clamp(static_cast<int>(std::floor((c + r - region.lo[a]) / size)) + 1, 0, n[a] - 1);
+    }
+    if (outside) continue;
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int i = lo[0]; i <= hi[0]; ++i)
+          solid[static_cast<std::size_t>((k * l.ny + j) * l.nx + i)] +=
+              sphere_box_volume(positions[s], radii[s], block(region, l, i, j, k));
+  }
+  return solid;
+}
+
 double mean(std::span<const double> v) {
   double s = 0.0;
   for (double x : v) s += x;
@@ -57,12 +85,11 @@ CoreMeasurement measure_core(std::span<const Vec3> positions, std::span<const do
   CoreMeasurement m;
   m.region = region;
   m.layout = layout;
-  for (int k = 0; k < layout.nz; ++k)
+  m.block_porosity = block_solid(positions, radii, region, layout);
+  for (int k = 0, b = 0; k < layout.nz; ++k)
     for (int j = 0; j < layout.ny; ++j)
-      for (int i = 0; i < layout.nx; ++i) {
-        const Box3 b = block(region, layout, i, j, k);
-        m.block_porosity.push_back(1.0 - solid_volume_in_box(positions, radii, b) / b.volume());
-      }
+      for (int i = 0; i < layout.nx; ++i, ++b)
+        m.block_porosity[b] = 1.0 - m.block_porosity[b] / block(region, layout, i, j, k).volume();
   m.porosity.value = 1.0 - solid_volume_in_box(positions, radii, region) / region.volume();
   const std::size_t blocks = m.block_porosity.size();
   if (blocks > 1) {

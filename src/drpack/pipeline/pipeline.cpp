@@ -447,17 +447,13 @@ StageResult Pipeline::target(double dr) {
         "of {:.3f} (n_max, n_min and n each measured on the core). The loop may stop on noise; a larger "
         "box (the error falls as one over the square root of the core's volume) resolves more.",
         config_.target.tolerance, resolution);
-  std::map<double, StageResult> runs;
-  const auto compact_at = [&](double mu) {
-    StageResult r = compact(mu);
-    const MeasuredCompaction m = measured(base, dense, r, mu);
-    runs.insert_or_assign(mu, std::move(r));
-    return m;
-  };
+  const auto compact_at = [&](double mu) { return measured(base, dense, compact(mu), mu); };
   const TargetRequest request{dr, config_.target.tolerance, config_.target.max_iterations};
   target_outcome_ = find_friction_for_dr(request, {base.porosity.value, dense.porosity.value}, fits,
                                          points_of(config_.calibration.frictions, sweep_results), compact_at);
-  return runs.at(target_outcome_.iterations[target_outcome_.best].friction);
+  // The best iteration's stage is on disk: reading it back keeps one system in memory, not one per
+  // iteration.
+  return compact(target_outcome_.iterations[target_outcome_.best].friction);
 }
 
 StageResult Pipeline::reequilibrate(const StageResult& tgt) {

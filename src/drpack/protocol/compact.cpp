@@ -64,8 +64,7 @@ StageOutcome run_under_platen(const char* stage, System& system, const Container
 
 StageOutcome run_compaction(System& system, const Container& box, const CompactionSettings& settings,
                             const AnalysisSettings& analysis, const StageHooks& hooks, StageState& state) {
-  SteadyStateCriterion criterion(settings.steady, box, settings.servo.target_stress,
-                                 system.particles.solid_volume());
+  SteadyStateCriterion criterion(settings.steady, box, settings.servo.target_stress, system.particles);
   return run_under_platen("compact", system, box, make_servo(system, settings.servo), settings.limits,
                           criterion, analysis, hooks, state);
 }

@@ -18,8 +18,12 @@ double porosity_below_platen(const System& system, const Container& box, double 
 }
 
 SteadyStateCriterion::SteadyStateCriterion(const SteadyStateSettings& s, const Container& box,
-                                           double target_stress, double solid_volume)
-    : s_(s), box_(box), target_stress_(target_stress), solid_volume_(solid_volume) {}
+                                           double target_stress, const ParticleStore& particles)
+    : s_(s),
+      box_(box),
+      target_stress_(target_stress),
+      solid_volume_(particles.solid_volume()),
+      total_mass_(particles.total_mass()) {}
 
 void SteadyStateCriterion::on_step(const System& system) {
   sum_porosity_ += porosity_below_platen(system, box_, solid_volume_);
@@ -42,8 +46,7 @@ bool SteadyStateCriterion::check(const System& system) {
   for (const Point& p : history_) mean_stress += p.stress / history_.size();
   const bool porosity_steady = std::fabs(last_porosity_ - history_.front().porosity) < s_.porosity_tolerance;
   const bool stress_held = std::fabs(mean_stress - target_stress_) <= s_.stress_tolerance * target_stress_;
-  const bool quiet =
-      system.translational_kinetic_energy() / system.particles.total_mass() <= s_.max_specific_kinetic_energy;
+  const bool quiet = system.translational_kinetic_energy() / total_mass_ <= s_.max_specific_kinetic_energy;
   return porosity_steady && stress_held && quiet;
 }
 

@@ -21,8 +21,10 @@ struct SteadyStateSettings {
 
 class SteadyStateCriterion final : public StopCriterion {
  public:
+  // The particles' solid volume and mass are taken once: they do not change during a stage, and
+  // their order-free sums sort a copy of every radius and mass.
   SteadyStateCriterion(const SteadyStateSettings& s, const Container& box, double target_stress,
-                       double solid_volume);
+                       const ParticleStore& particles);
   void on_step(const System& system) override;
   bool check(const System& system) override;
   std::vector<double> state() const override;
@@ -38,7 +40,7 @@ class SteadyStateCriterion final : public StopCriterion {
   };
   SteadyStateSettings s_;
   Container box_;
-  double target_stress_, solid_volume_;
+  double target_stress_, solid_volume_, total_mass_;
   double sum_porosity_ = 0, sum_stress_ = 0;
   long count_ = 0;
   double last_porosity_ = 0, last_stress_ = 0;
