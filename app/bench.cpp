@@ -1,6 +1,7 @@
 #include "bench.hpp"
 
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
@@ -20,7 +21,7 @@ namespace drpack::cli {
 
 namespace {
 
-ParticleStore load(const std::string& path, Container& box) {
+ParticleStore load(const std::string& path, int tile, Container& box) {
   std::vector<Vec3> x;
   std::vector<double> r;
   if (std::filesystem::path(path).extension() == ".drpk") {
@@ -34,16 +35,18 @@ ParticleStore load(const std::string& path, Container& box) {
   }
   if (x.empty()) throw InputError(path, "the packing holds no spheres");
   double mx = 0, my = 0;
-  ParticleStore p;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    p.add(x[i], r[i], 2650.0);
     mx = std::max(mx, x[i].x + r[i]);
     my = std::max(my, x[i].y + r[i]);
   }
   // The walls enclose the spheres to the whole mm; spheres at a wall overlap it (about a um), so
   // an extent just over a whole mm is that mm, not the next one (which would free the bed).
-  box = {std::ceil(mx * 1000.0 - 1e-3) / 1000.0, std::ceil(my * 1000.0 - 1e-3) / 1000.0, 0.0};
-  box.lz = 3.0 * box.lx;
+  const double lx = std::ceil(mx * 1000.0 - 1e-3) / 1000.0, ly = std::ceil(my * 1000.0 - 1e-3) / 1000.0;
+  ParticleStore p;
+  for (int a = 0; a < tile; ++a)
+    for (int b = 0; b < tile; ++b)
+      for (std::size_t i = 0; i < x.size(); ++i) p.add(x[i] + Vec3{a * lx, b * ly, 0.0}, r[i], 2650.0);
+  box = {tile * lx, tile * ly, 3.0 * lx};
   return p;
 }
 
@@ -52,11 +55,13 @@ ParticleStore load(const std::string& path, Container& box) {
 void run_bench(const BenchOptions& o) {
   if (o.threads < 1) throw InputError("--threads", "must be at least 1");
   if (o.steps < 1) throw InputError("--steps", "must be at least 1");
+  if (!(o.time_step > 0.0 && o.time_step < 1.0)) throw InputError("--time-step", "must be in (0, 1) s");
+  if (o.tile < 1 || o.tile > 64) throw InputError("--tile", "must be in [1, 64]");
   omp_set_num_threads(o.threads);
   Container box;
-  ParticleStore p = load(o.packing, box);
+  ParticleStore p = load(o.packing, o.tile, box);
   EngineSettings engine;
-  engine.time_step = 1.0e-6;
+  engine.time_step = o.time_step;
   System s = make_box_system(std::move(p), box, Material{}, engine);
   s.run(2000);  // rebuild the contact history the file does not carry
   const std::size_t rebuilds0 = s.neighbor_rebuilds();
@@ -77,6 +82,11 @@ void run_bench(const BenchOptions& o) {
   const auto cn = contact_counts(s.particles.position, s.particles.radius, 0.0);
   j["coordination_number"] = coordination_stats(cn).mean;
   j["kinetic_energy_j"] = s.kinetic_energy();
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);  // peak resident set, in KiB on Linux
+  j["peak_resident_bytes_per_sphere"] = 1024.0 * static_cast<double>(usage.ru_maxrss) / s.particles.size();
+  j["unbalanced_force_ratio"] = s.unbalanced_force_ratio();
+  j["critical_time_step_s"] = s.critical_time_step();
   if (o.json)
     std::cout << j.dump() << "\n";
   else

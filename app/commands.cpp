@@ -30,6 +30,8 @@ struct Options {
   std::string case_file, out_dir = "drpack-out", file, format, output, grading_csv;
   double mu = 0.0, dr = -1.0;
   int threads = 0, bench_threads = 1, steps = 20000;
+  double bench_time_step = 1.0e-6;
+  int tile = 1;
   bool json = false;
   std::string packing;
 } opt;
@@ -162,6 +164,8 @@ void register_commands(CLI::App& app) {
   bench->add_option("--threads", opt.bench_threads, "OpenMP threads (default 1)");
   bench->add_option("--steps", opt.steps, "steps to time")->default_val(20000);
   bench->add_option("--packing", opt.packing, "settled packing (.csv x,y,z,r in m, or .drpk)")->required();
+  bench->add_option("--time-step", opt.bench_time_step, "time step, s (default: the peers' 1e-6)");
+  bench->add_option("--tile", opt.tile, "lay N x N copies of the packing side by side (default 1)");
   bench->add_flag("--json", opt.json, "print one JSON object");
   app.add_subcommand("config-reference", "print every case-file key as a Markdown table");
 }
@@ -174,7 +178,8 @@ void dispatch(const CLI::App& app) {
     std::cout << case_config_reference();
     return;
   }
-  if (name == "bench") return run_bench({opt.packing, opt.bench_threads, opt.steps, opt.json});
+  if (name == "bench")
+    return run_bench({opt.packing, opt.bench_threads, opt.steps, opt.bench_time_step, opt.tile, opt.json});
   if (name == "target" && !(opt.dr >= 0.0 && opt.dr <= 1.0))
     throw InputError("--dr", fmt::format("must be in [0, 1], got {}", opt.dr));
   Pipeline p = make_pipeline();

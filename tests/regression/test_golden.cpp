@@ -32,10 +32,11 @@ nlohmann::json run_small_case() {
   AnalysisSettings as;
   as.sphere_centre = {0.0125, 0.0125, 0.01};
   as.sphere_diameter_dmax = 2.0;
-  as.core_margin_dmax = 0.5;
+  as.core_margin_dmax = 0.5;  // a core of several sub-blocks in so small a box
+  as.block_dmax = 1.0;
   StageState st;
   prepare_deposition(s, ds);
-  run_deposition(s, ds, as, {}, st);
+  run_deposition(s, box, ds, as, {}, st);
   const double loose_height = bed_height(s.particles.position, s.particles.radius);
   place_platen(s, box);
   set_particle_friction(s, 0.1);

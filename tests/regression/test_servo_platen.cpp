@@ -20,14 +20,16 @@ TEST(ServoPlaten, HoldsTheTargetStressOnASmallSpecimen) {
   System s = test::small_box_system();
   ASSERT_GT(s.particles.size(), 150u);
   DepositionSettings ds;
-  ds.rest.kinetic_energy_fraction = 1e-4;
+  ds.settled.max_specific_kinetic_energy = 1e-4;
   ds.limits.max_time = 0.6;
   AnalysisSettings as;
   as.sphere_centre = {0.0125, 0.0125, 0.01};
   as.sphere_diameter_dmax = 2.0;
+  as.core_margin_dmax = 0.5;  // a core of several sub-blocks in so small a box
+  as.block_dmax = 1.0;
   StageState st;
   prepare_deposition(s, ds);
-  run_deposition(s, ds, as, {}, st);
+  run_deposition(s, box, ds, as, {}, st);
 
   place_platen(s, box);
   set_particle_friction(s, 0.3);

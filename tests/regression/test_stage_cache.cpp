@@ -92,14 +92,20 @@ TEST_F(StageCache, RecomputesAStageWhoseResultIsGarbageOrBelongsToOtherInputs) {
 
 TEST_F(StageCache, NewMeasurementSettingsAnalyseTheKeptStateWithoutRerunningIt) {
   const StageRun& first = first_;
-  write_case(std::regex_replace(case_text_, std::regex("\\[measurement\\]"),
-                                "[measurement]\ncore_margin_dmax = 1.5"));
+  write_case(
+      std::regex_replace(case_text_, std::regex("rev_dmax = \\[1.0, 2.0\\]"), "rev_dmax = [1.0, 1.5, 2.0]"));
   const StageRun again = deposit();
   EXPECT_FALSE(recomputed(again)) << again.log;
   EXPECT_NE(again.log.find("analysing"), std::string::npos) << again.log;
   EXPECT_EQ(again.result["steps"], first.result["steps"]);
-  EXPECT_DOUBLE_EQ(again.result["analysis"]["core"]["margin_dmax"].get<double>(), 1.5);
-  EXPECT_NE(again.result["analysis"]["core"]["porosity"], first.result["analysis"]["core"]["porosity"]);
+  EXPECT_EQ(first.result["analysis"]["rev"].size(), 2u);
+  EXPECT_EQ(again.result["analysis"]["rev"].size(), 3u);
+}
+
+TEST_F(StageCache, ANewCoreRecomputesTheStageSinceItsStopRuleTestsTheCore) {
+  write_case(std::regex_replace(case_text_, std::regex("block_dmax = 1.0"), "block_dmax = 0.9"));
+  const StageRun again = deposit();
+  EXPECT_TRUE(recomputed(again)) << again.log;
 }
 
 TEST_F(StageCache, ALostSeriesIsWrittenAgain) {

@@ -22,6 +22,13 @@ Box3 core_of(std::span<const Vec3> positions, std::span<const double> radii, con
   return core_region(bounds.box, top, s.core_margin_dmax * d_max(radii));
 }
 
+CoreMeasurement measure_core_porosity(std::span<const Vec3> positions, std::span<const double> radii,
+                                      const AnalysisSettings& s, const SpecimenBounds& bounds) {
+  if (radii.empty()) return {};
+  const Box3 core = core_of(positions, radii, s, bounds);
+  return measure_core(positions, radii, {}, core, block_layout(core, s.block_dmax * d_max(radii)));
+}
+
 PackingAnalysis analyze_packing(std::span<const Vec3> positions, std::span<const double> radii,
                                 const AnalysisSettings& s, const SpecimenBounds& bounds,
                                 std::optional<BlockLayout> layout) {

@@ -51,6 +51,11 @@ PackingAnalysis analyze_packing(std::span<const Vec3> positions, std::span<const
 Box3 core_of(std::span<const Vec3> positions, std::span<const double> radii, const AnalysisSettings& settings,
              const SpecimenBounds& bounds);
 
+// The core's porosity and its error alone (no contacts, no CN): cheap enough for every check of a
+// stop criterion.
+CoreMeasurement measure_core_porosity(std::span<const Vec3> positions, std::span<const double> radii,
+                                      const AnalysisSettings& settings, const SpecimenBounds& bounds);
+
 // Porosity and mean CN in the stated sphere only: the cheap measurement used in time series.
 SphereMeasurement measure_primary(std::span<const Vec3> positions, std::span<const double> radii,
                                   const AnalysisSettings& settings);

@@ -257,6 +257,24 @@ ContactParams read_contact(Reader& r, const std::string& prefix, const ContactPa
   return p;
 }
 
+// The stop criterion's keys of one stage; `platen`: the stage holds a platen stress.
+SteadyStateSettings read_steady(Reader& r, const std::string& prefix, const SteadyStateSettings& def,
+                                bool platen) {
+  SteadyStateSettings s = def;
+  s.window = r.number(prefix + ".window", def.window, positive(), seconds,
+                      "steady: the core porosity's trend is fitted over this window");
+  s.resolved_fraction =
+      r.number(prefix + ".resolved_fraction", def.resolved_fraction, positive(), none,
+               "steady: trend x elapsed time below this fraction of the core porosity's standard error");
+  if (platen)
+    s.stress_tolerance = r.number(prefix + ".stress_tolerance", def.stress_tolerance, positive(), none,
+                                  "steady: mean platen stress within this fraction of the target");
+  s.max_specific_kinetic_energy =
+      r.number(prefix + ".max_specific_kinetic_energy", def.max_specific_kinetic_energy, positive(),
+               {"J/kg", nullptr, 1}, "steady: translational kinetic energy per unit mass below this");
+  return s;
+}
+
 void read_grading(Reader& r, CaseConfig& c, const std::string& base_dir) {
   const toml::node* csv =
       r.raw("grading.csv", "path", "CSV of size_mm,percent_passing (relative to the case file)");
@@ -349,6 +367,21 @@ void check_geometry(const CaseConfig& c) {
             "the floor and from its surface (itself one d_max below the highest sphere): make the container "
             "taller or lower measurement.core_margin_dmax",
             bed / units::mm, a.core_margin_dmax, margin / units::mm));
+  // The stop rules and Dr's error need the core's spread over at least two sub-blocks, in the
+  // densest bed too (porosity 0.33 at the least, denser than any bed measured here).
+  const double dense_bed = (1.0 - c.placement.initial_porosity) / (1.0 - 0.33) * c.box.lz;
+  const Box3 dense_core{{margin, margin, margin},
+                        {c.box.lx - margin, c.box.ly - margin, dense_bed - d_max - margin}};
+  if (dense_core.hi.z > dense_core.lo.z && block_layout(dense_core, a.block_dmax * d_max).count() < 2)
+    Reader::fail("measurement.block_dmax",
+                 fmt::format("the densest bed's core, about {:.0f} x {:.0f} x {:.0f} mm, holds only one "
+                             "sub-block of {} x d_max = {:.2f} mm, so its porosity would have no error and "
+                             "no stage could tell when it is resolved: lower measurement.block_dmax or "
+                             "measurement.core_margin_dmax, or use a larger container",
+                             (dense_core.hi.x - dense_core.lo.x) / units::mm,
+                             (dense_core.hi.y - dense_core.lo.y) / units::mm,
+                             (dense_core.hi.z - dense_core.lo.z) / units::mm, a.block_dmax,
+                             a.block_dmax * d_max / units::mm));
   const Vec3& o = a.sphere_centre;
   const auto fits = [&](double diameter_dmax) { return sphere_fits(c, diameter_dmax); };
   const auto outside = [&](double diameter_dmax) {
@@ -417,14 +450,7 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
                                "safety net on simulated time");
   d.limits.sample_interval = r.number("deposition.sample_interval", d0.deposition.limits.sample_interval,
                                       positive(), seconds, "time-series interval");
-  d.rest.kinetic_energy_fraction =
-      r.number("deposition.kinetic_energy_fraction", d0.deposition.rest.kinetic_energy_fraction,
-               fraction_open(), none, "at rest: kinetic energy below this fraction of its peak");
-  d.rest.max_unbalanced_force_ratio =
-      r.number("deposition.unbalanced_force_ratio", d0.deposition.rest.max_unbalanced_force_ratio, positive(),
-               none, "at rest: mean unbalanced force below this fraction of the mean weight");
-  d.rest.hold_time = r.number("deposition.hold_time", d0.deposition.rest.hold_time, non_negative(), seconds,
-                              "both held for this long");
+  d.settled = read_steady(r, "deposition", d0.deposition.settled, false);
 
   auto& cp = c.compaction;
   cp.servo.target_stress = r.number("compaction.stress", d0.compaction.servo.target_stress, positive(),
@@ -438,17 +464,7 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
                                 "safety net on simulated time per compaction");
   cp.limits.sample_interval = r.number("compaction.sample_interval", d0.compaction.limits.sample_interval,
                                        positive(), seconds, "time-series interval");
-  cp.steady.window = r.number("compaction.window", d0.compaction.steady.window, positive(), seconds,
-                              "steady: porosity compared over this window");
-  cp.steady.porosity_tolerance =
-      r.number("compaction.porosity_tolerance", d0.compaction.steady.porosity_tolerance, positive(), none,
-               "steady: bulk porosity change over the window below this");
-  cp.steady.stress_tolerance =
-      r.number("compaction.stress_tolerance", d0.compaction.steady.stress_tolerance, positive(), none,
-               "steady: mean platen stress within this fraction of the target");
-  cp.steady.max_specific_kinetic_energy = r.number(
-      "compaction.max_specific_kinetic_energy", d0.compaction.steady.max_specific_kinetic_energy, positive(),
-      {"J/kg", nullptr, 1}, "steady: translational kinetic energy per unit mass below this");
+  cp.steady = read_steady(r, "compaction", d0.compaction.steady, true);
   c.reequilibrate =
       r.boolean("compaction.reequilibrate", d0.reequilibrate,
                 "after the target, restore the material friction and re-equilibrate under the same stress");
@@ -481,11 +497,7 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
                          "floor frequency (paper: 60 Hz)");
   v.limits.max_time = r.number("vibration.max_time", d0.vibration.limits.max_time, positive(), seconds,
                                "simulated time at most (the paper needed about 25 s)");
-  v.steady.window = r.number("vibration.window", d0.vibration.steady.window, positive(), seconds,
-                             "steady: cycle-averaged porosity compared over this window");
-  v.steady.porosity_tolerance =
-      r.number("vibration.porosity_tolerance", d0.vibration.steady.porosity_tolerance, positive(), none,
-               "steady: change over the window below this");
+  v.steady = read_steady(r, "vibration", d0.vibration.steady, true);
   v.limits.check_interval = 1.0 / v.frequency;    // the criterion averages over whole periods
   v.limits.sample_interval = 0.25 / v.frequency;  // the series sees every phase, not one
   const std::string platen =

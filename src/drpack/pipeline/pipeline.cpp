@@ -51,12 +51,15 @@ std::string hash_of(std::initializer_list<json> parts) {
 }
 
 // The measurement keys that shape a stage's state files (the time series samples the stated
-// sphere); the others only change the analysis, which is redone from the state when they change.
+// sphere, and the stop rules test the core's porosity against its sub-blocks' error); the others
+// only change the analysis, which is redone from the state when they change.
 json measurement_for_state(const json& cfg) {
   const json& m = cfg["measurement"];
   return {{"centre", m["centre"]},
           {"diameter_dmax", m["diameter_dmax"]},
-          {"cn_tolerance_dmin", m["cn_tolerance_dmin"]}};
+          {"cn_tolerance_dmin", m["cn_tolerance_dmin"]},
+          {"core_margin_dmax", m["core_margin_dmax"]},
+          {"block_dmax", m["block_dmax"]}};
 }
 
 bool readable(const std::string& path) { return fs::exists(path); }
@@ -366,7 +369,7 @@ StageResult Pipeline::loose(std::uint64_t seed) {
     return s;
   };
   const auto run = [&](System& s, const StageHooks& h, StageState& st) {
-    return run_deposition(s, c.deposition, c.analysis, h, st);
+    return run_deposition(s, c.box, c.deposition, c.analysis, h, st);
   };
   StageResult r = run_stage_cached(fmt::format("deposit seed {}", seed), dir, hash, prepare, run,
                                    omp_get_max_threads(), std::nullopt);

@@ -45,8 +45,16 @@ StageOutcome run_under_platen(const char* stage, System& system, const Container
   if (!platen) throw SimulationError("no platen: place_platen() first");
   platen->motion = std::move(platen_motion);
   const double solid = system.particles.solid_volume();
-  state.series.columns = {
-      "time", "porosity", "cn", "bulk_porosity", "platen_stress", "platen_position", "kinetic_energy"};
+  state.series.columns = {"time",
+                          "porosity",
+                          "cn",
+                          "bulk_porosity",
+                          "platen_stress",
+                          "platen_position",
+                          "kinetic_energy",
+                          "core_porosity",
+                          "core_porosity_se",
+                          "translational_kinetic_energy"};
   const auto sample = [&](const System& s) {
     const auto m = measure_primary(s.particles.position, s.particles.radius, analysis);
     double stress = 0.0, position = 0.0;
@@ -55,16 +63,26 @@ StageOutcome run_under_platen(const char* stage, System& system, const Container
         stress = w.normal_stress();
         position = -w.offset;
       }
-    return std::vector<double>{
-        s.time(), m.porosity, m.coordination_number, porosity_below_platen(s, box, solid),
-        stress,   position,   s.kinetic_energy()};
+    const auto core =
+        measure_core_porosity(s.particles.position, s.particles.radius, analysis, {box, position});
+    return std::vector<double>{s.time(),
+                               m.porosity,
+                               m.coordination_number,
+                               porosity_below_platen(s, box, solid),
+                               stress,
+                               position,
+                               s.kinetic_energy(),
+                               core.porosity.value,
+                               core.porosity.standard_error,
+                               s.translational_kinetic_energy()};
   };
   return run_stage(stage, system, criterion, sample, limits, hooks, state);
 }
 
 StageOutcome run_compaction(System& system, const Container& box, const CompactionSettings& settings,
                             const AnalysisSettings& analysis, const StageHooks& hooks, StageState& state) {
-  SteadyStateCriterion criterion(settings.steady, box, settings.servo.target_stress, system.particles);
+  SteadyStateCriterion criterion(settings.steady, box, settings.servo.target_stress, system.particles,
+                                 analysis);
   return run_under_platen("compact", system, box, make_servo(system, settings.servo), settings.limits,
                           criterion, analysis, hooks, state);
 }

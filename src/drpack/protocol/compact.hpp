@@ -30,7 +30,9 @@ std::shared_ptr<const WallMotion> make_servo(const System& system, const ServoSe
                                              std::function<double(double)> feed_forward = {});
 
 // Runs with `platen_motion` on the platen. Columns: time, porosity, cn, bulk_porosity,
-// platen_stress, platen_position, kinetic_energy. `stage` names the progress lines. Works for a
+// platen_stress, platen_position, kinetic_energy, core_porosity, core_porosity_se,
+// translational_kinetic_energy (what the stop criterion tests: at mu_c = 0 the spheres' spin is
+// never damped between particles). `stage` names the progress lines. Works for a
 // fresh or a restored system.
 StageOutcome run_under_platen(const char* stage, System& system, const Container& box,
                               std::shared_ptr<const WallMotion> platen_motion, const StageLimits& limits,

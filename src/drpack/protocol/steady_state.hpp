@@ -1,53 +1,62 @@
 #pragma once
-// The stop criterion of compaction and vibration under the platen: over the last `window` of
-// simulated time the bulk porosity below the platen changed by less than porosity_tolerance, the
-// mean platen stress is within stress_tolerance of its target, and the kinetic energy per unit
-// mass is below max_specific_kinetic_energy. Porosity and stress are averaged over every step of
-// each check interval, so a vibrating floor or a platen force that flips from step to step does
-// not fool the test.
+// The stop criterion of every stage: stop when the state is resolved, not later.
+// - Porosity: the core porosity (the measure Dr is taken from) has a trend, fitted over the last
+//   `window`, that times the stage's elapsed time stays below `resolved_fraction` of the core's
+//   own standard error. For a creep that slows as log(t), as a frictionless bed under a platen
+//   does, trend x t is the change over the next e-fold of time: running the stage twice as long
+//   again would move the porosity by less than that fraction of what the specimen can resolve.
+// - Stress (under a platen): the mean platen stress over the window within stress_tolerance of
+//   its target; the stress is averaged over every step, so a force that flips from step to step
+//   does not fool the test.
+// - Motion: translational kinetic energy per unit mass below max_specific_kinetic_energy.
+// The evidence for the defaults (what the porosity does after the stop) is in docs/RESULTS.md.
 #include <deque>
+#include <optional>
 
-#include "drpack/analysis/porosity.hpp"
+#include "drpack/analysis/packing.hpp"
 #include "drpack/protocol/stage.hpp"
 
 namespace drpack {
 
 struct SteadyStateSettings {
-  double window = 0.05;  // s
-  double porosity_tolerance = 1.0e-4;
-  double stress_tolerance = 0.01;               // relative
-  double max_specific_kinetic_energy = 1.0e-6;  // J/kg; infinity to ignore
+  double window = 0.02;                         // s
+  double resolved_fraction = 0.25;              // of the core porosity's standard error
+  double stress_tolerance = 0.02;               // relative
+  double max_specific_kinetic_energy = 1.0e-5;  // J/kg (r.m.s. speed 4.5 mm/s); infinity to ignore
 };
 
 class SteadyStateCriterion final : public StopCriterion {
  public:
-  // The particles' solid volume and mass are taken once: they do not change during a stage, and
-  // their order-free sums sort a copy of every radius and mass.
-  SteadyStateCriterion(const SteadyStateSettings& s, const Container& box, double target_stress,
-                       const ParticleStore& particles);
+  // `target_stress`: the platen's, or none for a bed with a free surface. The particles' mass is
+  // taken once: it does not change during a stage, and its order-free sum sorts every mass.
+  SteadyStateCriterion(const SteadyStateSettings& s, const Container& box,
+                       std::optional<double> target_stress, const ParticleStore& particles,
+                       const AnalysisSettings& analysis);
   void on_step(const System& system) override;
   bool check(const System& system) override;
   std::vector<double> state() const override;
   void restore(std::span<const double> st) override;
   std::string describe() const override;
 
-  double mean_porosity() const { return last_porosity_; }
-  double mean_stress() const { return last_stress_; }
-
  private:
   struct Point {
-    double time, porosity, stress;
+    double time, porosity, standard_error, stress;
   };
+  bool resolved() const;
   SteadyStateSettings s_;
   Container box_;
-  double target_stress_, solid_volume_, total_mass_;
-  double sum_porosity_ = 0, sum_stress_ = 0;
+  std::optional<double> target_stress_;
+  double total_mass_;
+  AnalysisSettings analysis_;
+  double sum_stress_ = 0;
   long count_ = 0;
-  double last_porosity_ = 0, last_stress_ = 0;
   std::deque<Point> history_;
 };
 
 // Bulk porosity below the platen and above the floor of a box system.
 double porosity_below_platen(const System& system, const Container& box, double solid_volume);
+
+// The platen's height, or none when the box has no platen.
+std::optional<double> platen_height(const System& system);
 
 }  // namespace drpack

@@ -32,7 +32,8 @@ StageOutcome run_vibration(System& system, const Container& box, const Vibration
   if (!floor) throw SimulationError("the box has no floor to vibrate");
   // The table starts at its rest position at t = 0 of the stage clock.
   floor->motion = std::make_shared<SinusoidalMotion>(0.0, settings.amplitude, settings.frequency, 0.0);
-  SteadyStateCriterion criterion(settings.steady, box, settings.servo.target_stress, system.particles);
+  SteadyStateCriterion criterion(settings.steady, box, settings.servo.target_stress, system.particles,
+                                 analysis);
   return run_under_platen("vibrate", system, box, platen_motion(system, box, *floor, settings),
                           settings.limits, criterion, analysis, hooks, state);
 }

@@ -18,7 +18,7 @@ struct VibrationSettings {
   ServoSettings servo;  // target_stress sets the surcharge in both cases
   // Checks once per period so the averages cover whole cycles.
   StageLimits limits{5.0, 1.0 / 60.0, 0.25 / 60.0};
-  SteadyStateSettings steady{1.0, 5.0e-4, 0.05, INFINITY};
+  SteadyStateSettings steady{1.0, 0.25, 0.05, INFINITY};
 };
 
 // The surcharge's motion for settings.platen (the platen must be placed).

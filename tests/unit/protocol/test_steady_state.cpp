@@ -1,0 +1,79 @@
+// The stop rule: a bed whose core porosity holds still is resolved once the window has passed; a
+// trend that the elapsed time makes larger than a fraction of the core's error, or motion, is not.
+#include <gtest/gtest.h>
+
+#include "drpack/protocol/steady_state.hpp"
+#include "support/small_box.hpp"
+
+namespace drpack {
+namespace {
+
+struct Bed {
+  System system = test::small_box_system();
+  AnalysisSettings analysis;
+  SteadyStateSettings settings;
+  Bed() {
+    analysis.core_margin_dmax = 0.5;  // a core of several sub-blocks in so small a box
+    analysis.block_dmax = 1.0;
+    settings.window = 0.01;
+  }
+  SteadyStateCriterion criterion() const {
+    return {settings, test::small_box, std::nullopt, system.particles, analysis};
+  }
+  // Checks every millisecond from t0 for `span`; `squeeze` shortens the bed by that fraction per
+  // second (so its porosity falls at a steady rate). True if any check held.
+  bool held(SteadyStateCriterion& c, double t0, double span, double squeeze = 0.0) {
+    const std::vector<Vec3> start = system.particles.position;
+    bool any = false;
+    for (double t = t0; t <= t0 + span + 1e-12; t += 1e-3) {
+      for (std::size_t i = 0; i < start.size(); ++i)
+        system.particles.position[i].z = start[i].z * (1.0 - squeeze * (t - t0));
+      system.set_clock(t, 0);
+      any = c.check(system) || any;
+    }
+    return any;
+  }
+};
+
+TEST(SteadyState, AStillBedIsResolvedOnlyOnceTheWindowHasPassed) {
+  Bed bed;
+  SteadyStateCriterion c = bed.criterion();
+  EXPECT_FALSE(bed.held(c, 0.1, 0.008));  // 9 checks, less than the 10 ms window
+  EXPECT_TRUE(bed.held(c, 0.109, 0.003));
+}
+
+TEST(SteadyState, ATrendLargerThanTheErrorKeepsTheStageGoing) {
+  Bed bed;
+  SteadyStateCriterion fast = bed.criterion();
+  // Squeezing the bed by s per second moves its porosity by about (1 - n) s = 0.25 s per second
+  // (placed at n = 0.75), so trend x t is about 0.04 s by t = 0.15 s.
+  const CoreMeasurement core =
+      measure_core_porosity(bed.system.particles.position, bed.system.particles.radius, bed.analysis,
+                            {test::small_box, std::nullopt});
+  ASSERT_GT(core.porosity.standard_error, 0.0);
+  const double squeeze = 40.0 * core.porosity.standard_error;  // trend x t about 1.5 errors
+  EXPECT_FALSE(bed.held(fast, 0.1, 0.05, squeeze));
+  SteadyStateCriterion slow = bed.criterion();
+  EXPECT_TRUE(bed.held(slow, 0.1, 0.05, squeeze * 1e-3));
+}
+
+TEST(SteadyState, MotionKeepsTheStageGoing) {
+  Bed bed;
+  for (auto& v : bed.system.particles.velocity) v = {0.0, 0.0, 0.01};  // 5e-5 J/kg, above 1e-5
+  SteadyStateCriterion c = bed.criterion();
+  EXPECT_FALSE(bed.held(c, 0.1, 0.05));
+}
+
+TEST(SteadyState, ItsMemorySurvivesACheckpoint) {
+  Bed bed;
+  SteadyStateCriterion first = bed.criterion();
+  EXPECT_FALSE(bed.held(first, 0.1, 0.006));
+  SteadyStateCriterion resumed = bed.criterion();
+  resumed.restore(first.state());
+  EXPECT_TRUE(bed.held(resumed, 0.107, 0.005));  // the window is complete only with the memory
+  SteadyStateCriterion fresh = bed.criterion();
+  EXPECT_FALSE(bed.held(fresh, 0.107, 0.005));
+}
+
+}  // namespace
+}  // namespace drpack
