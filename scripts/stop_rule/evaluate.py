@@ -33,9 +33,10 @@ def stop_time(s, args, mass, platen):
     """First time at which every condition of the rule holds, or None."""
     t, p, se = s["time"], s["core_porosity"], s["core_porosity_se"]
     for i in range(len(t)):
-        if t[i] < args.window:
+        window = max(args.window, args.window_fraction * t[i])
+        if t[i] < window:
             continue
-        w = [k for k in range(i + 1) if t[k] >= t[i] - args.window - 1e-12]
+        w = [k for k in range(i + 1) if t[k] >= t[i] - window - 1e-12]
         trend = abs(slope([t[k] for k in w], [p[k] for k in w])) * t[i]
         if trend >= args.fraction * se[i]:
             continue
@@ -54,6 +55,7 @@ def main():
     ap.add_argument("run")
     ap.add_argument("--window", type=float, default=0.02)
     ap.add_argument("--fraction", type=float, default=0.25)
+    ap.add_argument("--window-fraction", type=float, default=0.0, help="window at least this x elapsed time")
     ap.add_argument("--stress-tolerance", type=float, default=0.02)
     ap.add_argument("--stress", type=float, default=14e3)
     ap.add_argument("--specific-ke", type=float, default=1e-5)  # J/kg
@@ -64,7 +66,7 @@ def main():
             radii.append(float(r.get("radius") or r.get("r")))
     mass = sum(2650.0 * 4.0 / 3.0 * math.pi * r ** 3 for r in radii)
     stages = [os.path.join(args.run, "loose")] + sorted(glob.glob(os.path.join(args.run, "compact", "mu_*")))
-    print(f"rule: |trend over {args.window} s| x t < {args.fraction} x core SE, "
+    print(f"rule: |trend over max({args.window} s, {args.window_fraction} t)| x t < {args.fraction} x core SE, "
           f"specific KE < {args.specific_ke} J/kg, platen stress within {100 * args.stress_tolerance} %")
     print("| stage | stop (s) | core porosity at stop | last 0.1 s mean | loss / SE | largest excursion after / SE |")
     print("|---|---|---|---|---|---|")

@@ -1,0 +1,79 @@
+// Claim: what limits the time step in a settled bed is a sphere held by several wall contacts,
+// not one contact. Their springs couple the sphere's spin and slide into modes stiffer than one
+// contact's, and the dashpots, which scale with the springs, damp those modes more heavily, which
+// shortens the explicit limit further. scripts/time_step_modes.py runs drpack's integrator on the
+// linearised contacts of one sphere: the largest stable step is 0.536 of the single-contact
+// limit in a corner of two walls and the floor, 0.395 in a square tube of four walls. The
+// engine must show the same: a small disturbance decays just below the limit and grows above it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "drpack/physics/time_step.hpp"
+#include "support/builders.hpp"
+
+namespace drpack {
+namespace {
+
+constexpr double r = 1.5e-3;  // the smallest U153 spheres
+
+const ContactParams& wall_law() {
+  static const ContactParams p = test::contact(1.0e7, 4.0e6, 0.8, 0.5);
+  return p;
+}
+
+// Runs `steps` at `fraction` of the single-contact limit; returns |spin| at the end over its start.
+// Stable, the spin decays to round-off (1e-15 rad/s and below); unstable, it grows until the
+// contacts slide.
+double spin_growth(System s, double fraction, int steps) {
+  const double single = contact_critical_time_step(wall_law(), s.particles.mass[0]);
+  s.set_time_step(fraction * single);
+  const double start = norm(s.particles.angular_velocity[0]);
+  s.run(static_cast<std::uint64_t>(steps));
+  return norm(s.particles.angular_velocity[0]) / start;
+}
+
+// A sphere at rest in the corner of two side walls and the floor under a diagonal body force strong
+// enough (1e5 m/s2) that a spin of 1e-3 rad/s stays far below sliding.
+System corner() {
+  System s;
+  s.walls.push_back(test::plane("x-", {1, 0, 0}, 0.0, wall_law()));
+  s.walls.push_back(test::plane("y-", {0, 1, 0}, 0.0, wall_law()));
+  s.walls.push_back(test::plane("z-", {0, 0, 1}, 0.0, wall_law()));
+  const double g = 1.0e5;
+  s.gravity = Vec3{-1.0, -1.0, -1.0} * (g / std::sqrt(3.0));
+  s.particles.add({r, r, r}, r, test::density);
+  const double overlap = s.particles.mass[0] * g / std::sqrt(3.0) / wall_law().normal_stiffness;
+  s.particles.position[0] = Vec3{r, r, r} - Vec3{overlap, overlap, overlap};  // static from the start
+  s.particles.angular_velocity[0] = {0.3e-3, -0.2e-3, 1.0e-3};
+  return s;
+}
+
+// A sphere squeezed by 1 um in a square tube of four walls (10 N on each), no gravity.
+System tube() {
+  System s;
+  const double width = 2.0 * r - 2.0e-6;
+  s.walls.push_back(test::plane("x-", {1, 0, 0}, 0.0, wall_law()));
+  s.walls.push_back(test::plane("x+", {-1, 0, 0}, -width, wall_law()));
+  s.walls.push_back(test::plane("y-", {0, 1, 0}, 0.0, wall_law()));
+  s.walls.push_back(test::plane("y+", {0, -1, 0}, -width, wall_law()));
+  s.gravity = {};
+  s.particles.add({0.5 * width, 0.5 * width, 0.0}, r, test::density);
+  s.particles.angular_velocity[0] = {0.0, 0.0, 1.0e-3};
+  return s;
+}
+
+TEST(DampedStability, ASphereInACornerIsStableBelow0536OfTheSingleContactLimit) {
+  EXPECT_LT(spin_growth(corner(), 0.53, 20000), 1e-3);
+  EXPECT_GT(spin_growth(corner(), 0.55, 20000), 1e3);
+}
+
+TEST(DampedStability, ASphereInASquareTubeIsStableBelow0395OfTheSingleContactLimit) {
+  EXPECT_LT(spin_growth(tube(), 0.39, 20000), 1e-3);
+  EXPECT_GT(spin_growth(tube(), 0.41, 20000), 1e3);
+}
+
+TEST(DampedStability, TheAutomaticStepStaysBelowTheCorner) { EXPECT_LT(default_time_step_safety, 0.536); }
+
+}  // namespace
+}  // namespace drpack
