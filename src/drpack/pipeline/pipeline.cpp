@@ -173,6 +173,11 @@ Pipeline::Pipeline(CaseConfig config, const std::string& case_text, std::string 
   write_json(out_ + "/resolved_config.json", config_.resolved);
 }
 
+void Pipeline::set_progress(std::function<void(const StageProgress&)> progress, double every_wall_seconds) {
+  progress_ = std::move(progress);
+  progress_every_ = every_wall_seconds;
+}
+
 std::string Pipeline::analysis_key() const {
   return hash_text(json::array({analysis_version, config_.resolved["measurement"]}).dump());
 }
@@ -307,8 +312,8 @@ StageResult Pipeline::run_stage_cached(
     return prior_wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   StageHooks hooks;
-  hooks.progress = progress_printer(name);
-  hooks.progress_every_wall_seconds = progress_interval_seconds();
+  hooks.progress = progress_ ? progress_ : progress_printer(name);
+  hooks.progress_every_wall_seconds = progress_ ? progress_every_ : progress_interval_seconds();
   hooks.checkpoint = [&](const System& s, const StageState& st) {
     write_checkpoint(ckpt_path, {name, hash, false, elapsed(), s, st});
   };
@@ -320,7 +325,7 @@ StageResult Pipeline::run_stage_cached(
     outcome = run(system, hooks, state);
     omp_set_num_threads(saved);
   }
-  if (::isatty(2)) std::fprintf(stderr, "\n");
+  if (!progress_ && ::isatty(2)) std::fprintf(stderr, "\n");  // ends the progress line
   fs::create_directories(dir);
   r.result = {{"stage", name},
               {"inputs_hash", hash},

@@ -61,6 +61,10 @@ class Pipeline {
   const TargetOutcome& target_outcome() const { return target_outcome_; }
   StageResult vibrate();
   void run_all();  // everything the case asks for, then summary + report
+  // Replaces the progress line on stderr with `progress`, called every `every_wall_seconds` from
+  // the thread running the stage (several at once in the sweep), so that an embedding such as the
+  // Python module can show its own bar and poll for an interrupt.
+  void set_progress(std::function<void(const StageProgress&)> progress, double every_wall_seconds);
 
   const CaseConfig& config() const { return config_; }
   const std::string& out_dir() const { return out_; }
@@ -98,6 +102,8 @@ class Pipeline {
   // threads; loose() fills this before the parallel loop, so those threads only read it.
   std::map<std::uint64_t, StageResult> loose_cache_;
   nlohmann::json wall_times_ = nlohmann::json::object();
+  std::function<void(const StageProgress&)> progress_;  // empty: the progress line on stderr
+  double progress_every_ = 1.0;
 };
 
 std::string hash_text(const std::string& text);  // FNV-1a 64, hex
