@@ -12,6 +12,15 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(DRPACK_BUILD_TESTS "Build the test suite" ON)
 option(DRPACK_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 option(DRPACK_NATIVE "Tune for the build machine (-march=native)" OFF)
+# The Python module (python/): on by default where pybind11 (Debian pybind11-dev) and a Python
+# with its headers are found, off otherwise, so that a build without them still configures.
+# Another Python: -DPython3_EXECUTABLE=/usr/bin/python3.
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  set(PYBIND11_FINDPYTHON ON)  # pybind11 takes the Python found above
+  find_package(pybind11 CONFIG QUIET)
+endif()
+option(DRPACK_PYTHON "Build the Python module drpack (pybind11)" ${pybind11_FOUND})
 
 find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
@@ -45,6 +54,9 @@ add_executable(drpack ${DRPACK_APP_SOURCES})
 target_compile_options(drpack PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(drpack PRIVATE drpack_lib CLI11::CLI11)
 
+if(DRPACK_PYTHON)
+  add_subdirectory(python)
+endif()
 if(DRPACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,0 +1,308 @@
+// drpack.Pipeline and drpack.run: the pipeline's stages from Python, with its stage cache and
+// resume, progress to a Python callback, the GIL released while a stage runs, and Ctrl-C turned
+// into a checkpoint and a KeyboardInterrupt. Results: StageResult, Fits and Summary.
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <optional>
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "drpack/core/error.hpp"
+#include "drpack/pipeline/pipeline.hpp"
+#include "drpack/protocol/stage.hpp"
+
+namespace py = pybind11;
+using nlohmann::json;
+
+namespace drpack::python {
+
+namespace {
+
+// Often enough for a notebook's bar and for Ctrl-C to act within a fraction of a second.
+constexpr double progress_every_seconds = 0.2;
+
+// Runs a pipeline with the GIL released. The stage threads reach the Python callback through
+// callback_ (a pointer that does not move): copying a py::object there would change its reference
+// count without holding the GIL.
+class PyPipeline {
+ public:
+  PyPipeline(const Case& c, const std::string& out, py::object progress, int threads)
+      : callback_(std::make_unique<py::object>(std::move(progress))) {
+    CaseConfig config = c.config;
+    if (threads > 0) config.threads = threads;
+    pipeline_ = std::make_unique<Pipeline>(std::move(config), c.text, out);  // takes the output lock
+    pipeline_->set_progress([cb = callback_.get()](const StageProgress& p) { relay(*cb, p); },
+                            progress_every_seconds);
+  }
+
+  template <class F>
+  auto call(F&& f) {
+    // drpack's stop request is process-wide and cannot be withdrawn: a stage started now would
+    // stop at once. Say so instead.
+    if (stop_requested())
+      throw Error("a run in this process was interrupted; start a new Python process to resume it");
+    Pipeline& p = pipeline();
+    py::gil_scoped_release release;
+    return f(p);
+  }
+
+  Pipeline& pipeline() {
+    if (!pipeline_) throw Error("this Pipeline is closed");
+    return *pipeline_;
+  }
+  void close() { pipeline_.reset(); }  // releases the output folder's lock
+
+ private:
+  // Called from a stage's thread without the GIL. A Ctrl-C seen here (by the signal check or
+  // raised inside the callback) asks the stage to stop: it writes its checkpoint and throws
+  // Interrupted, which reaches Python as KeyboardInterrupt. Other Python errors end the stage.
+  static void relay(const py::object& callback, const StageProgress& p) {
+    py::gil_scoped_acquire gil;
+    try {
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      if (!callback.is_none()) callback(p);
+    } catch (py::error_already_set& e) {
+      if (!e.matches(PyExc_KeyboardInterrupt)) throw;
+      request_stop();
+    }
+  }
+
+  std::unique_ptr<py::object> callback_;
+  std::unique_ptr<Pipeline> pipeline_;
+};
+
+// A field of the summary, or None where this run has none (no target, an error not estimated).
+py::object at(const json& j, const std::vector<const char*>& path) {
+  const json* node = &j;
+  for (const char* key : path) {
+    if (!node->is_object() || !node->contains(key)) return py::none();
+    node = &(*node)[key];
+  }
+  return node->is_null() ? py::none() : to_python(*node);
+}
+
+json read_summary(const std::string& out) {
+  const std::string path = out + "/summary.json";
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "no summary: run the whole pipeline (drpack.run) into this folder first");
+  return json::parse(in);
+}
+
+// A fit as the summary states it: n = a - b exp(-c mu_c), or CN = a + b exp(-c mu_c).
+struct SummaryFit {
+  json j;
+  double operator()(double mu) const {
+    const double sign = j.value("form", std::string()).rfind("n = a - b", 0) == 0 ? -1.0 : 1.0;
+    return j["a"].get<double>() + sign * j["b"].get<double>() * std::exp(-j["c"].get<double>() * mu);
+  }
+};
+
+struct Summary {
+  json j;
+  std::string out;
+};
+
+void bind_progress(py::module_& m) {
+  py::class_<StageProgress>(m, "Progress", "A running stage's progress, as passed to a progress callback")
+      .def_property_readonly("stage", [](const StageProgress& p) { return std::string(p.stage); })
+      .def_readonly("time", &StageProgress::time, "simulated time of the stage, s")
+      .def_readonly("max_time", &StageProgress::max_time)
+      .def_property_readonly(
+          "fraction", [](const StageProgress& p) { return p.time / p.max_time; },
+          "of max_time: an upper bound, as stages stop when converged")
+      .def_readonly("kinetic_energy", &StageProgress::kinetic_energy)
+      .def_readonly("porosity", &StageProgress::porosity, "last sample")
+      .def_readonly("wall_seconds", &StageProgress::wall_seconds)
+      .def_readonly("eta_seconds", &StageProgress::eta_seconds, "to max_time at the current rate")
+      .def("__repr__", [](const StageProgress& p) {
+        return "<drpack.Progress " + std::string(p.stage) + " " + std::to_string(p.time) + "/" +
+               std::to_string(p.max_time) + " s>";
+      });
+}
+
+// Views on the finished state's arrays, kept alive by the StageResult (no copies).
+py::array positions_of(py::object self) {
+  const auto& pos = self.cast<const StageResult&>().state.system.particles.position;
+  return py::array_t<double>({pos.size(), std::size_t{3}}, {sizeof(Vec3), sizeof(double)}, &pos[0].x, self);
+}
+py::array radii_of(py::object self) {
+  const auto& r = self.cast<const StageResult&>().state.system.particles.radius;
+  return py::array_t<double>({r.size()}, {sizeof(double)}, r.data(), self);
+}
+
+void bind_stage_result(py::module_& m) {
+  py::class_<StageResult>(m, "StageResult", "One finished stage: its folder, measures and state")
+      .def_readonly("dir", &StageResult::dir)
+      .def_readonly("hash", &StageResult::hash, "of its inputs: the stage cache's key")
+      .def_property_readonly(
+          "porosity", [](const StageResult& r) { return r.porosity.value; },
+          "on the measure Dr is taken from (measurement.dr_from)")
+      .def_property_readonly("porosity_standard_error",
+                             [](const StageResult& r) { return r.porosity.standard_error; })
+      .def_readonly("cn", &StageResult::cn)
+      .def_property_readonly("converged",
+                             [](const StageResult& r) { return r.result["converged"].get<bool>(); })
+      .def_property_readonly("simulated_time_s",
+                             [](const StageResult& r) { return r.result["simulated_time_s"].get<double>(); })
+      .def_property_readonly("wall_seconds",
+                             [](const StageResult& r) { return r.result["wall_seconds"].get<double>(); })
+      .def_property_readonly(
+          "result", [](const StageResult& r) { return to_python(r.result); }, "result.json as a dict")
+      .def_property_readonly("positions", &positions_of, "N x 3, m (a view on the state)")
+      .def_property_readonly("radii", &radii_of, "N, m (a view on the state)")
+      .def("__repr__", [](const StageResult& r) {
+        return "<drpack.StageResult " + r.dir + ": n = " + std::to_string(r.porosity.value) + ">";
+      });
+}
+
+void bind_fits(py::module_& m) {
+  py::class_<ExponentialFit>(m, "ExponentialFit", "y = a + b exp(c mu), with standard errors")
+      .def_readonly("a", &ExponentialFit::a)
+      .def_readonly("b", &ExponentialFit::b)
+      .def_readonly("c", &ExponentialFit::c)
+      .def_readonly("r2", &ExponentialFit::r2)
+      .def_readonly("rms", &ExponentialFit::rms)
+      .def_readonly("converged", &ExponentialFit::converged)
+      .def_readonly("a_standard_error", &ExponentialFit::sa)
+      .def_readonly("b_standard_error", &ExponentialFit::sb)
+      .def_readonly("c_standard_error", &ExponentialFit::sc)
+      .def_readonly("chi2", &ExponentialFit::chi2)
+      .def_readonly("dof", &ExponentialFit::dof)
+      .def("__call__", &ExponentialFit::operator(), py::arg("mu"));
+  py::class_<CalibrationFits>(m, "Fits", "The sweep's fits of porosity and CN against mu_c")
+      .def_readonly("porosity", &CalibrationFits::porosity)
+      .def_readonly("cn", &CalibrationFits::cn);
+  py::class_<SummaryFit>(m, "SummaryFit", "A fit as summary.json states it (the paper's form)")
+      .def_property_readonly("form", [](const SummaryFit& f) { return f.j["form"].get<std::string>(); })
+      .def_property_readonly("a", [](const SummaryFit& f) { return at(f.j, {"a"}); })
+      .def_property_readonly("b", [](const SummaryFit& f) { return at(f.j, {"b"}); })
+      .def_property_readonly("c", [](const SummaryFit& f) { return at(f.j, {"c"}); })
+      .def_property_readonly("r2", [](const SummaryFit& f) { return at(f.j, {"r2"}); })
+      .def_property_readonly("a_standard_error",
+                             [](const SummaryFit& f) { return at(f.j, {"a_standard_error"}); })
+      .def_property_readonly("b_standard_error",
+                             [](const SummaryFit& f) { return at(f.j, {"b_standard_error"}); })
+      .def_property_readonly("c_standard_error",
+                             [](const SummaryFit& f) { return at(f.j, {"c_standard_error"}); })
+      .def("__call__", &SummaryFit::operator(), py::arg("mu"))
+      .def(
+          "__call__",
+          [](const SummaryFit& f, const py::array_t<double, py::array::c_style | py::array::forcecast>& mu) {
+            py::array_t<double> out(mu.request().shape);
+            const double* in = mu.data();
+            double* o = out.mutable_data();
+            for (py::ssize_t k = 0; k < mu.size(); ++k) o[k] = f(in[k]);
+            return out;
+          },
+          py::arg("mu"))
+      .def("__repr__", [](const SummaryFit& f) { return "<drpack.SummaryFit " + f.j.dump() + ">"; });
+}
+
+// The summary's fields as attributes (None where the run has none); `raw` is all of it.
+void bind_summary(py::module_& m) {
+  using S = Summary;
+  const auto field = [](std::initializer_list<const char*> path) {
+    return [keys = std::vector<const char*>(path)](const S& s) { return at(s.j, keys); };
+  };
+  py::class_<S>(m, "Summary", "summary.json of a whole run, as attributes")
+      .def_static(
+          "read",
+          [](const std::string& out) {
+            return S{read_summary(out), out};
+          },
+          py::arg("out"), "the summary of an earlier run into `out`")
+      .def_readonly("out", &S::out)
+      .def_property_readonly("raw", [](const S& s) { return to_python(s.j); })
+      .def_property_readonly("case", field({"case"}))
+      .def_property_readonly("particles", field({"particles"}))
+      .def_property_readonly("porosity_measure", field({"porosity_measure"}))
+      .def_property_readonly("n_max", field({"loose", "porosity"}), "loose state's porosity")
+      .def_property_readonly("n_max_standard_error", field({"loose", "porosity_standard_error"}))
+      .def_property_readonly("n_min", field({"dense", "porosity"}), "QVC at mu_c = 0")
+      .def_property_readonly("n_min_standard_error", field({"dense", "porosity_standard_error"}))
+      .def_property_readonly("loose", field({"loose"}))
+      .def_property_readonly("dense", field({"dense"}))
+      .def_property_readonly("sweep", field({"sweep"}), "one dict per calibration friction")
+      .def_property_readonly(
+          "fit", [](const S& s) { return SummaryFit{s.j.at("fit")}; }, "n = a - b exp(-c mu_c)")
+      .def_property_readonly("cn_fit", [](const S& s) { return SummaryFit{s.j.at("cn_fit")}; })
+      .def_property_readonly("dr_requested", field({"target", "dr_requested"}))
+      .def_property_readonly("dr_achieved", field({"target", "dr_achieved"}))
+      .def_property_readonly("dr_standard_error", field({"target", "dr_standard_error"}))
+      .def_property_readonly("target_porosity", field({"target", "porosity"}))
+      .def_property_readonly("target_mu_c", field({"target", "mu_c"}))
+      .def_property_readonly("within_tolerance", field({"target", "within_tolerance"}))
+      .def_property_readonly("target", field({"target"}))
+      .def("__repr__", [](const S& s) {
+        return "<drpack.Summary " + s.j.value("case", std::string()) + " in " + s.out + ">";
+      });
+}
+
+void bind_pipeline(py::module_& m) {
+  py::class_<PyPipeline>(m, "Pipeline",
+                         "The pipeline's stages one by one, into an output folder (locked while open). "
+                         "A stage whose inputs are unchanged is reused; an interrupted one resumes.")
+      .def(py::init<const Case&, const std::string&, py::object, int>(), py::arg("case"), py::arg("out"),
+           py::arg("progress") = py::none(), py::arg("threads") = 0)
+      .def(
+          "loose",
+          [](PyPipeline& p, std::optional<std::uint64_t> seed) {
+            return p.call([&](Pipeline& q) { return seed ? q.loose(*seed) : q.loose(); });
+          },
+          py::arg("seed") = py::none(), "generate + deposit")
+      .def(
+          "compact",
+          [](PyPipeline& p, double mu) { return p.call([&](Pipeline& q) { return q.compact(mu); }); },
+          py::arg("mu"), "QVC of the loose state at inter-particle friction mu")
+      .def(
+          "sweep", [](PyPipeline& p) { return p.call([](Pipeline& q) { return q.sweep(); }); },
+          "every calibration friction")
+      .def(
+          "calibrate",
+          [](PyPipeline& p) { return p.call([](Pipeline& q) { return q.calibrate(q.sweep()); }); },
+          "the sweep and its fits")
+      .def(
+          "target",
+          [](PyPipeline& p, double dr) {
+            if (!(dr >= 0.0 && dr <= 1.0))
+              throw InputError("dr", "must be in [0, 1], got " + std::to_string(dr));
+            return p.call([&](Pipeline& q) { return q.target(dr); });
+          },
+          py::arg("dr"), "a specimen at relative density dr (closed loop)")
+      .def("vibrate", [](PyPipeline& p) { return p.call([](Pipeline& q) { return q.vibrate(); }); })
+      .def(
+          "run_all",
+          [](PyPipeline& p) {
+            p.call([](Pipeline& q) { q.run_all(); });
+            return Summary{read_summary(p.pipeline().out_dir()), p.pipeline().out_dir()};
+          },
+          "everything the case asks for, then summary.json and the report")
+      .def_property_readonly("out", [](PyPipeline& p) { return p.pipeline().out_dir(); })
+      .def("close", &PyPipeline::close, "releases the output folder")
+      .def("__enter__", [](py::object self) { return self; })
+      .def("__exit__", [](PyPipeline& p, py::args) { p.close(); });
+}
+
+}  // namespace
+
+void bind_run(py::module_& m) {
+  bind_progress(m);
+  bind_stage_result(m);
+  bind_fits(m);
+  bind_summary(m);
+  bind_pipeline(m);
+  m.def(
+      "run",
+      [](const Case& c, const std::string& out, py::object progress, int threads) {
+        PyPipeline p(c, out, std::move(progress), threads);
+        p.call([](Pipeline& q) { q.run_all(); });
+        return Summary{read_summary(out), out};
+      },
+      py::arg("case"), py::arg("out"), py::arg("progress") = py::none(), py::arg("threads") = 0,
+      "the whole pipeline the case asks for (as `drpack run`); returns its Summary");
+}
+
+}  // namespace drpack::python

@@ -1,0 +1,269 @@
+// Specimens as numpy arrays and drpack's analysis on any arrays: a specimen from another code is
+// measured exactly as `drpack analyze` measures a file (the same numbers, the same JSON).
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+
+#include <fmt/format.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "drpack/analysis/packing.hpp"
+#include "drpack/core/error.hpp"
+#include "drpack/io/checkpoint.hpp"
+#include "drpack/io/exports.hpp"
+#include "drpack/protocol/specimen.hpp"
+
+namespace py = pybind11;
+using nlohmann::json;
+
+namespace drpack::python {
+
+namespace {
+
+struct Specimen {
+  SpecimenData data;
+  std::optional<double> platen;  // m, the platen's height in a state that has one
+};
+
+struct Analysis {
+  PackingAnalysis p;
+  AnalysisSettings settings;
+  std::optional<double> platen;
+  std::size_t particles = 0;
+};
+
+// As the CLI reads a specimen for `drpack analyze` (app/commands.cpp, load_specimen): a state
+// file's box and platen come from its walls; the other formats by extension.
+Specimen load(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".drpk") {
+    Checkpoint c = read_checkpoint(path);
+    Specimen s;
+    s.data.position = std::move(c.system.particles.position);
+    s.data.radius = std::move(c.system.particles.radius);
+    for (const Wall& w : c.system.walls) {
+      if (w.name == "x+") s.data.box.lx = -w.offset;
+      if (w.name == "y+") s.data.box.ly = -w.offset;
+      if (w.name == lid_wall || w.name == platen_wall) s.data.box.lz = -w.offset;
+      if (w.name == platen_wall) s.platen = -w.offset;
+    }
+    validate_specimen(s.data, path);
+    return s;
+  }
+  if (ext == ".csv") return {read_specimen(path, ExportFormat::csv), std::nullopt};
+  if (ext == ".data") return {read_specimen(path, ExportFormat::lammps), std::nullopt};
+  if (ext == ".txt") return {read_specimen(path, ExportFormat::yade), std::nullopt};
+  if (ext == ".vtp") return {read_specimen(path, ExportFormat::vtp), std::nullopt};
+  throw InputError(path, "unknown specimen type: use .drpk, .csv, .vtp, .data (LAMMPS) or .txt (YADE)");
+}
+
+// The user's arrays, copied into drpack's layout (the analysis costs far more than the copy) and
+// refused as a specimen file with the same faults would be.
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+SpecimenData from_arrays(const Array& positions, const Array& radii) {
+  if (positions.ndim() != 2 || positions.shape(1) != 3)
+    throw InputError("positions", "must be an N x 3 array");
+  if (radii.ndim() != 1 || radii.shape(0) != positions.shape(0))
+    throw InputError("radii",
+                     fmt::format("must be a 1-D array of {} radii, one per position", positions.shape(0)));
+  SpecimenData d;
+  const auto p = positions.unchecked<2>();
+  const auto r = radii.unchecked<1>();
+  for (py::ssize_t k = 0; k < p.shape(0); ++k) {
+    d.position.push_back({p(k, 0), p(k, 1), p(k, 2)});
+    d.radius.push_back(r(k));
+  }
+  validate_specimen(d, "arrays");
+  return d;
+}
+
+Container container(const std::array<double, 3>& box) {
+  for (double l : box)
+    if (!(std::isfinite(l) && l > 0.0))
+      throw InputError("box", fmt::format("sides must be > 0 m, got {}", l));
+  return {box[0], box[1], box[2]};
+}
+
+Analysis analyze(const SpecimenData& d, std::optional<double> platen, const AnalysisSettings& a) {
+  if (platen && !(std::isfinite(*platen) && *platen > 0.0 && *platen <= d.box.lz))
+    throw InputError("platen", fmt::format("must be a height in (0, {}] m, got {}", d.box.lz, *platen));
+  py::gil_scoped_release release;
+  return {analyze_packing(d.position, d.radius, a, {d.box, platen}), a, platen, d.radius.size()};
+}
+
+// The JSON `drpack analyze FILE` prints (app/commands.cpp, analyze_file): keep the two alike.
+json cli_json(const Analysis& x) {
+  const PackingAnalysis& p = x.p;
+  const auto or_null = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  json j = {{"particles", x.particles},
+            {"core",
+             {{"porosity", p.core.porosity.value},
+              {"standard_error", or_null(p.core.porosity.standard_error)},
+              {"cn", p.core.coordination_number},
+              {"particles", p.core.particles},
+              {"blocks", {p.core.layout.nx, p.core.layout.ny, p.core.layout.nz}},
+              {"top", x.platen ? "platen" : "free surface"}}},
+            {"measurement_sphere",
+             {{"porosity", p.primary.porosity},
+              {"spread", or_null(p.primary_spread)},
+              {"cn", p.primary.coordination_number},
+              {"particles", p.primary.particles},
+              {"mechanical_cn", p.coordination.mechanical},
+              {"cn_histogram", p.coordination.histogram}}},
+            {"all_particles",
+             {{"mean_cn", p.coordination_all.mean}, {"mechanical_cn", p.coordination_all.mechanical}}},
+            {"cn_vs_size", {{"a", p.cn_size.a}, {"b", p.cn_size.b}, {"r2", p.cn_size.r2}}}};
+  json rev = json::array();
+  for (std::size_t k = 0; k < p.rev.size(); ++k)
+    rev.push_back({{"diameter_dmax", x.settings.rev_diameters_dmax[k]},
+                   {"porosity", p.rev[k].porosity},
+                   {"cn", p.rev[k].coordination_number}});
+  j["rev"] = rev;
+  for (const auto& [key, layers] :
+       {std::pair{"profile_height", &p.height_profile}, {"profile_wall", &p.wall_profile}}) {
+    json rows = json::array();
+    for (const auto& l : *layers)
+      rows.push_back({{"from_mm", l.from * 1e3}, {"to_mm", l.to * 1e3}, {"porosity", l.porosity}});
+    j[key] = rows;
+  }
+  return j;
+}
+
+// A profile as an L x 3 array of (from, to, porosity), m.
+py::array_t<double> profile_array(const std::vector<ProfileLayer>& layers) {
+  py::array_t<double> out({layers.size(), std::size_t{3}});
+  auto o = out.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    o(k, 0) = layers[k].from;
+    o(k, 1) = layers[k].to;
+    o(k, 2) = layers[k].porosity;
+  }
+  return out;
+}
+
+// Views on a Specimen's vectors, kept alive by it (no copies).
+py::array positions_of(py::object self) {
+  const auto& pos = self.cast<const Specimen&>().data.position;
+  return py::array_t<double>({pos.size(), std::size_t{3}}, {sizeof(Vec3), sizeof(double)}, &pos[0].x, self);
+}
+template <class T>
+py::array view(const std::vector<T>& v, py::object owner) {
+  return py::array_t<T>({v.size()}, {sizeof(T)}, v.data(), owner);
+}
+
+void bind_specimen_class(py::module_& m) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "positions are viewed as N x 3 doubles");
+  py::class_<Specimen>(m, "Specimen", "A specimen read from a file; arrays are views on it")
+      .def_property_readonly("positions", &positions_of, "N x 3, m")
+      .def_property_readonly(
+          "radii", [](py::object self) { return view(self.cast<const Specimen&>().data.radius, self); },
+          "N, m")
+      .def_property_readonly(
+          "cn",
+          [](py::object self) -> py::object {
+            const auto& cn = self.cast<const Specimen&>().data.coordination;
+            return cn.empty() ? py::object(py::none()) : py::object(view(cn, self));
+          },
+          "N contact counts where the file has them (csv, vtp, lammps), else None")
+      .def_property_readonly(
+          "box",
+          [](const Specimen& s) {
+            return std::array{s.data.box.lx, s.data.box.ly, s.data.box.lz};
+          },
+          "(lx, ly, lz), m")
+      .def_property_readonly(
+          "platen", [](const Specimen& s) { return s.platen; }, "m, or None (free surface)")
+      .def("__len__", [](const Specimen& s) { return s.data.radius.size(); })
+      .def(
+          "analyze",
+          [](const Specimen& s, const AnalysisSettings& a) { return analyze(s.data, s.platen, a); },
+          py::arg("settings") = AnalysisSettings{}, "as `drpack analyze FILE`");
+}
+
+void bind_analysis(py::module_& m) {
+  py::class_<Analysis>(m, "Analysis", "What drpack measures in a packing (SI units)")
+      .def_property_readonly("core_porosity", [](const Analysis& x) { return x.p.core.porosity.value; })
+      .def_property_readonly(
+          "core_porosity_standard_error", [](const Analysis& x) { return x.p.core.porosity.standard_error; },
+          "from the core's sub-blocks")
+      .def_property_readonly("core_cn", [](const Analysis& x) { return x.p.core.coordination_number; })
+      .def_property_readonly("core_particles", [](const Analysis& x) { return x.p.core.particles; })
+      .def_property_readonly("core_blocks",
+                             [](const Analysis& x) {
+                               return std::array{x.p.core.layout.nx, x.p.core.layout.ny, x.p.core.layout.nz};
+                             })
+      .def_property_readonly("core_block_porosity", [](const Analysis& x) { return x.p.core.block_porosity; })
+      .def_property_readonly(
+          "sphere_porosity", [](const Analysis& x) { return x.p.primary.porosity; },
+          "in the stated measurement sphere")
+      .def_property_readonly(
+          "sphere_spread", [](const Analysis& x) { return x.p.primary_spread; },
+          "of the sphere's reading over positions 1 d_max inside")
+      .def_property_readonly("sphere_diameter", [](const Analysis& x) { return x.p.primary.diameter; })
+      .def_property_readonly("sphere_cn", [](const Analysis& x) { return x.p.primary.coordination_number; })
+      .def_property_readonly("sphere_particles", [](const Analysis& x) { return x.p.primary.particles; })
+      .def_property_readonly(
+          "mechanical_cn", [](const Analysis& x) { return x.p.coordination.mechanical; },
+          "in the sphere, rattlers left out (Thornton 2000)")
+      .def_property_readonly("cn_histogram", [](const Analysis& x) { return x.p.coordination.histogram; })
+      .def_property_readonly(
+          "mean_cn", [](const Analysis& x) { return x.p.coordination_all.mean; }, "all particles")
+      .def_property_readonly("mechanical_cn_all",
+                             [](const Analysis& x) { return x.p.coordination_all.mechanical; })
+      .def_property_readonly(
+          "cn_vs_size",
+          [](const Analysis& x) {
+            return py::dict(py::arg("a") = x.p.cn_size.a, py::arg("b") = x.p.cn_size.b,
+                            py::arg("r2") = x.p.cn_size.r2);
+          },
+          "CN = a exp(b d/d_min)")
+      .def_property_readonly(
+          "rev", [](const Analysis& x) { return to_python(cli_json(x)["rev"]); },
+          "porosity and CN in spheres of each REV diameter")
+      .def_property_readonly(
+          "height_profile", [](const Analysis& x) { return profile_array(x.p.height_profile); },
+          "L x 3: layer from, to (m), porosity")
+      .def_property_readonly(
+          "wall_profile", [](const Analysis& x) { return profile_array(x.p.wall_profile); },
+          "L x 3: distance from the nearest side wall from, to (m), porosity")
+      .def(
+          "to_dict", [](const Analysis& x) { return to_python(cli_json(x)); },
+          "the JSON `drpack analyze` prints");
+}
+
+}  // namespace
+
+void bind_specimen(py::module_& m) {
+  bind_specimen_class(m);
+  bind_analysis(m);
+  m.def("read_specimen", &load, py::arg("path"),
+        "a specimen file: .drpk (a drpack state), .csv, .vtp, .data (LAMMPS) or .txt (YADE)");
+  m.def(
+      "analyze",
+      [](const Array& positions, const Array& radii, const std::array<double, 3>& box,
+         std::optional<double> platen, const AnalysisSettings& settings) {
+        SpecimenData d = from_arrays(positions, radii);
+        d.box = container(box);
+        return analyze(d, platen, settings);
+      },
+      py::arg("positions"), py::arg("radii"), py::arg("box"), py::arg("platen") = py::none(),
+      py::arg("settings") = AnalysisSettings{},
+      "porosity of the core (with its standard error) and of the measurement sphere, CN, REV and "
+      "CN-versus-size of spheres in the box [0, lx] x [0, ly] x [0, lz] (m); `platen`: the height of "
+      "a platen on the bed, else the bed's free surface is used");
+  m.def(
+      "contact_counts",
+      [](const Array& positions, const Array& radii, double gap) {
+        const SpecimenData d = from_arrays(positions, radii);
+        py::gil_scoped_release release;
+        return contact_counts(d.position, d.radius, gap);
+      },
+      py::arg("positions"), py::arg("radii"), py::arg("gap"),
+      "each sphere's contacts: neighbours whose surfaces are within `gap` (m)");
+}
+
+}  // namespace drpack::python
