@@ -123,16 +123,6 @@ void bind_progress(py::module_& m) {
       });
 }
 
-// Views on the finished state's arrays, kept alive by the StageResult (no copies).
-py::array positions_of(py::object self) {
-  const auto& pos = self.cast<const StageResult&>().state.system.particles.position;
-  return py::array_t<double>({pos.size(), std::size_t{3}}, {sizeof(Vec3), sizeof(double)}, &pos[0].x, self);
-}
-py::array radii_of(py::object self) {
-  const auto& r = self.cast<const StageResult&>().state.system.particles.radius;
-  return py::array_t<double>({r.size()}, {sizeof(double)}, r.data(), self);
-}
-
 void bind_stage_result(py::module_& m) {
   py::class_<StageResult>(m, "StageResult", "One finished stage: its folder, measures and state")
       .def_readonly("dir", &StageResult::dir)
@@ -151,8 +141,18 @@ void bind_stage_result(py::module_& m) {
                              [](const StageResult& r) { return r.result["wall_seconds"].get<double>(); })
       .def_property_readonly(
           "result", [](const StageResult& r) { return to_python(r.result); }, "result.json as a dict")
-      .def_property_readonly("positions", &positions_of, "N x 3, m (a view on the state)")
-      .def_property_readonly("radii", &radii_of, "N, m (a view on the state)")
+      .def_property_readonly(
+          "positions",
+          [](py::object self) {
+            return view(self.cast<const StageResult&>().state.system.particles.position, self);
+          },
+          "N x 3, m (a view on the state)")
+      .def_property_readonly(
+          "radii",
+          [](py::object self) {
+            return view(self.cast<const StageResult&>().state.system.particles.radius, self);
+          },
+          "N, m (a view on the state)")
       .def("__repr__", [](const StageResult& r) {
         return "<drpack.StageResult " + r.dir + ": n = " + std::to_string(r.porosity.value) + ">";
       });

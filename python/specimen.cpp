@@ -145,20 +145,11 @@ py::array_t<double> profile_array(const std::vector<ProfileLayer>& layers) {
   return out;
 }
 
-// Views on a Specimen's vectors, kept alive by it (no copies).
-py::array positions_of(py::object self) {
-  const auto& pos = self.cast<const Specimen&>().data.position;
-  return py::array_t<double>({pos.size(), std::size_t{3}}, {sizeof(Vec3), sizeof(double)}, &pos[0].x, self);
-}
-template <class T>
-py::array view(const std::vector<T>& v, py::object owner) {
-  return py::array_t<T>({v.size()}, {sizeof(T)}, v.data(), owner);
-}
-
 void bind_specimen_class(py::module_& m) {
-  static_assert(sizeof(Vec3) == 3 * sizeof(double), "positions are viewed as N x 3 doubles");
   py::class_<Specimen>(m, "Specimen", "A specimen read from a file; arrays are views on it")
-      .def_property_readonly("positions", &positions_of, "N x 3, m")
+      .def_property_readonly(
+          "positions", [](py::object self) { return view(self.cast<const Specimen&>().data.position, self); },
+          "N x 3, m")
       .def_property_readonly(
           "radii", [](py::object self) { return view(self.cast<const Specimen&>().data.radius, self); },
           "N, m")

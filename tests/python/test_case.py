@@ -1,0 +1,61 @@
+"""A case built from Python values is the case file's case, with the case file's errors."""
+import tomllib
+
+import pytest
+
+import drpack
+
+
+def test_dict_equals_the_same_toml(tiny_toml, tiny_case):
+    values = tomllib.loads(tiny_toml.read_text())
+    from_dict = drpack.Case.from_dict(values, base_dir=str(tiny_toml.parent))
+    assert from_dict.resolved == tiny_case.resolved
+    assert from_dict.name == "python tiny"
+
+
+def test_text_equals_the_file(tiny_toml, tiny_case):
+    from_text = drpack.Case.from_text(tiny_toml.read_text(), base_dir=str(tiny_toml.parent))
+    assert from_text.resolved == tiny_case.resolved
+    assert from_text.toml == tiny_case.toml  # the text hashed into the summary
+
+
+def tiny_values(tiny_toml, **tables):
+    values = tomllib.loads(tiny_toml.read_text())
+    values["grading"]["csv"] = str((tiny_toml.parent / values["grading"]["csv"]).resolve())
+    for table, entries in tables.items():
+        values.setdefault(table, {}).update(entries)
+    return values
+
+
+@pytest.mark.parametrize(
+    "tables, field",
+    [
+        ({"container": {"x_mm": -25.0}}, "container.x_mm"),
+        ({"placement": {"seed": "one"}}, "placement.seed"),
+        ({"compaction": {"stress_kpa": 14.0}}, "compaction.stress_kpa"),  # unknown key (kPa is spelt stress_kPa)
+        ({"target": {"dr": 1.5}}, "target.dr"),
+    ],
+)
+def test_bad_value_names_its_field(tiny_toml, tables, field):
+    with pytest.raises(drpack.InputError) as caught:
+        drpack.Case.from_dict(tiny_values(tiny_toml, **tables))
+    assert caught.value.field == field
+    assert str(caught.value).startswith(field + ":")
+    assert isinstance(caught.value, ValueError)
+
+
+def test_same_error_as_the_case_file(tiny_toml, tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text(tiny_toml.read_text().replace("x_mm = 25.0", "x_mm = -25.0").replace(
+        "../../../data", str(tiny_toml.parent.parent.parent.parent / "data")))
+    with pytest.raises(drpack.InputError) as from_file:
+        drpack.Case.from_toml(str(bad))
+    with pytest.raises(drpack.InputError) as from_dict:
+        drpack.Case.from_dict(tiny_values(tiny_toml, container={"x_mm": -25.0}))
+    assert str(from_file.value) == str(from_dict.value)
+
+
+def test_unsupported_python_value_names_its_key(tiny_toml):
+    with pytest.raises(drpack.InputError) as caught:
+        drpack.Case.from_dict(tiny_values(tiny_toml, container={"x_mm": None}))
+    assert caught.value.field == "container.x_mm"
