@@ -2,7 +2,8 @@
 # Installs the Debian packages drpack builds and runs with, when some are missing.
 set -euo pipefail
 packages=(cmake ninja-build g++ libgtest-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev
-          libspdlog-dev libfmt-dev libeigen3-dev nlohmann-json3-dev gnuplot-nox povray clang-format)
+          libspdlog-dev libfmt-dev libeigen3-dev nlohmann-json3-dev gnuplot-nox povray clang-format
+          pybind11-dev python3-dev python3-numpy python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

@@ -7,3 +7,16 @@ scripts/build.sh
 label=()
 [ $# -gt 0 ] && label=(-L "$1")
 ctest --test-dir build --output-on-failure "${label[@]}"
+# The Python module's tests, where the build made the module: with the Python it was built for
+# when that one has numpy and pytest (a pyenv shim may shadow Debian's), else the system's.
+if compgen -G "build/python/drpack*.so" >/dev/null; then
+  built_for=$(sed -n 's/^Python3_EXECUTABLE:[^=]*=//p' build/CMakeCache.txt)
+  for py in "$built_for" /usr/bin/python3; do
+    if [ -x "$py" ] && "$py" -c "import numpy, pytest" 2>/dev/null; then
+      PYTHONPATH="$PWD/build/python" "$py" -m pytest -q tests/python
+      exit
+    fi
+  done
+  echo "python tests: no Python with numpy and pytest (scripts/deps.sh installs them)" >&2
+  exit 1
+fi
