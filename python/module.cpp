@@ -13,11 +13,14 @@ py::object to_python(const nlohmann::json& j) { return py::module_::import("json
 
 namespace {
 
-// InputError keeps the key it names as `.field`, so a script can tell which value to fix.
+// drpack.Error (a RuntimeError) is the base of drpack.InputError (also a ValueError) and
+// drpack.SimulationError, as in C++. InputError keeps the key it names as `.field`, so a script
+// can tell which value to fix.
 void register_errors(py::module_& m) {
-  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
-  static py::exception<SimulationError> simulation_error(m, "SimulationError", PyExc_RuntimeError);
   static py::exception<Error> error(m, "Error", PyExc_RuntimeError);
+  static py::exception<InputError> input_error(m, "InputError",
+                                               py::make_tuple(error, py::handle(PyExc_ValueError)));
+  static py::exception<SimulationError> simulation_error(m, "SimulationError", error);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

@@ -2,7 +2,12 @@
 tiny case. Run with the build's python/ folder on PYTHONPATH (scripts/test.sh does):
     PYTHONPATH=build-py/python python3 -m pytest tests/python
 """
+import os
 import pathlib
+import subprocess
+import sys
+import textwrap
+import time
 
 import pytest
 
@@ -28,3 +33,40 @@ def tiny_toml():
 @pytest.fixture(scope="session")
 def tiny_case(tiny_toml):
     return drpack.Case.from_toml(str(tiny_toml))
+
+
+# In a child process: drpack's stop request lasts for the life of the process.
+INTERRUPTED_RUN = textwrap.dedent("""
+    import os, signal, sys, threading
+    import drpack
+    case = drpack.Case.from_toml(sys.argv[1])
+    threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT)).start()  # Ctrl-C after 1 s
+    with drpack.Pipeline(case, sys.argv[2]) as pipeline:
+        try:
+            pipeline.loose()
+        except KeyboardInterrupt as stop:
+            print(stop, file=sys.stderr)
+            sys.exit(130)
+    sys.exit(0)
+""")
+
+
+@pytest.fixture(scope="session")
+def tiny_runs(tiny_case, tiny_toml, tmp_path_factory):
+    """The tiny case's loose stage interrupted by Ctrl-C, then run twice: what each call gave.
+    One deposition for all the tests that need a state (test_run, test_specimen)."""
+    out = tmp_path_factory.mktemp("tiny")
+    child = subprocess.run([sys.executable, "-c", INTERRUPTED_RUN, str(tiny_toml), str(out)],
+                           env=os.environ, capture_output=True, text=True, timeout=60)
+    checkpoint = (out / "loose" / "checkpoint.drpk").exists()
+    progress = []
+    with drpack.Pipeline(tiny_case, str(out), progress=progress.append) as pipeline:
+        start = time.monotonic()
+        resumed = pipeline.loose()
+        first = time.monotonic() - start
+    with drpack.Pipeline(tiny_case, str(out)) as pipeline:
+        start = time.monotonic()
+        reused = pipeline.loose()
+        second = time.monotonic() - start
+    return {"child": child, "checkpoint": checkpoint, "resumed": resumed, "reused": reused,
+            "progress": progress, "first": first, "second": second}

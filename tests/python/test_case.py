@@ -41,7 +41,7 @@ def test_bad_value_names_its_field(tiny_toml, tables, field):
         drpack.Case.from_dict(tiny_values(tiny_toml, **tables))
     assert caught.value.field == field
     assert str(caught.value).startswith(field + ":")
-    assert isinstance(caught.value, ValueError)
+    assert isinstance(caught.value, ValueError) and isinstance(caught.value, drpack.Error)
 
 
 def test_same_error_as_the_case_file(tiny_toml, tmp_path):

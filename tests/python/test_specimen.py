@@ -10,12 +10,9 @@ import drpack
 
 
 @pytest.fixture(scope="module")
-def state(tiny_case, tmp_path_factory):
-    """A finished loose state (its own folder: these tests do not depend on test_run's)."""
-    out = tmp_path_factory.mktemp("specimen")
-    with drpack.Pipeline(tiny_case, str(out)) as pipeline:
-        result = pipeline.loose()
-    return result
+def state(tiny_runs):
+    """A finished loose state (conftest.tiny_runs)."""
+    return tiny_runs["reused"]
 
 
 @pytest.fixture(scope="module")
