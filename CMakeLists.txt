@@ -31,23 +31,28 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 
 file(GLOB_RECURSE DRPACK_SOURCES CONFIGURE_DEPENDS src/drpack/*.cpp)
-add_library(drpack_lib ${DRPACK_SOURCES})
+# The library, once for the CLI and the tests (drpack_lib) and, with the Python module, once more
+# position independent (python/CMakeLists.txt): -fPIC costs the engine about 10 %.
+function(drpack_add_library name)
+  add_library(${name} STATIC ${DRPACK_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  # Floating point that vectorises but rounds exactly as written (no fast-math):
+  #  -fno-math-errno: sqrt is one instruction, not a compare and a possible library call;
+  #  -fno-trapping-math: the SIMD contact loop may evaluate both sides of a select (no FP traps are
+  #   ever enabled, so this changes no result);
+  #  -ffp-contract=off: no FMA contraction, so the SIMD clones and the scalar reference path round
+  #   alike and results do not depend on whether the CPU has FMA.
+  target_compile_options(${name} PUBLIC -fno-math-errno -fno-trapping-math -ffp-contract=off)
+  if(DRPACK_NATIVE)
+    target_compile_options(${name} PUBLIC -march=native)
+  endif()
+  target_compile_definitions(${name} PUBLIC DRPACK_VERSION="${PROJECT_VERSION}")
+  target_link_libraries(${name} PUBLIC OpenMP::OpenMP_CXX fmt::fmt spdlog::spdlog
+    Eigen3::Eigen nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+endfunction()
+drpack_add_library(drpack_lib)
 add_library(drpack::drpack ALIAS drpack_lib)
-target_include_directories(drpack_lib PUBLIC src)
-target_compile_options(drpack_lib PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
-# Floating point that vectorises but rounds exactly as written (no fast-math):
-#  -fno-math-errno: sqrt is one instruction, not a compare and a possible library call;
-#  -fno-trapping-math: the SIMD contact loop may evaluate both sides of a select (no FP traps are
-#   ever enabled, so this changes no result);
-#  -ffp-contract=off: no FMA contraction, so the SIMD clones and the scalar reference path round
-#   alike and results do not depend on whether the CPU has FMA.
-target_compile_options(drpack_lib PUBLIC -fno-math-errno -fno-trapping-math -ffp-contract=off)
-if(DRPACK_NATIVE)
-  target_compile_options(drpack_lib PUBLIC -march=native)
-endif()
-target_compile_definitions(drpack_lib PUBLIC DRPACK_VERSION="${PROJECT_VERSION}")
-target_link_libraries(drpack_lib PUBLIC OpenMP::OpenMP_CXX fmt::fmt spdlog::spdlog
-  Eigen3::Eigen nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 
 file(GLOB DRPACK_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 add_executable(drpack ${DRPACK_APP_SOURCES})

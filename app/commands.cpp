@@ -19,6 +19,7 @@
 #include "drpack/io/case_config.hpp"
 #include "drpack/io/checkpoint.hpp"
 #include "drpack/io/exports.hpp"
+#include "drpack/io/specimen_file.hpp"
 #include "drpack/pipeline/pipeline.hpp"
 #include "drpack/protocol/specimen.hpp"
 
@@ -56,78 +57,16 @@ void add_case(CLI::App* cmd) {
   cmd->add_option("--threads", opt.threads, "OpenMP threads (default: the case's, else all cores)");
 }
 
-// Reads a specimen for analyze/export: a drpack state file, or csv/lammps/yade by extension.
-// `platen`, when given, receives the platen's height of a .drpk that has one.
-SpecimenData load_specimen(const std::string& path, std::optional<double>* platen = nullptr) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".drpk") {
-    const Checkpoint c = read_checkpoint(path);
-    SpecimenData d;
-    d.position = c.system.particles.position;
-    d.radius = c.system.particles.radius;
-    // The container from the box walls (the platen or lid bounds it from above).
-    for (const Wall& w : c.system.walls) {
-      if (w.name == "x+") d.box.lx = -w.offset;
-      if (w.name == "y+") d.box.ly = -w.offset;
-      if (w.name == lid_wall || w.name == platen_wall) d.box.lz = -w.offset;
-      if (w.name == platen_wall && platen) *platen = -w.offset;
-    }
-    validate_specimen(d, path);
-    return d;
-  }
-  if (ext == ".csv") return read_specimen(path, ExportFormat::csv);
-  if (ext == ".data") return read_specimen(path, ExportFormat::lammps);
-  if (ext == ".txt") return read_specimen(path, ExportFormat::yade);
-  if (ext == ".vtp") return read_specimen(path, ExportFormat::vtp);
-  throw InputError(path, "unknown specimen type: use .drpk, .csv, .vtp, .data (LAMMPS) or .txt (YADE)");
-}
-
 void analyze_file() {
-  std::optional<double> platen;
-  const SpecimenData d = load_specimen(opt.file, &platen);
+  const SpecimenFile f = read_specimen_file(opt.file);
   AnalysisSettings a;
   if (!opt.case_file.empty()) a = read_case_file(opt.case_file).analysis;
-  const PackingAnalysis p = analyze_packing(d.position, d.radius, a, {d.box, platen});
-  const auto or_null = [](double v) {
-    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-  };
-  nlohmann::json j = {
-      {"particles", d.radius.size()},
-      {"core",
-       {{"porosity", p.core.porosity.value},
-        {"standard_error", or_null(p.core.porosity.standard_error)},
-        {"cn", p.core.coordination_number},
-        {"particles", p.core.particles},
-        {"blocks", {p.core.layout.nx, p.core.layout.ny, p.core.layout.nz}},
-        {"top", platen ? "platen" : "free surface"}}},
-      {"measurement_sphere",
-       {{"porosity", p.primary.porosity},
-        {"spread", or_null(p.primary_spread)},
-        {"cn", p.primary.coordination_number},
-        {"particles", p.primary.particles},
-        {"mechanical_cn", p.coordination.mechanical},
-        {"cn_histogram", p.coordination.histogram}}},
-      {"all_particles",
-       {{"mean_cn", p.coordination_all.mean}, {"mechanical_cn", p.coordination_all.mechanical}}},
-      {"cn_vs_size", {{"a", p.cn_size.a}, {"b", p.cn_size.b}, {"r2", p.cn_size.r2}}}};
-  nlohmann::json rev = nlohmann::json::array();
-  for (std::size_t k = 0; k < p.rev.size(); ++k)
-    rev.push_back({{"diameter_dmax", a.rev_diameters_dmax[k]},
-                   {"porosity", p.rev[k].porosity},
-                   {"cn", p.rev[k].coordination_number}});
-  j["rev"] = rev;
-  for (const auto& [key, layers] :
-       {std::pair{"profile_height", &p.height_profile}, {"profile_wall", &p.wall_profile}}) {
-    nlohmann::json rows = nlohmann::json::array();
-    for (const auto& l : *layers)
-      rows.push_back({{"from_mm", l.from * 1e3}, {"to_mm", l.to * 1e3}, {"porosity", l.porosity}});
-    j[key] = rows;
-  }
-  std::cout << j.dump(2) << "\n";
+  const PackingAnalysis p = analyze_packing(f.data.position, f.data.radius, a, {f.data.box, f.platen});
+  std::cout << analysis_report(p, a, f.platen.has_value(), f.data.radius.size()).dump(2) << "\n";
 }
 
 void export_file() {
-  SpecimenData d = load_specimen(opt.file);
+  SpecimenData d = read_specimen_file(opt.file).data;
   d.coordination =
       contact_counts(d.position, d.radius, 0.02 * 2.0 * *std::min_element(d.radius.begin(), d.radius.end()));
   const ExportFormat f = parse_export_format(opt.format);

@@ -40,10 +40,8 @@ class PyPipeline {
 
   template <class F>
   auto call(F&& f) {
-    // drpack's stop request is process-wide and cannot be withdrawn: a stage started now would
-    // stop at once. Say so instead.
-    if (stop_requested())
-      throw Error("a run in this process was interrupted; start a new Python process to resume it");
+    // The stop request is process-wide: one left by an interrupted run would stop this one at once.
+    clear_stop();
     Pipeline& p = pipeline();
     py::gil_scoped_release release;
     return f(p);

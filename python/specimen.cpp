@@ -2,7 +2,6 @@
 // measured exactly as `drpack analyze` measures a file (the same numbers, the same JSON).
 #include <array>
 #include <cmath>
-#include <filesystem>
 #include <optional>
 
 #include <fmt/format.h>
@@ -12,9 +11,7 @@
 #include "bindings.hpp"
 #include "drpack/analysis/packing.hpp"
 #include "drpack/core/error.hpp"
-#include "drpack/io/checkpoint.hpp"
-#include "drpack/io/exports.hpp"
-#include "drpack/protocol/specimen.hpp"
+#include "drpack/io/specimen_file.hpp"
 
 namespace py = pybind11;
 using nlohmann::json;
@@ -23,10 +20,7 @@ namespace drpack::python {
 
 namespace {
 
-struct Specimen {
-  SpecimenData data;
-  std::optional<double> platen;  // m, the platen's height in a state that has one
-};
+using Specimen = SpecimenFile;  // the library reads every file type; the module only wraps it
 
 struct Analysis {
   PackingAnalysis p;
@@ -34,31 +28,6 @@ struct Analysis {
   std::optional<double> platen;
   std::size_t particles = 0;
 };
-
-// As the CLI reads a specimen for `drpack analyze` (app/commands.cpp, load_specimen): a state
-// file's box and platen come from its walls; the other formats by extension.
-Specimen load(const std::string& path) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".drpk") {
-    Checkpoint c = read_checkpoint(path);
-    Specimen s;
-    s.data.position = std::move(c.system.particles.position);
-    s.data.radius = std::move(c.system.particles.radius);
-    for (const Wall& w : c.system.walls) {
-      if (w.name == "x+") s.data.box.lx = -w.offset;
-      if (w.name == "y+") s.data.box.ly = -w.offset;
-      if (w.name == lid_wall || w.name == platen_wall) s.data.box.lz = -w.offset;
-      if (w.name == platen_wall) s.platen = -w.offset;
-    }
-    validate_specimen(s.data, path);
-    return s;
-  }
-  if (ext == ".csv") return {read_specimen(path, ExportFormat::csv), std::nullopt};
-  if (ext == ".data") return {read_specimen(path, ExportFormat::lammps), std::nullopt};
-  if (ext == ".txt") return {read_specimen(path, ExportFormat::yade), std::nullopt};
-  if (ext == ".vtp") return {read_specimen(path, ExportFormat::vtp), std::nullopt};
-  throw InputError(path, "unknown specimen type: use .drpk, .csv, .vtp, .data (LAMMPS) or .txt (YADE)");
-}
 
 // The user's arrays, copied into drpack's layout (the analysis costs far more than the copy) and
 // refused as a specimen file with the same faults would be.
@@ -95,42 +64,8 @@ Analysis analyze(const SpecimenData& d, std::optional<double> platen, const Anal
   return {analyze_packing(d.position, d.radius, a, {d.box, platen}), a, platen, d.radius.size()};
 }
 
-// The JSON `drpack analyze FILE` prints (app/commands.cpp, analyze_file): keep the two alike.
 json cli_json(const Analysis& x) {
-  const PackingAnalysis& p = x.p;
-  const auto or_null = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
-  json j = {{"particles", x.particles},
-            {"core",
-             {{"porosity", p.core.porosity.value},
-              {"standard_error", or_null(p.core.porosity.standard_error)},
-              {"cn", p.core.coordination_number},
-              {"particles", p.core.particles},
-              {"blocks", {p.core.layout.nx, p.core.layout.ny, p.core.layout.nz}},
-              {"top", x.platen ? "platen" : "free surface"}}},
-            {"measurement_sphere",
-             {{"porosity", p.primary.porosity},
-              {"spread", or_null(p.primary_spread)},
-              {"cn", p.primary.coordination_number},
-              {"particles", p.primary.particles},
-              {"mechanical_cn", p.coordination.mechanical},
-              {"cn_histogram", p.coordination.histogram}}},
-            {"all_particles",
-             {{"mean_cn", p.coordination_all.mean}, {"mechanical_cn", p.coordination_all.mechanical}}},
-            {"cn_vs_size", {{"a", p.cn_size.a}, {"b", p.cn_size.b}, {"r2", p.cn_size.r2}}}};
-  json rev = json::array();
-  for (std::size_t k = 0; k < p.rev.size(); ++k)
-    rev.push_back({{"diameter_dmax", x.settings.rev_diameters_dmax[k]},
-                   {"porosity", p.rev[k].porosity},
-                   {"cn", p.rev[k].coordination_number}});
-  j["rev"] = rev;
-  for (const auto& [key, layers] :
-       {std::pair{"profile_height", &p.height_profile}, {"profile_wall", &p.wall_profile}}) {
-    json rows = json::array();
-    for (const auto& l : *layers)
-      rows.push_back({{"from_mm", l.from * 1e3}, {"to_mm", l.to * 1e3}, {"porosity", l.porosity}});
-    j[key] = rows;
-  }
-  return j;
+  return analysis_report(x.p, x.settings, x.platen.has_value(), x.particles);
 }
 
 // A profile as an L x 3 array of (from, to, porosity), m.
@@ -231,7 +166,7 @@ void bind_analysis(py::module_& m) {
 void bind_specimen(py::module_& m) {
   bind_specimen_class(m);
   bind_analysis(m);
-  m.def("read_specimen", &load, py::arg("path"),
+  m.def("read_specimen", &read_specimen_file, py::arg("path"),
         "a specimen file: .drpk (a drpack state), .csv, .vtp, .data (LAMMPS) or .txt (YADE)");
   m.def(
       "analyze",

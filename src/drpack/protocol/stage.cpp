@@ -19,6 +19,7 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 void request_stop() { stop_flag.store(true); }
 bool stop_requested() { return stop_flag.load(std::memory_order_relaxed); }
+void clear_stop() { stop_flag.store(false); }
 
 StageOutcome run_stage(const char* name, System& system, StopCriterion& criterion,
                        const std::function<std::vector<double>(const System&)>& sample,

@@ -69,6 +69,9 @@ struct StageOutcome {
 // its checkpoint at the next clock read (every 256 steps) and throws Interrupted.
 void request_stop();
 bool stop_requested();
+// Withdraws a request once its stage has stopped, so that a process that runs on after an
+// interruption (the Python module) can start the next run.
+void clear_stop();
 
 // sample(system) returns one row of `state.series` (columns set by the caller); its column
 // "porosity", when present, is shown in progress lines. The stage clock is system.time().

@@ -36,7 +36,8 @@ TEST(CaseConfig, ShippedExamplesParse) {
   EXPECT_NO_THROW(read_case_file(DRPACK_SOURCE_DIR "/examples/quick.toml"));
   const CaseConfig paper = read_case_file(DRPACK_SOURCE_DIR "/examples/paper.toml");
   EXPECT_DOUBLE_EQ(*paper.target.dr, 0.8);
-  EXPECT_EQ(paper.repeat_seeds.size(), 2u);
+  EXPECT_TRUE(paper.repeat_seeds.empty());  // the method only; the repeat seeds are commented in
+  EXPECT_FALSE(paper.vibration_enabled);
 }
 
 TEST(CaseConfig, ErrorsNameTheKey) {
