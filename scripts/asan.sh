@@ -8,7 +8,7 @@ build=${1:-build-asan}
 scripts/deps.sh
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DDRPACK_BUILD_BENCH=OFF >/dev/null
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DDRPACK_BUILD_BENCH=OFF -DDRPACK_PYTHON=OFF >/dev/null
 ninja -C "$build" drpack_unit_tests drpack_verification_tests
 export OMP_NUM_THREADS=2
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:exitcode=67"

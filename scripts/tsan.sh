@@ -14,7 +14,7 @@ for p in clang-16 libomp-16-dev; do
 done
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-16 \
   -DCMAKE_CXX_FLAGS=-fsanitize=thread -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread \
-  -DDRPACK_BUILD_BENCH=OFF >/dev/null
+  -DDRPACK_BUILD_BENCH=OFF -DDRPACK_PYTHON=OFF >/dev/null
 ninja -C "$build" drpack_unit_tests drpack_verification_tests
 export OMP_NUM_THREADS=2 KMP_BLOCKTIME=0
 export OMP_TOOL_LIBRARIES=/usr/lib/llvm-16/lib/libarcher.so ARCHER_OPTIONS=verbose=1
