@@ -1,7 +1,10 @@
 """A stage run from Python (conftest.tiny_runs): progress to a callback, Ctrl-C stopping it at a
 checkpoint, the rerun resuming from that checkpoint and the next one reusing the finished stage."""
+import os
 import pathlib
 import re
+import subprocess
+import sys
 
 import pytest
 
@@ -51,3 +54,26 @@ def test_a_callback_error_ends_the_run(tiny_case, tmp_path):
     with drpack.Pipeline(tiny_case, str(tmp_path), progress=fail) as pipeline:
         with pytest.raises(RuntimeError, match="from the callback"):
             pipeline.loose()
+
+
+# Ctrl-C, then the same process runs the stage again: the stop request must not outlive its run.
+RUN_AGAIN = """
+import os, signal, sys, threading
+import drpack
+case = drpack.Case.from_toml(sys.argv[1])
+threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT)).start()
+with drpack.Pipeline(case, sys.argv[2]) as pipeline:
+    try:
+        pipeline.loose()
+        sys.exit(3)  # the Ctrl-C came too late to test anything
+    except KeyboardInterrupt:
+        pass
+    print("converged" if pipeline.loose().converged else "not converged")
+"""
+
+
+def test_a_process_runs_again_after_ctrl_c(tiny_toml, tmp_path):
+    child = subprocess.run([sys.executable, "-c", RUN_AGAIN, str(tiny_toml), str(tmp_path)],
+                           env=os.environ, capture_output=True, text=True, timeout=60)
+    assert child.returncode == 0, child.stderr
+    assert child.stdout.strip().splitlines()[-1] == "converged"  # after the log lines
