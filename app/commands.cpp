@@ -4,10 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -37,18 +35,10 @@ struct Options {
   std::string packing;
 } opt;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "cannot open the case file");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 Pipeline make_pipeline() {
   CaseConfig c = read_case_file(opt.case_file);
   if (opt.threads > 0) c.threads = opt.threads;
-  return Pipeline(std::move(c), read_text(opt.case_file), opt.out_dir);
+  return Pipeline(std::move(c), read_case_text(opt.case_file), opt.out_dir);
 }
 
 void add_case(CLI::App* cmd) {

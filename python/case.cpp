@@ -2,7 +2,6 @@
 // written out as TOML and parsed by the case reader itself, so they meet the same keys, units,
 // defaults and named errors as a case file.
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include <pybind11/stl.h>
@@ -60,15 +59,7 @@ toml::array to_array(py::handle list, const std::string& path) {
   return a;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "cannot open the case file");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Case from_toml(const std::string& path) { return {read_case_file(path), read_text(path), path}; }
+Case from_toml(const std::string& path) { return {read_case_file(path), read_case_text(path), path}; }
 
 Case from_text(const std::string& text, const std::string& base_dir) {
   return {parse_case(text, "<text>", base_dir), text, "<text>"};

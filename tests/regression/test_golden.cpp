@@ -29,11 +29,7 @@ nlohmann::json run_small_case() {
   System s = test::small_box_system();
   DepositionSettings ds;
   ds.limits.max_time = 0.15;
-  AnalysisSettings as;
-  as.sphere_centre = {0.0125, 0.0125, 0.01};
-  as.sphere_diameter_dmax = 2.0;
-  as.core_margin_dmax = 0.5;  // a core of several sub-blocks in so small a box
-  as.block_dmax = 1.0;
+  const AnalysisSettings as = test::small_box_analysis();
   StageState st;
   prepare_deposition(s, ds);
   run_deposition(s, box, ds, as, {}, st);

@@ -22,11 +22,7 @@ TEST(ServoPlaten, HoldsTheTargetStressOnASmallSpecimen) {
   DepositionSettings ds;
   ds.settled.max_specific_kinetic_energy = 1e-4;
   ds.limits.max_time = 0.6;
-  AnalysisSettings as;
-  as.sphere_centre = {0.0125, 0.0125, 0.01};
-  as.sphere_diameter_dmax = 2.0;
-  as.core_margin_dmax = 0.5;  // a core of several sub-blocks in so small a box
-  as.block_dmax = 1.0;
+  const AnalysisSettings as = test::small_box_analysis();
   StageState st;
   prepare_deposition(s, ds);
   run_deposition(s, box, ds, as, {}, st);

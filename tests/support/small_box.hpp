@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include "drpack/analysis/grading.hpp"
+#include "drpack/analysis/packing.hpp"
 #include "drpack/protocol/generate.hpp"
 #include "drpack/protocol/specimen.hpp"
 
@@ -19,6 +20,16 @@ struct OneThread {
 };
 
 inline const Container small_box{0.025, 0.025, 0.06};
+
+// A measurement that fits the small box: a 2 d_max sphere, and a core of several sub-blocks.
+inline AnalysisSettings small_box_analysis() {
+  AnalysisSettings a;
+  a.sphere_centre = {0.0125, 0.0125, 0.01};
+  a.sphere_diameter_dmax = 2.0;
+  a.core_margin_dmax = 0.5;
+  a.block_dmax = 1.0;
+  return a;
+}
 
 inline System small_box_system() {
   const Grading g(read_grading_csv(DRPACK_SOURCE_DIR "/data/grading-U153.csv"),

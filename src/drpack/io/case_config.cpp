@@ -583,13 +583,17 @@ CaseConfig parse_case(const std::string& text, const std::string& source, const 
   return read(root, base_dir, false);
 }
 
-CaseConfig read_case_file(const std::string& path) {
+std::string read_case_text(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "cannot open the case file");
   std::stringstream buf;
   buf << in.rdbuf();
+  return buf.str();
+}
+
+CaseConfig read_case_file(const std::string& path) {
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_case(buf.str(), path, dir.empty() ? "." : dir);
+  return parse_case(read_case_text(path), path, dir.empty() ? "." : dir);
 }
 
 std::string case_config_reference() {

@@ -64,6 +64,8 @@ struct CaseConfig {
   Grading grading() const { return Grading(grading_points, interpolation, "grading"); }
 };
 
+// The case file's text (hashed by the stage cache); throws InputError when it cannot be read.
+std::string read_case_text(const std::string& path);
 // Parses and validates; throws InputError naming the key.
 CaseConfig read_case_file(const std::string& path);
 CaseConfig parse_case(const std::string& toml_text, const std::string& source_name,

@@ -12,7 +12,7 @@ struct DepositionSettings {
   StageLimits limits{3.0, 1.0e-3, 5.0e-3};
   // Settled: the core porosity resolved and the bed quiet (no platen, so no stress test). A
   // specific kinetic energy of 1e-5 J/kg is an r.m.s. speed of 4.5 mm/s; docs/RESULTS.md shows
-  // that the loose core porosity moves by 0.02 of its error after such a stop.
+  // that the loose core porosity moves by 0.06 of its error after such a stop.
   SteadyStateSettings settled{0.02, 0.25, 0.0, 1.0e-5};
 };
 

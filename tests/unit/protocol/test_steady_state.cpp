@@ -10,13 +10,9 @@ namespace {
 
 struct Bed {
   System system = test::small_box_system();
-  AnalysisSettings analysis;
+  AnalysisSettings analysis = test::small_box_analysis();
   SteadyStateSettings settings;
-  Bed() {
-    analysis.core_margin_dmax = 0.5;  // a core of several sub-blocks in so small a box
-    analysis.block_dmax = 1.0;
-    settings.window = 0.01;
-  }
+  Bed() { settings.window = 0.01; }
   SteadyStateCriterion criterion() const {
     return {settings, test::small_box, std::nullopt, system.particles, analysis};
   }
