@@ -17,6 +17,7 @@
 #include "drpack/io/case_config.hpp"
 #include "drpack/io/checkpoint.hpp"
 #include "drpack/io/exports.hpp"
+#include "drpack/io/results.hpp"
 #include "drpack/io/specimen_file.hpp"
 #include "drpack/pipeline/pipeline.hpp"
 #include "drpack/protocol/specimen.hpp"
@@ -52,7 +53,7 @@ void analyze_file() {
   AnalysisSettings a;
   if (!opt.case_file.empty()) a = read_case_file(opt.case_file).analysis;
   const PackingAnalysis p = analyze_packing(f.data.position, f.data.radius, a, {f.data.box, f.platen});
-  std::cout << analysis_report(p, a, f.platen.has_value(), f.data.radius.size()).dump(2) << "\n";
+  std::cout << analysis_json(p, {a, f.data.density}, f.data.radius.size()).dump(2) << "\n";
 }
 
 void export_file() {

@@ -2,7 +2,9 @@
 find_package(Python3 COMPONENTS Interpreter Development.Module REQUIRED)
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 CONFIG REQUIRED)
-pybind11_add_module(drpack_python module.cpp case.cpp run.cpp specimen.cpp)
+# NO_EXTRAS: no link-time optimisation of the bindings (it buys nothing there and made each link
+# of the module a serial LTO run).
+pybind11_add_module(drpack_python NO_EXTRAS module.cpp case.cpp run.cpp specimen.cpp)
 set_target_properties(drpack_python PROPERTIES OUTPUT_NAME drpack)
 target_compile_options(drpack_python PRIVATE -Wall -Wextra -Wpedantic)
 # The static library goes into a shared module, so it must be position independent. Its own copy:

@@ -72,36 +72,26 @@ class PyPipeline {
   std::unique_ptr<Pipeline> pipeline_;
 };
 
-// A field of the summary, or None where this run has none (no target, an error not estimated).
-py::object at(const json& j, const std::vector<const char*>& path) {
-  const json* node = &j;
-  for (const char* key : path) {
-    if (!node->is_object() || !node->contains(key)) return py::none();
-    node = &(*node)[key];
-  }
-  return node->is_null() ? py::none() : to_python(*node);
-}
+// A number, or None where it was not measured (an error with too few blocks).
+py::object number_or_none(double v) { return std::isfinite(v) ? py::object(py::float_(v)) : py::none(); }
 
-json read_summary(const std::string& out) {
-  const std::string path = out + "/summary.json";
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "no summary: run the whole pipeline (drpack.run) into this folder first");
-  return json::parse(in);
+// A field of summary.json as Python objects, or None where this run has none (no target).
+py::object dict_at(const RunSummary& s, const char* key) {
+  const json j = summary_json(s);
+  return j.contains(key) ? to_python(j[key]) : py::none();
 }
-
-// A fit as the summary states it: n = a - b exp(-c mu_c), or CN = a + b exp(-c mu_c).
-struct SummaryFit {
-  json j;
-  double operator()(double mu) const {
-    const double sign = j.value("form", std::string()).rfind("n = a - b", 0) == 0 ? -1.0 : 1.0;
-    return j["a"].get<double>() + sign * j["b"].get<double>() * std::exp(-j["c"].get<double>() * mu);
-  }
-};
 
 struct Summary {
-  json j;
+  RunSummary s;
   std::string out;
 };
+
+Summary read_run_summary(const std::string& out) {
+  const std::string path = out + "/summary.json";
+  if (!std::ifstream(path))
+    throw InputError(path, "no summary: run the whole pipeline (drpack.run) into this folder first");
+  return {read_summary(path), out};
+}
 
 void bind_progress(py::module_& m) {
   py::class_<StageProgress>(m, "Progress", "A running stage's progress, as passed to a progress callback")
@@ -131,14 +121,16 @@ void bind_stage_result(py::module_& m) {
       .def_property_readonly("porosity_standard_error",
                              [](const StageResult& r) { return r.porosity.standard_error; })
       .def_readonly("cn", &StageResult::cn)
-      .def_property_readonly("converged",
-                             [](const StageResult& r) { return r.result["converged"].get<bool>(); })
-      .def_property_readonly("simulated_time_s",
-                             [](const StageResult& r) { return r.result["simulated_time_s"].get<double>(); })
-      .def_property_readonly("wall_seconds",
-                             [](const StageResult& r) { return r.result["wall_seconds"].get<double>(); })
+      .def_property_readonly("converged", [](const StageResult& r) { return r.record.converged; })
+      .def_property_readonly("simulated_time_s", [](const StageResult& r) { return r.record.simulated_time; })
+      .def_property_readonly("wall_seconds", [](const StageResult& r) { return r.record.wall_seconds; })
       .def_property_readonly(
-          "result", [](const StageResult& r) { return to_python(r.result); }, "result.json as a dict")
+          "result",
+          [](const StageResult& r) {
+            std::ifstream in(r.dir + "/result.json");
+            return to_python(json::parse(in));
+          },
+          "its result.json, as a dict")
       .def_property_readonly(
           "positions",
           [](py::object self) {
@@ -173,22 +165,20 @@ void bind_fits(py::module_& m) {
   py::class_<CalibrationFits>(m, "Fits", "The sweep's fits of porosity and CN against mu_c")
       .def_readonly("porosity", &CalibrationFits::porosity)
       .def_readonly("cn", &CalibrationFits::cn);
-  py::class_<SummaryFit>(m, "SummaryFit", "A fit as summary.json states it (the paper's form)")
-      .def_property_readonly("form", [](const SummaryFit& f) { return f.j["form"].get<std::string>(); })
-      .def_property_readonly("a", [](const SummaryFit& f) { return at(f.j, {"a"}); })
-      .def_property_readonly("b", [](const SummaryFit& f) { return at(f.j, {"b"}); })
-      .def_property_readonly("c", [](const SummaryFit& f) { return at(f.j, {"c"}); })
-      .def_property_readonly("r2", [](const SummaryFit& f) { return at(f.j, {"r2"}); })
-      .def_property_readonly("a_standard_error",
-                             [](const SummaryFit& f) { return at(f.j, {"a_standard_error"}); })
-      .def_property_readonly("b_standard_error",
-                             [](const SummaryFit& f) { return at(f.j, {"b_standard_error"}); })
-      .def_property_readonly("c_standard_error",
-                             [](const SummaryFit& f) { return at(f.j, {"c_standard_error"}); })
-      .def("__call__", &SummaryFit::operator(), py::arg("mu"))
+  using F = FitSummary;
+  py::class_<F>(m, "SummaryFit", "A fit as summary.json states it (the paper's form)")
+      .def_readonly("form", &F::form)
+      .def_readonly("a", &F::a)
+      .def_readonly("b", &F::b)
+      .def_readonly("c", &F::c)
+      .def_readonly("r2", &F::r2)
+      .def_property_readonly("a_standard_error", [](const F& f) { return number_or_none(f.a_standard_error); })
+      .def_property_readonly("b_standard_error", [](const F& f) { return number_or_none(f.b_standard_error); })
+      .def_property_readonly("c_standard_error", [](const F& f) { return number_or_none(f.c_standard_error); })
+      .def("__call__", &F::operator(), py::arg("mu"))
       .def(
           "__call__",
-          [](const SummaryFit& f, const py::array_t<double, py::array::c_style | py::array::forcecast>& mu) {
+          [](const F& f, const py::array_t<double, py::array::c_style | py::array::forcecast>& mu) {
             py::array_t<double> out(mu.request().shape);
             const double* in = mu.data();
             double* o = out.mutable_data();
@@ -196,47 +186,62 @@ void bind_fits(py::module_& m) {
             return out;
           },
           py::arg("mu"))
-      .def("__repr__", [](const SummaryFit& f) { return "<drpack.SummaryFit " + f.j.dump() + ">"; });
+      .def("__repr__", [](const F& f) {
+        return "<drpack.SummaryFit " + f.form + ", a " + std::to_string(f.a) + ", b " + std::to_string(f.b) +
+               ", c " + std::to_string(f.c) + ">";
+      });
 }
 
 // The summary's fields as attributes (None where the run has none); `raw` is all of it.
 void bind_summary(py::module_& m) {
   using S = Summary;
-  const auto field = [](std::initializer_list<const char*> path) {
-    return [keys = std::vector<const char*>(path)](const S& s) { return at(s.j, keys); };
+  const auto target = [](double TargetSummary::*field) {
+    return [field](const S& x) -> py::object {
+      return x.s.target ? number_or_none(x.s.target.value().*field) : py::none();
+    };
+  };
+  const auto state = [](const std::optional<StateSummary> RunSummary::*which, bool error) {
+    return [which, error](const S& x) -> py::object {
+      const auto& st = x.s.*which;
+      if (!st) return py::none();
+      return number_or_none(error ? st->porosity.standard_error : st->porosity.value);
+    };
+  };
+  const auto fit = [](const std::optional<FitSummary> RunSummary::*which) {
+    return [which](const S& x) -> py::object { return (x.s.*which) ? py::cast(*(x.s.*which)) : py::none(); };
   };
   py::class_<S>(m, "Summary", "summary.json of a whole run, as attributes")
-      .def_static(
-          "read",
-          [](const std::string& out) {
-            return S{read_summary(out), out};
-          },
-          py::arg("out"), "the summary of an earlier run into `out`")
+      .def_static("read", &read_run_summary, py::arg("out"), "the summary of an earlier run into `out`")
       .def_readonly("out", &S::out)
-      .def_property_readonly("raw", [](const S& s) { return to_python(s.j); })
-      .def_property_readonly("case", field({"case"}))
-      .def_property_readonly("particles", field({"particles"}))
-      .def_property_readonly("porosity_measure", field({"porosity_measure"}))
-      .def_property_readonly("n_max", field({"loose", "porosity"}), "loose state's porosity")
-      .def_property_readonly("n_max_standard_error", field({"loose", "porosity_standard_error"}))
-      .def_property_readonly("n_min", field({"dense", "porosity"}), "QVC at mu_c = 0")
-      .def_property_readonly("n_min_standard_error", field({"dense", "porosity_standard_error"}))
-      .def_property_readonly("loose", field({"loose"}))
-      .def_property_readonly("dense", field({"dense"}))
-      .def_property_readonly("sweep", field({"sweep"}), "one dict per calibration friction")
+      .def_property_readonly("raw", [](const S& x) { return to_python(summary_json(x.s)); })
+      .def_property_readonly("case", [](const S& x) { return x.s.case_name; })
+      .def_property_readonly("particles", [](const S& x) { return x.s.particles; })
+      .def_property_readonly("porosity_measure", [](const S& x) { return x.s.porosity_measure; })
+      .def_property_readonly("n_max", state(&RunSummary::loose, false), "loose state's porosity")
+      .def_property_readonly("n_max_standard_error", state(&RunSummary::loose, true))
+      .def_property_readonly("n_min", state(&RunSummary::dense, false), "QVC at mu_c = 0")
+      .def_property_readonly("n_min_standard_error", state(&RunSummary::dense, true))
+      .def_property_readonly("loose", [](const S& x) { return dict_at(x.s, "loose"); })
+      .def_property_readonly("dense", [](const S& x) { return dict_at(x.s, "dense"); })
       .def_property_readonly(
-          "fit", [](const S& s) { return SummaryFit{s.j.at("fit")}; }, "n = a - b exp(-c mu_c)")
-      .def_property_readonly("cn_fit", [](const S& s) { return SummaryFit{s.j.at("cn_fit")}; })
-      .def_property_readonly("dr_requested", field({"target", "dr_requested"}))
-      .def_property_readonly("dr_achieved", field({"target", "dr_achieved"}))
-      .def_property_readonly("dr_standard_error", field({"target", "dr_standard_error"}))
-      .def_property_readonly("target_porosity", field({"target", "porosity"}))
-      .def_property_readonly("target_mu_c", field({"target", "mu_c"}))
-      .def_property_readonly("within_tolerance", field({"target", "within_tolerance"}))
-      .def_property_readonly("target", field({"target"}))
-      .def("__repr__", [](const S& s) {
-        return "<drpack.Summary " + s.j.value("case", std::string()) + " in " + s.out + ">";
-      });
+          "sweep", [](const S& x) { return dict_at(x.s, "sweep"); }, "one dict per calibration friction")
+      .def_property_readonly("fit", fit(&RunSummary::fit), "n = a - b exp(-c mu_c)")
+      .def_property_readonly("cn_fit", fit(&RunSummary::cn_fit))
+      .def_property_readonly("dr_requested", target(&TargetSummary::dr_requested))
+      .def_property_readonly(
+          "dr_achieved", [](const S& x) -> py::object { return x.s.target ? number_or_none(x.s.target->dr_achieved.value) : py::none(); })
+      .def_property_readonly("dr_standard_error",
+                             [](const S& x) -> py::object {
+                               return x.s.target ? number_or_none(x.s.target->dr_achieved.standard_error)
+                                                 : py::none();
+                             })
+      .def_property_readonly(
+          "target_porosity", [](const S& x) -> py::object { return x.s.target ? number_or_none(x.s.target->porosity.value) : py::none(); })
+      .def_property_readonly("target_mu_c", target(&TargetSummary::mu_c))
+      .def_property_readonly("within_tolerance",
+                             [](const S& x) -> py::object { return x.s.target ? py::cast(x.s.target->within_tolerance) : py::none(); })
+      .def_property_readonly("target", [](const S& x) { return dict_at(x.s, "target"); })
+      .def("__repr__", [](const S& x) { return "<drpack.Summary " + x.s.case_name + " in " + x.out + ">"; });
 }
 
 void bind_pipeline(py::module_& m) {
@@ -275,7 +280,7 @@ void bind_pipeline(py::module_& m) {
           "run_all",
           [](PyPipeline& p) {
             p.call([](Pipeline& q) { q.run_all(); });
-            return Summary{read_summary(p.pipeline().out_dir()), p.pipeline().out_dir()};
+            return read_run_summary(p.pipeline().out_dir());
           },
           "everything the case asks for, then summary.json and the report")
       .def_property_readonly("out", [](PyPipeline& p) { return p.pipeline().out_dir(); })
@@ -297,7 +302,7 @@ void bind_run(py::module_& m) {
       [](const Case& c, const std::string& out, py::object progress, int threads) {
         PyPipeline p(c, out, std::move(progress), threads);
         p.call([](Pipeline& q) { q.run_all(); });
-        return Summary{read_summary(out), out};
+        return read_run_summary(out);
       },
       py::arg("case"), py::arg("out"), py::arg("progress") = py::none(), py::arg("threads") = 0,
       "the whole pipeline the case asks for (as `drpack run`); returns its Summary");

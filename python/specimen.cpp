@@ -11,6 +11,7 @@
 #include "bindings.hpp"
 #include "drpack/analysis/packing.hpp"
 #include "drpack/core/error.hpp"
+#include "drpack/io/results.hpp"
 #include "drpack/io/specimen_file.hpp"
 
 namespace py = pybind11;
@@ -27,6 +28,7 @@ struct Analysis {
   AnalysisSettings settings;
   std::optional<double> platen;
   std::size_t particles = 0;
+  double density = 2650.0;  // kg/m3: the specimen's, for the dry densities
 };
 
 // The user's arrays, copied into drpack's layout (the analysis costs far more than the copy) and
@@ -61,11 +63,11 @@ Analysis analyze(const SpecimenData& d, std::optional<double> platen, const Anal
   if (platen && !(std::isfinite(*platen) && *platen > 0.0 && *platen <= d.box.lz))
     throw InputError("platen", fmt::format("must be a height in (0, {}] m, got {}", d.box.lz, *platen));
   py::gil_scoped_release release;
-  return {analyze_packing(d.position, d.radius, a, {d.box, platen}), a, platen, d.radius.size()};
+  return {analyze_packing(d.position, d.radius, a, {d.box, platen}), a, platen, d.radius.size(), d.density};
 }
 
 json cli_json(const Analysis& x) {
-  return analysis_report(x.p, x.settings, x.platen.has_value(), x.particles);
+  return analysis_json(x.p, {x.settings, x.density}, x.particles);
 }
 
 // A profile as an L x 3 array of (from, to, porosity), m.
@@ -142,11 +144,8 @@ void bind_analysis(py::module_& m) {
                              [](const Analysis& x) { return x.p.coordination_all.mechanical; })
       .def_property_readonly(
           "cn_vs_size",
-          [](const Analysis& x) {
-            return py::dict(py::arg("a") = x.p.cn_size.a, py::arg("b") = x.p.cn_size.b,
-                            py::arg("r2") = x.p.cn_size.r2);
-          },
-          "CN = a exp(b d/d_min)")
+          [](const Analysis& x) { return to_python(cli_json(x)["cn_vs_size"]); },
+          "CN = a exp(b d/d_min), with its size bins")
       .def_property_readonly(
           "rev", [](const Analysis& x) { return to_python(cli_json(x)["rev"]); },
           "porosity and CN in spheres of each REV diameter")

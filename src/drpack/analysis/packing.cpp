@@ -57,6 +57,9 @@ PackingAnalysis analyze_packing(std::span<const Vec3> positions, std::span<const
   out.coordination = coordination_stats(cn, inside);
   out.coordination_all = coordination_stats(cn);
   out.cn_size = cn_versus_size(radii, cn, inside);
+  out.top = top;
+  out.held_by_platen = bounds.platen.has_value();
+  out.bulk_porosity = bulk_porosity(positions, radii, bounds.box, top);
   return out;
 }
 

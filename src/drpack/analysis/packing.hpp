@@ -39,6 +39,9 @@ struct PackingAnalysis {
   CoordinationStats coordination;      // centres inside the stated sphere
   CoordinationStats coordination_all;  // every particle
   CnSizeRelation cn_size;              // centres inside the stated sphere
+  double top = 0.0;                    // m: the platen, or the bed's highest point
+  bool held_by_platen = false;
+  double bulk_porosity = 1.0;  // the container below `top`
 };
 
 // `layout`: the core's sub-blocks; empty chooses them from this specimen (block_dmax). States of

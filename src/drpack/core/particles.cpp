@@ -23,9 +23,7 @@ std::size_t ParticleStore::add(const Vec3& pos, double sphere_radius, double den
 }
 
 void ParticleStore::reserve(std::size_t n) {
-  for (auto* v : {&position, &velocity, &angular_velocity, &force, &torque}) v->reserve(n);
-  for (auto* v : {&radius, &mass, &inv_mass, &inv_inertia}) v->reserve(n);
-  id.reserve(n);
+  for_each_field([n](auto& field) { field.reserve(n); });
 }
 
 namespace {

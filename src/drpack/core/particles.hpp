@@ -20,6 +20,17 @@ struct ParticleStore {
   std::vector<double> inv_inertia;  // solid sphere: I = 2/5 m r^2
   std::vector<std::uint32_t> id;    // stable identity across reorderings and files
 
+  // Every per-particle field, in the order state files store them. Reordering, reserving and the
+  // state files visit this list, so a new field is added here and nowhere else.
+  template <class Visit>
+  void for_each_field(Visit&& visit) {
+    visit_fields(*this, visit);
+  }
+  template <class Visit>
+  void for_each_field(Visit&& visit) const {
+    visit_fields(*this, visit);
+  }
+
   std::size_t size() const { return radius.size(); }
   // Appends a solid sphere of the given density (kg/m3); returns its index.
   std::size_t add(const Vec3& pos, double sphere_radius, double density, const Vec3& vel = {});
@@ -28,6 +39,13 @@ struct ParticleStore {
   double solid_volume() const;
   double min_radius() const;
   double max_radius() const;
+
+ private:
+  template <class Store, class Visit>
+  static void visit_fields(Store& s, Visit& visit) {
+    visit(s.position), visit(s.velocity), visit(s.angular_velocity), visit(s.force), visit(s.torque);
+    visit(s.radius), visit(s.mass), visit(s.inv_mass), visit(s.inv_inertia), visit(s.id);
+  }
 };
 
 }  // namespace drpack

@@ -2,6 +2,9 @@
 // The DEM system: particles + walls + contact laws + contact history, and the time loop's
 // single step. step() reads like the algorithm:
 //   half-kick and drift -> walls move -> neighbour update if needed -> forces -> half-kick.
+// One concern per source file: system.cpp (set-up, the time step, step()), integrator.cpp,
+// contact_history.cpp (lists, reordering, the springs' records), force_loop.cpp,
+// work_partition.cpp (rows into chunks for the threads) and diagnostics.cpp (energies, errors).
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -128,6 +131,7 @@ class System {
   void scatter(const ContactBatch& batch, const RowChunk& rc, Vec3* spill_force, Vec3* spill_torque);
   void wall_forces(int thread, int chunk);
   void reduce_and_kick(int chunk, double half_dt, bool& finite);
+  bool half_kick(const RowChunk& rc, double half_dt);  // false: a velocity is not finite
   [[noreturn]] void throw_not_finite() const;
   [[noreturn]] void throw_too_deep() const;
   double max_overlap_ratio() const;  // the deepest overlap / smaller radius, for the message

@@ -159,17 +159,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
         w.pod<std::uint8_t>(c.finished);
         w.pod(c.wall_seconds);
         const System& s = c.system;
-        const ParticleStore& p = s.particles;
-        w.vec(p.position);
-        w.vec(p.velocity);
-        w.vec(p.angular_velocity);
-        w.vec(p.force);
-        w.vec(p.torque);
-        w.vec(p.radius);
-        w.vec(p.mass);
-        w.vec(p.inv_mass);
-        w.vec(p.inv_inertia);
-        w.vec(p.id);
+        s.particles.for_each_field([&](const auto& field) { w.vec(field); });
         w.pod<std::uint64_t>(s.walls.size());
         for (const Wall& wall : s.walls) {
           w.str(wall.name);
@@ -216,21 +206,11 @@ Checkpoint read_checkpoint(const std::string& path) {
   c.wall_seconds = r.pod<double>();
   System& s = c.system;
   ParticleStore& p = s.particles;
-  p.position = r.vec<Vec3>();
-  p.velocity = r.vec<Vec3>();
-  p.angular_velocity = r.vec<Vec3>();
-  p.force = r.vec<Vec3>();
-  p.torque = r.vec<Vec3>();
-  p.radius = r.vec<double>();
-  p.mass = r.vec<double>();
-  p.inv_mass = r.vec<double>();
-  p.inv_inertia = r.vec<double>();
-  p.id = r.vec<std::uint32_t>();
+  p.for_each_field([&](auto& field) { field = r.vec<typename std::decay_t<decltype(field)>::value_type>(); });
   const std::size_t n = p.radius.size();
-  for (std::size_t len :
-       {p.position.size(), p.velocity.size(), p.angular_velocity.size(), p.force.size(), p.torque.size(),
-        p.mass.size(), p.inv_mass.size(), p.inv_inertia.size(), p.id.size()})
-    if (len != n) r.fail("damaged file: particle arrays of different lengths");
+  bool same_lengths = true;
+  p.for_each_field([&](const auto& field) { same_lengths = same_lengths && field.size() == n; });
+  if (!same_lengths) r.fail("damaged file: particle arrays of different lengths");
   const auto walls = r.pod<std::uint64_t>();
   if (walls > 64) r.fail("damaged file: too many walls");
   for (std::uint64_t k = 0; k < walls; ++k) {

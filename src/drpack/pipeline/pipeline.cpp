@@ -76,22 +76,16 @@ std::optional<Checkpoint> try_read(const std::string& path) {
 }
 
 // A result.json is only believed when it parses and names the inputs of the state beside it.
-std::optional<json> try_read_result(const std::string& path, const std::string& hash) {
+std::optional<StageRecord> try_read_record(const std::string& path, const std::string& hash) {
   if (!readable(path)) return std::nullopt;
   try {
-    std::ifstream in(path);
-    json j = json::parse(in);
-    if (j.value("inputs_hash", std::string()) == hash) return j;
+    StageRecord r = read_stage_record(path);
+    if (r.inputs_hash == hash) return r;
     spdlog::warn("not reusing {}: it belongs to other inputs than the state beside it", path);
-  } catch (const json::exception& e) {
+  } catch (const Error& e) {
     spdlog::warn("not reusing {}: {}", path, e.what());
   }
   return std::nullopt;
-}
-
-json read_json(const std::string& path) {
-  std::ifstream in(path);
-  return json::parse(in);
 }
 
 void write_json(const std::string& path, const json& j) {
@@ -104,32 +98,6 @@ void write_profile(const std::string& path, const char* column, const std::vecto
     for (const auto& l : layers)
       out << fmt::format("{:.4f},{:.4f},{:.6f}\n", l.from / units::mm, l.to / units::mm, l.porosity);
   });
-}
-
-json vec_json(const Vec3& v) { return {v.x, v.y, v.z}; }
-Vec3 vec_of(const json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
-
-json core_json(const CoreMeasurement& m, double margin_dmax) {
-  return {{"porosity", m.porosity.value},
-          {"standard_error", m.porosity.standard_error},
-          {"cn", m.coordination_number},
-          {"particles", m.particles},
-          {"margin_dmax", margin_dmax},
-          {"region_m", {{"lo", vec_json(m.region.lo)}, {"hi", vec_json(m.region.hi)}}},
-          {"blocks", {m.layout.nx, m.layout.ny, m.layout.nz}},
-          {"block_porosity", m.block_porosity}};
-}
-
-CoreMeasurement core_of_json(const json& j) {
-  CoreMeasurement m;
-  m.porosity = {j["porosity"].get<double>(),
-                j["standard_error"].is_number() ? j["standard_error"].get<double>() : NAN};
-  m.coordination_number = j["cn"].get<double>();
-  m.particles = j["particles"].get<std::size_t>();
-  m.region = {vec_of(j["region_m"]["lo"]), vec_of(j["region_m"]["hi"])};
-  m.layout = {j["blocks"][0].get<int>(), j["blocks"][1].get<int>(), j["blocks"][2].get<int>()};
-  m.block_porosity = j["block_porosity"].get<std::vector<double>>();
-  return m;
 }
 
 SpecimenBounds bounds_of(const System& s, const Container& box) {
@@ -182,81 +150,36 @@ std::string Pipeline::analysis_key() const {
   return hash_text(json::array({analysis_version, config_.resolved["measurement"]}).dump());
 }
 
-json Pipeline::analyse(const System& s, std::optional<BlockLayout> layout, const std::string& dir) const {
-  const auto& pos = s.particles.position;
-  const auto& rad = s.particles.radius;
-  const SpecimenBounds bounds = bounds_of(s, config_.box);
-  const PackingAnalysis a = analyze_packing(pos, rad, config_.analysis, bounds, layout);
+PackingAnalysis Pipeline::analyse(const System& s, std::optional<BlockLayout> layout,
+                                  const std::string& dir) const {
+  const PackingAnalysis a = analyze_packing(s.particles.position, s.particles.radius, config_.analysis,
+                                            bounds_of(s, config_.box), layout);
   write_profile(dir + "/profile_height.csv", "height", a.height_profile);
   write_profile(dir + "/profile_wall.csv", "wall_distance", a.wall_profile);
-  const auto sphere = [](const SphereMeasurement& m) {
-    return json{{"diameter_m", m.diameter},
-                {"porosity", m.porosity},
-                {"cn", m.coordination_number},
-                {"particles", m.particles}};
-  };
-  json rev = json::array();
-  for (std::size_t k = 0; k < a.rev.size(); ++k) {
-    json r = sphere(a.rev[k]);
-    r["diameter_dmax"] = config_.analysis.rev_diameters_dmax[k];
-    rev.push_back(r);
-  }
-  json bins = json::array();
-  for (const auto& b : a.cn_size.bins)
-    bins.push_back({{"d_ratio_mid", b.d_ratio_mid},
-                    {"particles", b.particles},
-                    {"mean_cn", b.mean_cn},
-                    {"used_in_fit", b.used_in_fit}});
-  const double top = bounds.platen ? *bounds.platen : bed_height(pos, rad);
-  const double bulk = bulk_porosity(pos, rad, config_.box, top);
-  json primary = sphere(a.primary);
-  primary["spread"] = std::isfinite(a.primary_spread) ? json(a.primary_spread) : json(nullptr);
-  primary["diameter_dmax"] = config_.analysis.sphere_diameter_dmax;
-  primary["centre_m"] = vec_json(config_.analysis.sphere_centre);
-  primary["mechanical_cn"] = a.coordination.mechanical;
-  primary["cn_histogram"] = a.coordination.histogram;
-  primary["dry_density_g_cm3"] = dry_density(a.primary.porosity, config_.material.density) / units::g_per_cm3;
-  json core = core_json(a.core, config_.analysis.core_margin_dmax);
-  core["dry_density_g_cm3"] = dry_density(a.core.porosity.value, config_.material.density) / units::g_per_cm3;
-  return {{"analysis_key", analysis_key()},
-          {"core", core},
-          {"measurement_sphere", primary},
-          {"rev", rev},
-          {"bulk",
-           {{"porosity", bulk},
-            {"height_m", top},
-            {"dry_density_g_cm3", dry_density(bulk, config_.material.density) / units::g_per_cm3}}},
-          {"all_particles",
-           {{"mean_cn", a.coordination_all.mean},
-            {"mechanical_cn", a.coordination_all.mechanical},
-            {"cn_histogram", a.coordination_all.histogram}}},
-          {"cn_vs_size", {{"a", a.cn_size.a}, {"b", a.cn_size.b}, {"r2", a.cn_size.r2}, {"bins", bins}}},
-          {"particles", s.particles.size()}};
+  return a;
 }
 
 void Pipeline::read_measures(StageResult& r) const {
-  const json& a = r.result["analysis"];
-  r.core = core_of_json(a["core"]);
-  const json& ms = a["measurement_sphere"];
+  const PackingAnalysis& a = r.record.analysis;
   switch (config_.porosity_measure) {
     case PorosityMeasure::core:
-      r.porosity = r.core.porosity;
-      r.cn = r.core.coordination_number;
+      r.porosity = a.core.porosity;
+      r.cn = a.core.coordination_number;
       break;
     case PorosityMeasure::sphere:
-      r.porosity = {ms["porosity"].get<double>(),
-                    ms["spread"].is_number() ? ms["spread"].get<double>() : NAN};
-      r.cn = ms["cn"].get<double>();
+      r.porosity = {a.primary.porosity, a.primary_spread};
+      r.cn = a.primary.coordination_number;
       break;
     case PorosityMeasure::bulk:
-      r.porosity = {a["bulk"]["porosity"].get<double>(), NAN};  // no error estimate for the bulk
-      r.cn = ms["cn"].get<double>();
+      r.porosity = {a.bulk_porosity, NAN};  // no error estimate for the bulk
+      r.cn = a.primary.coordination_number;
       break;
   }
+  r.record.porosity_for_dr = r.porosity;
 }
 
 double Pipeline::covariance(const StageResult& a, const StageResult& b) const {
-  return config_.porosity_measure == PorosityMeasure::core ? porosity_covariance(a.core, b.core) : 0.0;
+  return config_.porosity_measure == PorosityMeasure::core ? porosity_covariance(a.core(), b.core()) : 0.0;
 }
 
 MeasuredCompaction Pipeline::measured(const StageResult& lo, const StageResult& dense, const StageResult& r,
@@ -270,14 +193,16 @@ std::optional<StageResult> Pipeline::reuse(const std::string& name, const std::s
   const std::string dir = out_ + "/" + dir_rel;
   std::optional<Checkpoint> done = try_read(dir + "/state.drpk");
   if (!done || !done->finished || done->inputs_hash != hash) return std::nullopt;
-  std::optional<json> result = try_read_result(dir + "/result.json", hash);
-  if (!result) return std::nullopt;
-  StageResult r{dir, hash, std::move(*done), std::move(*result), {}, 0.0, {}};
-  if (r.result["analysis"].value("analysis_key", std::string()) != analysis_key()) {
+  std::optional<StageRecord> record = try_read_record(dir + "/result.json", hash);
+  if (!record) return std::nullopt;
+  StageResult r{dir, hash, std::move(*done), std::move(*record), {}, 0.0};
+  if (r.record.analysis_key != analysis_key()) {
     spdlog::info("{}: analysing {} again (the measurement settings or drpack's analysis changed)", name,
                  dir_rel);
-    r.result["analysis"] = analyse(r.state.system, layout, dir);
-    write_json(dir + "/result.json", r.result);
+    r.record.analysis = analyse(r.state.system, layout, dir);
+    r.record.analysis_key = analysis_key();
+    read_measures(r);
+    write_stage_record(dir + "/result.json", r.record, analysis_context());
   } else {
     spdlog::info("{}: reusing {} (inputs unchanged)", name, dir_rel);
   }
@@ -294,7 +219,7 @@ StageResult Pipeline::run_stage_cached(
   if (std::optional<StageResult> kept = reuse(name, dir_rel, hash, layout)) return std::move(*kept);
   const std::string dir = out_ + "/" + dir_rel;
   const std::string state_path = dir + "/state.drpk", ckpt_path = dir + "/checkpoint.drpk";
-  StageResult r{dir, hash, {}, {}, {}, 0.0, {}};
+  StageResult r{dir, hash, {}, {}, {}, 0.0};
   System system;
   StageState state;
   double prior_wall = 0.0;
@@ -327,19 +252,19 @@ StageResult Pipeline::run_stage_cached(
   }
   if (!progress_ && ::isatty(2)) std::fprintf(stderr, "\n");  // ends the progress line
   fs::create_directories(dir);
-  r.result = {{"stage", name},
-              {"inputs_hash", hash},
-              {"converged", outcome.converged},
-              {"simulated_time_s", outcome.time},
-              {"steps", system.steps()},
-              {"time_step_s", system.time_step()},
-              {"wall_seconds", elapsed()},
-              {"threads", threads},
-              {"analysis", analyse(system, layout, dir)}};
+  r.record = {name,
+              hash,
+              analysis_key(),
+              outcome.converged,
+              outcome.time,
+              system.steps(),
+              system.time_step(),
+              elapsed(),
+              threads,
+              system.particles.size(),
+              analyse(system, layout, dir),
+              {}};
   read_measures(r);
-  r.result["porosity_for_dr"] = r.porosity.value;
-  r.result["porosity_for_dr_standard_error"] =
-      std::isfinite(r.porosity.standard_error) ? json(r.porosity.standard_error) : json(nullptr);
   spdlog::info("{}: {} after {:.3f} s simulated ({:.0f} s wall): n = {:.4f} +- {:.4f}, CN = {:.3f}", name,
                outcome.converged ? "converged" : "stopped at max_time", outcome.time, elapsed(),
                r.porosity.value, r.porosity.standard_error, r.cn);
@@ -347,7 +272,7 @@ StageResult Pipeline::run_stage_cached(
   r.state = {name, hash, true, elapsed(), std::move(system), std::move(state)};
   // The state first: a result.json is only ever beside the state it describes.
   write_checkpoint(state_path, r.state);
-  write_json(dir + "/result.json", r.result);
+  write_stage_record(dir + "/result.json", r.record, analysis_context());
   fs::remove(ckpt_path);
   return r;
 }
@@ -412,7 +337,7 @@ StageResult Pipeline::compact(double mu) {
   };
   return run_stage_cached(fmt::format("compact mu={:.4f}", mu), layout::compaction(mu),
                           compact_hash(base.hash, config_.resolved, mu), prepare, run, threads,
-                          base.core.layout);
+                          base.core().layout);
 }
 
 std::vector<StageResult> Pipeline::sweep() {
@@ -477,7 +402,7 @@ StageResult Pipeline::reequilibrate(const StageResult& tgt) {
     return run_compaction(s, config_.box, cs, config_.analysis, h, st);
   };
   return run_stage_cached("re-equilibrate", layout::reequilibrated, hash_of({tgt.hash, "reequilibrate"}),
-                          prepare, run, omp_get_max_threads(), tgt.core.layout);
+                          prepare, run, omp_get_max_threads(), tgt.core().layout);
 }
 
 StageResult Pipeline::vibrate() {
@@ -492,7 +417,7 @@ StageResult Pipeline::vibrate() {
   };
   return run_stage_cached("vibrate", layout::vibration,
                           hash_of({base.hash, config_.resolved["vibration"], config_.resolved["compaction"]}),
-                          prepare, run, omp_get_max_threads(), base.core.layout);
+                          prepare, run, omp_get_max_threads(), base.core().layout);
 }
 
 void Pipeline::export_specimen(const StageResult& s, const std::string& basename) const {
@@ -509,53 +434,39 @@ void Pipeline::export_specimen(const StageResult& s, const std::string& basename
     render_specimen(out_ + "/figures/render_" + basename, d, config_.name + ": " + basename);
 }
 
-void Pipeline::write_summary(const json& summary) const { write_json(out_ + "/summary.json", summary); }
+void Pipeline::write_summary(const RunSummary& summary) const {
+  drpack::write_summary(out_ + "/summary.json", summary);
+}
 
 namespace {
 
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
-json state_json(const StageResult& r) {
-  const auto& a = r.result["analysis"];
-  const auto& ms = a["measurement_sphere"];
-  return json{{"porosity", r.porosity.value},
-              {"porosity_standard_error", number_or_null(r.porosity.standard_error)},
-              {"cn", r.cn},
-              {"core_porosity", r.core.porosity.value},
-              {"core_porosity_standard_error", number_or_null(r.core.porosity.standard_error)},
-              {"core_cn", r.core.coordination_number},
-              {"core_particles", r.core.particles},
-              {"sphere_porosity", ms["porosity"]},
-              {"sphere_porosity_spread", ms["spread"]},
-              {"sphere_cn", ms["cn"]},
-              {"bulk_porosity", a["bulk"]["porosity"]},
-              {"mechanical_cn", ms["mechanical_cn"]},
-              {"dry_density_g_cm3", a["core"]["dry_density_g_cm3"]},
-              {"sphere_dry_density_g_cm3", ms["dry_density_g_cm3"]},
-              {"converged", r.result["converged"]},
-              {"simulated_time_s", r.result["simulated_time_s"]}};
-}
-
-json fit_json(const char* form, const PaperFit& f, const ExponentialFit& raw) {
-  return {{"form", form},
-          {"a", f.a},
-          {"b", f.b},
-          {"c", f.c},
-          {"r2", f.r2},
-          {"a_standard_error", number_or_null(raw.sa)},
-          {"b_standard_error", number_or_null(raw.sb)},
-          {"c_standard_error", number_or_null(raw.sc)},
-          {"chi2", raw.chi2},
-          {"dof", raw.dof}};
-}
-
-json dr_json(const DrEstimate& d) {
-  return {{"dr", d.value}, {"dr_standard_error", number_or_null(d.standard_error)}};
+FitSummary fit_summary(const char* form, const PaperFit& f, const ExponentialFit& raw) {
+  return {form, f.a, f.b, f.c, f.r2, raw.sa, raw.sb, raw.sc, raw.chi2, raw.dof};
 }
 
 }  // namespace
 
-json Pipeline::summary_header() const {
+StateSummary Pipeline::state_summary(const StageResult& r) const {
+  const PackingAnalysis& a = r.record.analysis;
+  const double rho = config_.material.density;
+  StateSummary s;
+  s.porosity = r.porosity;
+  s.cn = r.cn;
+  s.core_porosity = a.core.porosity;
+  s.core_cn = a.core.coordination_number;
+  s.core_particles = a.core.particles;
+  s.sphere_porosity = {a.primary.porosity, a.primary_spread};
+  s.sphere_cn = a.primary.coordination_number;
+  s.bulk_porosity = a.bulk_porosity;
+  s.mechanical_cn = a.coordination.mechanical;
+  s.dry_density_g_cm3 = dry_density(a.core.porosity.value, rho) / units::g_per_cm3;
+  s.sphere_dry_density_g_cm3 = dry_density(a.primary.porosity, rho) / units::g_per_cm3;
+  s.converged = r.record.converged;
+  s.simulated_time = r.record.simulated_time;
+  return s;
+}
+
+RunSummary Pipeline::summary_header() const {
   const Vec3& c = config_.analysis.sphere_centre;
   const auto sphere =
       fmt::format("measurement sphere of {} x d_max centred at ({:.2f}, {:.2f}, {:.2f}) mm",
@@ -564,133 +475,108 @@ json Pipeline::summary_header() const {
       "core: the box inset by {} x d_max from the side walls, the floor and the top "
       "(platen, or free surface less one d_max), errors from its sub-blocks",
       config_.analysis.core_margin_dmax);
-  const auto measure =
+  RunSummary s;
+  s.drpack_version = DRPACK_VERSION;
+  s.physics_version = physics_version;
+  s.case_name = config_.name;
+  s.case_file_hash = case_hash_;
+  s.threads = omp_get_max_threads();
+  s.porosity_measure =
       config_.porosity_measure == PorosityMeasure::core ? core
       : config_.porosity_measure == PorosityMeasure::sphere
           ? sphere
           : std::string("bulk: container volume below the platen (loose: below the highest sphere)");
-  return {
-      {"drpack_version", DRPACK_VERSION}, {"physics_version", physics_version}, {"case", config_.name},
-      {"case_file_hash", case_hash_},     {"threads", omp_get_max_threads()},   {"porosity_measure", measure},
-      {"wall_seconds", json::object()}};
+  return s;
 }
 
-CalibrationFits Pipeline::summarize_sweep(json& summary, const std::vector<StageResult>& results) {
+CalibrationFits Pipeline::summarize_sweep(RunSummary& summary, const std::vector<StageResult>& results) {
   const CalibrationFits fits = calibrate(results);
-  summary["dense"] = state_json(results.front());
+  summary.dense = state_summary(results.front());
   export_specimen(results.front(), "dense");
   const StageResult lo = loose();
-  json rows = json::array();
   double wall = 0.0;
   for (std::size_t k = 0; k < results.size(); ++k) {
-    const json& r = results[k].result;
-    json row = {{"mu_c", config_.calibration.frictions[k]},
-                {"porosity", results[k].porosity.value},
-                {"porosity_standard_error", number_or_null(results[k].porosity.standard_error)},
-                {"cn", results[k].cn},
-                {"sphere_porosity", r["analysis"]["measurement_sphere"]["porosity"]},
-                {"converged", r["converged"]},
-                {"simulated_time_s", r["simulated_time_s"]},
-                {"wall_seconds", r["wall_seconds"]}};
-    row.update(dr_json(measured(lo, results.front(), results[k], config_.calibration.frictions[k]).dr));
-    rows.push_back(row);
-    wall += r["wall_seconds"].get<double>();
+    const StageRecord& r = results[k].record;
+    const double mu = config_.calibration.frictions[k];
+    summary.sweep.push_back({mu, results[k].porosity, results[k].cn, r.analysis.primary.porosity, r.converged,
+                             r.simulated_time, r.wall_seconds,
+                             measured(lo, results.front(), results[k], mu).dr});
+    wall += r.wall_seconds;
   }
-  summary["sweep"] = rows;
-  summary["wall_seconds"]["sweep_cpu_wall_sum"] = wall;
-  summary["fit"] =
-      fit_json("n = a - b exp(-c mu_c)", porosity_fit_in_paper_form(fits.porosity), fits.porosity);
-  summary["cn_fit"] = fit_json("CN = a + b exp(-c mu_c)", cn_fit_in_paper_form(fits.cn), fits.cn);
-  summary["loose_dense_correlation"] =
-      number_or_null(covariance(lo, results.front()) /
-                     (lo.porosity.standard_error * results.front().porosity.standard_error));
+  summary.wall_seconds["sweep_cpu_wall_sum"] = wall;
+  summary.fit =
+      fit_summary("n = a - b exp(-c mu_c)", porosity_fit_in_paper_form(fits.porosity), fits.porosity);
+  summary.cn_fit = fit_summary("CN = a + b exp(-c mu_c)", cn_fit_in_paper_form(fits.cn), fits.cn);
+  summary.loose_dense_correlation = covariance(lo, results.front()) /
+                                    (lo.porosity.standard_error * results.front().porosity.standard_error);
   return fits;
 }
 
-void Pipeline::summarize_target(json& summary, const StageResult& lo, const StageResult& dense,
+void Pipeline::summarize_target(RunSummary& summary, const StageResult& lo, const StageResult& dense,
                                 const CalibrationFits& fits) {
   const double dr = *config_.target.dr;
   const StageResult t = target(dr);
   const TargetOutcome& outcome = target_outcome_;
-  json its = json::array();
+  TargetSummary ts;
   double wall = 0.0;
   for (std::size_t k = 0; k < outcome.iterations.size(); ++k) {
     const MeasuredCompaction& it = outcome.iterations[k];
-    json row = {{"iteration", k + 1},
-                {"mu_c", it.friction},
-                {"porosity", it.porosity.value},
-                {"porosity_standard_error", number_or_null(it.porosity.standard_error)},
-                {"cn", it.cn}};
-    row.update(dr_json(it.dr));
-    its.push_back(row);
-    wall += read_json(out_ + "/" + layout::compaction(it.friction) + "/result.json")["wall_seconds"]
-                .get<double>();
+    ts.iterations.push_back({static_cast<int>(k + 1), it.friction, it.porosity, it.cn, it.dr});
+    wall += read_stage_record(out_ + "/" + layout::compaction(it.friction) + "/result.json").wall_seconds;
   }
   const MeasuredCompaction& best = outcome.iterations[outcome.best];
-  const PorosityLimits limits{lo.porosity.value, dense.porosity.value};
-  const double resolution = target_resolution_;
-  summary["target"] = {{"dr_requested", dr},
-                       {"porosity_requested", porosity_for_relative_density(limits, dr)},
-                       {"dr_achieved", best.dr.value},
-                       {"dr_standard_error", number_or_null(best.dr.standard_error)},
-                       {"porosity", best.porosity.value},
-                       {"porosity_standard_error", number_or_null(best.porosity.standard_error)},
-                       {"cn", best.cn},
-                       {"cn_predicted_by_fit", fits.cn(best.friction)},
-                       {"mu_c", best.friction},
-                       {"mu_c_from_fit", outcome.iterations.front().friction},
-                       {"within_tolerance", outcome.reached},
-                       {"tolerance", config_.target.tolerance},
-                       {"dr_resolution", number_or_null(resolution)},
-                       {"tolerance_resolvable", !(config_.target.tolerance < resolution)},
-                       {"stop_reason", outcome.stop_reason},
-                       {"compactions_after_sweep", outcome.iterations.size()},
-                       {"iterations", its}};
-  summary["target"]["specimen"] = state_json(t);
-  summary["wall_seconds"]["target_iterations"] = wall;
+  ts.dr_requested = dr;
+  ts.porosity_requested = porosity_for_relative_density({lo.porosity.value, dense.porosity.value}, dr);
+  ts.dr_achieved = best.dr;
+  ts.porosity = best.porosity;
+  ts.cn = best.cn;
+  ts.cn_predicted_by_fit = fits.cn(best.friction);
+  ts.mu_c = best.friction;
+  ts.mu_c_from_fit = outcome.iterations.front().friction;
+  ts.within_tolerance = outcome.reached;
+  ts.tolerance = config_.target.tolerance;
+  ts.dr_resolution = target_resolution_;
+  ts.tolerance_resolvable = !(config_.target.tolerance < target_resolution_);
+  ts.stop_reason = outcome.stop_reason;
+  ts.specimen = state_summary(t);
+  summary.wall_seconds["target_iterations"] = wall;
   export_specimen(t, "target");
   write_checkpoint(out_ + "/" + layout::target + "/state.drpk", t.state);
-  if (!config_.reequilibrate) return;
-  const StageResult re = reequilibrate(t);
-  summary["target"]["reequilibrated"] = state_json(re);
-  summary["target"]["reequilibrated"].update(dr_json(measured(lo, dense, re, best.friction).dr));
-  summary["wall_seconds"]["reequilibrate"] = re.result["wall_seconds"];
-  export_specimen(re, "target_reequilibrated");
+  if (config_.reequilibrate) {
+    const StageResult re = reequilibrate(t);
+    ts.reequilibrated = state_summary(re);
+    ts.reequilibrated->dr = measured(lo, dense, re, best.friction).dr;
+    summary.wall_seconds["reequilibrate"] = re.record.wall_seconds;
+    export_specimen(re, "target_reequilibrated");
+  }
+  summary.target = std::move(ts);
 }
 
-void Pipeline::summarize_repeatability(json& summary) {
+void Pipeline::summarize_repeatability(RunSummary& summary) {
   std::vector<std::uint64_t> seeds{config_.placement.seed};
   seeds.insert(seeds.end(), config_.repeat_seeds.begin(), config_.repeat_seeds.end());
   if (seeds.size() < 2) return;
-  json runs = json::array();
+  Repeatability rep;
   double lo = INFINITY, hi = -INFINITY;
   for (std::uint64_t seed : seeds) {
     const StageResult r = loose(seed);
-    const double rho = r.result["analysis"]["core"]["dry_density_g_cm3"];
+    const double rho = state_summary(r).dry_density_g_cm3;
     lo = std::min(lo, rho);
     hi = std::max(hi, rho);
-    runs.push_back({{"seed", seed},
-                    {"porosity", r.porosity.value},
-                    {"porosity_standard_error", number_or_null(r.porosity.standard_error)},
-                    {"cn", r.cn},
-                    {"dry_density_g_cm3", rho},
-                    {"particles", r.state.system.particles.size()},
-                    {"wall_seconds", r.result["wall_seconds"]}});
+    rep.runs.push_back({seed, r.porosity, r.cn, rho, r.state.system.particles.size(), r.record.wall_seconds});
   }
-  // GB/T 50123 asks two parallel determinations to differ by at most 0.03 g/cm3.
-  summary["repeatability"] = {{"runs", runs},
-                              {"max_dry_density_difference_g_cm3", hi - lo},
-                              {"limit_g_cm3", 0.03},
-                              {"within_limit", hi - lo <= 0.03}};
+  rep.max_dry_density_difference_g_cm3 = hi - lo;
+  rep.within_limit = hi - lo <= rep.limit_g_cm3;
+  summary.repeatability = std::move(rep);
 }
 
 void Pipeline::run_all() {
-  json summary = summary_header();
+  RunSummary summary = summary_header();
   const StageResult lo = loose();
-  summary["particles"] = lo.state.system.particles.size();
-  summary["loose"] = state_json(lo);
-  summary["core_margin_mm"] = lo.core.region.lo.x / units::mm;
-  summary["wall_seconds"]["deposit"] = lo.result["wall_seconds"];
+  summary.particles = lo.state.system.particles.size();
+  summary.loose = state_summary(lo);
+  summary.core_margin_mm = lo.core().region.lo.x / units::mm;
+  summary.wall_seconds["deposit"] = lo.record.wall_seconds;
   export_specimen(lo, "loose");
 
   const auto sweep_results = sweep();
@@ -703,9 +589,9 @@ void Pipeline::run_all() {
   write_summary(summary);
   if (config_.vibration_enabled) {
     const StageResult v = vibrate();
-    summary["vibration"] = state_json(v);
-    summary["vibration"].update(dr_json(measured(lo, sweep_results.front(), v, 0.0).dr));
-    summary["wall_seconds"]["vibration"] = v.result["wall_seconds"];
+    summary.vibration = state_summary(v);
+    summary.vibration->dr = measured(lo, sweep_results.front(), v, 0.0).dr;
+    summary.wall_seconds["vibration"] = v.record.wall_seconds;
   }
   write_summary(summary);
   write_report(out_, config_, summary);

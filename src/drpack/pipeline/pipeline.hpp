@@ -8,10 +8,9 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "drpack/io/case_config.hpp"
 #include "drpack/io/checkpoint.hpp"
+#include "drpack/io/results.hpp"
 #include "drpack/protocol/calibrate.hpp"
 #include "drpack/protocol/target.hpp"
 
@@ -21,10 +20,11 @@ struct StageResult {
   std::string dir;            // where its files are
   std::string hash;           // of its inputs
   Checkpoint state;           // the finished state
-  nlohmann::json result;      // analysis + outcome, as in result.json
+  StageRecord record;         // analysis + outcome, as in result.json
   PorosityEstimate porosity;  // on the measure Dr is taken from (measurement.dr_from)
   double cn = 0;              // on the same measure
-  CoreMeasurement core;       // its blocks pair the states of one loose bed
+  // Its blocks pair the states of one loose bed.
+  const CoreMeasurement& core() const { return record.analysis.core; }
 };
 
 // Bumped whenever a change of the engine or a protocol changes any stage's state: part of every
@@ -33,7 +33,7 @@ inline constexpr int physics_version = 4;
 // Bumped whenever result.json's analysis changes: a stage whose state is current but whose
 // analysis is older (or was made with other measurement settings) is analysed again from its
 // state, without rerunning it.
-inline constexpr int analysis_version = 2;
+inline constexpr int analysis_version = 3;
 
 // Holds an exclusive lock on an output folder for the life of a run, so that two runs into one
 // folder do not both do (and overwrite) the same work. Throws InputError("-o") when it is held.
@@ -67,6 +67,7 @@ class Pipeline {
   void set_progress(std::function<void(const StageProgress&)> progress, double every_wall_seconds);
 
   const CaseConfig& config() const { return config_; }
+  AnalysisContext analysis_context() const { return {config_.analysis, config_.material.density}; }
   const std::string& out_dir() const { return out_; }
 
  private:
@@ -79,18 +80,19 @@ class Pipeline {
                                    const std::string& hash, std::optional<BlockLayout> layout) const;
   StageResult reequilibrate(const StageResult& target);
   void export_specimen(const StageResult& s, const std::string& basename) const;
-  nlohmann::json analyse(const System& s, std::optional<BlockLayout> layout, const std::string& dir) const;
+  PackingAnalysis analyse(const System& s, std::optional<BlockLayout> layout, const std::string& dir) const;
   void read_measures(StageResult& r) const;
   std::string analysis_key() const;  // analysis_version and the measurement settings
   MeasuredCompaction measured(const StageResult& loose, const StageResult& dense, const StageResult& r,
                               double friction) const;
   double covariance(const StageResult& a, const StageResult& b) const;
-  void write_summary(const nlohmann::json& summary) const;
-  nlohmann::json summary_header() const;
-  CalibrationFits summarize_sweep(nlohmann::json& summary, const std::vector<StageResult>& sweep);
-  void summarize_target(nlohmann::json& summary, const StageResult& loose, const StageResult& dense,
+  StateSummary state_summary(const StageResult& r) const;
+  void write_summary(const RunSummary& summary) const;
+  RunSummary summary_header() const;
+  CalibrationFits summarize_sweep(RunSummary& summary, const std::vector<StageResult>& sweep);
+  void summarize_target(RunSummary& summary, const StageResult& loose, const StageResult& dense,
                         const CalibrationFits& fits);
-  void summarize_repeatability(nlohmann::json& summary);
+  void summarize_repeatability(RunSummary& summary);
 
   CaseConfig config_;
   std::string case_hash_;
@@ -101,7 +103,6 @@ class Pipeline {
   // Loose states by seed: compact() needs one per call, and the sweep calls it from several
   // threads; loose() fills this before the parallel loop, so those threads only read it.
   std::map<std::uint64_t, StageResult> loose_cache_;
-  nlohmann::json wall_times_ = nlohmann::json::object();
   std::function<void(const StageProgress&)> progress_;  // empty: the progress line on stderr
   double progress_every_ = 1.0;
 };

@@ -62,49 +62,44 @@ std::string compaction_dirs(const std::string& out) {
   return plots;
 }
 
-// fn(stage, result.json) for the loose and the densest state, where they exist.
+// fn(stage, its record) for the loose and the densest state, where they exist.
 template <class Fn>
 void for_each_reported_state(const std::string& out, Fn&& fn) {
   for (const std::string& stage : {std::string(layout::loose), layout::densest()}) {
     const std::string path = out + "/" + stage + "/result.json";
-    if (!fs::exists(path)) continue;
-    std::ifstream in(path);
-    fn(stage, json::parse(in));
+    if (fs::exists(path)) fn(stage, read_stage_record(path));
   }
 }
 
-void rev_data(const std::string& fig, const std::string& out) {
+void rev_data(const std::string& fig, const std::string& out, const std::vector<double>& rev_dmax) {
   std::string text = "# diameter_dmax porosity cn (loose, then densest)\n";
-  for_each_reported_state(out, [&](const std::string& stage, const json& r) {
+  for_each_reported_state(out, [&](const std::string& stage, const StageRecord& r) {
     text += fmt::format("# {}\n", stage);
-    for (const auto& row : r["analysis"]["rev"])
-      text += fmt::format("{} {} {}\n", row["diameter_dmax"].get<double>(), row["porosity"].get<double>(),
-                          row["cn"].get<double>());
+    const auto& rev = r.analysis.rev;
+    for (std::size_t k = 0; k < rev.size() && k < rev_dmax.size(); ++k)
+      text += fmt::format("{} {} {}\n", rev_dmax[k], rev[k].porosity, rev[k].coordination_number);
     text += "\n\n";
   });
   write_text(fig + "/rev.dat", text);
 }
 
-// Returns drpack's own CN-size fit of the loose state {a, b, r2} for the figure's legend.
-std::array<double, 3> histogram_and_size_data(const std::string& fig, const std::string& out) {
-  std::array<double, 3> loose_fit{0, 0, 0};
+// Returns drpack's own CN-size fit of the loose state for the figure's legend.
+CnSizeRelation histogram_and_size_data(const std::string& fig, const std::string& out) {
+  CnSizeRelation loose_fit;
   std::string hist, size;
-  for_each_reported_state(out, [&](const std::string& stage, const json& r) {
+  for_each_reported_state(out, [&](const std::string& stage, const StageRecord& r) {
     hist += fmt::format("# {}\n", stage);
-    const auto& h = r["analysis"]["measurement_sphere"]["cn_histogram"];
+    const auto& h = r.analysis.coordination.histogram;
     long total = 0;
-    for (const auto& v : h) total += v.get<long>();
+    for (long v : h) total += v;
     for (std::size_t k = 0; k < h.size(); ++k)
-      hist += fmt::format("{} {}\n", k, 100.0 * h[k].get<long>() / std::max(total, 1L));
+      hist += fmt::format("{} {}\n", k, 100.0 * h[k] / std::max(total, 1L));
     hist += "\n\n";
-    const auto& cs = r["analysis"]["cn_vs_size"];
-    if (stage == layout::loose)
-      loose_fit = {cs["a"].get<double>(), cs["b"].get<double>(), cs["r2"].get<double>()};
-    size += fmt::format("# {} a={} b={}\n", stage, cs["a"].get<double>(), cs["b"].get<double>());
-    for (const auto& b : cs["bins"])
-      if (b["particles"].get<long>() > 0)
-        size += fmt::format("{} {} {}\n", b["d_ratio_mid"].get<double>(), b["mean_cn"].get<double>(),
-                            b["used_in_fit"].get<bool>() ? 1 : 0);
+    const CnSizeRelation& cs = r.analysis.cn_size;
+    if (stage == layout::loose) loose_fit = cs;
+    size += fmt::format("# {} a={} b={}\n", stage, cs.a, cs.b);
+    for (const SizeBin& b : cs.bins)
+      if (b.particles > 0) size += fmt::format("{} {} {}\n", b.d_ratio_mid, b.mean_cn, b.used_in_fit ? 1 : 0);
     size += "\n\n";
   });
   write_text(fig + "/cn_histogram.dat", hist);
@@ -112,7 +107,7 @@ std::array<double, 3> histogram_and_size_data(const std::string& fig, const std:
   return loose_fit;
 }
 
-void make_figures(const std::string& out, const json& summary) {
+void make_figures(const std::string& out, const CaseConfig& config, const RunSummary& summary) {
   const std::string fig = out + "/figures";
   fs::create_directories(fig);
   if (!have("gnuplot")) {
@@ -130,7 +125,7 @@ void make_figures(const std::string& out, const json& summary) {
            "lines title 'porosity', '' using 1:2 axes x1y2 with lines title 'kinetic energy'",
            layout::loose));
   // Layer porosity against its mid-height or mid-distance; the core margin is drawn as a line.
-  const double margin = summary.value("core_margin_mm", 0.0);
+  const double margin = summary.core_margin_mm;
   for (const auto& [name, label] :
        {std::pair{"height", "height above the floor"}, {"wall", "distance from the side walls"}})
     plot(fig, fmt::format("profile_{}", name),
@@ -142,8 +137,8 @@ void make_figures(const std::string& out, const json& summary) {
              "'../{}/profile_{}.csv' using (($1+$2)/2):3 with linespoints title 'densest', "
              "{} with lines dt 3 title 'loose core'",
              label, margin, margin, layout::loose, name, layout::densest(), name,
-             summary["loose"]["porosity"].get<double>()));
-  rev_data(fig, out);
+             summary.loose ? summary.loose->porosity.value : NAN));
+  rev_data(fig, out, config.analysis.rev_diameters_dmax);
   plot(fig, "rev_porosity",
        "set xlabel 'measurement sphere diameter / d_max'\nset ylabel 'porosity'\n"
        "plot 'rev.dat' index 0 with linespoints title 'loose', '' index 1 with linespoints title 'densest "
@@ -152,7 +147,7 @@ void make_figures(const std::string& out, const json& summary) {
        "set xlabel 'measurement sphere diameter / d_max'\nset ylabel 'mean CN'\n"
        "plot 'rev.dat' index 0 using 1:3 with linespoints title 'loose', '' index 1 using 1:3 with "
        "linespoints title 'densest (mu_c = 0)'");
-  const auto [cs_a, cs_b, cs_r2] = histogram_and_size_data(fig, out);
+  const CnSizeRelation cs = histogram_and_size_data(fig, out);
   plot(fig, "cn_histogram",
        "set xlabel 'CN'\nset ylabel 'particles (%)'\nset style fill solid 0.5\nset boxwidth 0.4\n"
        "plot 'cn_histogram.dat' index 0 using ($1-0.2):2 with boxes title 'loose', '' index 1 using "
@@ -164,34 +159,32 @@ void make_figures(const std::string& out, const json& summary) {
           "plot 'cn_size.dat' index 0 using 1:($3>0?$2:1/0) with points pt 7 title 'loose: bins in the fit', "
           "'' index 0 using 1:($3>0?1/0:$2) with points pt 6 title 'loose: bins with < 10 spheres', "
           "{0}*exp({1}*x) title 'CN = {0:.3f} exp({1:.3f} d/d_{{min}}), R^2 = {2:.3f}'",
-          cs_a, cs_b, cs_r2));
+          cs.a, cs.b, cs.r2));
   std::string pts;
-  for (const auto& p : summary["sweep"])
-    pts += fmt::format("{} {} {}\n", p["mu_c"].get<double>(), p["porosity"].get<double>(),
-                       p["cn"].get<double>());
+  for (const SweepRow& p : summary.sweep) pts += fmt::format("{} {} {}\n", p.mu_c, p.porosity.value, p.cn);
   write_text(fig + "/sweep.dat", pts);
   std::string target_pts;
-  if (summary.contains("target"))
-    for (const auto& it : summary["target"]["iterations"])
-      target_pts += fmt::format("{} {} {}\n", it["mu_c"].get<double>(), it["porosity"].get<double>(),
-                                it["cn"].get<double>());
+  if (summary.target)
+    for (const TargetIterationRow& it : summary.target->iterations)
+      target_pts += fmt::format("{} {} {}\n", it.mu_c, it.porosity.value, it.cn);
   write_text(fig + "/target.dat", target_pts.empty() ? "\n" : target_pts);
-  const auto& f = summary["fit"];
-  const auto& g = summary["cn_fit"];
-  plot(fig, "porosity_vs_friction",
-       fmt::format("set xlabel 'mu_c'\nset ylabel 'porosity'\nset key bottom right\nplot 'sweep.dat' using "
-                   "1:2 with points pt 7 title 'sweep', "
-                   "{} - {}*exp(-{}*x) title 'n = {:.4f} - {:.4f} exp(-{:.3f} mu_c)', 'target.dat' using 1:2 "
-                   "with points pt 9 ps 1.5 title 'target iterations'",
-                   f["a"].get<double>(), f["b"].get<double>(), f["c"].get<double>(), f["a"].get<double>(),
-                   f["b"].get<double>(), f["c"].get<double>()));
-  plot(fig, "cn_vs_friction",
-       fmt::format("set xlabel 'mu_c'\nset ylabel 'mean CN'\nset key top right\nplot 'sweep.dat' using 1:3 "
-                   "with points pt 7 title 'sweep', "
-                   "{} + {}*exp(-{}*x) title 'CN = {:.3f} + {:.3f} exp(-{:.3f} mu_c)', 'target.dat' using "
-                   "1:3 with points pt 9 ps 1.5 title 'target iterations'",
-                   g["a"].get<double>(), g["b"].get<double>(), g["c"].get<double>(), g["a"].get<double>(),
-                   g["b"].get<double>(), g["c"].get<double>()));
+  if (summary.fit && summary.cn_fit) {
+    const FitSummary& f = *summary.fit;
+    const FitSummary& g = *summary.cn_fit;
+    plot(fig, "porosity_vs_friction",
+         fmt::format(
+             "set xlabel 'mu_c'\nset ylabel 'porosity'\nset key bottom right\nplot 'sweep.dat' using "
+             "1:2 with points pt 7 title 'sweep', "
+             "{0} - {1}*exp(-{2}*x) title 'n = {0:.4f} - {1:.4f} exp(-{2:.3f} mu_c)', 'target.dat' using "
+             "1:2 with points pt 9 ps 1.5 title 'target iterations'",
+             f.a, f.b, f.c));
+    plot(fig, "cn_vs_friction",
+         fmt::format("set xlabel 'mu_c'\nset ylabel 'mean CN'\nset key top right\nplot 'sweep.dat' using 1:3 "
+                     "with points pt 7 title 'sweep', "
+                     "{0} + {1}*exp(-{2}*x) title 'CN = {0:.3f} + {1:.3f} exp(-{2:.3f} mu_c)', 'target.dat' "
+                     "using 1:3 with points pt 9 ps 1.5 title 'target iterations'",
+                     g.a, g.b, g.c));
+  }
   if (fs::exists(out + "/" + layout::loose + "/grading.csv"))
     plot(
         fig, "grading",
@@ -264,22 +257,21 @@ void render_specimen(const std::string& path, const SpecimenData& sp, const std:
   if (std::system(cmd.c_str()) != 0) spdlog::warn("render {}: povray failed", path);
 }
 
-void write_report(const std::string& out, const CaseConfig& config, const json& s) {
-  if (config.output.figures) make_figures(out, s);
+void write_report(const std::string& out, const CaseConfig& config, const RunSummary& s) {
+  if (config.output.figures) make_figures(out, config, s);
   std::string md = fmt::format(
       "# drpack report: {}\n\ndrpack {} - case file hash {} - {} particles\n\n"
       "Porosity used for Dr: {}.\n\n",
-      config.name, s["drpack_version"].get<std::string>(), s["case_file_hash"].get<std::string>(),
-      s["particles"].get<long>(), s["porosity_measure"].get<std::string>());
-  const auto pm = [](const json& v, const char* fmt_value) {
-    return v.is_number() ? fmt::format(fmt::runtime(fmt_value), v.get<double>()) : std::string("n/a");
+      config.name, s.drpack_version, s.case_file_hash, s.particles, s.porosity_measure);
+  const auto pm = [](double v, const char* fmt_value) {
+    return std::isfinite(v) ? fmt::format(fmt::runtime(fmt_value), v) : std::string("n/a");
   };
-  const auto row = [&](const std::string& label, const json& st, const char* paper_n, const char* paper_cn) {
+  const auto row = [&](const std::string& label, const StateSummary& st, const char* paper_n,
+                       const char* paper_cn) {
     return fmt::format("| {} | {} +- {} | {:.3f} | {} +- {} | {:.3f} | {} | {} |\n", label,
-                       pm(st["porosity"], "{:.4f}"), pm(st["porosity_standard_error"], "{:.4f}"),
-                       st["cn"].get<double>(), pm(st["sphere_porosity"], "{:.4f}"),
-                       pm(st["sphere_porosity_spread"], "{:.4f}"), st["sphere_cn"].get<double>(), paper_n,
-                       paper_cn);
+                       pm(st.porosity.value, "{:.4f}"), pm(st.porosity.standard_error, "{:.4f}"), st.cn,
+                       pm(st.sphere_porosity.value, "{:.4f}"),
+                       pm(st.sphere_porosity.standard_error, "{:.4f}"), st.sphere_cn, paper_n, paper_cn);
   };
   md +=
       "Errors are one standard error measured on the specimen: for the core, the spread of its sub-blocks; "
@@ -288,38 +280,35 @@ void write_report(const std::string& out, const CaseConfig& config, const json& 
       "| state | porosity (Dr measure) | CN | sphere porosity (paper's measure) | sphere CN | paper porosity "
       "| paper CN |\n"
       "|---|---|---|---|---|---|---|\n";
-  md += row("loose (deposited)", s["loose"], "0.408", "5.35");
-  md += row("densest (QVC, mu_c = 0)", s["dense"], "0.338", "6.86");
-  if (s.contains("target")) {
-    const auto& t = s["target"];
-    md += row(fmt::format("target Dr = {:.2f} (mu_c = {:.4f}): Dr {} +- {}", t["dr_requested"].get<double>(),
-                          t["mu_c"].get<double>(), pm(t["dr_achieved"], "{:.3f}"),
-                          pm(t["dr_standard_error"], "{:.3f}")),
-              t.contains("reequilibrated") ? t["reequilibrated"] : t["specimen"], "0.357 (asked 0.353)",
-              "6.491");
+  if (s.loose) md += row("loose (deposited)", *s.loose, "0.408", "5.35");
+  if (s.dense) md += row("densest (QVC, mu_c = 0)", *s.dense, "0.338", "6.86");
+  if (s.target) {
+    const TargetSummary& t = *s.target;
+    md += row(fmt::format("target Dr = {:.2f} (mu_c = {:.4f}): Dr {} +- {}", t.dr_requested, t.mu_c,
+                          pm(t.dr_achieved.value, "{:.3f}"), pm(t.dr_achieved.standard_error, "{:.3f}")),
+              t.reequilibrated ? *t.reequilibrated : t.specimen, "0.357 (asked 0.353)", "6.491");
   }
-  if (s.contains("vibration")) md += row("vibration table", s["vibration"], "0.340", "6.69");
-  if (s.contains("target") && s["target"].contains("reequilibrated"))
+  if (s.vibration) md += row("vibration table", *s.vibration, "0.340", "6.69");
+  if (s.target && s.target->reequilibrated)
     md += "\nThe target row shows the specimen after re-equilibration at the material friction.\n";
-  const auto& f = s["fit"];
-  md += fmt::format(
-      "\nFit: n = {} (+- {}) - {} (+- {}) exp(-{} (+- {}) mu_c), R2 = {:.4f} (paper: 0.4016 - 0.0634 "
-      "exp(-6.008 mu_c), R2 0.997)\n\n",
-      pm(f["a"], "{:.4f}"), pm(f["a_standard_error"], "{:.4f}"), pm(f["b"], "{:.4f}"),
-      pm(f["b_standard_error"], "{:.4f}"), pm(f["c"], "{:.3f}"), pm(f["c_standard_error"], "{:.3f}"),
-      f["r2"].get<double>());
-  if (s.contains("target")) {
-    const auto& t = s["target"];
+  if (s.fit) {
+    const FitSummary& f = *s.fit;
+    md += fmt::format(
+        "\nFit: n = {} (+- {}) - {} (+- {}) exp(-{} (+- {}) mu_c), R2 = {:.4f} (paper: 0.4016 - 0.0634 "
+        "exp(-6.008 mu_c), R2 0.997)\n\n",
+        pm(f.a, "{:.4f}"), pm(f.a_standard_error, "{:.4f}"), pm(f.b, "{:.4f}"),
+        pm(f.b_standard_error, "{:.4f}"), pm(f.c, "{:.3f}"), pm(f.c_standard_error, "{:.3f}"), f.r2);
+  }
+  if (s.target) {
+    const TargetSummary& t = *s.target;
     md += fmt::format("Closed loop: {}; one compaction resolves Dr to +- {} (tolerance {:g}{}).\n\n",
-                      t["stop_reason"].get<std::string>(), pm(t["dr_resolution"], "{:.3f}"),
-                      t["tolerance"].get<double>(),
-                      t["tolerance_resolvable"].get<bool>() ? "" : ": finer than the case resolves");
+                      t.stop_reason, pm(t.dr_resolution, "{:.3f}"), t.tolerance,
+                      t.tolerance_resolvable ? "" : ": finer than the case resolves");
     md += "| iteration | mu_c | porosity | Dr | CN |\n|---|---|---|---|---|\n";
-    for (const auto& it : t["iterations"])
-      md += fmt::format("| {} | {:.5f} | {} +- {} | {} +- {} | {:.3f} |\n", it["iteration"].get<int>(),
-                        it["mu_c"].get<double>(), pm(it["porosity"], "{:.4f}"),
-                        pm(it["porosity_standard_error"], "{:.4f}"), pm(it["dr"], "{:.3f}"),
-                        pm(it["dr_standard_error"], "{:.3f}"), it["cn"].get<double>());
+    for (const TargetIterationRow& it : t.iterations)
+      md += fmt::format("| {} | {:.5f} | {} +- {} | {} +- {} | {:.3f} |\n", it.iteration, it.mu_c,
+                        pm(it.porosity.value, "{:.4f}"), pm(it.porosity.standard_error, "{:.4f}"),
+                        pm(it.dr.value, "{:.3f}"), pm(it.dr.standard_error, "{:.3f}"), it.cn);
   }
   md += "\n## Figures\n\n";
   for (const char* name : {"grading", "deposition", "porosity_vs_time", "profile_height", "profile_wall",

@@ -9,6 +9,7 @@
 #include "drpack/core/particles.hpp"
 #include "drpack/io/case_config.hpp"
 #include "drpack/io/exports.hpp"
+#include "drpack/io/results.hpp"
 
 namespace drpack {
 
@@ -19,6 +20,6 @@ void write_grading_report(const std::string& json_path, const Grading& grading, 
 // when povray is installed (like the paper's Fig. 3). path: without extension.
 void render_specimen(const std::string& path, const SpecimenData& specimen, const std::string& title);
 
-void write_report(const std::string& out_dir, const CaseConfig& config, const nlohmann::json& summary);
+void write_report(const std::string& out_dir, const CaseConfig& config, const RunSummary& summary);
 
 }  // namespace drpack

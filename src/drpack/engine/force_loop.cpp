@@ -1,0 +1,185 @@
+// The force evaluation of a step: pair and wall contacts chunk by chunk, then each chunk adds the
+// spills that reach into it, in chunk order, and gives the second half kick.
+#include "drpack/engine/system.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+
+#include "drpack/physics/contact_geometry.hpp"
+
+namespace drpack {
+
+void System::forces(bool then_kick) {
+  const int nt = threads_for_step();
+  const auto& chunks = row_chunks(nt);
+  const int nc = static_cast<int>(chunks.size());
+  thread_too_deep_.assign(nt, 0);  // capacity kept: no allocation after the first
+  pair_queue_.reset(nc, nt);
+  reduce_queue_.reset(nc, nt);
+  const double half_dt = then_kick ? 0.5 * dt_ : 0.0;
+  bool finite = true;
+  // One parallel region per force evaluation: the chunks' forces, the barrier, then each chunk
+  // adds the spills that reach into its rows and (in a step) gives the second half kick.
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    pair_queue_.run(t, [&](int c) { chunk_forces(t, c); });
+#pragma omp barrier
+    reduce_queue_.run(t, [&](int c) { reduce_and_kick(c, half_dt, finite); });
+  }
+  if (!finite) throw_not_finite();
+  for (std::size_t w = 0; w < walls.size(); ++w) {  // in chunk order: deterministic
+    walls[w].force = {};
+    walls[w].contacts = 0;
+    for (int c = 0; c < nc; ++c) {
+      walls[w].force += chunk_wall_force_[c][w];
+      walls[w].contacts += chunk_wall_contacts_[c][w];
+    }
+  }
+  for (int t = 0; t < nt; ++t)
+    if (thread_too_deep_[t]) throw_too_deep();
+}
+
+void System::chunk_forces(int t, int c) {
+  const RowChunk& rc = chunks_[c];
+  std::fill(particles.force.begin() + rc.lo, particles.force.begin() + rc.hi, Vec3{});
+  std::fill(particles.torque.begin() + rc.lo, particles.torque.begin() + rc.hi, Vec3{});
+  chunk_spill_force_[c].assign(rc.reach - rc.hi, Vec3{});
+  chunk_spill_torque_[c].assign(rc.reach - rc.hi, Vec3{});
+  pair_forces(t, c);
+  wall_forces(t, c);
+}
+
+void System::pair_forces(int t, int chunk) {
+  const RowChunk& rc = chunks_[chunk];
+  const Vec3* x = particles.position.data();
+  const Vec3* v = particles.velocity.data();
+  const Vec3* w = particles.angular_velocity.data();
+  const double* r = particles.radius.data();
+  const std::uint32_t* start = pairs_.start.data();
+  const std::uint32_t* index = pairs_.index.data();
+  Vec3* spring = pair_spring_.data();
+  // One batch per thread, in that thread's own memory: with the batches side by side in one
+  // array the second thread ran about 15 % slower on the same rows (docs/PERFORMANCE.md).
+  static thread_local ContactBatch b;
+  b.worst_excess = 0.0;
+  int n = 0;  // the batch's fill, kept in a register: b.size could alias the index stores
+  const auto flush = [&] {
+    b.size = n;
+    particle_law_.evaluate(b, dt_, limits.max_overlap_fraction);
+    scatter(b, rc, chunk_spill_force_[chunk].data(), chunk_spill_torque_[chunk].data());
+    n = 0;
+  };
+  // Gather the touching pairs into batches, evaluate each batch in SIMD, scatter. Branch-free:
+  // every pair is written to the next slot, which only advances if the spheres touch (whether
+  // they do is data, not a pattern a predictor learns); an open pair loses its history.
+  for (std::size_t i = rc.lo; i < rc.hi; ++i) {
+    const Vec3 xi = x[i], vi = v[i], wi = w[i];
+    const double ri = r[i];
+    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
+      const std::uint32_t j = index[k];
+      const Vec3 d = x[j] - xi;
+      const double d2 = norm2(d);
+      const double touch = ri + r[j];
+      const bool touching = !(d2 >= touch * touch);  // a NaN counts as touching: it must surface
+      const int c = n;
+      const Vec3 s = spring[k];
+      b.dx[c] = d.x, b.dy[c] = d.y, b.dz[c] = d.z, b.d2[c] = d2;
+      b.ri[c] = ri, b.rj[c] = r[j];
+      b.dvx[c] = vi.x - v[j].x, b.dvy[c] = vi.y - v[j].y, b.dvz[c] = vi.z - v[j].z;
+      b.wix[c] = wi.x, b.wiy[c] = wi.y, b.wiz[c] = wi.z;
+      b.wjx[c] = w[j].x, b.wjy[c] = w[j].y, b.wjz[c] = w[j].z;
+      b.sqrt_m_eff[c] = pair_sqrt_mass_[k];
+      b.sx[c] = s.x, b.sy[c] = s.y, b.sz[c] = s.z;
+      b.i[c] = static_cast<std::uint32_t>(i), b.j[c] = j, b.slot[c] = k;
+      spring[k] = s * static_cast<double>(touching);  // kept, or zeroed; the scatter rewrites it
+      n = c + touching;
+      if (n == ContactBatch::capacity) flush();
+    }
+  }
+  if (n > 0) flush();
+  thread_too_deep_[t] = thread_too_deep_[t] || b.worst_excess > 0.0;
+}
+
+void System::scatter(const ContactBatch& b, const RowChunk& rc, Vec3* spill_force, Vec3* spill_torque) {
+  Vec3* f = particles.force.data();
+  Vec3* tq = particles.torque.data();
+  Vec3* spring = pair_spring_.data();
+  for (int c = 0; c < b.size; ++c) {
+    const std::uint32_t i = b.i[c], j = b.j[c];
+    const Vec3 force{b.fx[c], b.fy[c], b.fz[c]};
+    f[i] += force;
+    tq[i] += Vec3{b.tix[c], b.tiy[c], b.tiz[c]};
+    const bool own = j < rc.hi;
+    Vec3& fj = own ? f[j] : spill_force[j - rc.hi];
+    Vec3& tj = own ? tq[j] : spill_torque[j - rc.hi];
+    fj -= force;
+    tj += Vec3{b.tjx[c], b.tjy[c], b.tjz[c]};
+    spring[b.slot[c]] = {b.sx[c], b.sy[c], b.sz[c]};
+  }
+}
+
+void System::wall_forces(int t, int chunk) {
+  const RowChunk& rc = chunks_[chunk];
+  chunk_wall_force_[chunk].assign(walls.size(), Vec3{});
+  chunk_wall_contacts_[chunk].assign(walls.size(), 0);
+  Vec3* f = particles.force.data();
+  Vec3* tq = particles.torque.data();
+  const double limit = limits.max_overlap_fraction;
+  bool too_deep = false;
+  for (std::size_t wi = 0; wi < walls.size(); ++wi) {
+    const Wall& wall = walls[wi];
+    WallContacts& wc = wall_contacts_[wi];
+    const Vec3 wall_velocity = wall.normal * wall.velocity;
+    Vec3 wall_force{};
+    int contacts = 0;
+    // The candidates among this chunk's particles (candidates are sorted).
+    const auto& cand = wc.candidates;
+    const std::size_t first = std::lower_bound(cand.begin(), cand.end(), rc.lo) - cand.begin();
+    const std::size_t last = std::lower_bound(cand.begin() + first, cand.end(), rc.hi) - cand.begin();
+    for (std::size_t c = first; c < last; ++c) {
+      const std::uint32_t i = wc.candidates[c];
+      const ContactGeometry g =
+          sphere_plane(particles.position[i], particles.radius[i], wall.normal, wall.offset);
+      if (g.overlap <= 0.0) {
+        wc.spring[c] = {};
+        continue;
+      }
+      const Vec3 v_rel = contact_relative_velocity(g, particles.velocity[i], particles.angular_velocity[i],
+                                                   wall_velocity, {});
+      const ContactResult res = wall.law.evaluate(g, v_rel, wc.sqrt_mass[c], wc.spring[c], dt_);
+      f[i] += res.force;
+      tq[i] += cross(g.normal, res.force) * g.arm_i;
+      wall_force -= res.force;
+      ++contacts;
+      too_deep |= g.overlap > limit * particles.radius[i];
+    }
+    chunk_wall_force_[chunk][wi] = wall_force;
+    chunk_wall_contacts_[chunk][wi] = contacts;
+  }
+  thread_too_deep_[t] = thread_too_deep_[t] || too_deep;
+}
+
+void System::reduce_and_kick(int chunk, double half_dt, bool& finite) {
+  auto& f = particles.force;
+  auto& tq = particles.torque;
+  const RowChunk& rc = chunks_[chunk];
+  for (int from = 0; from < chunk; ++from) {  // in chunk order: deterministic
+    const RowChunk& o = chunks_[from];
+    const Vec3* sf = chunk_spill_force_[from].data();
+    const Vec3* st = chunk_spill_torque_[from].data();
+    for (std::size_t i = std::max(rc.lo, o.hi); i < std::min(rc.hi, o.reach); ++i) {
+      f[i] += sf[i - o.hi];
+      tq[i] += st[i - o.hi];
+    }
+  }
+  if (half_dt == 0.0) return;
+  const bool ok = half_kick(rc, half_dt);
+  if (!ok) {
+#pragma omp atomic write
+    finite = false;
+  }
+}
+
+}  // namespace drpack

@@ -1,0 +1,127 @@
+// The typed results and their one JSON form: what is written is read back field for field, an
+// error that was not measured stays unmeasured, and a damaged file names itself.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "drpack/core/error.hpp"
+#include "drpack/core/rng.hpp"
+#include "drpack/io/results.hpp"
+
+namespace drpack {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A small random packing analysed for real, so that every part of the analysis is filled.
+PackingAnalysis some_analysis(AnalysisSettings& settings) {
+  Rng rng(7);
+  std::vector<Vec3> x;
+  std::vector<double> r;
+  for (int k = 0; k < 600; ++k) {
+    r.push_back(0.0015 + 0.001 * rng.uniform());
+    x.push_back({0.005 + 0.03 * rng.uniform(), 0.005 + 0.03 * rng.uniform(), 0.005 + 0.03 * rng.uniform()});
+  }
+  settings.sphere_centre = {0.02, 0.02, 0.02};
+  settings.sphere_diameter_dmax = 3.0;
+  settings.rev_diameters_dmax = {1.0, 2.0};
+  settings.block_dmax = 1.0;
+  settings.sphere_positions = 8;
+  return analyze_packing(x, r, settings, {{0.04, 0.04, 0.04}, 0.036});
+}
+
+TEST(Results, AnAnalysisReadsBackAsItWasWritten) {
+  AnalysisSettings settings;
+  const PackingAnalysis a = some_analysis(settings);
+  ASSERT_GT(a.core.particles, 0u);
+  ASSERT_FALSE(a.cn_size.bins.empty());
+  const PackingAnalysis b = analysis_of_json(analysis_json(a, {settings, 2650.0}, 600));
+  EXPECT_EQ(b.core.porosity.value, a.core.porosity.value);
+  EXPECT_EQ(b.core.block_porosity, a.core.block_porosity);
+  EXPECT_EQ(b.core.layout, a.core.layout);
+  EXPECT_EQ(b.core.region.hi.z, a.core.region.hi.z);
+  EXPECT_EQ(b.primary.porosity, a.primary.porosity);
+  EXPECT_EQ(b.primary_spread, a.primary_spread);
+  EXPECT_EQ(b.coordination.histogram, a.coordination.histogram);
+  EXPECT_EQ(b.coordination_all.mechanical, a.coordination_all.mechanical);
+  ASSERT_EQ(b.rev.size(), 2u);
+  EXPECT_EQ(b.rev[1].porosity, a.rev[1].porosity);
+  ASSERT_EQ(b.cn_size.bins.size(), a.cn_size.bins.size());
+  EXPECT_EQ(b.cn_size.bins[3].mean_cn, a.cn_size.bins[3].mean_cn);
+  EXPECT_EQ(b.cn_size.r2, a.cn_size.r2);
+  EXPECT_EQ(b.bulk_porosity, a.bulk_porosity);
+  EXPECT_TRUE(b.held_by_platen);
+  ASSERT_EQ(b.height_profile.size(), a.height_profile.size());
+  EXPECT_NEAR(b.height_profile[2].to, a.height_profile[2].to, 1e-15);
+}
+
+TEST(Results, ASummaryReadsBackAndKeepsAnUnmeasuredErrorUnmeasured) {
+  RunSummary s;
+  s.drpack_version = "x";
+  s.case_name = "c";
+  s.particles = 12;
+  s.loose = StateSummary{};
+  s.loose->porosity = {0.40, NAN};  // too few blocks for an error
+  s.loose->core_porosity = {0.40, 0.001};
+  s.sweep.push_back({0.1, {0.37, 0.002}, 6.1, 0.36, true, 0.2, 9.0, {0.5, 0.04}});
+  s.fit = FitSummary{"n = a - b exp(-c mu_c)", 0.4, 0.05, 8.0, 0.99, 0.001, 0.002, 0.5, 1.0, 3};
+  s.target = TargetSummary{};
+  s.target->iterations.push_back({1, 0.05, {0.36, 0.002}, 6.3, {0.8, 0.03}});
+  s.target->reequilibrated = StateSummary{};
+  s.target->reequilibrated->dr = DrEstimate{0.79, 0.02};
+  s.wall_seconds["deposit"] = 3.5;
+  const RunSummary t = summary_of_json(summary_json(s));
+  EXPECT_TRUE(std::isnan(t.loose->porosity.standard_error));
+  EXPECT_EQ(t.loose->core_porosity.standard_error, 0.001);
+  EXPECT_FALSE(t.dense.has_value());
+  EXPECT_FALSE(t.vibration.has_value());
+  ASSERT_EQ(t.sweep.size(), 1u);
+  EXPECT_EQ(t.sweep[0].dr.standard_error, 0.04);
+  EXPECT_EQ(t.fit->c, 8.0);
+  EXPECT_DOUBLE_EQ((*t.fit)(0.0), 0.35);
+  EXPECT_EQ(t.target->iterations[0].porosity.value, 0.36);
+  EXPECT_EQ(t.target->reequilibrated->dr->value, 0.79);
+  EXPECT_FALSE(t.target->specimen.dr.has_value());
+  EXPECT_EQ(t.wall_seconds.at("deposit"), 3.5);
+  EXPECT_EQ(summary_json(t).dump(), summary_json(s).dump());  // NaN is null in both
+}
+
+TEST(Results, ADamagedFileIsAnInputErrorNamingIt) {
+  const fs::path dir = fs::temp_directory_path() / "drpack_results_test";
+  fs::create_directories(dir);
+  const std::string path = (dir / "summary.json").string();
+  std::ofstream(path) << "{\"case\": 3}";
+  try {
+    read_summary(path);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), path);
+  }
+  std::ofstream(path) << "{ not json";
+  EXPECT_THROW(read_stage_record(path), InputError);
+  fs::remove_all(dir);
+}
+
+TEST(Results, AStageRecordOfAnOlderAnalysisIsKeptButMarkedForAnalysis) {
+  AnalysisSettings settings;
+  StageRecord r;
+  r.stage = "deposit";
+  r.inputs_hash = "abc";
+  r.analysis_key = "key";
+  r.analysis = some_analysis(settings);
+  nlohmann::json j = stage_record_json(r, {settings, 2650.0});
+  j["analysis"].erase("profile_wall");  // a field this version writes and an older one did not
+  const fs::path dir = fs::temp_directory_path() / "drpack_results_test2";
+  fs::create_directories(dir);
+  const std::string path = (dir / "result.json").string();
+  std::ofstream(path) << j.dump();
+  const StageRecord back = read_stage_record(path);
+  EXPECT_EQ(back.inputs_hash, "abc");
+  EXPECT_TRUE(back.analysis_key.empty());
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace drpack
