@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 build=${1:-build-asan}
 scripts/deps.sh
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" \
+# -O1 -g1: about half the build time of -O2 -g, with stack traces that still name file and line.
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DDRPACK_BUILD_BENCH=OFF -DDRPACK_PYTHON=OFF >/dev/null
 ninja -C "$build" drpack_unit_tests drpack_verification_tests
 export OMP_NUM_THREADS=2

@@ -17,9 +17,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 
-#include <nlohmann/json.hpp>
+#include "drpack/io/results.hpp"
 
 namespace drpack {
 namespace {
@@ -31,45 +30,44 @@ TEST(QuickPipeline, ReachesTheRequestedRelativeDensity) {
   std::filesystem::remove_all(out);  // a fresh run: results left by an older binary must not pass
   std::filesystem::create_directories(out);
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out << ".log";
-  std::ifstream in(out + "/summary.json");
-  const auto s = nlohmann::json::parse(in);
+  const RunSummary s = read_summary(out + "/summary.json");
 
-  EXPECT_GT(s["particles"].get<int>(), 1700);
-  EXPECT_LT(s["particles"].get<int>(), 1950);
-  const double loose = s["loose"]["porosity"], dense = s["dense"]["porosity"];
+  EXPECT_GT(s.particles, 1700u);
+  EXPECT_LT(s.particles, 1950u);
+  ASSERT_TRUE(s.loose && s.dense && s.fit && s.target);
+  const double loose = s.loose->porosity.value, dense = s.dense->porosity.value;
   EXPECT_GT(loose, 0.39);
   EXPECT_LT(loose, 0.42);
   EXPECT_GT(dense, 0.34);
   EXPECT_LT(dense, 0.37);
-  for (const char* state : {"loose", "dense"}) {
-    EXPECT_GT(s[state]["porosity_standard_error"].get<double>(), 0.0) << state;
-    EXPECT_LT(s[state]["porosity_standard_error"].get<double>(), 0.006) << state;
-    EXPECT_GT(s[state]["core_particles"].get<int>(), 500) << state;
+  for (const StateSummary* state : {&*s.loose, &*s.dense}) {
+    EXPECT_GT(state->porosity.standard_error, 0.0);
+    EXPECT_LT(state->porosity.standard_error, 0.006);
+    EXPECT_GT(state->core_particles, 500u);
   }
-  EXPECT_GT(s["dense"]["cn"].get<double>(), s["loose"]["cn"].get<double>());
+  EXPECT_GT(s.dense->cn, s.loose->cn);
 
   double previous = 0.0;
-  for (const auto& p : s["sweep"]) {
-    EXPECT_GT(p["porosity"].get<double>(), previous - 0.003) << "mu_c = " << p["mu_c"];
-    previous = p["porosity"];
-    EXPECT_TRUE(p["converged"].get<bool>()) << "mu_c = " << p["mu_c"];
+  for (const SweepRow& p : s.sweep) {
+    EXPECT_GT(p.porosity.value, previous - 0.003) << "mu_c = " << p.mu_c;
+    previous = p.porosity.value;
+    EXPECT_TRUE(p.converged) << "mu_c = " << p.mu_c;
   }
-  const auto& fit = s["fit"];
-  EXPECT_GT(fit["r2"].get<double>(), 0.98);
-  EXPECT_GT(fit["b"].get<double>(), 0.0);
-  EXPECT_GT(fit["c"].get<double>(), 0.0);
-  for (const char* e : {"a_standard_error", "b_standard_error", "c_standard_error"})
-    EXPECT_GT(fit[e].get<double>(), 0.0) << e;
+  const FitSummary& fit = *s.fit;
+  EXPECT_GT(fit.r2, 0.98);
+  EXPECT_GT(fit.b, 0.0);
+  EXPECT_GT(fit.c, 0.0);
+  for (double e : {fit.a_standard_error, fit.b_standard_error, fit.c_standard_error}) EXPECT_GT(e, 0.0);
 
-  const auto& t = s["target"];
-  EXPECT_DOUBLE_EQ(t["dr_requested"].get<double>(), 0.8);
-  EXPECT_DOUBLE_EQ(t["tolerance"].get<double>(), 0.02);
-  const double dr_se = t["dr_standard_error"].get<double>();
+  const TargetSummary& t = *s.target;
+  EXPECT_DOUBLE_EQ(t.dr_requested, 0.8);
+  EXPECT_DOUBLE_EQ(t.tolerance, 0.02);
+  const double dr_se = t.dr_achieved.standard_error;
   EXPECT_GT(dr_se, 0.0);
   EXPECT_LT(dr_se, 0.08);
-  EXPECT_LE(std::fabs(t["dr_achieved"].get<double>() - 0.8), std::max(0.02, 2.0 * dr_se));
-  EXPECT_EQ(t["within_tolerance"].get<bool>(), std::fabs(t["dr_achieved"].get<double>() - 0.8) <= 0.02);
-  EXPECT_FALSE(t["tolerance_resolvable"].get<bool>());  // this box resolves about 0.04: it must say so
+  EXPECT_LE(std::fabs(t.dr_achieved.value - 0.8), std::max(0.02, 2.0 * dr_se));
+  EXPECT_EQ(t.within_tolerance, std::fabs(t.dr_achieved.value - 0.8) <= 0.02);
+  EXPECT_FALSE(t.tolerance_resolvable);  // this box resolves about 0.04: it must say so
   EXPECT_TRUE(std::filesystem::exists(out + "/loose/profile_height.csv"));
   EXPECT_TRUE(std::filesystem::exists(out + "/loose/profile_wall.csv"));
   EXPECT_TRUE(std::filesystem::exists(out + "/exports/target.data"));
@@ -80,10 +78,9 @@ TEST(QuickPipeline, ReachesTheRequestedRelativeDensity) {
                             " run " DRPACK_SOURCE_DIR "/examples/quick.toml -o " + out + " > " + out +
                             ".rerun.log 2>&1";
   ASSERT_EQ(std::system(again.c_str()), 0);
-  std::ifstream in2(out + "/summary.json");
-  const auto s2 = nlohmann::json::parse(in2);
-  EXPECT_EQ(s2["target"]["porosity"], s["target"]["porosity"]);
-  EXPECT_EQ(s2["loose"]["porosity"], s["loose"]["porosity"]);
+  const RunSummary s2 = read_summary(out + "/summary.json");
+  EXPECT_EQ(s2.target->porosity.value, t.porosity.value);
+  EXPECT_EQ(s2.loose->porosity.value, loose);
 }
 
 }  // namespace
