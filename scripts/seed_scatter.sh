@@ -8,7 +8,7 @@ case_file=$1 first=$2 last=$3 out=${4:-runs/seeds}
 mkdir -p "$out"
 for seed in $(seq "$first" "$last"); do
   sed "s/^seed = .*/seed = $seed/; s#\"\.\./data/#\"$PWD/data/#" "$case_file" > "$out/case_$seed.toml"
-  ./build/drpack deposit "$out/case_$seed.toml" -o "$out/seed_$seed" > "$out/seed_$seed.log" 2>&1
+  ${DRPACK:-./build/drpack} deposit "$out/case_$seed.toml" -o "$out/seed_$seed" > "$out/seed_$seed.log" 2>&1
 done
 python3 - "$out" "$first" "$last" <<'PY'
 import json, statistics as st, sys
