@@ -58,8 +58,8 @@ void analyze_file() {
 
 void export_file() {
   SpecimenData d = read_specimen_file(opt.file).data;
-  d.coordination =
-      contact_counts(d.position, d.radius, 0.02 * 2.0 * *std::min_element(d.radius.begin(), d.radius.end()));
+  d.cn_gap = AnalysisSettings{}.cn_tolerance_dmin * 2.0 * *std::min_element(d.radius.begin(), d.radius.end());
+  d.coordination = contact_counts(d.position, d.radius, d.cn_gap);
   const ExportFormat f = parse_export_format(opt.format);
   std::string out = opt.output;
   if (out.empty()) out = std::filesystem::path(opt.file).replace_extension(extension(f)).string();

@@ -36,7 +36,10 @@ def test_arrays_are_read_only_views(state):
 
 
 def test_arrays_match_the_csv_export_bit_for_bit(state, exported):
-    table = np.loadtxt(exported["csv"], delimiter=",", skiprows=1)  # x,y,z,r,cn, 17 digits
+    # comment lines (units, density, what cn counts), the column names, then x,y,z,r,cn in 17 digits
+    lines = [line for line in open(exported["csv"]) if not line.startswith("#")]
+    assert lines[0].strip() == "x,y,z,r,cn"
+    table = np.loadtxt(lines[1:], delimiter=",")
     from_state = drpack.read_specimen(f"{state.dir}/state.drpk")
     from_csv = drpack.read_specimen(exported["csv"])
     for s in (from_state, from_csv, state):

@@ -41,7 +41,20 @@ namespace {
 
 int cn_of(const SpecimenData& s, std::size_t i) { return s.coordination.empty() ? 0 : s.coordination[i]; }
 
+// What the text formats say of themselves in their header comment.
+void write_header_comment(std::ostream& out, const SpecimenData& s, const char* columns) {
+  fmt::print(out,
+             "# drpack specimen: {} spheres; columns {}; SI units (m); particle density {} kg/m3\n"
+             "# box 0..{:.17g} x 0..{:.17g} x 0..{:.17g} m (floor at z = 0)\n",
+             s.radius.size(), columns, s.density, s.box.lx, s.box.ly, s.box.lz);
+}
+
 void write_csv(std::ostream& out, const SpecimenData& s) {
+  write_header_comment(out, s, "x, y, z, r, cn");
+  fmt::print(out,
+             "# cn: contacts with other spheres whose gap is at most {:.6g} m (measurement.cn_tolerance_dmin "
+             "x d_min); wall contacts are not counted\n",
+             s.cn_gap);
   out << "x,y,z,r,cn\n";
   for (std::size_t i = 0; i < s.radius.size(); ++i)
     fmt::print(out, "{:.17g},{:.17g},{:.17g},{:.17g},{}\n", s.position[i].x, s.position[i].y, s.position[i].z,
@@ -53,8 +66,8 @@ void write_vtp(std::ostream& out, const SpecimenData& s) {
   fmt::print(out,
              "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
              "byte_order=\"LittleEndian\">\n<PolyData>\n<Piece NumberOfPoints=\"{}\" "
-             "NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
-             n);
+             "NumberOfVerts=\"{}\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
+             n, n);
   out << "<PointData Scalars=\"radius\">\n<DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
   for (double r : s.radius) fmt::print(out, "{:.17g}\n", r);
   out << "</DataArray>\n<DataArray type=\"Int32\" Name=\"cn\" format=\"ascii\">\n";
@@ -62,22 +75,42 @@ void write_vtp(std::ostream& out, const SpecimenData& s) {
   out << "</DataArray>\n</PointData>\n<Points>\n<DataArray type=\"Float64\" "
          "NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (const Vec3& x : s.position) fmt::print(out, "{:.17g} {:.17g} {:.17g}\n", x.x, x.y, x.z);
-  out << "</DataArray>\n</Points>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+  out << "</DataArray>\n</Points>\n";
+  // One vertex cell per point: without cells ParaView's default view draws nothing.
+  out << "<Verts>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i) fmt::print(out, "{}\n", i);
+  out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::size_t i = 1; i <= n; ++i) fmt::print(out, "{}\n", i);
+  out << "</DataArray>\n</Verts>\n</Piece>\n</PolyData>\n</VTKFile>\n";
 }
 
+// Type 1: the spheres. Type 2 has no atoms: it is the walls' material, which LIGGGHTS's
+// fix wall/gran needs as a type of its own (LAMMPS ignores it).
 void write_lammps(std::ostream& out, const SpecimenData& s) {
-  fmt::print(out,
-             "LAMMPS data file written by drpack (atom_style sphere: id type diameter density x y z)\n\n");
-  fmt::print(out, "{} atoms\n1 atom types\n\n", s.radius.size());
+  fmt::print(
+      out,
+      "LAMMPS data file written by drpack (units si; atom_style sphere: id type diameter density x y z; "
+      "type 2 is the walls' material)\n\n");
+  fmt::print(out, "{} atoms\n2 atom types\n\n", s.radius.size());
   fmt::print(out, "0 {:.17g} xlo xhi\n0 {:.17g} ylo yhi\n0 {:.17g} zlo zhi\n\nAtoms # sphere\n\n", s.box.lx,
              s.box.ly, s.box.lz);
   for (std::size_t i = 0; i < s.radius.size(); ++i)
     fmt::print(out, "{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, 2.0 * s.radius[i], s.density,
                s.position[i].x, s.position[i].y, s.position[i].z);
+  if (s.velocity.empty() || s.velocity.size() != s.radius.size()) return;
+  out << "\nVelocities\n\n";
+  const bool spin = s.angular_velocity.size() == s.radius.size();
+  for (std::size_t i = 0; i < s.radius.size(); ++i) {
+    const Vec3& v = s.velocity[i];
+    const Vec3 w = spin ? s.angular_velocity[i] : Vec3{};
+    fmt::print(out, "{} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, v.x, v.y, v.z, w.x, w.y,
+               w.z);
+  }
 }
 
 void write_yade(std::ostream& out, const SpecimenData& s) {
-  out << "# x y z r (m), for yade's ymport.text\n";
+  write_header_comment(out, s, "x y z r (yade's ymport.text)");
+  fmt::print(out, "# yade's default density is 1000 kg/m3: give the material density={}\n", s.density);
   for (std::size_t i = 0; i < s.radius.size(); ++i)
     fmt::print(out, "{:.17g} {:.17g} {:.17g} {:.17g}\n", s.position[i].x, s.position[i].y, s.position[i].z,
                s.radius[i]);
@@ -111,9 +144,14 @@ SpecimenData read_sphere_lines(std::istream& in, const std::string& path, bool c
   std::vector<int> lines;
   std::string line;
   int no = 0;
+  bool header_seen = false;
   while (std::getline(in, line)) {
     ++no;
-    if (line.empty() || line[0] == '#' || (csv && no == 1)) continue;
+    if (line.empty() || line[0] == '#') continue;
+    if (csv && !header_seen) {  // the column names: the first line that is not a comment
+      header_seen = true;
+      continue;
+    }
     if (csv) std::replace(line.begin(), line.end(), ',', ' ');
     std::istringstream row(line);
     Vec3 x;

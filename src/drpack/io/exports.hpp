@@ -1,8 +1,10 @@
 #pragma once
 // Specimen exports in the formats the next tools read: CSV (x y z r cn), VTK XML PolyData for
-// ParaView glyphs, a LAMMPS data file (atom_style sphere; LIGGGHTS reads it too) and YADE's
-// text (x y z r). SI units throughout; numbers written with 17 significant digits so that a
-// file read back gives the identical doubles.
+// ParaView (one vertex cell per sphere, so the default view shows the points before a glyph is
+// added), a LAMMPS data file (atom_style sphere, units si, velocities, a second atom type for the
+// walls' material as LIGGGHTS needs it) and YADE's text (x y z r). Every file states its units, and
+// the CSV and YADE files the density and what cn counts in a header comment. SI units throughout;
+// numbers written with 17 significant digits so that a file read back gives the identical doubles.
 #include <span>
 #include <string>
 #include <vector>
@@ -13,11 +15,14 @@
 namespace drpack {
 
 struct SpecimenData {
-  std::vector<Vec3> position;     // m
-  std::vector<double> radius;     // m
-  std::vector<int> coordination;  // may be empty
-  double density = 2650.0;        // kg/m3 (LAMMPS data needs it)
-  Container box;                  // the container (LAMMPS needs a box)
+  std::vector<Vec3> position;          // m
+  std::vector<double> radius;          // m
+  std::vector<int> coordination;       // particle-particle contacts within the gap tolerance; may be empty
+  double density = 2650.0;             // kg/m3 (LAMMPS data needs it)
+  Container box;                       // the container (LAMMPS needs a box)
+  std::vector<Vec3> velocity;          // m/s; may be empty (LAMMPS data writes them when given)
+  std::vector<Vec3> angular_velocity;  // rad/s; empty, or one per sphere with `velocity`
+  double cn_gap = 0.0;                 // m: the gap within which `coordination` counts a contact
 };
 
 enum class ExportFormat { csv, vtp, lammps, yade };

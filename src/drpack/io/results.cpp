@@ -37,8 +37,7 @@ json sphere_json(const SphereMeasurement& m) {
           {"particles", m.particles}};
 }
 SphereMeasurement sphere_of(const json& j) {
-  return {num(j, "diameter_m"), num(j, "porosity"), num(j, "cn"),
-          j.at("particles").get<std::size_t>()};
+  return {num(j, "diameter_m"), num(j, "porosity"), num(j, "cn"), j.at("particles").get<std::size_t>()};
 }
 
 json profile_json(const std::vector<ProfileLayer>& layers) {
@@ -50,8 +49,7 @@ json profile_json(const std::vector<ProfileLayer>& layers) {
 std::vector<ProfileLayer> profile_of(const json& j) {
   std::vector<ProfileLayer> layers;
   for (const auto& l : j)
-    layers.push_back({num(l, "from_mm") * units::mm, num(l, "to_mm") * units::mm,
-                      num(l, "porosity")});
+    layers.push_back({num(l, "from_mm") * units::mm, num(l, "to_mm") * units::mm, num(l, "porosity")});
   return layers;
 }
 
@@ -109,7 +107,9 @@ json analysis_json(const PackingAnalysis& a, const AnalysisContext& context, std
           {"measurement_sphere", sphere},
           {"rev", rev},
           {"bulk",
-           {{"porosity", a.bulk_porosity}, {"height_m", a.top}, {"dry_density_g_cm3", g_cm3(a.bulk_porosity, rho)}}},
+           {{"porosity", a.bulk_porosity},
+            {"height_m", a.top},
+            {"dry_density_g_cm3", g_cm3(a.bulk_porosity, rho)}}},
           {"all_particles",
            {{"mean_cn", a.coordination_all.mean},
             {"mechanical_cn", a.coordination_all.mechanical},
@@ -150,9 +150,9 @@ PackingAnalysis analysis_of_json(const json& j) {
   a.cn_size.b = num(cs, "b");
   a.cn_size.r2 = num(cs, "r2");
   for (const auto& b : cs.at("bins"))
-    a.cn_size.bins.push_back({num(b, "d_ratio_lo"), num(b, "d_ratio_hi"),
-                              num(b, "d_ratio_mid"), b.at("particles").get<std::size_t>(),
-                              num(b, "mean_cn"), b.at("used_in_fit").get<bool>()});
+    a.cn_size.bins.push_back({num(b, "d_ratio_lo"), num(b, "d_ratio_hi"), num(b, "d_ratio_mid"),
+                              b.at("particles").get<std::size_t>(), num(b, "mean_cn"),
+                              b.at("used_in_fit").get<bool>()});
   a.height_profile = profile_of(j.at("profile_height"));
   a.wall_profile = profile_of(j.at("profile_wall"));
   return a;
@@ -224,7 +224,9 @@ void write_json_file(const std::string& path, const json& j) {
 }
 }  // namespace
 
-StageRecord read_stage_record(const std::string& path) { return typed_from_file(path, &stage_record_of_json); }
+StageRecord read_stage_record(const std::string& path) {
+  return typed_from_file(path, &stage_record_of_json);
+}
 
 void write_stage_record(const std::string& path, const StageRecord& r, const AnalysisContext& context) {
   write_json_file(path, stage_record_json(r, context));
@@ -327,8 +329,8 @@ json iteration_json(const TargetIterationRow& it) {
   return j;
 }
 TargetIterationRow iteration_of(const json& j) {
-  return {j.at("iteration").get<int>(), num(j, "mu_c"),
-          estimate_of(j, "porosity", "porosity_standard_error"), num(j, "cn"), dr_of(j)};
+  return {j.at("iteration").get<int>(), num(j, "mu_c"), estimate_of(j, "porosity", "porosity_standard_error"),
+          num(j, "cn"), dr_of(j)};
 }
 
 json target_json(const TargetSummary& t) {
@@ -394,9 +396,10 @@ json repeatability_json(const Repeatability& r) {
 Repeatability repeatability_of(const json& j) {
   Repeatability r;
   for (const auto& row : j.at("runs"))
-    r.runs.push_back({row.at("seed").get<std::uint64_t>(), estimate_of(row, "porosity", "porosity_standard_error"),
-                      num(row, "cn"), num(row, "dry_density_g_cm3"),
-                      row.at("particles").get<std::size_t>(), num(row, "wall_seconds")});
+    r.runs.push_back({row.at("seed").get<std::uint64_t>(),
+                      estimate_of(row, "porosity", "porosity_standard_error"), num(row, "cn"),
+                      num(row, "dry_density_g_cm3"), row.at("particles").get<std::size_t>(),
+                      num(row, "wall_seconds")});
   r.max_dry_density_difference_g_cm3 = num(j, "max_dry_density_difference_g_cm3");
   r.limit_g_cm3 = num(j, "limit_g_cm3");
   r.within_limit = j.at("within_limit").get<bool>();

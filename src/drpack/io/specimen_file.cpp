@@ -2,8 +2,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+
+#include <fmt/format.h>
 
 #include "drpack/core/error.hpp"
+#include "drpack/core/units.hpp"
 #include "drpack/io/checkpoint.hpp"
 #include "drpack/protocol/specimen.hpp"
 
@@ -14,8 +18,17 @@ SpecimenFile read_specimen_file(const std::string& path) {
   if (ext == ".drpk") {
     Checkpoint c = read_checkpoint(path);
     SpecimenFile s;
-    s.data.position = std::move(c.system.particles.position);
-    s.data.radius = std::move(c.system.particles.radius);
+    ParticleStore& p = c.system.particles;
+    // The particle density, from the first sphere's mass and size. Inverting the mass formula
+    // gives the case's density to within an ulp or two; 12 significant digits give back the
+    // number the case file stated.
+    if (!p.radius.empty())
+      s.data.density = std::stod(fmt::format(
+          "{:.12g}", p.mass[0] / (4.0 / 3.0 * units::pi * p.radius[0] * p.radius[0] * p.radius[0])));
+    s.data.position = std::move(p.position);
+    s.data.radius = std::move(p.radius);
+    s.data.velocity = std::move(p.velocity);
+    s.data.angular_velocity = std::move(p.angular_velocity);
     // The container from the box walls (the platen or lid bounds it from above).
     for (const Wall& w : c.system.walls) {
       if (w.name == "x+") s.data.box.lx = -w.offset;

@@ -422,10 +422,15 @@ StageResult Pipeline::vibrate() {
 
 void Pipeline::export_specimen(const StageResult& s, const std::string& basename) const {
   const System& sys = s.state.system;
-  SpecimenData d{sys.particles.position, sys.particles.radius,
-                 contact_counts(sys.particles.position, sys.particles.radius,
-                                config_.analysis.cn_tolerance_dmin * 2.0 * sys.particles.min_radius()),
-                 config_.material.density, config_.box};
+  const double gap = config_.analysis.cn_tolerance_dmin * 2.0 * sys.particles.min_radius();
+  const SpecimenData d{sys.particles.position,
+                       sys.particles.radius,
+                       contact_counts(sys.particles.position, sys.particles.radius, gap),
+                       config_.material.density,
+                       config_.box,
+                       sys.particles.velocity,
+                       sys.particles.angular_velocity,
+                       gap};
   for (const auto& f : config_.output.formats) {
     const ExportFormat format = parse_export_format(f);
     write_specimen(out_ + "/exports/" + basename + extension(format), d, format);

@@ -66,6 +66,42 @@ TEST(Exports, VtpHasRadiusAndCnArrays) {
   EXPECT_NE(text.find("NumberOfPoints=\"200\""), std::string::npos);
 }
 
+TEST(Exports, VtpHasOneVertexCellPerSphereSoParaViewShowsThem) {
+  const std::string path = temp_dir() + "/verts.vtp";
+  write_specimen(path, sample_specimen(), ExportFormat::vtp);
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(text.find("NumberOfVerts=\"200\""), std::string::npos);
+  const std::size_t offsets = text.find("Name=\"offsets\"");
+  ASSERT_NE(offsets, std::string::npos);
+  EXPECT_NE(text.find("\n200\n</DataArray>", offsets), std::string::npos);  // the last vertex ends at 200
+}
+
+TEST(Exports, TextFilesStateUnitsDensityAndWhatCnCounts) {
+  SpecimenData s = sample_specimen();
+  s.density = 2500.0;
+  s.cn_gap = 6e-5;
+  const auto text_of = [&](ExportFormat f, const char* name) {
+    const std::string path = temp_dir() + "/" + name;
+    write_specimen(path, s, f);
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const std::string csv = text_of(ExportFormat::csv, "header.csv");
+  EXPECT_NE(csv.find("SI units (m)"), std::string::npos);
+  EXPECT_NE(csv.find("gap is at most 6e-05 m"), std::string::npos);
+  EXPECT_NE(csv.find("wall contacts are not counted"), std::string::npos);
+  EXPECT_NE(text_of(ExportFormat::yade, "header.txt").find("density=2500"), std::string::npos);
+  const std::string data = text_of(ExportFormat::lammps, "header.data");
+  EXPECT_NE(data.find("units si"), std::string::npos);
+  EXPECT_NE(data.find("2 atom types"), std::string::npos);
+  EXPECT_EQ(data.find("Velocities"), std::string::npos);  // none given, none written
+  s.velocity.assign(s.radius.size(), {0.0, 0.0, -0.25});
+  const std::string moving = text_of(ExportFormat::lammps, "moving.data");
+  EXPECT_NE(moving.find("Velocities"), std::string::npos);
+  EXPECT_EQ(read_specimen(temp_dir() + "/moving.data", ExportFormat::lammps).radius, s.radius);
+}
+
 TEST(Exports, UnknownFormatIsRefused) { EXPECT_THROW(parse_export_format("pdf"), InputError); }
 
 System small_pile() {

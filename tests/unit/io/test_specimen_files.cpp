@@ -118,10 +118,10 @@ TEST_P(SpecimenReader, NanRadiusIsRefused) {
   expect_refused_second(s, "nan-radius", "radius must be finite and > 0");
 }
 
-// CSV and YADE: a header or comment line, then one sphere per line; LAMMPS: the atoms start on
-// line 12 of the file drpack writes; VTP: arrays, so the index.
+// CSV: three comment lines and the column names, then one sphere per line; YADE: three comment
+// lines; LAMMPS: the atoms start on line 12 of the file drpack writes; VTP: arrays, so the index.
 INSTANTIATE_TEST_SUITE_P(Formats, SpecimenReader,
-                         ::testing::Values(Format{"csv", ":3"}, Format{"yade", ":3"}, Format{"lammps", ":13"},
+                         ::testing::Values(Format{"csv", ":6"}, Format{"yade", ":5"}, Format{"lammps", ":13"},
                                            Format{"vtp", " (particle 1)"}),
                          [](const auto& info) { return std::string(info.param.name); });
 
