@@ -46,6 +46,14 @@ TEST(QuickPipeline, ReachesTheRequestedRelativeDensity) {
     EXPECT_GT(state->core_particles, 500u);
   }
   EXPECT_GT(s.dense->cn, s.loose->cn);
+  // The specimen's state: the platen holds its 14 kPa (the stop rule's 2 %), the side walls carry
+  // a fraction of it (K0 of a granular bed, 0.2-1), and the fabric's trace is 1.
+  const SpecimenState& st = s.dense->stresses;
+  EXPECT_NEAR(st.vertical_wall_stress, 14e3, 0.02 * 14e3);
+  EXPECT_GT(st.k0, 0.2);
+  EXPECT_LT(st.k0, 1.0);
+  EXPECT_NEAR(st.fabric.xx + st.fabric.yy + st.fabric.zz, 1.0, 1e-12);
+  EXPECT_GT(st.stress.zz, 0.0);
 
   double previous = 0.0;
   for (const SweepRow& p : s.sweep) {

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "drpack/core/error.hpp"
+#include "drpack/physics/contact_geometry.hpp"
 
 namespace drpack {
 
@@ -84,6 +85,42 @@ double System::unbalanced_force_ratio() const {
     weight += particles.mass[i] * norm(gravity);
   }
   return weight > 0.0 ? unbalanced / weight : 0.0;
+}
+
+std::vector<ContactForce> System::contact_forces() const {
+  if (pairs_.rows() != particles.size() || wall_contacts_.size() != walls.size())
+    throw SimulationError("contact forces need current neighbour lists: compute the forces first");
+  std::vector<ContactForce> out;
+  const auto& x = particles.position;
+  const auto& v = particles.velocity;
+  const auto& w = particles.angular_velocity;
+  const auto& r = particles.radius;
+  for (std::size_t i = 0; i < pairs_.rows(); ++i)
+    for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
+      const std::uint32_t j = pairs_.index[k];
+      const Vec3 d = x[j] - x[i];
+      const double d2 = norm2(d);
+      if (d2 >= (r[i] + r[j]) * (r[i] + r[j])) continue;
+      const ContactGeometry g = sphere_sphere(d, d2, r[i], r[j]);
+      Vec3 spring = pair_spring_[k];  // a copy: dt = 0 reads the law without advancing it
+      const Vec3 v_rel = contact_relative_velocity(g, v[i], w[i], v[j], w[j]);
+      const ContactResult res = particle_law_.evaluate(g, v_rel, pair_sqrt_mass_[k], spring, 0.0);
+      out.push_back({static_cast<std::uint32_t>(i), -1, d, res.force});
+    }
+  for (std::size_t wi = 0; wi < walls.size() && wi < wall_contacts_.size(); ++wi) {
+    const Wall& wall = walls[wi];
+    const WallContacts& wc = wall_contacts_[wi];
+    for (std::size_t c = 0; c < wc.candidates.size(); ++c) {
+      const std::uint32_t i = wc.candidates[c];
+      const ContactGeometry g = sphere_plane(x[i], r[i], wall.normal, wall.offset);
+      if (g.overlap <= 0.0) continue;
+      Vec3 spring = wc.spring[c];
+      const Vec3 v_rel = contact_relative_velocity(g, v[i], w[i], wall.normal * wall.velocity, {});
+      const ContactResult res = wall.law.evaluate(g, v_rel, wc.sqrt_mass[c], spring, 0.0);
+      out.push_back({i, static_cast<int>(wi), g.normal * (r[i] - g.overlap), res.force});
+    }
+  }
+  return out;
 }
 
 }  // namespace drpack

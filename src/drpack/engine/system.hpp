@@ -29,6 +29,16 @@ struct WallContacts {
   double offset_at_build = 0.0;
 };
 
+// One contact as the specimen's stress sees it: the force on particle i and the branch from i's
+// centre, to j's centre for a pair, to the wall's plane for a wall (so that a column between two
+// walls sums to its height exactly).
+struct ContactForce {
+  std::uint32_t i = 0;
+  int wall = -1;  // index into System::walls, or -1 for a particle pair
+  Vec3 branch;    // m
+  Vec3 force;     // N, on particle i
+};
+
 class System {
  public:
   ParticleStore particles;
@@ -75,6 +85,8 @@ class System {
   double elastic_energy() const;
   // Mean |unbalanced force| / mean |contact force| over particles (a standard rest criterion).
   double unbalanced_force_ratio() const;
+  // Every touching contact with its force now, the springs read but not advanced.
+  std::vector<ContactForce> contact_forces() const;
   std::size_t neighbor_rebuilds() const { return rebuilds_; }
   std::size_t neighbor_pairs() const { return pairs_.pairs(); }
 

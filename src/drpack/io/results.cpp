@@ -239,6 +239,34 @@ double FitSummary::operator()(double mu) const {
 
 namespace {
 
+json tensor_json(const SymmetricTensor& t, double scale) {
+  return {{"xx", t.xx * scale}, {"yy", t.yy * scale}, {"zz", t.zz * scale},
+          {"xy", t.xy * scale}, {"xz", t.xz * scale}, {"yz", t.yz * scale}};
+}
+SymmetricTensor tensor_of(const json& j, double scale) {
+  return {num(j, "xx") * scale, num(j, "yy") * scale, num(j, "zz") * scale,
+          num(j, "xy") * scale, num(j, "xz") * scale, num(j, "yz") * scale};
+}
+
+json specimen_state_json(const SpecimenState& st) {
+  return {{"stress_kPa", tensor_json(st.stress, 1.0 / units::kPa)},
+          {"fabric", tensor_json(st.fabric, 1.0)},
+          {"particle_contacts", st.particle_contacts},
+          {"vertical_wall_stress_kPa", st.vertical_wall_stress / units::kPa},
+          {"lateral_wall_stress_kPa", st.lateral_wall_stress / units::kPa},
+          {"k0", number_or_null(st.k0)}};
+}
+SpecimenState specimen_state_of(const json& j) {
+  SpecimenState st;
+  st.stress = tensor_of(j.at("stress_kPa"), units::kPa);
+  st.fabric = tensor_of(j.at("fabric"), 1.0);
+  st.particle_contacts = j.at("particle_contacts").get<std::size_t>();
+  st.vertical_wall_stress = num(j, "vertical_wall_stress_kPa") * units::kPa;
+  st.lateral_wall_stress = num(j, "lateral_wall_stress_kPa") * units::kPa;
+  st.k0 = num(j, "k0");
+  return st;
+}
+
 json state_json(const StateSummary& s) {
   json j = {{"cn", s.cn},
             {"core_cn", s.core_cn},
@@ -254,6 +282,7 @@ json state_json(const StateSummary& s) {
   j.update(estimate_json(s.core_porosity, "core_porosity", "core_porosity_standard_error"));
   j.update(estimate_json(s.sphere_porosity, "sphere_porosity", "sphere_porosity_spread"));
   if (s.dr) j.update(dr_json(*s.dr));
+  j["stresses"] = specimen_state_json(s.stresses);
   return j;
 }
 StateSummary state_of(const json& j) {
@@ -272,6 +301,7 @@ StateSummary state_of(const json& j) {
   s.converged = j.at("converged").get<bool>();
   s.simulated_time = num(j, "simulated_time_s");
   if (j.contains("dr")) s.dr = dr_of(j);
+  if (j.contains("stresses")) s.stresses = specimen_state_of(j.at("stresses"));
   return s;
 }
 

@@ -13,6 +13,7 @@
 
 #include "drpack/analysis/packing.hpp"
 #include "drpack/analysis/relative_density.hpp"
+#include "drpack/protocol/specimen_state.hpp"
 
 namespace drpack {
 
@@ -65,6 +66,7 @@ struct StateSummary {
   bool converged = false;
   double simulated_time = 0.0;
   std::optional<DrEstimate> dr;  // for states after the limits are known
+  SpecimenState stresses;        // the contacts' stress tensor, the fabric, the walls and K0
 };
 
 struct SweepRow {

@@ -310,6 +310,23 @@ void write_report(const std::string& out, const CaseConfig& config, const RunSum
                         pm(it.porosity.value, "{:.4f}"), pm(it.porosity.standard_error, "{:.4f}"),
                         pm(it.dr.value, "{:.3f}"), pm(it.dr.standard_error, "{:.3f}"), it.cn);
   }
+  md +=
+      "\nStresses (kPa, compression positive) from the contacts (Love-Weber, over the box below the top), "
+      "on the walls, K0 = side walls / platen (floor under a free surface), and the fabric's zz part (1/3 "
+      "when isotropic):\n\n| state | sigma_xx | sigma_yy | sigma_zz | vertical wall | side walls | K0 | "
+      "fabric zz |\n|---|---|---|---|---|---|---|---|\n";
+  const auto stress_row = [&](const char* label, const StateSummary& st) {
+    const SpecimenState& x = st.stresses;
+    return fmt::format("| {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {} | {:.3f} |\n", label,
+                       x.stress.xx / units::kPa, x.stress.yy / units::kPa, x.stress.zz / units::kPa,
+                       x.vertical_wall_stress / units::kPa, x.lateral_wall_stress / units::kPa,
+                       pm(x.k0, "{:.3f}"), x.fabric.zz);
+  };
+  if (s.loose) md += stress_row("loose", *s.loose);
+  if (s.dense) md += stress_row("densest", *s.dense);
+  if (s.target)
+    md += stress_row("target", s.target->reequilibrated ? *s.target->reequilibrated : s.target->specimen);
+  if (s.vibration) md += stress_row("vibration table", *s.vibration);
   md += "\n## Figures\n\n";
   for (const char* name : {"grading", "deposition", "porosity_vs_time", "profile_height", "profile_wall",
                            "rev_porosity", "rev_cn", "cn_histogram", "cn_vs_size", "porosity_vs_friction",

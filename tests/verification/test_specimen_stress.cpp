@@ -1,0 +1,42 @@
+// The specimen's stress from its contacts (Love-Weber) against statics: a column of spheres held
+// between the floor and the platen by springs of known force carries sigma_zz = F / A exactly,
+// nothing sideways, and every contact normal along z.
+#include <gtest/gtest.h>
+
+#include "drpack/protocol/specimen.hpp"
+#include "drpack/protocol/specimen_state.hpp"
+#include "support/builders.hpp"
+
+namespace drpack {
+namespace {
+
+TEST(SpecimenStress, AColumnBetweenFloorAndPlatenCarriesForceOverArea) {
+  const double r = 1.0e-3, kn = 1.0e6, kw = 1.0e7, overlap = 2.0e-6;
+  const double force = kn * overlap, wall_overlap = force / kw;
+  System s;
+  s.gravity = {};
+  s.set_particle_contact(test::contact(kn, 0.4 * kn, 0.5, 0.0));
+  const int n = 5;
+  double z = r - wall_overlap;
+  for (int k = 0; k < n; ++k, z += 2 * r - overlap) s.particles.add({r, r, z}, r, test::density);
+  const double top = z - (2 * r - overlap) + r - wall_overlap;
+  const ContactParams wall = test::contact(kw, 0.4 * kw, 0.5, 0.0);
+  const Container box{2 * r, 2 * r, top};
+  test::add_box(s, box.lx, box.ly, box.lz, wall);
+  for (Wall& w : s.walls)
+    if (w.normal.z < 0) w.name = platen_wall;
+  s.compute_forces();
+  const SpecimenState st = measure_specimen_state(s, box, top);
+  const double area = box.lx * box.ly;
+  EXPECT_NEAR(st.stress.zz, force / area, 1e-9 * force / area);
+  EXPECT_NEAR(st.stress.xx, 0.0, 1e-12 * force / area);
+  EXPECT_NEAR(st.stress.xz, 0.0, 1e-12 * force / area);
+  EXPECT_EQ(st.particle_contacts, static_cast<std::size_t>(n - 1));
+  EXPECT_NEAR(st.fabric.zz, 1.0, 1e-12);
+  EXPECT_NEAR(st.vertical_wall_stress, force / area, 1e-9 * force / area);
+  EXPECT_NEAR(st.lateral_wall_stress, 0.0, 1e-12);  // the side walls are touched, not pressed
+  EXPECT_NEAR(st.k0, 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace drpack
