@@ -8,9 +8,11 @@ mkdir -p "$2"
 fig=$(realpath "$2")
 plot_n="" plot_fit="" plot_grading="" k=0
 for g in U153 A B C; do
-  s="$root/$g/summary.json"
-  [ -f "$s" ] || continue
+  [ -f "$root/$g/loose/grading.csv" ] || continue
   k=$((k + 1))
+  plot_grading+="'$root/$g/loose/grading.csv' using 1:2 with lines lc $k lw 2 title '$g requested', '' using 1:3 with lines lc $k dt 2 title '$g drawn', "
+  s="$root/$g/summary.json"
+  [ -f "$s" ] || continue  # a run still going: its grading only
   python3 - "$s" > "$fig/gradings_sweep_$g.dat" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
@@ -19,7 +21,6 @@ for r in s["sweep"]:
 PY
   fit=$(python3 -c "import json,sys; f=json.load(open('$s'))['fit']; print(f\"{f['a']} - {f['b']}*exp(-{f['c']}*x)\")")
   plot_n+="'gradings_sweep_$g.dat' using 1:2:3 with yerrorbars lc $k pt 7 title '$g', $fit with lines lc $k notitle, "
-  plot_grading+="'$root/$g/loose/grading.csv' using 1:2 with lines lc $k lw 2 title '$g requested', '' using 1:3 with lines lc $k dt 2 title '$g drawn', "
 done
 cd "$fig"
 gnuplot <<GP
@@ -37,6 +38,6 @@ set logscale x
 set xlabel 'size (mm)'
 set ylabel 'percent passing by mass'
 set key bottom right
-plot ${plot_grading%, }
+plot [1:20] ${plot_grading%, }
 GP
 echo "figures: $fig/gradings_porosity_vs_friction.png, $fig/gradings_curves.png"

@@ -19,6 +19,35 @@ def pm(value, error, digits=4):
     return f"{value:.{digits}f} +- {error:.{digits}f}"
 
 
+def partial(run):
+    """What a run still going has: its loose and, when done, densest state."""
+    def state(stage):
+        path = run / stage / "result.json"
+        if not path.exists():
+            return None
+        r = json.loads(path.read_text())
+        return {"porosity": r["porosity_for_dr"], "porosity_standard_error": r["porosity_for_dr_standard_error"],
+                "wall_seconds": r["wall_seconds"]}
+    loose = state("loose")
+    summary = {"case": json.loads((run / "resolved_config.json").read_text())["case"]["name"] + " (running)",
+               "particles": json.loads((run / "loose" / "grading.json").read_text())["particles"],
+               "loose": loose, "wall_seconds": {"deposit": loose["wall_seconds"]}, "threads": 1}
+    dense = state("compact/mu_0.000000")
+    if dense:
+        summary["dense"] = dense
+    return summary
+
+
+def cell(fn):
+    """A cell, or "running" where the run has not got there yet."""
+    def safe(s, g):
+        try:
+            return fn(s, g)
+        except (KeyError, TypeError, IndexError):
+            return "running"
+    return safe
+
+
 def main(root):
     root = pathlib.Path(root)
     rows = {}
@@ -26,12 +55,14 @@ def main(root):
         path = root / g / "summary.json"
         if path.exists():
             rows[g] = json.loads(path.read_text())
+        elif (root / g / "loose" / "result.json").exists():
+            rows[g] = partial(root / g)
     gradings = list(rows)
     print("| | " + " | ".join(gradings) + " |")
     print("|---" * (len(gradings) + 1) + "|")
 
-    def line(label, cell):
-        print(f"| {label} | " + " | ".join(cell(rows[g], g) for g in gradings) + " |")
+    def line(label, fn):
+        print(f"| {label} | " + " | ".join(cell(fn)(rows[g], g) for g in gradings) + " |")
 
     def grading_stats(s, g):
         gj = root / g / "loose" / "grading.json"
