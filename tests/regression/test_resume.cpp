@@ -110,6 +110,27 @@ TEST(Resume, SigintWritesACheckpointAndExitsWithAMessageAndTheRerunResumes) {
   fs::remove_all(base);
 }
 
+TEST(Resume, SigtermInTheSweepStopsTheRunningCompactionAndStartsNoOther) {
+  const std::string base = fs::temp_directory_path().string() + "/drpack-sweep-" + std::to_string(::getpid());
+  fs::remove_all(base);
+  fs::create_directories(base);
+  const std::string out = base + "/out";
+  const std::string run = std::string("OMP_NUM_THREADS=1 ") + DRPACK_BINARY +
+                          " calibrate " DRPACK_SOURCE_DIR "/tests/regression/data/resume.toml -o " + out +
+                          " > " + base + "/first.log 2>&1";
+  const long pid = start_in_background(run, base, out + "/compact/mu_0.000000/checkpoint.drpk");
+  ASSERT_GT(pid, 0);
+  ::kill(static_cast<pid_t>(pid), SIGTERM);
+  EXPECT_EQ(exit_code(base), 130) << text_of(base + "/first.log");
+  int started = 0;
+  for (const auto& e : fs::directory_iterator(out + "/compact"))
+    started += fs::exists(e.path() / "checkpoint.drpk");
+  EXPECT_EQ(started, 1) << "compactions begun after the signal";
+  EXPECT_NE(text_of(base + "/first.log").find("compact mu=0.0000 stopped at"), std::string::npos)
+      << text_of(base + "/first.log");
+  fs::remove_all(base);
+}
+
 TEST(Resume, ASecondRunIntoTheSameFolderIsRefusedWhileTheFirstRuns) {
   const std::string base = fs::temp_directory_path().string() + "/drpack-lock-" + std::to_string(::getpid());
   fs::remove_all(base);

@@ -247,7 +247,13 @@ StageResult Pipeline::run_stage_cached(
   {
     const int saved = omp_get_max_threads();
     omp_set_num_threads(threads);
-    outcome = run(system, hooks, state);
+    try {
+      outcome = run(system, hooks, state);
+    } catch (const Interrupted&) {  // the message names the stage as the user knows it (mu_c too)
+      omp_set_num_threads(saved);
+      throw Interrupted(fmt::format("{} stopped at t = {:.4f} s on request; its checkpoint is written", name,
+                                    system.time()));
+    }
     omp_set_num_threads(saved);
   }
   if (!progress_ && ::isatty(2)) std::fprintf(stderr, "\n");  // ends the progress line
@@ -348,6 +354,12 @@ std::vector<StageResult> Pipeline::sweep() {
   const int parallel = std::max(1, std::min<int>(config_.calibration.parallel_runs, omp_get_max_threads()));
 #pragma omp parallel for num_threads(parallel) schedule(dynamic, 1) if (parallel > 1)
   for (std::size_t k = 0; k < mus.size(); ++k) {
+    // Once a compaction has failed or was interrupted, the ones not yet begun are not started: a
+    // stop request would otherwise start each of them only to checkpoint it after one step.
+    bool failed = false;
+#pragma omp critical
+    failed = static_cast<bool>(error);
+    if (failed) continue;
     try {
       out[k] = compact(mus[k]);
     } catch (...) {
