@@ -4,8 +4,11 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -24,9 +27,20 @@ void on_stop_signal(int sig) {
   }
   drpack::request_stop();
 }
+// OpenMP threads that spin while they wait at a barrier take the core their partner needs when
+// other work shares the machine: 2 threads ran 40 times slower than 1 beside two busy processes,
+// while a short spin (GOMP_SPINCOUNT=1000) cost 3-6 % on an idle machine (docs/PERFORMANCE.md).
+// libgomp reads its settings when it loads, before main, so drpack sets the short spin and starts
+// itself again, once; a user's own OMP_WAIT_POLICY or GOMP_SPINCOUNT is left as it is.
+void prefer_short_openmp_spin(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
+  ::setenv("GOMP_SPINCOUNT", "1000", 1);
+  ::execv("/proc/self/exe", argv);  // returns only on failure: go on with libgomp's defaults
+}
 }  // namespace
 
 int main(int argc, char** argv) {
+  prefer_short_openmp_spin(argv);
   CLI::App app{"drpack: granular specimens at any relative density (Huang et al. 2015, QVC)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", DRPACK_VERSION);
