@@ -51,10 +51,14 @@ void write_header_comment(std::ostream& out, const SpecimenData& s, const char* 
 
 void write_csv(std::ostream& out, const SpecimenData& s) {
   write_header_comment(out, s, "x, y, z, r, cn");
-  fmt::print(out,
-             "# cn: contacts with other spheres whose gap is at most {:.6g} m (measurement.cn_tolerance_dmin "
-             "x d_min); wall contacts are not counted\n",
-             s.cn_gap);
+  if (s.coordination.empty())
+    out << "# cn: not computed for this file (0)\n";
+  else
+    fmt::print(
+        out,
+        "# cn: contacts with other spheres whose gap is at most {:.6g} m (measurement.cn_tolerance_dmin "
+        "x d_min); wall contacts are not counted\n",
+        s.cn_gap);
   out << "x,y,z,r,cn\n";
   for (std::size_t i = 0; i < s.radius.size(); ++i)
     fmt::print(out, "{:.17g},{:.17g},{:.17g},{:.17g},{}\n", s.position[i].x, s.position[i].y, s.position[i].z,
