@@ -29,7 +29,8 @@ void on_stop_signal(int sig) {
 }
 // OpenMP threads that spin while they wait at a barrier take the core their partner needs when
 // other work shares the machine: 2 threads ran 40 times slower than 1 beside two busy processes,
-// while a short spin (GOMP_SPINCOUNT=1000) cost 3-6 % on an idle machine (docs/PERFORMANCE.md).
+// while a short spin (GOMP_SPINCOUNT=1000) cost 2.5-6 % (medians) on an idle machine, about the
+// run-to-run noise (docs/PERFORMANCE.md).
 // libgomp reads its settings when it loads, before main, so drpack sets the short spin and starts
 // itself again, once; a user's own OMP_WAIT_POLICY or GOMP_SPINCOUNT is left as it is.
 void prefer_short_openmp_spin(char** argv) {

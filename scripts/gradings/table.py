@@ -38,6 +38,15 @@ def partial(run):
     return summary
 
 
+def expected_unexplained(sweep):
+    """The 1 - R2 that noise of the reported size leaves after a 3-parameter fit of n points."""
+    n = [r["porosity"] for r in sweep]
+    se = [r["porosity_standard_error"] for r in sweep]
+    mean = sum(n) / len(n)
+    sst = sum((v - mean) ** 2 for v in n)
+    return (len(n) - 3) / len(n) * sum(e * e for e in se) / sst
+
+
 def cell(fn):
     """A cell, or "running" where the run has not got there yet."""
     def safe(s, g):
@@ -81,6 +90,8 @@ def main(root):
              s["fit"]["a"], s["fit"]["a_standard_error"], s["fit"]["b"], s["fit"]["b_standard_error"],
              s["fit"]["c"], s["fit"]["c_standard_error"]))
     line("R2; chi2 / dof", lambda s, g: f"{s['fit']['r2']:.4f}; {s['fit']['chi2']:.2f} / {s['fit']['dof']}")
+    line("1 - R2 the errors alone give, (n - 3) sum(se^2) / (n sum((n_k - mean)^2))",
+         lambda s, g: f"{expected_unexplained(s['sweep']):.3f}")
     line("paper's fit", lambda s, g: PAPER[g])
     line("CN fit CN = a + b exp(-c mu_c); R2",
          lambda s, g: "{:.3f} + {:.3f} exp(-{:.2f} mu_c); {:.4f}".format(

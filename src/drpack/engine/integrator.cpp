@@ -40,6 +40,8 @@ void System::kick_and_drift() {
   max_displacement2_ = max_d2;
 }
 
+// The same kick as kick_and_drift's first half; there it stays fused with the drift so that a
+// chunk's particles are streamed once per half step (the large beds are memory-bound).
 bool System::half_kick(const RowChunk& rc, double half_dt) {
   auto& v = particles.velocity;
   auto& w = particles.angular_velocity;

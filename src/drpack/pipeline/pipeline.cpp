@@ -578,7 +578,7 @@ void Pipeline::summarize_repeatability(RunSummary& summary) {
   double lo = INFINITY, hi = -INFINITY;
   for (std::uint64_t seed : seeds) {
     const StageResult r = loose(seed);
-    const double rho = state_summary(r).dry_density_g_cm3;
+    const double rho = dry_density(r.core().porosity.value, config_.material.density) / units::g_per_cm3;
     lo = std::min(lo, rho);
     hi = std::max(hi, rho);
     rep.runs.push_back({seed, r.porosity, r.cn, rho, r.state.system.particles.size(), r.record.wall_seconds});

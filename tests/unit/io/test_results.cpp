@@ -1,6 +1,7 @@
 // The typed results and their one JSON form: what is written is read back field for field, an
 // error that was not measured stays unmeasured, and a damaged file names itself.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -89,7 +90,7 @@ TEST(Results, ASummaryReadsBackAndKeepsAnUnmeasuredErrorUnmeasured) {
 }
 
 TEST(Results, ADamagedFileIsAnInputErrorNamingIt) {
-  const fs::path dir = fs::temp_directory_path() / "drpack_results_test";
+  const fs::path dir = fs::temp_directory_path() / ("drpack_results_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string path = (dir / "summary.json").string();
   std::ofstream(path) << "{\"case\": 3}";
@@ -113,7 +114,7 @@ TEST(Results, AStageRecordOfAnOlderAnalysisIsKeptButMarkedForAnalysis) {
   r.analysis = some_analysis(settings);
   nlohmann::json j = stage_record_json(r, {settings, 2650.0});
   j["analysis"].erase("profile_wall");  // a field this version writes and an older one did not
-  const fs::path dir = fs::temp_directory_path() / "drpack_results_test2";
+  const fs::path dir = fs::temp_directory_path() / ("drpack_results_test2_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string path = (dir / "result.json").string();
   std::ofstream(path) << j.dump();
