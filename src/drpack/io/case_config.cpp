@@ -367,21 +367,27 @@ void check_geometry(const CaseConfig& c) {
             "the floor and from its surface (itself one d_max below the highest sphere): make the container "
             "taller or lower measurement.core_margin_dmax",
             bed / units::mm, a.core_margin_dmax, margin / units::mm));
-  // The stop rules and Dr's error need the core's spread over at least two sub-blocks, in the
-  // densest bed too (porosity 0.33 at the least, denser than any bed measured here).
+  // The stop rules and Dr's error need the core's spread over enough sub-blocks, in the densest
+  // bed too (porosity 0.33 at the least, denser than any bed measured here). A spread of K blocks
+  // has K - 1 degrees of freedom: with 4, one stage in 20 reads an error below 0.35 of the true
+  // one, and a stop rule tested against it never passes (grading C's mu_c = 0.05 compaction,
+  // docs/RESULTS.md); with 8 that is one in 300.
   const double dense_bed = (1.0 - c.placement.initial_porosity) / (1.0 - 0.33) * c.box.lz;
   const Box3 dense_core{{margin, margin, margin},
                         {c.box.lx - margin, c.box.ly - margin, dense_bed - d_max - margin}};
-  if (dense_core.hi.z > dense_core.lo.z && block_layout(dense_core, a.block_dmax * d_max).count() < 2)
-    Reader::fail("measurement.block_dmax",
-                 fmt::format("the densest bed's core, about {:.0f} x {:.0f} x {:.0f} mm, holds only one "
-                             "sub-block of {} x d_max = {:.2f} mm, so its porosity would have no error and "
-                             "no stage could tell when it is resolved: lower measurement.block_dmax or "
-                             "measurement.core_margin_dmax, or use a larger container",
-                             (dense_core.hi.x - dense_core.lo.x) / units::mm,
-                             (dense_core.hi.y - dense_core.lo.y) / units::mm,
-                             (dense_core.hi.z - dense_core.lo.z) / units::mm, a.block_dmax,
-                             a.block_dmax * d_max / units::mm));
+  constexpr int min_blocks = 8;
+  const BlockLayout dense_layout = block_layout(dense_core, a.block_dmax * d_max);
+  if (dense_core.hi.z > dense_core.lo.z && dense_layout.count() < min_blocks)
+    Reader::fail(
+        "measurement.block_dmax",
+        fmt::format("the densest bed's core, about {:.0f} x {:.0f} x {:.0f} mm, holds only {} x {} x {} "
+                    "sub-blocks of {} x d_max = {:.2f} mm; the error of its porosity needs at least "
+                    "{} to be trusted by the stop rules and Dr: lower measurement.block_dmax or "
+                    "measurement.core_margin_dmax, or use a larger container",
+                    (dense_core.hi.x - dense_core.lo.x) / units::mm,
+                    (dense_core.hi.y - dense_core.lo.y) / units::mm,
+                    (dense_core.hi.z - dense_core.lo.z) / units::mm, dense_layout.nx, dense_layout.ny,
+                    dense_layout.nz, a.block_dmax, a.block_dmax * d_max / units::mm, min_blocks));
   const Vec3& o = a.sphere_centre;
   const auto fits = [&](double diameter_dmax) { return sphere_fits(c, diameter_dmax); };
   const auto outside = [&](double diameter_dmax) {

@@ -63,6 +63,12 @@ TEST(CaseConfig, EveryNumberIsFiniteAndTheGeometryHoldsBeforeAnyWork) {
             "measurement.diameter_dmax");
   EXPECT_EQ(field_of(grading + "[measurement]\nrev_dmax = [1.0, 20.0]\n"), "measurement.rev_dmax[1]");
   EXPECT_EQ(field_of(grading + "[measurement]\ncore_margin_dmax = 8.0\n"), "measurement.core_margin_dmax");
+  // In a 50 mm box the densest core is about 37 mm wide: blocks of 3 d_max (19.5 mm) leave one
+  // across it, too few for an error to trust; blocks of 1.5 d_max leave at least 3 x 3.
+  const std::string narrow =
+      grading + "[container]\nx_mm = 50\ny_mm = 50\n[measurement]\ncentre_mm = [25, 25, 20]\n";
+  EXPECT_EQ(field_of(narrow + "block_dmax = 3.0\n"), "measurement.block_dmax");
+  EXPECT_NO_THROW(parse(narrow + "block_dmax = 1.5\n"));
   // A 30 mm tall box leaves a bed of about 12 mm: no room for a core one d_max (6.5 mm) in.
   EXPECT_EQ(field_of(grading +
                      "[container]\nz_mm = 30\n[measurement]\ncentre_mm = [50, 50, 10]\ndiameter_dmax = 2\n"),
