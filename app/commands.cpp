@@ -16,6 +16,7 @@
 #include "drpack/core/error.hpp"
 #include "drpack/io/case_config.hpp"
 #include "drpack/io/checkpoint.hpp"
+#include "drpack/io/deck.hpp"
 #include "drpack/io/exports.hpp"
 #include "drpack/io/results.hpp"
 #include "drpack/io/specimen_file.hpp"
@@ -56,7 +57,27 @@ void analyze_file() {
   std::cout << analysis_json(p, {a, f.data.density}, f.data.radius.size()).dump(2) << "\n";
 }
 
+// A deck needs what only a state file has: the laws, the time step and the platen.
+void export_deck(DeckFormat format) {
+  if (std::filesystem::path(opt.file).extension() != ".drpk")
+    throw InputError("--format",
+                     fmt::format("{} needs a drpack state file (.drpk), which carries the contact laws "
+                                 "and the platen; {} is not one",
+                                 deck_format_name(format), opt.file));
+  const SpecimenFile f = read_specimen_file(opt.file);
+  const Checkpoint c = read_checkpoint(opt.file);
+  const Deck deck =
+      deck_of_state(c.system, f.data.box, f.data.density, fmt::format("{} ({})", opt.file, c.stage));
+  const std::string dir =
+      opt.output.empty()
+          ? std::filesystem::path(opt.file).replace_extension("").string() + "_" + deck_format_name(format)
+          : opt.output;
+  spdlog::info("wrote {} and its specimen ({} spheres)", write_deck(dir, deck, format),
+               deck.specimen.radius.size());
+}
+
 void export_file() {
+  if (const auto deck = parse_deck_format(opt.format)) return export_deck(*deck);
   SpecimenData d = read_specimen_file(opt.file).data;
   d.cn_gap = AnalysisSettings{}.cn_tolerance_dmin * 2.0 * *std::min_element(d.radius.begin(), d.radius.end());
   d.coordination = contact_counts(d.position, d.radius, d.cn_gap);
@@ -88,8 +109,12 @@ void register_commands(CLI::App& app) {
   analyze->add_option("--case", opt.case_file, "take the measurement spheres from this case file");
   auto* exp = app.add_subcommand("export", "convert a specimen file");
   exp->add_option("file", opt.file, "specimen (.drpk, .csv, .data, .txt)")->required();
-  exp->add_option("--format", opt.format, "csv | vtp | lammps | yade")->required();
-  exp->add_option("-o,--output", opt.output, "output path (default: beside the input)");
+  exp->add_option(
+         "--format", opt.format,
+         "csv | vtp | lammps | yade, or a ready-to-run deck (from a .drpk): lammps-deck | liggghts-deck | "
+         "yade-script | pfc")
+      ->required();
+  exp->add_option("-o,--output", opt.output, "output path, a folder for a deck (default: beside the input)");
   auto* bench = app.add_subcommand("bench", "engine throughput on a settled packing");
   bench->add_option("--threads", opt.bench_threads, "OpenMP threads (default 1)");
   bench->add_option("--steps", opt.steps, "steps to time")->default_val(20000);

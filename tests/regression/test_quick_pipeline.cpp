@@ -79,6 +79,7 @@ TEST(QuickPipeline, ReachesTheRequestedRelativeDensity) {
   EXPECT_TRUE(std::filesystem::exists(out + "/loose/profile_height.csv"));
   EXPECT_TRUE(std::filesystem::exists(out + "/loose/profile_wall.csv"));
   EXPECT_TRUE(std::filesystem::exists(out + "/exports/target.data"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/exports/target_lammps-deck/in.lammps"));  // a default export
   EXPECT_TRUE(std::filesystem::exists(out + "/report.md"));
 
   // A rerun reuses every stage: it must be fast and give the same summary.

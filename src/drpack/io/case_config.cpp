@@ -556,7 +556,9 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
                                              : PorosityMeasure::bulk;
 
   c.output.formats =
-      r.texts("output.formats", c.output.formats, {"csv", "vtp", "lammps", "yade"}, "specimen exports");
+      r.texts("output.formats", c.output.formats,
+              {"csv", "vtp", "lammps", "yade", "lammps-deck", "liggghts-deck", "yade-script", "pfc"},
+              "specimen exports; a deck is a folder with the specimen and a script to run it");
   c.output.figures = r.boolean("output.figures", d0.output.figures,
                                "gnuplot figures (skipped with a note when gnuplot is missing)");
   c.output.render = r.boolean("output.render", d0.output.render,

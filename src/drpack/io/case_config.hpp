@@ -33,7 +33,7 @@ struct TargetSettings {
 };
 
 struct OutputSettings {
-  std::vector<std::string> formats{"csv", "vtp", "lammps", "yade"};
+  std::vector<std::string> formats{"csv", "vtp", "lammps", "yade", "lammps-deck"};
   bool figures = true;                // gnuplot, when installed
   bool render = true;                 // POV-Ray, when installed
   double checkpoint_interval = 60.0;  // wall seconds between mid-stage checkpoints

@@ -21,6 +21,7 @@
 #include "drpack/core/error.hpp"
 #include "drpack/core/units.hpp"
 #include "drpack/io/atomic_file.hpp"
+#include "drpack/io/deck.hpp"
 #include "drpack/io/exports.hpp"
 #include "drpack/io/series_csv.hpp"
 #include "drpack/pipeline/layout.hpp"
@@ -444,6 +445,12 @@ void Pipeline::export_specimen(const StageResult& s, const std::string& basename
                        sys.particles.angular_velocity,
                        gap};
   for (const auto& f : config_.output.formats) {
+    if (const auto deck = parse_deck_format(f)) {
+      const std::string source = fmt::format("{} ({}, stage {})", config_.name, out_, s.record.stage);
+      write_deck(out_ + "/exports/" + basename + "_" + f,
+                 deck_of_state(sys, config_.box, config_.material.density, source), *deck);
+      continue;
+    }
     const ExportFormat format = parse_export_format(f);
     write_specimen(out_ + "/exports/" + basename + extension(format), d, format);
   }

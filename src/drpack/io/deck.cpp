@@ -1,0 +1,139 @@
+#include "drpack/io/deck.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "drpack/core/error.hpp"
+#include "drpack/io/deck_writers.hpp"
+#include "drpack/protocol/specimen.hpp"
+
+namespace drpack {
+
+std::optional<DeckFormat> parse_deck_format(const std::string& name) {
+  if (name == "lammps-deck") return DeckFormat::lammps;
+  if (name == "liggghts-deck") return DeckFormat::liggghts;
+  if (name == "yade-script") return DeckFormat::yade;
+  if (name == "pfc") return DeckFormat::pfc;
+  return std::nullopt;
+}
+
+const char* deck_format_name(DeckFormat f) {
+  switch (f) {
+    case DeckFormat::lammps:
+      return "lammps-deck";
+    case DeckFormat::liggghts:
+      return "liggghts-deck";
+    case DeckFormat::yade:
+      return "yade-script";
+    case DeckFormat::pfc:
+      return "pfc";
+  }
+  return "";
+}
+
+Deck deck_of_state(const System& state, const Container& box, double density, const std::string& source) {
+  Deck d;
+  const ParticleStore& p = state.particles;
+  d.specimen.position = p.position;
+  d.specimen.radius = p.radius;
+  d.specimen.velocity = p.velocity;
+  d.specimen.angular_velocity = p.angular_velocity;
+  d.specimen.density = density;
+  d.specimen.box = box;
+  d.particle = state.particle_contact();
+  d.gravity = -state.gravity.z;
+  d.time_step = state.time_step();
+  d.source = source;
+  for (const Wall& w : state.walls)
+    if (w.name != platen_wall) d.wall = w.law.params();
+  // The stress the platen carries in this state: the forces of the state itself, on a copy so
+  // that the springs of the state are left as they are.
+  const auto platen = std::find_if(state.walls.begin(), state.walls.end(),
+                                   [](const Wall& w) { return w.name == platen_wall; });
+  if (platen != state.walls.end()) {
+    System s = state;
+    s.compute_forces();
+    const Wall& w = s.walls[static_cast<std::size_t>(platen - state.walls.begin())];
+    d.platen = DeckPlaten{-w.offset, -dot(w.force, w.normal) / (box.lx * box.ly)};
+    // Room above the platen for it to move: codes with fixed box bounds lose what leaves them.
+    const double d_max = 2.0 * *std::max_element(p.radius.begin(), p.radius.end());
+    d.specimen.box.lz = std::max(box.lz, d.platen->height + 2.0 * d_max);
+  }
+  return d;
+}
+
+std::string write_deck(const std::string& dir, const Deck& deck, DeckFormat format) {
+  std::filesystem::create_directories(dir);
+  switch (format) {
+    case DeckFormat::lammps:
+      return deck::write_lammps(dir, deck);
+    case DeckFormat::liggghts:
+      return deck::write_liggghts(dir, deck);
+    case DeckFormat::yade:
+      return deck::write_yade(dir, deck);
+    case DeckFormat::pfc:
+      return deck::write_pfc(dir, deck);
+  }
+  return {};
+}
+
+double tsuji_alpha(double e) {
+  // LAMMPS pair granular, damping tsuji: alpha(e) as a polynomial in the restitution input.
+  constexpr double c[] = {1.2728, -4.2783, 11.087, -22.348, 27.467, -18.022, 4.8218};
+  double a = 0.0;
+  for (int k = 6; k >= 0; --k) a = a * e + c[k];
+  return a;
+}
+
+double tsuji_restitution_for_damping_ratio(double beta) {
+  const double alpha = 2.0 * beta;
+  if (!(alpha >= 0.0 && alpha <= tsuji_alpha(0.0)))
+    throw InputError("deck", fmt::format("LAMMPS's Tsuji damping gives damping ratios in [0, {:.4f}], not {}",
+                                         0.5 * tsuji_alpha(0.0), beta));
+  // alpha(1) is 0.0003, not 0 (the polynomial's rounded coefficients): an undamped law gets e = 1,
+  // a damping ratio of 0.00015.
+  if (alpha <= tsuji_alpha(1.0)) return 1.0;
+  double lo = 0.0, hi = 1.0;  // alpha falls monotonically over [0, 1]
+  for (int k = 0; k < 200 && hi - lo > 1e-15; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (tsuji_alpha(mid) > alpha ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+namespace deck {
+
+double median_radius(const Deck& d) {
+  std::vector<double> r = d.specimen.radius;
+  std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2), r.end());
+  return r[r.size() / 2];
+}
+
+std::string header(const Deck& d, const char* c, const char* code, const char* after) {
+  std::string h = fmt::format(
+      "{0} {1} input written by drpack {2} from {3}\n"
+      "{0} {4} spheres, SI units (m, kg, s, N, Pa); particle density {5} kg/m3; gravity {6} m/s2 along -z\n"
+      "{0} box 0..{7:.9g} x 0..{8:.9g} m, floor at z = 0; time step {9:.6g} s\n"
+      "{0} contact law (drpack's linear spring-dashpot, paper Table 1): particles kn {10:.6g} N/m, ks {11:.6g} N/m,\n"
+      "{0}   friction {12}, damping ratios {13} / {14}; walls kn {15:.6g}, ks {16:.6g}, friction {17}, damping {18} / "
+      "{19}\n",
+      c, code, DRPACK_VERSION, d.source, d.specimen.radius.size(), d.specimen.density, d.gravity, d.specimen.box.lx,
+      d.specimen.box.ly, d.time_step, d.particle.normal_stiffness, d.particle.shear_stiffness, d.particle.friction,
+      d.particle.normal_damping_ratio, d.particle.shear_damping_ratio, d.wall.normal_stiffness,
+      d.wall.shear_stiffness, d.wall.friction, d.wall.normal_damping_ratio, d.wall.shear_damping_ratio);
+  if (d.platen)
+    h += fmt::format("{0} platen at z = {1:.9g} m carrying {2:.6g} Pa ({3:.6g} N): held here as a dead load\n", c,
+                     d.platen->height, d.platen->stress, platen_load(d));
+  else
+    h += fmt::format("{} no platen: the top is open\n", c);
+  h += fmt::format("{} it holds the specimen for {} steps, then writes the positions to {}: add your next step there\n",
+                   c, d.hold_steps, after);
+  return h;
+}
+
+}  // namespace deck
+
+}  // namespace drpack
