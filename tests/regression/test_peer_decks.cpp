@@ -66,9 +66,8 @@ class PeerDecks : public ::testing::Test {
     deck_ = deck_of_state(read_checkpoint(state_).system, f.data.box, f.data.density, state_);
     if (const char* steps = std::getenv("DRPACK_DECK_STEPS")) deck_.hold_steps = std::stoi(steps);
     write_deck(dir, deck_, format);
-    const std::string cmd = "cd " + dir +
-                            " && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + command +
-                            " > out.txt 2>&1";
+    const std::string cmd = "cd " + dir + " && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
+                            command + " > out.txt 2>&1";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << "see " << dir << "/out.txt";
     Hold h;
     std::ifstream out(dir + "/out.txt");
@@ -104,7 +103,8 @@ class PeerDecks : public ::testing::Test {
     const double r_max = *std::max_element(deck_.specimen.radius.begin(), deck_.specimen.radius.end());
     const Box3 core = core_region(deck_.specimen.box, deck_.platen->height, r_max);
     const BlockLayout one{1, 1, 1};
-    const double before = measure_core(deck_.specimen.position, deck_.specimen.radius, {}, core, one).porosity.value;
+    const double before =
+        measure_core(deck_.specimen.position, deck_.specimen.radius, {}, core, one).porosity.value;
     const double now = measure_core(h.after, deck_.specimen.radius, {}, core, one).porosity.value;
     EXPECT_NEAR(now, before, 1e-4);
     double stress = 0.0;
@@ -116,10 +116,12 @@ class PeerDecks : public ::testing::Test {
     for (double r : deck_.specimen.radius) mass += deck_.specimen.density * 4.0 / 3.0 * M_PI * r * r * r;
     EXPECT_LT(h.rows.back()[2] / mass, 1e-4);
     std::cout << fmt::format(
-        "deck hold, {}: {} spheres, {} steps: core porosity {:.6f} -> {:.6f} ({:+.2e}); platen stress {:.1f} Pa "
+        "deck hold, {}: {} spheres, {} steps: core porosity {:.6f} -> {:.6f} ({:+.2e}); platen stress {:.1f} "
+        "Pa "
         "(last fifth) against {:.1f} ({:+.2f} %); platen moved {:+.3g} m; kinetic energy {:.3g} J/kg\n",
-        code, deck_.specimen.radius.size(), deck_.hold_steps, before, now, now - before, stress, deck_.platen->stress,
-        100.0 * (stress / deck_.platen->stress - 1.0), h.rows.back()[4] - h.rows.front()[4], h.rows.back()[2] / mass);
+        code, deck_.specimen.radius.size(), deck_.hold_steps, before, now, now - before, stress,
+        deck_.platen->stress, 100.0 * (stress / deck_.platen->stress - 1.0),
+        h.rows.back()[4] - h.rows.front()[4], h.rows.back()[2] / mass);
   }
 
   static std::string root_, state_;
@@ -146,7 +148,8 @@ TEST_F(PeerDecks, LiggghtsHoldsTheSpecimenUnderItsPlaten) {
 
 TEST_F(PeerDecks, YadeHoldsTheSpecimenUnderItsPlaten) {
   if (!installed("yade")) GTEST_SKIP() << "yade not installed";
-  const Hold h = run(DeckFormat::yade, "yade -n -x specimen.py", std::regex(R"(^drpack-hold\s+(.*)$)"), "after.txt");
+  const Hold h =
+      run(DeckFormat::yade, "yade -n -x specimen.py", std::regex(R"(^drpack-hold\s+(.*)$)"), "after.txt");
   expect_static(h, "YADE");
 }
 

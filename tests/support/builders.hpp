@@ -22,7 +22,7 @@ inline Wall plane(const char* name, Vec3 normal, double offset, const ContactPar
   w.name = name;
   w.normal = normal;
   w.offset = offset;
-  w.law = LinearSpringDashpot(p);
+  w.law = ContactLaw(p);
   return w;
 }
 

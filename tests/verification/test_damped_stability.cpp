@@ -26,7 +26,7 @@ const ContactParams& wall_law() {
 // Stable, the spin decays to round-off (1e-15 rad/s and below); unstable, it grows until the
 // contacts slide.
 double spin_growth(System s, double fraction, int steps) {
-  const double single = contact_critical_time_step(wall_law(), s.particles.mass[0]);
+  const double single = contact_critical_time_step(wall_law(), s.particles.mass[0], s.particles.radius[0]);
   s.set_time_step(fraction * single);
   const double start = norm(s.particles.angular_velocity[0]);
   s.run(static_cast<std::uint64_t>(steps));

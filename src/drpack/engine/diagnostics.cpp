@@ -63,17 +63,16 @@ double System::potential_energy() const {
 
 double System::elastic_energy() const {
   double e = 0.0;
-  const double kn = particle_law_.params().normal_stiffness;
+  const auto& r = particles.radius;
   for (std::size_t i = 0; i < pairs_.rows(); ++i)
     for (std::uint32_t j : pairs_.row(i)) {
-      const double overlap =
-          particles.radius[i] + particles.radius[j] - norm(particles.position[j] - particles.position[i]);
-      if (overlap > 0.0) e += 0.5 * kn * overlap * overlap;
+      const double overlap = r[i] + r[j] - norm(particles.position[j] - particles.position[i]);
+      if (overlap > 0.0) e += particle_law_.elastic_energy(overlap, r[i] * r[j] / (r[i] + r[j]));
     }
   for (const Wall& w : walls)
     for (std::size_t i = 0; i < particles.size(); ++i) {
-      const double overlap = particles.radius[i] - (dot(w.normal, particles.position[i]) - w.offset);
-      if (overlap > 0.0) e += 0.5 * w.law.params().normal_stiffness * overlap * overlap;
+      const double overlap = r[i] - (dot(w.normal, particles.position[i]) - w.offset);
+      if (overlap > 0.0) e += w.law.elastic_energy(overlap, r[i]);
     }
   return e;
 }
@@ -104,7 +103,8 @@ std::vector<ContactForce> System::contact_forces() const {
       const ContactGeometry g = sphere_sphere(d, d2, r[i], r[j]);
       Vec3 spring = pair_spring_[k];  // a copy: dt = 0 reads the law without advancing it
       const Vec3 v_rel = contact_relative_velocity(g, v[i], w[i], v[j], w[j]);
-      const ContactResult res = particle_law_.evaluate(g, v_rel, pair_sqrt_mass_[k], spring, 0.0);
+      const ContactResult res =
+          particle_law_.evaluate(g, v_rel, pair_sqrt_mass_[k], r[i] * r[j] / (r[i] + r[j]), spring, 0.0);
       out.push_back({static_cast<std::uint32_t>(i), -1, d, res.force});
     }
   for (std::size_t wi = 0; wi < walls.size() && wi < wall_contacts_.size(); ++wi) {
@@ -116,7 +116,7 @@ std::vector<ContactForce> System::contact_forces() const {
       if (g.overlap <= 0.0) continue;
       Vec3 spring = wc.spring[c];
       const Vec3 v_rel = contact_relative_velocity(g, v[i], w[i], wall.normal * wall.velocity, {});
-      const ContactResult res = wall.law.evaluate(g, v_rel, wc.sqrt_mass[c], spring, 0.0);
+      const ContactResult res = wall.law.evaluate(g, v_rel, wc.sqrt_mass[c], r[i], spring, 0.0);
       out.push_back({i, static_cast<int>(wi), g.normal * (r[i] - g.overlap), res.force});
     }
   }

@@ -148,7 +148,8 @@ void System::wall_forces(int t, int chunk) {
       }
       const Vec3 v_rel = contact_relative_velocity(g, particles.velocity[i], particles.angular_velocity[i],
                                                    wall_velocity, {});
-      const ContactResult res = wall.law.evaluate(g, v_rel, wc.sqrt_mass[c], wc.spring[c], dt_);
+      const ContactResult res =
+          wall.law.evaluate(g, v_rel, wc.sqrt_mass[c], particles.radius[i], wc.spring[c], dt_);
       f[i] += res.force;
       tq[i] += cross(g.normal, res.force) * g.arm_i;
       wall_force -= res.force;

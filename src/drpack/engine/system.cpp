@@ -22,10 +22,12 @@ double System::critical_time_step() const {
   TimeStepInputs in;
   in.min_mass =
       particles.mass.empty() ? 0.0 : *std::min_element(particles.mass.begin(), particles.mass.end());
+  in.min_radius = particles.radius.empty() ? 0.0 : particles.min_radius();
   in.particle_particle = particle_law_.params();
   in.has_walls = !walls.empty();
   double dt = drpack::critical_time_step(in);
-  for (const Wall& w : walls) dt = std::min(dt, contact_critical_time_step(w.law.params(), in.min_mass));
+  for (const Wall& w : walls)
+    dt = std::min(dt, contact_critical_time_step(w.law.params(), in.min_mass, in.min_radius));
   return dt;
 }
 

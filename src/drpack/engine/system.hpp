@@ -12,7 +12,7 @@
 #include "drpack/core/particles.hpp"
 #include "drpack/engine/chunk_queue.hpp"
 #include "drpack/neighbor/verlet_list.hpp"
-#include "drpack/physics/linear_spring_dashpot.hpp"
+#include "drpack/physics/contact_law.hpp"
 #include "drpack/physics/wall.hpp"
 
 namespace drpack {
@@ -47,7 +47,7 @@ class System {
   SafetyLimits limits;
 
   // Contact law between particles; may be changed while a run goes on (QVC sets mu_c).
-  void set_particle_contact(const ContactParams& p) { particle_law_ = LinearSpringDashpot(p); }
+  void set_particle_contact(const ContactParams& p) { particle_law_ = ContactLaw(p); }
   const ContactParams& particle_contact() const { return particle_law_.params(); }
 
   // Neighbour skin (m). Changing it forces a rebuild.
@@ -148,7 +148,7 @@ class System {
   [[noreturn]] void throw_too_deep() const;
   double max_overlap_ratio() const;  // the deepest overlap / smaller radius, for the message
 
-  LinearSpringDashpot particle_law_;
+  ContactLaw particle_law_;
   double skin_ = 3.0e-4;
   double dt_ = 1.0e-6;
   double time_ = 0.0;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -27,6 +28,7 @@ struct Unit {
 constexpr Unit none{"", nullptr, 1.0};
 constexpr Unit length{"m", "_mm", units::mm};
 constexpr Unit stress{"Pa", "_kPa", units::kPa};
+constexpr Unit modulus{"Pa", "_MPa", 1.0e6};
 constexpr Unit seconds{"s", nullptr, 1.0};
 
 struct Range {
@@ -242,19 +244,63 @@ class Reader {
 
 ContactParams read_contact(Reader& r, const std::string& prefix, const ContactParams& def) {
   ContactParams p;
-  p.normal_stiffness =
-      r.number(prefix + ".kn", def.normal_stiffness, positive(), {"N/m", nullptr, 1}, "normal stiffness k_n");
-  p.shear_stiffness =
-      r.number(prefix + ".ks", def.shear_stiffness, positive(), {"N/m", nullptr, 1}, "shear stiffness k_s");
+  p.normal_stiffness = r.number(prefix + ".kn", def.normal_stiffness, positive(), {"N/m", nullptr, 1},
+                                "normal stiffness k_n (linear)");
+  p.shear_stiffness = r.number(prefix + ".ks", def.shear_stiffness, positive(), {"N/m", nullptr, 1},
+                               "shear stiffness k_s (linear)");
   p.friction =
       r.number(prefix + ".friction", def.friction, non_negative(), none, "Coulomb friction coefficient");
-  p.normal_damping_ratio = r.number(prefix + ".damping_normal", def.normal_damping_ratio, {0, 1, false, true},
-                                    none, "critical damping ratio of the normal dashpot (0.5: e = 0.163)");
+  p.normal_damping_ratio =
+      r.number(prefix + ".damping_normal", def.normal_damping_ratio, {0, 1, false, true}, none,
+               "critical damping ratio of the normal dashpot (linear; 0.5: e = 0.163)");
   p.shear_damping_ratio = r.number(prefix + ".damping_shear", def.shear_damping_ratio, {0, 1, false, true},
-                                   none, "critical damping ratio of the shear dashpot");
+                                   none, "critical damping ratio of the shear dashpot (linear)");
   p.no_tension = r.boolean(prefix + ".no_tension", def.no_tension,
                            "clamp the normal force at zero (no dashpot pull at the end of an impact)");
+  p.restitution = r.number(prefix + ".restitution", def.restitution, {0, 1, true, false}, none,
+                           "restitution the Hertzian dashpots are set from (hertz_mindlin)");
+  p.rolling_friction = r.number(prefix + ".rolling_friction", def.rolling_friction, non_negative(), none,
+                                "rolling resistance mu_r (EPSD, Ai et al. 2011); 0: none");
+  p.rolling_damping = r.number(prefix + ".rolling_damping", def.rolling_damping, {0, 1, false, false}, none,
+                               "rolling dashpot, fraction of critical (EPSD)");
   return p;
+}
+
+// Young's modulus and Poisson's ratio of a material, for Hertz-Mindlin.
+struct Elastic {
+  double youngs_modulus, poisson_ratio;
+};
+
+Elastic read_elastic(Reader& r, const std::string& prefix, bool required) {
+  Elastic e{r.number(prefix + ".youngs_modulus", 0.0, non_negative(), modulus,
+                     "Young's modulus (hertz_mindlin; a wall left at 0 is rigid)"),
+            r.number(prefix + ".poisson_ratio", 0.25, {-1, 0.5, true, true}, none,
+                     "Poisson's ratio (hertz_mindlin)")};
+  if (required && !(e.youngs_modulus > 0.0))
+    Reader::fail(prefix + ".youngs_modulus",
+                 "the hertz_mindlin contact model needs the grains' Young's modulus");
+  return e;
+}
+
+// The contact model and, for Hertz-Mindlin, each pair's effective moduli from both materials.
+void read_contact_model(Reader& r, Material& m) {
+  const std::string model = r.text("material.contact_model", "linear", {"linear", "hertz_mindlin"},
+                                   "the contact law: the paper's linear spring-dashpot, or Hertz-Mindlin");
+  const bool hertz = model == "hertz_mindlin";
+  const Elastic grain = read_elastic(r, "material.particle", hertz);
+  const Elastic wall = read_elastic(r, "material.wall", false);
+  if (!hertz) return;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double wall_e = wall.youngs_modulus > 0.0 ? wall.youngs_modulus : inf;
+  for (ContactParams* p : {&m.particle_particle, &m.particle_wall}) p->model = ContactModel::hertz_mindlin;
+  m.particle_particle.effective_youngs_modulus = effective_youngs_modulus(
+      grain.youngs_modulus, grain.poisson_ratio, grain.youngs_modulus, grain.poisson_ratio);
+  m.particle_particle.effective_shear_modulus = effective_shear_modulus(
+      grain.youngs_modulus, grain.poisson_ratio, grain.youngs_modulus, grain.poisson_ratio);
+  m.particle_wall.effective_youngs_modulus =
+      effective_youngs_modulus(grain.youngs_modulus, grain.poisson_ratio, wall_e, wall.poisson_ratio);
+  m.particle_wall.effective_shear_modulus =
+      effective_shear_modulus(grain.youngs_modulus, grain.poisson_ratio, wall_e, wall.poisson_ratio);
 }
 
 // The stop criterion's keys of one stage; `platen`: the stage holds a platen stress.
@@ -421,6 +467,7 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
       r.number("material.gravity", m0.gravity, non_negative(), {"m/s2", nullptr, 1}, "gravity");
   c.material.particle_particle = read_contact(r, "material.particle", m0.particle_particle);
   c.material.particle_wall = read_contact(r, "material.wall", m0.particle_wall);
+  read_contact_model(r, c.material);
 
   c.engine.time_step = r.number("engine.time_step", d0.engine.time_step, non_negative(), seconds,
                                 "time step; 0 chooses it from the stability limit");

@@ -17,7 +17,7 @@ namespace drpack {
 namespace {
 
 // Version 3 added the checksum and writes structs field by field.
-constexpr char magic[8] = {'D', 'R', 'P', 'A', 'C', 'K', 'C', '3'};
+constexpr char magic[8] = {'D', 'R', 'P', 'A', 'C', 'K', 'C', '4'};
 
 // FNV-1a 64 over the whole file before the checksum (magic included): a flipped or lost byte in a
 // finished stage's file must not silently change the results that are built on it.
@@ -119,6 +119,12 @@ void write_params(Writer& w, const ContactParams& p) {
   w.pod(p.normal_damping_ratio);
   w.pod(p.shear_damping_ratio);
   w.pod<std::uint8_t>(p.no_tension);
+  w.pod<std::uint8_t>(static_cast<std::uint8_t>(p.model));
+  w.pod(p.effective_youngs_modulus);
+  w.pod(p.effective_shear_modulus);
+  w.pod(p.restitution);
+  w.pod(p.rolling_friction);
+  w.pod(p.rolling_damping);
 }
 
 ContactParams read_params(Reader& r) {
@@ -129,6 +135,15 @@ ContactParams read_params(Reader& r) {
   p.normal_damping_ratio = r.pod<double>();
   p.shear_damping_ratio = r.pod<double>();
   p.no_tension = r.pod<std::uint8_t>() != 0;
+  const auto model = r.pod<std::uint8_t>();
+  if (model > static_cast<std::uint8_t>(ContactModel::hertz_mindlin))
+    r.fail("damaged file: unknown contact model");
+  p.model = static_cast<ContactModel>(model);
+  p.effective_youngs_modulus = r.pod<double>();
+  p.effective_shear_modulus = r.pod<double>();
+  p.restitution = r.pod<double>();
+  p.rolling_friction = r.pod<double>();
+  p.rolling_damping = r.pod<double>();
   return p;
 }
 
@@ -219,7 +234,7 @@ Checkpoint read_checkpoint(const std::string& path) {
     wall.normal = r.pod<Vec3>();
     wall.offset = r.pod<double>();
     wall.velocity = r.pod<double>();
-    wall.law = LinearSpringDashpot(read_params(r));
+    wall.law = ContactLaw(read_params(r));
     wall.force = r.pod<Vec3>();
     wall.contacts = r.pod<int>();
     wall.area = r.pod<double>();

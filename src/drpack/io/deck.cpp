@@ -65,7 +65,17 @@ Deck deck_of_state(const System& state, const Container& box, double density, co
   return d;
 }
 
+std::string deck_unsupported(const Deck& deck) {
+  for (const ContactParams* p : {&deck.particle, &deck.wall}) {
+    if (p->model != ContactModel::linear)
+      return "the decks write the linear spring-dashpot law only; this state uses Hertz-Mindlin";
+    if (p->rolling_friction > 0.0) return "the decks do not map rolling resistance; this state has it";
+  }
+  return {};
+}
+
 std::string write_deck(const std::string& dir, const Deck& deck, DeckFormat format) {
+  if (const std::string why = deck_unsupported(deck); !why.empty()) throw InputError("deck", why);
   std::filesystem::create_directories(dir);
   switch (format) {
     case DeckFormat::lammps:
@@ -117,20 +127,25 @@ std::string header(const Deck& d, const char* c, const char* code, const char* a
       "{0} {1} input written by drpack {2} from {3}\n"
       "{0} {4} spheres, SI units (m, kg, s, N, Pa); particle density {5} kg/m3; gravity {6} m/s2 along -z\n"
       "{0} box 0..{7:.9g} x 0..{8:.9g} m, floor at z = 0; time step {9:.6g} s\n"
-      "{0} contact law (drpack's linear spring-dashpot, paper Table 1): particles kn {10:.6g} N/m, ks {11:.6g} N/m,\n"
-      "{0}   friction {12}, damping ratios {13} / {14}; walls kn {15:.6g}, ks {16:.6g}, friction {17}, damping {18} / "
+      "{0} contact law (drpack's linear spring-dashpot, paper Table 1): particles kn {10:.6g} N/m, ks "
+      "{11:.6g} N/m,\n"
+      "{0}   friction {12}, damping ratios {13} / {14}; walls kn {15:.6g}, ks {16:.6g}, friction {17}, "
+      "damping {18} / "
       "{19}\n",
-      c, code, DRPACK_VERSION, d.source, d.specimen.radius.size(), d.specimen.density, d.gravity, d.specimen.box.lx,
-      d.specimen.box.ly, d.time_step, d.particle.normal_stiffness, d.particle.shear_stiffness, d.particle.friction,
-      d.particle.normal_damping_ratio, d.particle.shear_damping_ratio, d.wall.normal_stiffness,
-      d.wall.shear_stiffness, d.wall.friction, d.wall.normal_damping_ratio, d.wall.shear_damping_ratio);
+      c, code, DRPACK_VERSION, d.source, d.specimen.radius.size(), d.specimen.density, d.gravity,
+      d.specimen.box.lx, d.specimen.box.ly, d.time_step, d.particle.normal_stiffness,
+      d.particle.shear_stiffness, d.particle.friction, d.particle.normal_damping_ratio,
+      d.particle.shear_damping_ratio, d.wall.normal_stiffness, d.wall.shear_stiffness, d.wall.friction,
+      d.wall.normal_damping_ratio, d.wall.shear_damping_ratio);
   if (d.platen)
-    h += fmt::format("{0} platen at z = {1:.9g} m carrying {2:.6g} Pa ({3:.6g} N): held here as a dead load\n", c,
-                     d.platen->height, d.platen->stress, platen_load(d));
+    h +=
+        fmt::format("{0} platen at z = {1:.9g} m carrying {2:.6g} Pa ({3:.6g} N): held here as a dead load\n",
+                    c, d.platen->height, d.platen->stress, platen_load(d));
   else
     h += fmt::format("{} no platen: the top is open\n", c);
-  h += fmt::format("{} it holds the specimen for {} steps, then writes the positions to {}: add your next step there\n",
-                   c, d.hold_steps, after);
+  h += fmt::format(
+      "{} it holds the specimen for {} steps, then writes the positions to {}: add your next step there\n", c,
+      d.hold_steps, after);
   return h;
 }
 

@@ -39,6 +39,10 @@ const char* deck_format_name(DeckFormat f);
 // contacts carry now, the laws and the time step of the state. `source` names it in the scripts.
 Deck deck_of_state(const System& state, const Container& box, double density, const std::string& source);
 
+// Why a deck cannot be written for this state, or empty: the decks map the linear law only, so
+// far (Hertz-Mindlin and rolling resistance are drpack's own options).
+std::string deck_unsupported(const Deck& deck);
+
 // Writes the specimen and the script into `dir` (created if missing; files replaced atomically).
 // Returns the script's path. Throws InputError("deck") for a law the target code cannot express.
 std::string write_deck(const std::string& dir, const Deck& deck, DeckFormat format);

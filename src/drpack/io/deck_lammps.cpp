@@ -19,11 +19,13 @@ std::string granular_law(const ContactParams& p) {
   const double e = tsuji_restitution_for_damping_ratio(p.normal_damping_ratio);
   if (p.normal_damping_ratio == 0.0 && p.shear_damping_ratio != 0.0)
     throw InputError("deck", "LAMMPS scales the tangential damping by the normal one, which is zero here");
-  const double x_t = p.normal_damping_ratio == 0.0 ? 0.0
-                                                    : p.shear_damping_ratio * std::sqrt(p.shear_stiffness) /
-                                                          (p.normal_damping_ratio * std::sqrt(p.normal_stiffness));
-  return fmt::format("granular hooke {:.9g} {:.9g} tangential linear_history {:.9g} {:.9g} {:.9g} damping tsuji{}",
-                     p.normal_stiffness, e, p.shear_stiffness, x_t, p.friction, p.no_tension ? " limit_damping" : "");
+  const double x_t = p.normal_damping_ratio == 0.0
+                         ? 0.0
+                         : p.shear_damping_ratio * std::sqrt(p.shear_stiffness) /
+                               (p.normal_damping_ratio * std::sqrt(p.normal_stiffness));
+  return fmt::format(
+      "granular hooke {:.9g} {:.9g} tangential linear_history {:.9g} {:.9g} {:.9g} damping tsuji{}",
+      p.normal_stiffness, e, p.shear_stiffness, x_t, p.friction, p.no_tension ? " limit_damping" : "");
 }
 
 std::string pair_coeff(const ContactParams& p) {
@@ -40,7 +42,8 @@ std::string write_lammps(const std::string& dir, const Deck& d) {
   const std::string wall = granular_law(d.wall);
   std::string s = header(d, "#", "LAMMPS", "after.dump");
   s += fmt::format(
-      "\nunits si\natom_style sphere\natom_modify map array\nboundary f f f\nnewton off\ncomm_modify vel yes\n"
+      "\nunits si\natom_style sphere\natom_modify map array\nboundary f f f\nnewton off\ncomm_modify vel "
+      "yes\n"
       "read_data specimen.data{}\n"
       "group grains type 1\n",
       d.platen ? " extra/atom/types 1" : "");
@@ -72,7 +75,8 @@ std::string write_lammps(const std::string& dir, const Deck& d) {
         "# by the grains (f_top[4] is the force the platen puts on each grain)\n"
         "variable platen_z0 equal {2:.17g}\n"
         "variable platen_dz equal z[{0}]-v_platen_z0\n"
-        "region platen plane {3:.9g} {4:.9g} ${{platen_z0}} 0 0 -1 side in move NULL NULL v_platen_dz units box\n"
+        "region platen plane {3:.9g} {4:.9g} ${{platen_z0}} 0 0 -1 side in move NULL NULL v_platen_dz units "
+        "box\n"
         "fix top grains wall/gran/region {5} region platen contacts\n"
         "compute on_grains grains reduce sum f_top[4]\n"
         "variable platen_force equal -c_on_grains-{1:.9g}\n"

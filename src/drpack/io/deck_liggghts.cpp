@@ -3,7 +3,10 @@
 // (absolute_damping off): gamma m_eff v. drpack's damping ratio beta needs gamma = 2 beta
 // sqrt(k / m_eff), one value per material pair, so the deck gives it exactly to the pair of two
 // median spheres (and a median sphere on a wall); other pairs get beta sqrt(m_eff / m_median).
-// The platen is LIGGGHTS's own servo wall (mesh/surface/stress/servo) holding the load.
+// The platen is a mesh moved at the velocity of a driver atom (type 3, above the platen, touching
+// nothing) that carries the dead load and is pushed back by the force on the mesh: a piston as
+// heavy as the specimen, as in the LAMMPS deck. LIGGGHTS's own servo wall only pushes (measured
+// here): its noise ratchets the platen down and a creeping specimen with it.
 #include <algorithm>
 
 #include <fmt/format.h>
@@ -32,16 +35,19 @@ void write_platen_stl(const std::string& path, const Container& b, double z) {
   });
 }
 
-// property/global peratomtypepair 2: values for 1-1, 1-2, 2-1, 2-2 (type 2 is the walls).
-std::string per_pair(const char* name, double particle, double wall) {
-  return fmt::format("fix {0} all property/global {0} peratomtypepair 2 {1:.9g} {2:.9g} {2:.9g} {2:.9g}\n", name,
-                     particle, wall);
+// property/global peratomtypepair: 1-1 the grains, every other pair the walls' (type 2; a driver
+// atom, type 3, touches nothing).
+std::string per_pair(const char* name, double particle, double wall, int types) {
+  std::string s =
+      fmt::format("fix {0} all property/global {0} peratomtypepair {1} {2:.9g}", name, types, particle);
+  for (int k = 1; k < types * types; ++k) s += fmt::format(" {:.9g}", wall);
+  return s + "\n";
 }
 
 }  // namespace
 
 std::string write_liggghts(const std::string& dir, const Deck& d) {
-  write_specimen(dir + "/specimen.data", d.specimen, ExportFormat::lammps);
+  write_lammps_data(dir + "/specimen.data", d.specimen, d.platen ? 3 : 2);
   const Container& b = d.specimen.box;
   const double m = sphere_mass(d, median_radius(d));
   const double m_pair = 0.5 * m, m_wall = m;  // the effective masses of the median contacts
@@ -50,18 +56,20 @@ std::string write_liggghts(const std::string& dir, const Deck& d) {
   std::string s = header(d, "#", "LIGGGHTS", "after.dump");
   s += fmt::format(
       "# hooke/stiffness damps per unit effective mass: gamma = 2 beta sqrt(k / m_eff) for the pair of two\n"
-      "# median spheres (m = {:.6g} kg) and a median sphere on a wall; other pairs get beta sqrt(m_eff / m_median)\n"
+      "# median spheres (m = {:.6g} kg) and a median sphere on a wall; other pairs get beta sqrt(m_eff / "
+      "m_median)\n"
       "\natom_style granular\natom_modify map array\nboundary f f f\nnewton off\ncommunicate single vel yes\n"
-      "units si\nread_data specimen.data\n"
+      "units si\nread_data specimen.data\ngroup grains type 1\n"
       "neighbor {:.9g} bin\nneigh_modify delay 0\n\n",
       m, 0.1 * d_min);
-  s += per_pair("kn", d.particle.normal_stiffness, d.wall.normal_stiffness);
-  s += per_pair("kt", d.particle.shear_stiffness, d.wall.shear_stiffness);
+  const int types = d.platen ? 3 : 2;
+  s += per_pair("kn", d.particle.normal_stiffness, d.wall.normal_stiffness, types);
+  s += per_pair("kt", d.particle.shear_stiffness, d.wall.shear_stiffness, types);
   s += per_pair("gamman", gamma(d.particle.normal_damping_ratio, d.particle.normal_stiffness, m_pair),
-                gamma(d.wall.normal_damping_ratio, d.wall.normal_stiffness, m_wall));
+                gamma(d.wall.normal_damping_ratio, d.wall.normal_stiffness, m_wall), types);
   s += per_pair("gammat", gamma(d.particle.shear_damping_ratio, d.particle.shear_stiffness, m_pair),
-                gamma(d.wall.shear_damping_ratio, d.wall.shear_stiffness, m_wall));
-  s += per_pair("coefficientFriction", d.particle.friction, d.wall.friction);
+                gamma(d.wall.shear_damping_ratio, d.wall.shear_stiffness, m_wall), types);
+  s += per_pair("coefficientFriction", d.particle.friction, d.wall.friction, types);
   // Tangential damping is on by default; a keyword after the models would end a wall fix's model.
   const std::string law = "model hooke/stiffness tangential history";
   s += fmt::format(
@@ -75,33 +83,40 @@ std::string write_liggghts(const std::string& dir, const Deck& d) {
   std::string platen_columns;
   if (d.platen) {
     write_platen_stl(dir + "/platen.stl", b, d.platen->height);
-    // The servo's speed is vel_max x (kp x relative force error + ki x its sum); kp is set so that
-    // a full error closes by 0.3 per step on a platen touched by one median sphere per d^2 of its
-    // area (7 times that made it stall on the tiny test case; 0.3 held it within 0.5 % there).
-    const double vel_max = 0.01;
-    const double contacts = b.lx * b.ly / (4.0 * median_radius(d) * median_radius(d));
-    const double kp = 0.3 / (vel_max * contacts * d.wall.normal_stiffness * d.time_step / platen_load(d));
+    const double d_max = 2.0 * *std::max_element(d.specimen.radius.begin(), d.specimen.radius.end());
+    const double dia = 0.1 * d_min;
+    const std::size_t driver = d.specimen.radius.size() + 1;
     s += fmt::format(
-        "\n# the platen: LIGGGHTS's servo wall holding {0:.9g} N ({1:.6g} Pa)\n"
-        "fix platen all mesh/surface/stress/servo file platen.stl type 2 com {2:.9g} {3:.9g} {4:.17g} ctrlPV force "
-        "axis 0. 0. -1. target_val {0:.9g} vel_max {5:.9g} kp {6:.9g} ki {9:.9g}\n"
-        "fix top all wall/gran {7} mesh n_meshes 1 meshes platen\n"
-        "variable platen_stress equal f_platen[3]/{8:.9g}\n"
-        "variable platen_z equal f_platen[9]\n",
-        platen_load(d), d.platen->stress, 0.5 * b.lx, 0.5 * b.ly, d.platen->height, vel_max, kp, law, b.lx * b.ly,
-        0.01 * kp);
-    platen_columns = " v_platen_stress v_platen_z";
+        "\n# the platen: a mesh that moves with the driver atom {0}, a piston as heavy as the specimen "
+        "loaded with\n"
+        "# {1:.9g} N ({2:.6g} Pa) down and pushed up by the grains\n"
+        "create_atoms 3 single {3:.9g} {4:.9g} {5:.17g} units box\n"
+        "set type 3 diameter {6:.9g}\nset type 3 density {7:.9g}\n"
+        "group driver type 3\n"
+        "variable zero equal 0.0\n"
+        "variable platen_v equal vz[{0}]\n"
+        "fix platen all mesh/surface/stress file platen.stl type 2\n"
+        "fix drive all move/mesh mesh platen linear/variable v_zero v_zero v_platen_v\n"
+        "fix top grains wall/gran {8} mesh n_meshes 1 meshes platen\n"
+        "variable platen_force equal f_platen[3]-{1:.9g}\n"
+        "fix load driver addforce 0.0 0.0 v_platen_force\n"
+        "fix guide driver setforce 0.0 0.0 NULL\n"
+        "variable platen_stress equal f_platen[3]/{9:.9g}\n"
+        "variable platen_dz equal z[{0}]-{5:.17g}\n",
+        driver, platen_load(d), d.platen->stress, 0.5 * b.lx, 0.5 * b.ly, d.platen->height + d_max, dia,
+        grain_mass(d) / (units::pi / 6.0 * dia * dia * dia), law, b.lx * b.ly);
+    platen_columns = " v_platen_stress v_platen_dz";
   }
   s += fmt::format(
-      "\nfix weight all gravity {:.9g} vector 0 0 -1\n"
+      "\nfix weight grains gravity {:.9g} vector 0 0 -1\n"
       "fix move all nve/sphere\n"
-      "compute kinetic all ke\n"
+      "compute kinetic grains ke\n"
       "thermo_style custom step time c_kinetic{}\n"
       "thermo_modify format float %.10g norm no\n"
       "thermo 100\n\n"
       "variable hold index {}\n"
       "run ${{hold}}\n"
-      "write_dump all custom after.dump id x y z radius modify sort id\n\n"
+      "write_dump grains custom after.dump id x y z radius modify sort id\n\n"
       "# your next step here\n",
       d.gravity, platen_columns, d.hold_steps);
   const std::string path = dir + "/in.liggghts";

@@ -13,9 +13,10 @@ namespace drpack::deck {
 namespace {
 
 std::string linear_model(const ContactParams& p) {
-  return fmt::format("model linear property kn {:.9g} ks {:.9g} fric {:.9g} dp_nratio {:.9g} dp_sratio {:.9g}{}",
-                     p.normal_stiffness, p.shear_stiffness, p.friction, p.normal_damping_ratio,
-                     p.shear_damping_ratio, p.no_tension ? " dp_mode 1" : "");
+  return fmt::format(
+      "model linear property kn {:.9g} ks {:.9g} fric {:.9g} dp_nratio {:.9g} dp_sratio {:.9g}{}",
+      p.normal_stiffness, p.shear_stiffness, p.friction, p.normal_damping_ratio, p.shear_damping_ratio,
+      p.no_tension ? " dp_mode 1" : "");
 }
 
 }  // namespace
@@ -31,10 +32,12 @@ std::string write_pfc(const std::string& dir, const Deck& d) {
       "contact cmat default type ball-facet {}\n\n",
       -0.1 * b.lx, 1.1 * b.lx, -0.1 * b.ly, 1.1 * b.ly, -0.1 * b.lz, 1.1 * b.lz, -d.gravity,
       linear_model(d.particle), linear_model(d.wall));
-  const auto rectangle = [&](const char* name, const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3) {
+  const auto rectangle = [&](const char* name, const Vec3& p0, const Vec3& p1, const Vec3& p2,
+                             const Vec3& p3) {
     // Two triangles, p0 p1 p2 and p0 p2 p3.
     std::string w = fmt::format("wall create name '{}' vertices", name);
-    for (const Vec3* v : {&p0, &p1, &p2, &p0, &p2, &p3}) w += fmt::format(" {:.17g} {:.17g} {:.17g}", v->x, v->y, v->z);
+    for (const Vec3* v : {&p0, &p1, &p2, &p0, &p2, &p3})
+      w += fmt::format(" {:.17g} {:.17g} {:.17g}", v->x, v->y, v->z);
     return w + "\n";
   };
   const double h = b.lz;
@@ -47,7 +50,8 @@ std::string write_pfc(const std::string& dir, const Deck& d) {
     s += fmt::format("; the platen carries {:.9g} N ({:.6g} Pa) through PFC's wall servo\n", platen_load(d),
                      d.platen->stress);
     s += rectangle("platen", {0, 0, top}, {0, b.ly, top}, {b.lx, b.ly, top}, {b.lx, 0, top});
-    s += fmt::format("wall servo activate true force 0 0 {:.9g} vmax 0.01 range name 'platen'\n", -platen_load(d));
+    s += fmt::format("wall servo activate true force 0 0 {:.9g} vmax 0.01 range name 'platen'\n",
+                     -platen_load(d));
   }
   s += "\n";
   for (std::size_t i = 0; i < d.specimen.radius.size(); ++i) {

@@ -15,7 +15,9 @@ std::string write_liggghts(const std::string& dir, const Deck& d);
 std::string write_yade(const std::string& dir, const Deck& d);
 std::string write_pfc(const std::string& dir, const Deck& d);
 
-inline double sphere_mass(const Deck& d, double r) { return d.specimen.density * 4.0 / 3.0 * units::pi * r * r * r; }
+inline double sphere_mass(const Deck& d, double r) {
+  return d.specimen.density * 4.0 / 3.0 * units::pi * r * r * r;
+}
 
 inline double grain_mass(const Deck& d) {
   double m = 0.0;

@@ -26,25 +26,31 @@ std::string write_yade(const std::string& dir, const Deck& d) {
   const double wall_kn = 2.0 * p.normal_stiffness * 1000.0 / 1001.0;
   std::string s = header(d, "#", "YADE", "after.txt");
   s += fmt::format(
-      "# ViscElMat: series combination, so the grains' material is 2k and 2c (absolute dashpots, exact for the\n"
+      "# ViscElMat: series combination, so the grains' material is 2k and 2c (absolute dashpots, exact for "
+      "the\n"
       "# pair of two median spheres, m_eff = {:.6g} kg); wall contacts are {:.6g} N/m{}\n"
       "import math\n"
       "from yade import ymport, utils\n\n"
       "O.dt = {:.9g}\n"
       "grain = O.materials.append(ViscElMat(kn={:.9g}, ks={:.9g}, cn={:.9g}, cs={:.9g}, "
       "frictionAngle=math.atan({:.9g}), density={:.9g}))\n"
-      "wall = O.materials.append(ViscElMat(kn={:.9g}, ks={:.9g}, cn={:.9g}, cs={:.9g}, frictionAngle=math.atan({:.9g})))\n"
+      "wall = O.materials.append(ViscElMat(kn={:.9g}, ks={:.9g}, cn={:.9g}, cs={:.9g}, "
+      "frictionAngle=math.atan({:.9g})))\n"
       "friction = MatchMaker(matches=((grain, grain, math.atan({:.9g})), (grain, wall, math.atan({:.9g}))))\n"
       "grains = O.bodies.append(ymport.text('specimen.txt', material=grain))\n",
       m_pair, wall_kn,
-      d.wall.normal_stiffness > wall_kn ? fmt::format(" (drpack's walls: {:.6g})", d.wall.normal_stiffness) : "",
+      d.wall.normal_stiffness > wall_kn ? fmt::format(" (drpack's walls: {:.6g})", d.wall.normal_stiffness)
+                                        : "",
       d.time_step, 2.0 * p.normal_stiffness, 2.0 * p.shear_stiffness,
-      2.0 * dashpot(p.normal_damping_ratio, p.normal_stiffness), 2.0 * dashpot(p.shear_damping_ratio, p.shear_stiffness),
-      p.friction, d.specimen.density, 2000.0 * p.normal_stiffness, 2000.0 * p.shear_stiffness,
+      2.0 * dashpot(p.normal_damping_ratio, p.normal_stiffness),
+      2.0 * dashpot(p.shear_damping_ratio, p.shear_stiffness), p.friction, d.specimen.density,
+      2000.0 * p.normal_stiffness, 2000.0 * p.shear_stiffness,
       2000.0 * dashpot(p.normal_damping_ratio, p.normal_stiffness),
-      2000.0 * dashpot(p.shear_damping_ratio, p.shear_stiffness), d.wall.friction, p.friction, d.wall.friction);
+      2000.0 * dashpot(p.shear_damping_ratio, p.shear_stiffness), d.wall.friction, p.friction,
+      d.wall.friction);
   s += fmt::format(
-      "for position, axis, sense in [(0.0, 0, 1), ({:.17g}, 0, -1), (0.0, 1, 1), ({:.17g}, 1, -1), (0.0, 2, 1)]:\n"
+      "for position, axis, sense in [(0.0, 0, 1), ({:.17g}, 0, -1), (0.0, 1, 1), ({:.17g}, 1, -1), (0.0, 2, "
+      "1)]:\n"
       "    O.bodies.append(utils.wall(position, axis=axis, sense=sense, material=wall))\n",
       b.lx, b.ly);
   if (d.platen) {
@@ -57,7 +63,8 @@ std::string write_yade(const std::string& dir, const Deck& d) {
         "O.bodies[platen].state.blockedDOFs = 'xyXYZ'\n"
         "O.forces.setPermF(platen, (0, 0, -{0:.9g} + {3:.9g} * {4:.9g}))  # the load, less its weight\n"
         "def platen_stress():\n"
-        "    return sum(abs(i.phys.normalForce[2]) for i in O.bodies[platen].intrs() if i.isReal) / {5:.9g}\n",
+        "    return sum(abs(i.phys.normalForce[2]) for i in O.bodies[platen].intrs() if i.isReal) / "
+        "{5:.9g}\n",
         platen_load(d), d.platen->stress, d.platen->height, grain_mass(d), d.gravity, b.lx * b.ly);
   }
   s += fmt::format(

@@ -90,12 +90,12 @@ void write_vtp(std::ostream& out, const SpecimenData& s) {
 
 // Type 1: the spheres. Type 2 has no atoms: it is the walls' material, which LIGGGHTS's
 // fix wall/gran needs as a type of its own (LAMMPS ignores it).
-void write_lammps(std::ostream& out, const SpecimenData& s) {
+void write_lammps(std::ostream& out, const SpecimenData& s, int atom_types = 2) {
   fmt::print(
       out,
       "LAMMPS data file written by drpack (units si; atom_style sphere: id type diameter density x y z; "
       "type 2 is the walls' material)\n\n");
-  fmt::print(out, "{} atoms\n2 atom types\n\n", s.radius.size());
+  fmt::print(out, "{} atoms\n{} atom types\n\n", s.radius.size(), atom_types);
   fmt::print(out, "0 {:.17g} xlo xhi\n0 {:.17g} ylo yhi\n0 {:.17g} zlo zhi\n\nAtoms # sphere\n\n", s.box.lx,
              s.box.ly, s.box.lz);
   for (std::size_t i = 0; i < s.radius.size(); ++i)
@@ -287,6 +287,10 @@ void write_specimen(const std::string& path, const SpecimenData& s, ExportFormat
         break;
     }
   });
+}
+
+void write_lammps_data(const std::string& path, const SpecimenData& s, int atom_types) {
+  write_atomically(path, [&](std::ostream& out) { write_lammps(out, s, atom_types); });
 }
 
 SpecimenData read_specimen(const std::string& path, ExportFormat format) {

@@ -30,6 +30,9 @@ ExportFormat parse_export_format(const std::string& name);  // throws InputError
 const char* extension(ExportFormat f);
 
 void write_specimen(const std::string& path, const SpecimenData& s, ExportFormat format);
+// The LAMMPS data file with more atom types declared (the spheres are type 1, the walls' material
+// type 2): a deck's driver atom needs a type of its own, and LIGGGHTS cannot add one on reading.
+void write_lammps_data(const std::string& path, const SpecimenData& s, int atom_types);
 // Reads back any of them, validated as below.
 SpecimenData read_specimen(const std::string& path, ExportFormat format);
 

@@ -4,6 +4,8 @@
 // velocities, spin, spring), the law fills the outputs, the pair loop scatters them.
 #include <cstdint>
 
+#include "drpack/physics/contact_geometry.hpp"
+
 namespace drpack {
 
 // Each array starts on its own cache line for the SIMD law, whatever padding that costs.
@@ -30,5 +32,23 @@ struct ContactBatch {  // NOLINT(clang-analyzer-optin.performance.Padding)
   alignas(64) double tjx[capacity], tjy[capacity], tjz[capacity];
   double worst_excess = 0.0;
 };
+
+// Contact c of the batch through a law's scalar evaluate(g, v_rel, sqrt_m_eff, r_eff, spring, dt),
+// from the spring it came in with: the outputs, as a batch kernel would write them. Returns the
+// overlap.
+template <class Law>
+double evaluate_in_batch(const Law& law, ContactBatch& b, int c, Vec3 spring, double dt) {
+  const ContactGeometry g = sphere_sphere({b.dx[c], b.dy[c], b.dz[c]}, b.d2[c], b.ri[c], b.rj[c]);
+  const Vec3 v_rel = contact_relative_velocity(
+      g, {b.dvx[c], b.dvy[c], b.dvz[c]}, {b.wix[c], b.wiy[c], b.wiz[c]}, {}, {b.wjx[c], b.wjy[c], b.wjz[c]});
+  const double r_eff = b.ri[c] * b.rj[c] / (b.ri[c] + b.rj[c]);
+  const ContactResult r = law.evaluate(g, v_rel, b.sqrt_m_eff[c], r_eff, spring, dt);
+  const Vec3 n_x_f = cross(g.normal, r.force);
+  b.fx[c] = r.force.x, b.fy[c] = r.force.y, b.fz[c] = r.force.z;
+  b.tix[c] = n_x_f.x * g.arm_i, b.tiy[c] = n_x_f.y * g.arm_i, b.tiz[c] = n_x_f.z * g.arm_i;
+  b.tjx[c] = n_x_f.x * g.arm_j, b.tjy[c] = n_x_f.y * g.arm_j, b.tjz[c] = n_x_f.z * g.arm_j;
+  b.sx[c] = spring.x, b.sy[c] = spring.y, b.sz[c] = spring.z;
+  return g.overlap;
+}
 
 }  // namespace drpack

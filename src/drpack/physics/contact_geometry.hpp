@@ -14,6 +14,12 @@ struct ContactGeometry {
   double arm_j = 0;    // distance from centre j to the contact point, along -normal
 };
 
+// What a contact law gives for one contact.
+struct ContactResult {
+  Vec3 force;           // on body i
+  double normal_force;  // signed: > 0 pushes apart, < 0 is dashpot tension
+};
+
 // Sphere-sphere from the centre offset d = xj - xi and |d|^2 (already known to a pair loop);
 // the contact point sits in the middle of the overlap.
 inline ContactGeometry sphere_sphere(const Vec3& d, double d2, double ri, double rj) {

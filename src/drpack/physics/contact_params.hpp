@@ -1,18 +1,40 @@
 #pragma once
-// Physical inputs of the linear spring-dashpot contact (paper Table 1) and the closed forms
-// derived from them. One parameter set per contact type: particle-particle, particle-wall.
+// Physical inputs of a contact and the closed forms derived from them. One parameter set per
+// contact type: particle-particle, particle-wall. The law is the paper's linear spring-dashpot
+// (Table 1) or Hertz-Mindlin; either can carry rolling resistance.
 #include <cmath>
+#include <cstdint>
 
 namespace drpack {
 
+enum class ContactModel : std::uint8_t { linear, hertz_mindlin };
+
 struct ContactParams {
-  double normal_stiffness = 1.0e6;    // k_n, N/m
-  double shear_stiffness = 4.0e5;     // k_s, N/m
+  double normal_stiffness = 1.0e6;    // k_n, N/m (linear)
+  double shear_stiffness = 4.0e5;     // k_s, N/m (linear)
   double friction = 0.8;              // Coulomb mu
-  double normal_damping_ratio = 0.5;  // beta_n: eta_n = 2 beta_n sqrt(m_eff k_n)
-  double shear_damping_ratio = 0.5;   // beta_s: eta_s = 2 beta_s sqrt(m_eff k_s)
+  double normal_damping_ratio = 0.5;  // beta_n: eta_n = 2 beta_n sqrt(m_eff k_n) (linear)
+  double shear_damping_ratio = 0.5;   // beta_s: eta_s = 2 beta_s sqrt(m_eff k_s) (linear)
   bool no_tension = false;            // clamp the total normal force at zero
+  ContactModel model = ContactModel::linear;
+  // Hertz-Mindlin: the pair's effective moduli (see effective_youngs_modulus) and the restitution
+  // its dashpots are set from, as LIGGGHTS and LAMMPS define them (physics/hertz_mindlin.hpp).
+  double effective_youngs_modulus = 0.0;  // E*, Pa
+  double effective_shear_modulus = 0.0;   // G*, Pa
+  double restitution = 0.5;               // e
+  // Rolling resistance, EPSD (Ai et al. 2011, model C; physics/rolling_resistance.hpp): 0 is off.
+  double rolling_friction = 0.0;  // mu_r: the moment is capped at mu_r R* |F_n|
+  double rolling_damping = 0.0;   // eta_r: the rolling dashpot's fraction of critical
 };
+
+// E* of two elastic bodies: 1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2 (a rigid wall: E2 = inf).
+inline double effective_youngs_modulus(double e1, double nu1, double e2, double nu2) {
+  return 1.0 / ((1.0 - nu1 * nu1) / e1 + (1.0 - nu2 * nu2) / e2);
+}
+// G* (Mindlin): 1/G* = 2 (2 - nu1)(1 + nu1)/E1 + 2 (2 - nu2)(1 + nu2)/E2.
+inline double effective_shear_modulus(double e1, double nu1, double e2, double nu2) {
+  return 1.0 / (2.0 * (2.0 - nu1) * (1.0 + nu1) / e1 + 2.0 * (2.0 - nu2) * (1.0 + nu2) / e2);
+}
 
 // Restitution of a normal impact when the dashpot may pull (contact lasts while overlapping):
 // e = exp(-pi b / sqrt(1 - b^2)).

@@ -7,21 +7,6 @@ namespace drpack {
 
 namespace {
 
-// The rare contact whose spring must be turned by more than the series allows (see evaluate()):
-// the scalar path, from the inputs the batch kept for it.
-void evaluate_one(const LinearSpringDashpot& law, ContactBatch& b, int c, const Vec3& spring_in, double dt) {
-  const ContactGeometry g = sphere_sphere({b.dx[c], b.dy[c], b.dz[c]}, b.d2[c], b.ri[c], b.rj[c]);
-  const Vec3 v_rel = contact_relative_velocity(
-      g, {b.dvx[c], b.dvy[c], b.dvz[c]}, {b.wix[c], b.wiy[c], b.wiz[c]}, {}, {b.wjx[c], b.wjy[c], b.wjz[c]});
-  Vec3 spring = spring_in;
-  const ContactResult r = law.evaluate(g, v_rel, b.sqrt_m_eff[c], spring, dt);
-  const Vec3 n_x_f = cross(g.normal, r.force);
-  b.fx[c] = r.force.x, b.fy[c] = r.force.y, b.fz[c] = r.force.z;
-  b.tix[c] = n_x_f.x * g.arm_i, b.tiy[c] = n_x_f.y * g.arm_i, b.tiz[c] = n_x_f.z * g.arm_i;
-  b.tjx[c] = n_x_f.x * g.arm_j, b.tjy[c] = n_x_f.y * g.arm_j, b.tjz[c] = n_x_f.z * g.arm_j;
-  b.sx[c] = spring.x, b.sy[c] = spring.y, b.sz[c] = spring.z;
-}
-
 // Branches of the scalar law become selects so the loop vectorises. Compiled twice, for the
 // baseline ISA and for AVX2, and picked once by what the CPU has; without FP contraction (set in
 // CMake) both round alike.
@@ -144,7 +129,7 @@ void LinearSpringDashpot::evaluate(ContactBatch& b, double dt, double overlap_li
   kernel(k, b, dt, overlap_limit, turn_exactly, in_x, in_y, in_z, exact_turns);
   if (exact_turns == 0.0) return;
   for (int c = 0; c < b.size; ++c)
-    if (turn_exactly[c] != 0.0) evaluate_one(*this, b, c, {in_x[c], in_y[c], in_z[c]}, dt);
+    if (turn_exactly[c] != 0.0) evaluate_in_batch(*this, b, c, {in_x[c], in_y[c], in_z[c]}, dt);
 }
 
 }  // namespace drpack

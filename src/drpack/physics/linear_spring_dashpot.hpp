@@ -8,13 +8,9 @@
 #include "drpack/physics/contact_batch.hpp"
 #include "drpack/physics/contact_geometry.hpp"
 #include "drpack/physics/contact_params.hpp"
+#include "drpack/physics/tangent_plane.hpp"
 
 namespace drpack {
-
-struct ContactResult {
-  Vec3 force;           // on body i
-  double normal_force;  // signed: > 0 pushes apart, < 0 is dashpot tension
-};
 
 class LinearSpringDashpot {
  public:
@@ -28,6 +24,11 @@ class LinearSpringDashpot {
 
   // spring: the tangential displacement delta_s kept for this contact, updated in place.
   // v_rel: velocity of i's contact point relative to j's. m_eff: m_i m_j/(m_i+m_j), or m_i.
+  // The same with the effective radius, which the linear law does not use (for a uniform call).
+  ContactResult evaluate(const ContactGeometry& g, const Vec3& v_rel, double sqrt_m_eff, double /*r_eff*/,
+                         Vec3& spring, double dt) const {
+    return evaluate(g, v_rel, sqrt_m_eff, spring, dt);
+  }
   ContactResult evaluate(const ContactGeometry& g, const Vec3& v_rel, double sqrt_m_eff, Vec3& spring,
                          double dt) const {
     const Vec3& n = g.normal;
@@ -36,30 +37,11 @@ class LinearSpringDashpot {
     if (params_.no_tension && f_n < 0.0) f_n = 0.0;
     const Vec3 v_t = v_rel - n * v_n;
 
-    // Keep the spring in the current tangent plane as the contact rolls, with its length:
-    // scale the projection by sqrt(s2 / p2) = 1 / sqrt(1 - q), q = (s.n)^2 / s2. In one step the
-    // normal turns by about w dt, so q ~ 1e-10 and 1 + q/2 + 3q^2/8 equals it to round-off; the
-    // exact form is kept for the rare large turn (a contact re-formed at another angle).
-    const double s2 = norm2(spring);
-    if (s2 > 0.0) {
-      const double sn = dot(spring, n);
-      const double q = sn * sn / s2;
-      spring -= n * sn;
-      if (q < 1e-4)
-        spring *= 1.0 + q * (0.5 + 0.375 * q);
-      else if (q < 1.0)
-        spring *= 1.0 / std::sqrt(1.0 - q);
-    }
+    turn_into_tangent_plane(spring, n);
     spring += v_t * dt;
     const double eta_s = shear_damping_factor_ * sqrt_m_eff;
     Vec3 f_s = -(spring * params_.shear_stiffness + v_t * eta_s);
-    const double limit = params_.friction * std::fabs(f_n);
-    const double f_s2 = norm2(f_s);
-    if (f_s2 > limit * limit) {
-      // Sliding: cap at mu |F_n| and reset the spring to match so it does not keep growing.
-      f_s *= (f_s2 > 0.0 ? limit / std::sqrt(f_s2) : 0.0);
-      spring = -(f_s + v_t * eta_s) * (1.0 / params_.shear_stiffness);
-    }
+    cap_by_friction(f_s, spring, v_t, eta_s, params_.shear_stiffness, params_.friction * std::fabs(f_n));
     return {f_s - n * f_n, f_n};
   }
 

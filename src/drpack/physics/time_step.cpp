@@ -5,7 +5,24 @@
 
 namespace drpack {
 
-double contact_critical_time_step(const ContactParams& p, double effective_mass) {
+namespace {
+
+// The linear stiffnesses and damping ratios a contact acts with.
+ContactParams linearised(const ContactParams& p, double r_eff) {
+  if (p.model != ContactModel::hertz_mindlin) return p;
+  ContactParams l = p;
+  const double a = r_eff * std::sqrt(hertz_reference_overlap);  // sqrt(R* delta_ref)
+  l.normal_stiffness = 2.0 * p.effective_youngs_modulus * a;
+  l.shear_stiffness = 8.0 * p.effective_shear_modulus * a;
+  l.normal_damping_ratio = l.shear_damping_ratio =
+      std::sqrt(5.0 / 6.0) * damping_ratio_from_restitution(p.restitution);
+  return l;
+}
+
+}  // namespace
+
+double contact_critical_time_step(const ContactParams& params, double effective_mass, double r_eff) {
+  const ContactParams p = linearised(params, r_eff);
   const double normal = critical_time_step(p.normal_stiffness, effective_mass, p.normal_damping_ratio);
   const double tangential_mass = 2.0 / 7.0 * effective_mass;
   const double b_t = p.shear_damping_ratio * std::sqrt(effective_mass / tangential_mass);
@@ -14,8 +31,9 @@ double contact_critical_time_step(const ContactParams& p, double effective_mass)
 }
 
 double critical_time_step(const TimeStepInputs& in) {
-  double dt = contact_critical_time_step(in.particle_particle, 0.5 * in.min_mass);
-  if (in.has_walls) dt = std::min(dt, contact_critical_time_step(in.particle_wall, in.min_mass));
+  double dt = contact_critical_time_step(in.particle_particle, 0.5 * in.min_mass, 0.5 * in.min_radius);
+  if (in.has_walls)
+    dt = std::min(dt, contact_critical_time_step(in.particle_wall, in.min_mass, in.min_radius));
   return dt;
 }
 

@@ -7,7 +7,8 @@
 namespace drpack {
 
 struct TimeStepInputs {
-  double min_mass = 0.0;  // lightest particle, kg
+  double min_mass = 0.0;    // lightest particle, kg
+  double min_radius = 0.0;  // its radius, m (Hertz-Mindlin's stiffness grows with it)
   ContactParams particle_particle;
   ContactParams particle_wall;
   bool has_walls = true;
@@ -16,7 +17,12 @@ struct TimeStepInputs {
 // The largest stable step for one contact of the given kind. For the tangential mode of a
 // solid sphere (I = 2/5 m r^2) the effective mass is 2/7 of the translational one, so the
 // same dashpot acts as a larger damping ratio on it.
-double contact_critical_time_step(const ContactParams& p, double effective_mass);
+// Hertz-Mindlin's stiffness grows with the overlap; its limit is taken at the stiffness of an
+// overlap of hertz_reference_overlap x R* (DEM practice keeps Hertzian overlaps below about 1 %;
+// deeper ones shorten the stable step as delta^(-1/4)). Its dashpot acts as a damping ratio of
+// sqrt(5/6) beta. r_eff: R* of the contact.
+inline constexpr double hertz_reference_overlap = 0.01;
+double contact_critical_time_step(const ContactParams& p, double effective_mass, double r_eff);
 
 // The smallest of the above over both contact kinds for the lightest particle.
 double critical_time_step(const TimeStepInputs& in);

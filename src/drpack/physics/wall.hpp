@@ -7,7 +7,7 @@
 #include <string>
 
 #include "drpack/core/vec3.hpp"
-#include "drpack/physics/linear_spring_dashpot.hpp"
+#include "drpack/physics/contact_law.hpp"
 
 namespace drpack {
 
@@ -26,7 +26,7 @@ struct Wall {
   Vec3 normal{0, 0, 1};   // unit, into the domain
   double offset = 0.0;    // plane position along the normal, m
   double velocity = 0.0;  // along the normal, m/s
-  LinearSpringDashpot law;
+  ContactLaw law;
   std::shared_ptr<const WallMotion> motion;  // null: fixed
   Vec3 force{};                              // total force of the particles on the wall, last step
   int contacts = 0;                          // particles touching it, last step

@@ -12,7 +12,7 @@ Wall plane(const char* name, Vec3 normal, double offset, const ContactParams& p,
   w.name = name;
   w.normal = normal;
   w.offset = offset;
-  w.law = LinearSpringDashpot(p);
+  w.law = ContactLaw(p);
   w.area = area;
   return w;
 }

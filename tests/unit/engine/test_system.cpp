@@ -137,7 +137,7 @@ void expect_brute_force_sum(const System& s, const Springs& springs, const Sprin
       const auto it = wall_springs.find({wi, i});
       Vec3 spring = it == wall_springs.end() ? Vec3{} : it->second;
       const Vec3 v = contact_relative_velocity(g, p.velocity[i], p.angular_velocity[i], {}, {});
-      const ContactResult c = w.law.evaluate(g, v, std::sqrt(p.mass[i]), spring, s.time_step());
+      const ContactResult c = w.law.evaluate(g, v, std::sqrt(p.mass[i]), p.radius[i], spring, s.time_step());
       f[i] += c.force;
       t[i] += cross(g.normal, c.force) * g.arm_i;
     }

@@ -84,6 +84,22 @@ TEST(CaseConfig, EveryNumberIsFiniteAndTheGeometryHoldsBeforeAnyWork) {
   EXPECT_LT(small.analysis.rev_diameters_dmax.back(), 7.5);
 }
 
+TEST(CaseConfig, HertzMindlinTakesModuliFromBothMaterials) {
+  EXPECT_EQ(field_of(grading + "[material]\ncontact_model = \"hertz_mindlin\"\n"),
+            "material.particle.youngs_modulus");
+  const CaseConfig c =
+      parse(grading +
+            "[material]\ncontact_model = \"hertz_mindlin\"\n"
+            "particle = { youngs_modulus_MPa = 100.0, poisson_ratio = 0.3, restitution = 0.4 }\n");
+  const ContactParams& pp = c.material.particle_particle;
+  EXPECT_EQ(pp.model, ContactModel::hertz_mindlin);
+  EXPECT_NEAR(pp.effective_youngs_modulus, 1e8 / (2.0 * (1.0 - 0.09)), 1e-3);  // two equal spheres
+  EXPECT_NEAR(pp.effective_shear_modulus, 1e8 / (4.0 * 1.7 * 1.3), 1e-3);
+  EXPECT_NEAR(c.material.particle_wall.effective_youngs_modulus, 1e8 / 0.91, 1e-3);  // a rigid wall
+  EXPECT_EQ(pp.restitution, 0.4);
+  EXPECT_EQ(parse(grading).material.particle_particle.model, ContactModel::linear);
+}
+
 TEST(CaseConfig, MessageSaysValueAndReason) {
   try {
     parse(grading + "[placement]\ninitial_porosity = 1.2\n");

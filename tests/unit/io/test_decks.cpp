@@ -80,28 +80,34 @@ class DeckFiles : public ::testing::Test {
 
 TEST_F(DeckFiles, LammpsUsesTsujiDampingAndCarriesTheLoad) {
   const std::string text = slurp(write_deck(dir_, deck_, DeckFormat::lammps));
-  EXPECT_NE(text.find("pair_coeff * * hooke 1000000 0.0769386997 tangential linear_history 400000 0.632455532 0.5 "
-                      "damping tsuji"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find("pair_coeff * * hooke 1000000 0.0769386997 tangential linear_history 400000 0.632455532 0.5 "
+                "damping tsuji"),
+      std::string::npos)
       << text;
-  EXPECT_NE(text.find("granular hooke 10000000 0.0769386997 tangential linear_history 4000000 0.632455532 0.8"),
-            std::string::npos);
+  EXPECT_NE(
+      text.find("granular hooke 10000000 0.0769386997 tangential linear_history 4000000 0.632455532 0.8"),
+      std::string::npos);
   const double load = deck_.platen->stress * column_.box.lx * column_.box.ly;
-  EXPECT_NE(text.find(fmt::format("variable platen_force equal -c_on_grains-{:.9g}", load)), std::string::npos);
+  EXPECT_NE(text.find(fmt::format("variable platen_force equal -c_on_grains-{:.9g}", load)),
+            std::string::npos);
   EXPECT_TRUE(fs::exists(dir_ + "/specimen.data"));
 }
 
 TEST_F(DeckFiles, PfcCreatesEverySphereAndTheLinearModel) {
   const std::string text = slurp(write_deck(dir_, deck_, DeckFormat::pfc));
-  EXPECT_NE(text.find("contact cmat default type ball-ball model linear property kn 1000000 ks 400000 fric 0.5 "
-                      "dp_nratio 0.5 dp_sratio 0.5"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find("contact cmat default type ball-ball model linear property kn 1000000 ks 400000 fric 0.5 "
+                "dp_nratio 0.5 dp_sratio 0.5"),
+      std::string::npos)
       << text;
-  EXPECT_NE(text.find("contact cmat default type ball-facet model linear property kn 10000000"), std::string::npos);
+  EXPECT_NE(text.find("contact cmat default type ball-facet model linear property kn 10000000"),
+            std::string::npos);
   EXPECT_NE(text.find("wall servo activate true force 0 0 -"), std::string::npos);
   const std::regex ball(R"(ball create id (\d+) radius (\S+) position (\S+) (\S+) (\S+))");
   std::size_t n = 0;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), ball); it != std::sregex_iterator(); ++it, ++n) {
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), ball); it != std::sregex_iterator();
+       ++it, ++n) {
     const std::size_t i = std::stoul((*it)[1]) - 1;
     ASSERT_LT(i, deck_.specimen.radius.size());
     EXPECT_EQ(std::stod((*it)[2]), deck_.specimen.radius[i]);  // 17 digits: the same double

@@ -38,11 +38,14 @@ void write_bytes(const std::string& path, const std::string& bytes) {
 // The padding bytes after ContactParams::no_tension hold whatever was in memory before. Fill
 // those of the stored laws with garbage on purpose, so that a writer that copies them is caught every
 // time, not by chance. (The law itself is not const: only its accessor is.)
+// The padding after the two one-byte fields (no_tension, model), before the next double.
 void dirty_padding(const ContactParams& p) {
-  constexpr std::size_t end = offsetof(ContactParams, no_tension) + sizeof(bool);
-  static_assert(sizeof(ContactParams) > end, "ContactParams has no padding left to test");
+  constexpr std::size_t from = offsetof(ContactParams, model) + sizeof(ContactModel);
+  constexpr std::size_t to = offsetof(ContactParams, effective_youngs_modulus);
+  static_assert(to > from, "ContactParams has no padding left to test");
+  static_assert(offsetof(ContactParams, model) == offsetof(ContactParams, no_tension) + sizeof(bool));
   auto* bytes = reinterpret_cast<unsigned char*>(&const_cast<ContactParams&>(p));
-  std::memset(bytes + end, 0xA5, sizeof(ContactParams) - end);
+  std::memset(bytes + from, 0xA5, to - from);
 }
 
 void dirty_padding(Checkpoint& c) {

@@ -71,7 +71,7 @@ TEST(TimeStep, CriticalStepOfADampedOscillator) {
 TEST(TimeStep, TangentialModeWithRotationIsTheLimitForTable1) {
   const double m = 2650 * M_PI / 6 * 27e-9;  // a 3 mm sphere
   ContactParams wall = test::contact(1e7, 4e6, 0.8, 0.5);
-  const double dt = contact_critical_time_step(wall, m);
+  const double dt = contact_critical_time_step(wall, m, 1.5e-3);
   EXPECT_LT(dt, critical_time_step(1e7, m, 0.5));
   EXPECT_NEAR(dt, 1.42e-6, 0.01e-6);  // the reference's dt = 1e-6 s is 0.7 of it
 }
