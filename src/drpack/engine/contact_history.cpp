@@ -57,6 +57,7 @@ void System::reorder_spatially(std::vector<PairHistory>& pairs, std::vector<Wall
     if (h.i > h.j) {  // the pair is stored from the lower index: its spring changes sign
       std::swap(h.i, h.j);
       h.spring = -h.spring;
+      h.rolling = -h.rolling;  // it opposes w_i - w_j
     }
   }
   std::sort(pairs.begin(), pairs.end(),
@@ -69,6 +70,7 @@ void System::build_lists(std::span<const Vec3> positions, std::span<const double
   build_half_list(positions, particles.radius, skin_, pairs_);
   chunks_valid_ = false;
   pair_spring_.assign(pairs_.pairs(), Vec3{});
+  pair_rolling_.assign(pairs_.pairs(), Vec3{});
   pair_sqrt_mass_.resize(pairs_.pairs());
   const double* m = particles.mass.data();
 #pragma omp parallel for schedule(static)
@@ -89,6 +91,7 @@ void System::build_lists(std::span<const Vec3> positions, std::span<const double
       }
     }
     wc.spring.assign(wc.candidates.size(), Vec3{});
+    wc.rolling.assign(wc.candidates.size(), Vec3{});
   }
 }
 
@@ -97,6 +100,7 @@ void System::inject(const std::vector<PairHistory>& pairs, const std::vector<Wal
     const long k = h.i < pairs_.rows() ? pairs_.find(h.i, h.j) : -1;
     if (k < 0) throw SimulationError("contact history: a touching pair is missing from the neighbour list");
     pair_spring_[k] = h.spring;
+    pair_rolling_[k] = h.rolling;
   }
   for (const WallHistory& h : walls_history) {
     if (h.wall >= wall_contacts_.size()) continue;  // the wall was removed
@@ -105,6 +109,7 @@ void System::inject(const std::vector<PairHistory>& pairs, const std::vector<Wal
     if (it == wc.candidates.end() || *it != h.i)
       throw SimulationError("contact history: a touching wall contact is missing from its candidates");
     wc.spring[it - wc.candidates.begin()] = h.spring;
+    wc.rolling[it - wc.candidates.begin()] = h.rolling;
   }
 }
 
@@ -112,8 +117,8 @@ std::vector<System::PairHistory> System::pair_history() const {
   std::vector<PairHistory> out;
   for (std::size_t i = 0; i < pairs_.rows(); ++i)
     for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k)
-      if (pair_spring_[k] != Vec3{})
-        out.push_back({static_cast<std::uint32_t>(i), pairs_.index[k], pair_spring_[k]});
+      if (pair_spring_[k] != Vec3{} || pair_rolling_[k] != Vec3{})
+        out.push_back({static_cast<std::uint32_t>(i), pairs_.index[k], pair_spring_[k], pair_rolling_[k]});
   return out;
 }
 
@@ -121,9 +126,9 @@ std::vector<System::WallHistory> System::wall_history() const {
   std::vector<WallHistory> out;
   for (std::size_t w = 0; w < wall_contacts_.size(); ++w)
     for (std::size_t c = 0; c < wall_contacts_[w].candidates.size(); ++c)
-      if (wall_contacts_[w].spring[c] != Vec3{})
-        out.push_back(
-            {static_cast<std::uint32_t>(w), wall_contacts_[w].candidates[c], wall_contacts_[w].spring[c]});
+      if (wall_contacts_[w].spring[c] != Vec3{} || wall_contacts_[w].rolling[c] != Vec3{})
+        out.push_back({static_cast<std::uint32_t>(w), wall_contacts_[w].candidates[c],
+                       wall_contacts_[w].spring[c], wall_contacts_[w].rolling[c]});
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "drpack/physics/contact_geometry.hpp"
 
@@ -60,6 +61,8 @@ void System::pair_forces(int t, int chunk) {
   const std::uint32_t* start = pairs_.start.data();
   const std::uint32_t* index = pairs_.index.data();
   Vec3* spring = pair_spring_.data();
+  Vec3* rolling = pair_rolling_.data();
+  const bool rolls = particle_rolling_.active();
   // One batch per thread, in that thread's own memory: with the batches side by side in one
   // array the second thread ran about 15 % slower on the same rows (docs/PERFORMANCE.md).
   static thread_local ContactBatch b;
@@ -68,6 +71,7 @@ void System::pair_forces(int t, int chunk) {
   const auto flush = [&] {
     b.size = n;
     particle_law_.evaluate(b, dt_, limits.max_overlap_fraction);
+    if (rolls) add_rolling_resistance(b);
     scatter(b, rc, chunk_spill_force_[chunk].data(), chunk_spill_torque_[chunk].data());
     n = 0;
   };
@@ -94,6 +98,7 @@ void System::pair_forces(int t, int chunk) {
       b.sx[c] = s.x, b.sy[c] = s.y, b.sz[c] = s.z;
       b.i[c] = static_cast<std::uint32_t>(i), b.j[c] = j, b.slot[c] = k;
       spring[k] = s * static_cast<double>(touching);  // kept, or zeroed; the scatter rewrites it
+      if (rolls) rolling[k] = rolling[k] * static_cast<double>(touching);
       n = c + touching;
       if (n == ContactBatch::capacity) flush();
     }
@@ -120,6 +125,29 @@ void System::scatter(const ContactBatch& b, const RowChunk& rc, Vec3* spill_forc
   }
 }
 
+// The rolling moments of a batch's contacts, added to the torques the law gave (on i, and the
+// opposite on j); each contact's moment is kept in its own list slot.
+void System::add_rolling_resistance(ContactBatch& b) {
+  const double* m = particles.mass.data();
+  for (int c = 0; c < b.size; ++c) {
+    const double dist = std::sqrt(b.d2[c]);
+    const Vec3 n = Vec3{b.dx[c], b.dy[c], b.dz[c]} * (1.0 / dist);
+    const double r_eff = b.ri[c] * b.rj[c] / (b.ri[c] + b.rj[c]);
+    const double overlap = b.ri[c] + b.rj[c] - dist;
+    const double inertia = 1.0 / (1.0 / rolling_inertia_about_contact(m[b.i[c]], b.ri[c]) +
+                                  1.0 / rolling_inertia_about_contact(m[b.j[c]], b.rj[c]));
+    const RollingContact rc{n,
+                            {b.wix[c] - b.wjx[c], b.wiy[c] - b.wjy[c], b.wiz[c] - b.wjz[c]},
+                            -dot(Vec3{b.fx[c], b.fy[c], b.fz[c]}, n),
+                            particle_law_.normal_stiffness(overlap, r_eff),
+                            r_eff,
+                            inertia};
+    const Vec3 moment = particle_rolling_.evaluate(rc, pair_rolling_[b.slot[c]], dt_);
+    b.tix[c] += moment.x, b.tiy[c] += moment.y, b.tiz[c] += moment.z;
+    b.tjx[c] -= moment.x, b.tjy[c] -= moment.y, b.tjz[c] -= moment.z;
+  }
+}
+
 void System::wall_forces(int t, int chunk) {
   const RowChunk& rc = chunks_[chunk];
   chunk_wall_force_[chunk].assign(walls.size(), Vec3{});
@@ -132,6 +160,7 @@ void System::wall_forces(int t, int chunk) {
     const Wall& wall = walls[wi];
     WallContacts& wc = wall_contacts_[wi];
     const Vec3 wall_velocity = wall.normal * wall.velocity;
+    const RollingResistance rolling(wall.law.params());
     Vec3 wall_force{};
     int contacts = 0;
     // The candidates among this chunk's particles (candidates are sorted).
@@ -144,6 +173,7 @@ void System::wall_forces(int t, int chunk) {
           sphere_plane(particles.position[i], particles.radius[i], wall.normal, wall.offset);
       if (g.overlap <= 0.0) {
         wc.spring[c] = {};
+        wc.rolling[c] = {};
         continue;
       }
       const Vec3 v_rel = contact_relative_velocity(g, particles.velocity[i], particles.angular_velocity[i],
@@ -152,6 +182,16 @@ void System::wall_forces(int t, int chunk) {
           wall.law.evaluate(g, v_rel, wc.sqrt_mass[c], particles.radius[i], wc.spring[c], dt_);
       f[i] += res.force;
       tq[i] += cross(g.normal, res.force) * g.arm_i;
+      if (rolling.active()) {
+        const double r = particles.radius[i];
+        const RollingContact contact{g.normal,
+                                     particles.angular_velocity[i],
+                                     res.normal_force,
+                                     wall.law.normal_stiffness(g.overlap, r),
+                                     r,
+                                     rolling_inertia_about_contact(particles.mass[i], r)};
+        tq[i] += rolling.evaluate(contact, wc.rolling[c], dt_);
+      }
       wall_force -= res.force;
       ++contacts;
       too_deep |= g.overlap > limit * particles.radius[i];

@@ -13,6 +13,7 @@
 #include "drpack/engine/chunk_queue.hpp"
 #include "drpack/neighbor/verlet_list.hpp"
 #include "drpack/physics/contact_law.hpp"
+#include "drpack/physics/rolling_resistance.hpp"
 #include "drpack/physics/wall.hpp"
 
 namespace drpack {
@@ -21,11 +22,12 @@ struct SafetyLimits {
   double max_overlap_fraction = 0.25;  // overlap / smaller radius beyond which a run is stopped
 };
 
-// Candidate particles for one wall (sorted indices) and their tangential springs.
+// Candidate particles for one wall (sorted indices), their tangential springs and rolling moments.
 struct WallContacts {
   std::vector<std::uint32_t> candidates;
   std::vector<double> sqrt_mass;  // of each candidate, for the dashpot
   std::vector<Vec3> spring;
+  std::vector<Vec3> rolling;
   double offset_at_build = 0.0;
 };
 
@@ -47,7 +49,10 @@ class System {
   SafetyLimits limits;
 
   // Contact law between particles; may be changed while a run goes on (QVC sets mu_c).
-  void set_particle_contact(const ContactParams& p) { particle_law_ = ContactLaw(p); }
+  void set_particle_contact(const ContactParams& p) {
+    particle_law_ = ContactLaw(p);
+    particle_rolling_ = RollingResistance(p);
+  }
   const ContactParams& particle_contact() const { return particle_law_.params(); }
 
   // Neighbour skin (m). Changing it forces a rebuild.
@@ -90,15 +95,17 @@ class System {
   std::size_t neighbor_rebuilds() const { return rebuilds_; }
   std::size_t neighbor_pairs() const { return pairs_.pairs(); }
 
-  // Contact history: the tangential springs of the touching contacts, by particle index.
-  // Rebuilds, spatial reordering and restarts all carry it through these records.
+  // Contact history: the tangential springs and rolling moments of the touching contacts, by
+  // particle index. Rebuilds, spatial reordering and restarts all carry it through these records.
   struct PairHistory {
     std::uint32_t i, j;
     Vec3 spring;
+    Vec3 rolling;
   };
   struct WallHistory {
     std::uint32_t wall, i;
     Vec3 spring;
+    Vec3 rolling;
   };
   std::vector<PairHistory> pair_history() const;
   std::vector<WallHistory> wall_history() const;
@@ -141,6 +148,7 @@ class System {
   void chunk_forces(int thread, int chunk);
   void pair_forces(int thread, int chunk);
   void scatter(const ContactBatch& batch, const RowChunk& rc, Vec3* spill_force, Vec3* spill_torque);
+  void add_rolling_resistance(ContactBatch& batch);
   void wall_forces(int thread, int chunk);
   void reduce_and_kick(int chunk, double half_dt, bool& finite);
   bool half_kick(const RowChunk& rc, double half_dt);  // false: a velocity is not finite
@@ -149,6 +157,7 @@ class System {
   double max_overlap_ratio() const;  // the deepest overlap / smaller radius, for the message
 
   ContactLaw particle_law_;
+  RollingResistance particle_rolling_{ContactParams{}};
   double skin_ = 3.0e-4;
   double dt_ = 1.0e-6;
   double time_ = 0.0;
@@ -158,6 +167,7 @@ class System {
 
   NeighborList pairs_;
   std::vector<Vec3> pair_spring_;
+  std::vector<Vec3> pair_rolling_;      // the rolling moments, beside the springs (when the law has them)
   std::vector<double> pair_sqrt_mass_;  // sqrt(m_i m_j / (m_i + m_j)) per listed pair, for the dashpots
   std::vector<WallContacts> wall_contacts_;
   std::vector<Vec3> position_at_build_;

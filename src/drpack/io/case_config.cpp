@@ -290,7 +290,6 @@ void read_contact_model(Reader& r, Material& m) {
   const Elastic grain = read_elastic(r, "material.particle", hertz);
   const Elastic wall = read_elastic(r, "material.wall", false);
   if (!hertz) return;
-  const double inf = std::numeric_limits<double>::infinity();
   const double wall_e = wall.youngs_modulus > 0.0 ? wall.youngs_modulus : inf;
   for (ContactParams* p : {&m.particle_particle, &m.particle_wall}) p->model = ContactModel::hertz_mindlin;
   m.particle_particle.effective_youngs_modulus = effective_youngs_modulus(

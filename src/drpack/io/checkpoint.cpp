@@ -34,8 +34,8 @@ template <class T>
 constexpr bool raw_ok = std::is_arithmetic_v<T> || std::is_same_v<T, Vec3> ||
                         std::is_same_v<T, System::PairHistory> || std::is_same_v<T, System::WallHistory>;
 static_assert(sizeof(Vec3) == 3 * sizeof(double));
-static_assert(sizeof(System::PairHistory) == 2 * sizeof(std::uint32_t) + sizeof(Vec3));
-static_assert(sizeof(System::WallHistory) == 2 * sizeof(std::uint32_t) + sizeof(Vec3));
+static_assert(sizeof(System::PairHistory) == 2 * sizeof(std::uint32_t) + 2 * sizeof(Vec3));
+static_assert(sizeof(System::WallHistory) == 2 * sizeof(std::uint32_t) + 2 * sizeof(Vec3));
 
 class Writer {
  public:

@@ -109,6 +109,35 @@ TEST(StateFile, IntactFileReadsBackBitwise) {
   EXPECT_EQ(back.system.wall_history().size(), c.system.wall_history().size());
 }
 
+// Hertz-Mindlin with rolling resistance: the law and the rolling moments come back, and the run
+// continues from the file bitwise as it would have without it.
+TEST(StateFile, RollingMomentsAndTheLawContinueBitwise) {
+  omp_set_num_threads(1);
+  Checkpoint c = sample_state();
+  ContactParams p = c.system.particle_contact();
+  p.model = ContactModel::hertz_mindlin;
+  p.effective_youngs_modulus = 5e7;
+  p.effective_shear_modulus = 2e7;
+  p.restitution = 0.4;
+  p.rolling_friction = 0.1;
+  p.rolling_damping = 0.3;
+  c.system.set_particle_contact(p);
+  for (auto& v : c.system.particles.angular_velocity) v = {1.0, 2.0, 0.5};
+  c.system.run(20);
+  const std::string path = temp_path("rolling.drpk");
+  write_checkpoint(path, c);
+  Checkpoint back = read_checkpoint(path);
+  EXPECT_EQ(back.system.particle_contact().model, ContactModel::hertz_mindlin);
+  EXPECT_EQ(back.system.particle_contact().rolling_friction, 0.1);
+  bool rolls = false;
+  for (const auto& h : c.system.pair_history()) rolls = rolls || h.rolling != Vec3{};
+  EXPECT_TRUE(rolls);
+  c.system.run(50);
+  back.system.run(50);
+  EXPECT_EQ(back.system.particles.position, c.system.particles.position);
+  EXPECT_EQ(back.system.particles.angular_velocity, c.system.particles.angular_velocity);
+}
+
 TEST(StateFile, AnyFlippedByteIsRefusedAsDamaged) {
   omp_set_num_threads(1);
   const std::string path = temp_path("flipped.drpk");
