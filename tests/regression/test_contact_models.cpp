@@ -3,7 +3,8 @@
 // with the paper's law. Bands: a loose porosity of a deposited bed (0.36-0.50, the core's error
 // about 0.009 here), and mu_c = 0 denser than the loose state by more than twice their combined
 // error, every stage converged by the stop rule. The state file carries the law: the densest
-// state's law is Hertz-Mindlin with the rolling friction asked for.
+// state's law is Hertz-Mindlin with the rolling friction asked for; and a deck of it is refused
+// (the decks map the linear law only).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -47,10 +48,19 @@ TEST(ContactModels, HertzMindlinWithRollingResistanceDepositsAndCompacts) {
   EXPECT_GT(nl.value, 0.36);
   EXPECT_LT(nl.value, 0.50);
   EXPECT_GT(nl.value - nd.value, 2.0 * std::hypot(nl.standard_error, nd.standard_error));
-  const ContactParams law = read_checkpoint(dir + "/out/compact/mu_0.000000/state.drpk").system.particle_contact();
+  const ContactParams law =
+      read_checkpoint(dir + "/out/compact/mu_0.000000/state.drpk").system.particle_contact();
   EXPECT_EQ(law.model, ContactModel::hertz_mindlin);
   EXPECT_EQ(law.rolling_friction, 0.1);
   EXPECT_EQ(law.friction, 0.0);  // QVC's mu_c
+  // The decks map the linear law only: a deck of this state is refused, naming why.
+  const std::string deck = std::string(DRPACK_BINARY) + " export " + dir +
+                           "/out/compact/mu_0.000000/state.drpk --format lammps-deck -o " + dir + "/deck > " +
+                           dir + "/deck.log 2>&1";
+  EXPECT_NE(std::system(deck.c_str()), 0);
+  std::ifstream log(dir + "/deck.log");
+  EXPECT_NE(std::string(std::istreambuf_iterator<char>(log), {}).find("Hertz-Mindlin"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir + "/deck/in.lammps"));
   fs::remove_all(dir);
 }
 

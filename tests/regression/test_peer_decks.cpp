@@ -35,10 +35,19 @@ bool installed(const char* program) {
 
 class PeerDecks : public ::testing::Test {
  protected:
+  // CTest runs each test in a process of its own: the compacted specimen is made once per CTest
+  // run (a folder marked with the parent's pid; the stage cache reuses it) instead of per test.
   static void SetUpTestSuite() {
-    root_ = fs::temp_directory_path().string() + "/drpack-decks-" + std::to_string(::getpid());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+    root_ = (fs::path(DRPACK_BINARY).parent_path() / "test-fixtures" / "peer-decks").string();
+    const std::string run = std::to_string(::getppid());
+    std::ifstream marker_in(root_ + "/run");
+    std::string marked;
+    std::getline(marker_in, marked);
+    if (marked != run) {
+      fs::remove_all(root_);
+      fs::create_directories(root_);
+      std::ofstream(root_ + "/run") << run << "\n";
+    }
     if (const char* given = std::getenv("DRPACK_DECK_STATE")) {
       state_ = given;
       return;
@@ -48,11 +57,10 @@ class PeerDecks : public ::testing::Test {
     text = std::regex_replace(text, std::regex("\\.\\./\\.\\./\\.\\./data"), DRPACK_SOURCE_DIR "/data");
     std::ofstream(root_ + "/case.toml") << text;
     const std::string cmd = std::string("OMP_NUM_THREADS=1 ") + DRPACK_BINARY + " compact " + root_ +
-                            "/case.toml --mu 0.5 -o " + root_ + "/out > " + root_ + "/run.log 2>&1";
+                            "/case.toml --mu 0.5 -o " + root_ + "/out >> " + root_ + "/run.log 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     state_ = root_ + "/out/compact/mu_0.500000/state.drpk";
   }
-  static void TearDownTestSuite() { fs::remove_all(root_); }
 
   struct Hold {
     std::vector<std::vector<double>> rows;  // step, time, kinetic energy (J), platen stress (Pa), platen z

@@ -103,7 +103,7 @@ TEST_F(StageCache, NewMeasurementSettingsAnalyseTheKeptStateWithoutRerunningIt) 
 }
 
 TEST_F(StageCache, ANewCoreRecomputesTheStageSinceItsStopRuleTestsTheCore) {
-  write_case(std::regex_replace(case_text_, std::regex("block_dmax = 1.0"), "block_dmax = 0.9"));
+  write_case(std::regex_replace(case_text_, std::regex("block_dmax = 0.6"), "block_dmax = 0.55"));
   const StageRun again = deposit();
   EXPECT_TRUE(recomputed(again)) << again.log;
 }

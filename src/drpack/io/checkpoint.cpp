@@ -17,7 +17,7 @@ namespace drpack {
 namespace {
 
 // Version 3 added the checksum and writes structs field by field.
-constexpr char magic[8] = {'D', 'R', 'P', 'A', 'C', 'K', 'C', '4'};
+constexpr char magic[8] = {'D', 'R', 'P', 'A', 'C', 'K', 'C', '5'};
 
 // FNV-1a 64 over the whole file before the checksum (magic included): a flipped or lost byte in a
 // finished stage's file must not silently change the results that are built on it.

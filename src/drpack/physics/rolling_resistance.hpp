@@ -16,17 +16,18 @@
 namespace drpack {
 
 struct RollingContact {
-  Vec3 normal;             // unit, from i to j
-  Vec3 relative_spin;      // w_i - w_j
-  double normal_force;     // F_n, N
-  double normal_stiffness; // k_n, N/m
-  double r_eff;            // R*, m
-  double rolling_inertia;  // I_r, kg m2
+  Vec3 normal;              // unit, from i to j
+  Vec3 relative_spin;       // w_i - w_j
+  double normal_force;      // F_n, N
+  double normal_stiffness;  // k_n, N/m
+  double r_eff;             // R*, m
+  double rolling_inertia;   // I_r, kg m2
 };
 
 class RollingResistance {
  public:
-  explicit RollingResistance(const ContactParams& p) : friction_(p.rolling_friction), damping_(p.rolling_damping) {}
+  explicit RollingResistance(const ContactParams& p)
+      : friction_(p.rolling_friction), damping_(p.rolling_damping) {}
   bool active() const { return friction_ > 0.0; }
 
   // The moment on i; `moment` is the spring moment M_k kept for the contact, updated.
@@ -50,6 +51,8 @@ class RollingResistance {
 };
 
 // I + m r^2 of a solid sphere about a point of its surface: 7/5 m r^2.
-inline double rolling_inertia_about_contact(double mass, double radius) { return 1.4 * mass * radius * radius; }
+inline double rolling_inertia_about_contact(double mass, double radius) {
+  return 1.4 * mass * radius * radius;
+}
 
 }  // namespace drpack

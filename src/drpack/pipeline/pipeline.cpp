@@ -447,8 +447,11 @@ void Pipeline::export_specimen(const StageResult& s, const std::string& basename
   for (const auto& f : config_.output.formats) {
     if (const auto deck = parse_deck_format(f)) {
       const std::string source = fmt::format("{} ({}, stage {})", config_.name, out_, s.record.stage);
-      write_deck(out_ + "/exports/" + basename + "_" + f,
-                 deck_of_state(sys, config_.box, config_.material.density, source), *deck);
+      const Deck deck_data = deck_of_state(sys, config_.box, config_.material.density, source);
+      if (const std::string why = deck_unsupported(deck_data); !why.empty())
+        spdlog::warn("no {} of the {} state: {}", f, basename, why);
+      else
+        write_deck(out_ + "/exports/" + basename + "_" + f, deck_data, *deck);
       continue;
     }
     const ExportFormat format = parse_export_format(f);
