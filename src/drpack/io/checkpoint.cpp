@@ -89,7 +89,8 @@ class Reader {
     const auto n = pod<std::uint64_t>();
     if (n > left() / sizeof(T)) fail(fmt::format("damaged file: array length {} exceeds the file", n));
     std::vector<T> v(n);
-    std::memcpy(v.data(), take(n * sizeof(T)), n * sizeof(T));
+    const char* bytes = take(n * sizeof(T));
+    if (n > 0) std::memcpy(v.data(), bytes, n * sizeof(T));  // an empty vector's data() may be null
     return v;
   }
   std::string str() {
