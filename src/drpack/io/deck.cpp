@@ -138,9 +138,10 @@ std::string header(const Deck& d, const char* c, const char* code, const char* a
       d.particle.shear_damping_ratio, d.wall.normal_stiffness, d.wall.shear_stiffness, d.wall.friction,
       d.wall.normal_damping_ratio, d.wall.shear_damping_ratio);
   if (d.platen)
-    h +=
-        fmt::format("{0} platen at z = {1:.9g} m carrying {2:.6g} Pa ({3:.6g} N): held here as a dead load\n",
-                    c, d.platen->height, d.platen->stress, platen_load(d));
+    h += fmt::format(
+        "{0} platen at z = {1:.9g} m carrying {2:.6g} Pa ({3:.6g} N): held at that stress (see the platen "
+        "below)\n",
+        c, d.platen->height, d.platen->stress, platen_load(d));
   else
     h += fmt::format("{} no platen: the top is open\n", c);
   h += fmt::format(

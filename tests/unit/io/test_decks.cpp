@@ -122,7 +122,7 @@ TEST_F(DeckFiles, EveryScriptStatesUnitsAndSource) {
     const std::string text = slurp(write_deck(dir_ + "/" + deck_format_name(f), deck_, f));
     EXPECT_NE(text.find("SI units"), std::string::npos) << deck_format_name(f);
     EXPECT_NE(text.find("from a column"), std::string::npos) << deck_format_name(f);
-    EXPECT_NE(text.find("dead load"), std::string::npos) << deck_format_name(f);
+    EXPECT_NE(text.find("held at that stress"), std::string::npos) << deck_format_name(f);
   }
 }
 
