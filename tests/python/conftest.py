@@ -40,6 +40,7 @@ INTERRUPTED_RUN = textwrap.dedent("""
     import os, signal, sys, threading
     import drpack
     case = drpack.Case.from_toml(sys.argv[1])
+    signal.signal(signal.SIGINT, signal.default_int_handler)  # even if started with Ctrl-C ignored
     threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT)).start()  # Ctrl-C after 1 s
     with drpack.Pipeline(case, sys.argv[2]) as pipeline:
         try:

@@ -61,6 +61,7 @@ RUN_AGAIN = """
 import os, signal, sys, threading
 import drpack
 case = drpack.Case.from_toml(sys.argv[1])
+signal.signal(signal.SIGINT, signal.default_int_handler)  # even if started with Ctrl-C ignored
 threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT)).start()
 with drpack.Pipeline(case, sys.argv[2]) as pipeline:
     try:
