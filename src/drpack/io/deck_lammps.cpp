@@ -49,7 +49,7 @@ std::string write_lammps(const std::string& dir, const Deck& d) {
       d.platen ? " extra/atom/types 1" : "");
   if (d.platen) {
     // The driver atom (type 3, excluded from every pair): a piston as heavy as the specimen.
-    const double dia = 0.1 * 2.0 * *std::min_element(d.specimen.radius.begin(), d.specimen.radius.end());
+    const double dia = 0.1 * d_min(d);
     const double volume = units::pi / 6.0 * dia * dia * dia;
     s += fmt::format(
         "create_atoms 3 single {:.9g} {:.9g} {:.17g} units box\n"
@@ -61,8 +61,7 @@ std::string write_lammps(const std::string& dir, const Deck& d) {
       "\nneighbor {:.9g} bin\nneigh_modify delay 0{}\n"
       "pair_style granular\npair_coeff * * {}\n"
       "timestep {:.9g}\n\n",
-      0.1 * 2.0 * *std::min_element(d.specimen.radius.begin(), d.specimen.radius.end()),
-      d.platen ? " exclude type 1 3" : "", pair_coeff(d.particle), d.time_step);
+      0.1 * d_min(d), d.platen ? " exclude type 1 3" : "", pair_coeff(d.particle), d.time_step);
   s += fmt::format(
       "# the box walls: the particle mass is the wall contact's effective mass, as in drpack\n"
       "fix side_x grains wall/gran {0} xplane 0.0 {1:.17g}\n"

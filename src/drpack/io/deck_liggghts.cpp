@@ -52,7 +52,6 @@ std::string write_liggghts(const std::string& dir, const Deck& d) {
   const double m = sphere_mass(d, median_radius(d));
   const double m_pair = 0.5 * m, m_wall = m;  // the effective masses of the median contacts
   const auto gamma = [](double beta, double k, double m_eff) { return 2.0 * beta * std::sqrt(k / m_eff); };
-  const double d_min = 2.0 * *std::min_element(d.specimen.radius.begin(), d.specimen.radius.end());
   std::string s = header(d, "#", "LIGGGHTS", "after.dump");
   s += fmt::format(
       "# hooke/stiffness damps per unit effective mass: gamma = 2 beta sqrt(k / m_eff) for the pair of two\n"
@@ -61,7 +60,7 @@ std::string write_liggghts(const std::string& dir, const Deck& d) {
       "\natom_style granular\natom_modify map array\nboundary f f f\nnewton off\ncommunicate single vel yes\n"
       "units si\nread_data specimen.data\ngroup grains type 1\n"
       "neighbor {:.9g} bin\nneigh_modify delay 0\n\n",
-      m, 0.1 * d_min);
+      m, 0.1 * d_min(d));
   const int types = d.platen ? 3 : 2;
   s += per_pair("kn", d.particle.normal_stiffness, d.wall.normal_stiffness, types);
   s += per_pair("kt", d.particle.shear_stiffness, d.wall.shear_stiffness, types);
@@ -83,8 +82,7 @@ std::string write_liggghts(const std::string& dir, const Deck& d) {
   std::string platen_columns;
   if (d.platen) {
     write_platen_stl(dir + "/platen.stl", b, d.platen->height);
-    const double d_max = 2.0 * *std::max_element(d.specimen.radius.begin(), d.specimen.radius.end());
-    const double dia = 0.1 * d_min;
+    const double dia = 0.1 * d_min(d);
     const std::size_t driver = d.specimen.radius.size() + 1;
     s += fmt::format(
         "\n# the platen: a mesh that moves with the driver atom {0}, a piston as heavy as the specimen "
@@ -103,7 +101,7 @@ std::string write_liggghts(const std::string& dir, const Deck& d) {
         "fix guide driver setforce 0.0 0.0 NULL\n"
         "variable platen_stress equal f_platen[3]/{9:.9g}\n"
         "variable platen_dz equal z[{0}]-{5:.17g}\n",
-        driver, platen_load(d), d.platen->stress, 0.5 * b.lx, 0.5 * b.ly, d.platen->height + d_max, dia,
+        driver, platen_load(d), d.platen->stress, 0.5 * b.lx, 0.5 * b.ly, d.platen->height + d_max(d), dia,
         grain_mass(d) / (units::pi / 6.0 * dia * dia * dia), law, b.lx * b.ly);
     platen_columns = " v_platen_stress v_platen_dz";
   }

@@ -1,5 +1,6 @@
 #pragma once
 // The per-code deck writers behind write_deck (io/deck.hpp), and what they share.
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <string>
@@ -23,6 +24,14 @@ inline double grain_mass(const Deck& d) {
   double m = 0.0;
   for (double r : d.specimen.radius) m += sphere_mass(d, r);
   return m;
+}
+
+// The smallest and largest sphere diameters, m.
+inline double d_min(const Deck& d) {
+  return 2.0 * *std::min_element(d.specimen.radius.begin(), d.specimen.radius.end());
+}
+inline double d_max(const Deck& d) {
+  return 2.0 * *std::max_element(d.specimen.radius.begin(), d.specimen.radius.end());
 }
 
 // The platen's dead load, N.
