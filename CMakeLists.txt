@@ -56,6 +56,7 @@ add_library(drpack::drpack ALIAS drpack_lib)
 
 file(GLOB DRPACK_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 add_executable(drpack ${DRPACK_APP_SOURCES})
+set_target_properties(drpack PROPERTIES UNITY_BUILD ON)  # CLI11's headers dominate each file
 target_compile_options(drpack PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(drpack PRIVATE drpack_lib CLI11::CLI11)
 

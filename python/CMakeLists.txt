@@ -5,7 +5,8 @@ find_package(pybind11 CONFIG REQUIRED)
 # NO_EXTRAS: no link-time optimisation of the bindings (it buys nothing there and made each link
 # of the module a serial LTO run).
 pybind11_add_module(drpack_python NO_EXTRAS module.cpp case.cpp run.cpp specimen.cpp)
-set_target_properties(drpack_python PROPERTIES OUTPUT_NAME drpack)
+# One translation unit (a unity build): pybind11's headers are most of each file's compile time.
+set_target_properties(drpack_python PROPERTIES OUTPUT_NAME drpack UNITY_BUILD ON)
 target_compile_options(drpack_python PRIVATE -Wall -Wextra -Wpedantic)
 # The static library goes into a shared module, so it must be position independent. Its own copy:
 # the CLI's drpack_lib stays without -fPIC (about 10 % faster on the engine benchmark).

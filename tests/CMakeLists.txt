@@ -8,6 +8,9 @@ function(drpack_test_tier tier)
     return()
   endif()
   add_executable(drpack_${tier}_tests ${sources})
+  # Compiled in batches of a few files (a unity build): most of a test file's compile time is the
+  # headers it shares with the others, gtest's and the library's.
+  set_target_properties(drpack_${tier}_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
   target_include_directories(drpack_${tier}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(drpack_${tier}_tests PRIVATE drpack_lib GTest::gtest_main)
   target_compile_options(drpack_${tier}_tests PRIVATE -Wall -Wextra -Wpedantic)

@@ -12,7 +12,9 @@
 #include "drpack/physics/time_step.hpp"
 #include "support/builders.hpp"
 
-namespace drpack {
+// A namespace of its own: the file's constants (r, ...) stay out of the other tests' way when
+// the tests are compiled together (a unity build).
+namespace drpack::verify_damped_stability {
 namespace {
 
 constexpr double r = 1.5e-3;  // the smallest U153 spheres
@@ -76,4 +78,4 @@ TEST(DampedStability, ASphereInASquareTubeIsStableBelow0395OfTheSingleContactLim
 TEST(DampedStability, TheAutomaticStepStaysBelowTheCorner) { EXPECT_LT(default_time_step_safety, 0.536); }
 
 }  // namespace
-}  // namespace drpack
+}  // namespace drpack::verify_damped_stability

@@ -15,7 +15,9 @@
 #include "drpack/physics/hertz_mindlin.hpp"
 #include "support/builders.hpp"
 
-namespace drpack {
+// A namespace of its own: the file's constants (r, ...) stay out of the other tests' way when
+// the tests are compiled together (a unity build).
+namespace drpack::verify_hertz_mindlin {
 namespace {
 
 constexpr double r = 2.0e-3, young = 1.0e8, nu = 0.3, mu = 0.5;
@@ -52,23 +54,13 @@ double hertz_duration(double k, double m, double v0) {
   return 2.0 * delta_max / v0 * integral;
 }
 
-struct Impact {
-  double restitution, duration;
-};
-
-Impact impact_on_floor(const ContactParams& p, double v0) {
+test::FloorImpact impact_on_floor(const ContactParams& p, double v0) {
   System s = sphere_above_floor(p, r + 1e-7, -v0);
   s.gravity = {};
   const double m = s.particles.mass[0];
   const double k = 4.0 / 3.0 * p.effective_youngs_modulus * std::sqrt(r);
   s.set_time_step(hertz_duration(k, m, v0) / 4000.0);
-  double t_in = -1, t_out = -1;
-  for (int n = 0; n < 400000 && t_out < 0; ++n) {
-    s.step();
-    if (s.walls[0].contacts > 0 && t_in < 0) t_in = s.time() - 0.5 * s.time_step();
-    if (t_in >= 0 && s.walls[0].contacts == 0) t_out = s.time() - 0.5 * s.time_step();
-  }
-  return {s.particles.velocity[0].z / v0, t_out - t_in};
+  return test::bounce_off_floor(s, 400000);
 }
 
 TEST(HertzMindlin, StaticOverlapCarriesTheWeight) {
@@ -86,7 +78,7 @@ TEST(HertzMindlin, StaticOverlapCarriesTheWeight) {
 TEST(HertzMindlin, UndampedImpactLastsHertzsTimeAndRebounds) {
   const ContactParams p = on_rigid_floor(1.0);
   for (double v0 : {0.1, 1.0}) {
-    const Impact i = impact_on_floor(p, v0);
+    const test::FloorImpact i = impact_on_floor(p, v0);
     System s = sphere_above_floor(p, r, 0.0);
     const double k = 4.0 / 3.0 * p.effective_youngs_modulus * std::sqrt(r);
     const double tc = hertz_duration(k, s.particles.mass[0], v0);
@@ -159,4 +151,4 @@ TEST(HertzMindlin, SlidingSphereDeceleratesAtMuGAndRollsAtFiveSevenths) {
 }
 
 }  // namespace
-}  // namespace drpack
+}  // namespace drpack::verify_hertz_mindlin

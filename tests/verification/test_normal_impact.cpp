@@ -8,10 +8,7 @@
 namespace drpack {
 namespace {
 
-struct Impact {
-  double restitution;
-  double duration;
-};
+using Impact = test::FloorImpact;
 
 // Runs a sphere into a floor at 1 m/s, gravity off; steps are 1/2000 of the contact so the
 // discretisation error in e and t_c is well below the 1 % tolerance.
@@ -25,14 +22,7 @@ Impact sphere_on_wall(double b, bool no_tension) {
   const double m = s.particles.mass[0];
   const double tc = contact_duration(kn, m, b);
   s.set_time_step(tc / 2000.0);
-  double t_in = -1, t_out = -1;
-  for (int k = 0; k < 200000 && t_out < 0; ++k) {
-    s.step();
-    if (s.walls[0].contacts > 0 && t_in < 0) t_in = s.time() - 0.5 * s.time_step();
-    if (t_in >= 0 && s.walls[0].contacts == 0) t_out = s.time() - 0.5 * s.time_step();
-  }
-  s.run(10);
-  return {s.particles.velocity[0].z / 1.0, t_out - t_in};
+  return test::bounce_off_floor(s, 200000);
 }
 
 Impact sphere_on_sphere(double b, bool no_tension, double* momentum_error) {

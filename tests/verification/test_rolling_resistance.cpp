@@ -12,7 +12,9 @@
 #include "drpack/physics/rolling_resistance.hpp"
 #include "support/builders.hpp"
 
-namespace drpack {
+// A namespace of its own: the file's constants (r, ...) stay out of the other tests' way when
+// the tests are compiled together (a unity build).
+namespace drpack::verify_rolling_resistance {
 namespace {
 
 constexpr double r = 2.0e-3, kn = 1.0e7, g = 9.81;
@@ -97,4 +99,4 @@ TEST(RollingResistance, BetweenTwoSpheresItIsACouple) {
 }
 
 }  // namespace
-}  // namespace drpack
+}  // namespace drpack::verify_rolling_resistance

@@ -10,6 +10,8 @@
 #include "drpack/core/error.hpp"
 #include "drpack/io/exports.hpp"
 
+#include "support/scratch.hpp"
+
 namespace drpack {
 namespace {
 
@@ -17,12 +19,6 @@ namespace fs = std::filesystem;
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double inf = std::numeric_limits<double>::infinity();
-
-std::string temp_path(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("drpack-specimen-test-" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return (d / name).string();
-}
 
 SpecimenData three_spheres() {
   SpecimenData s;
@@ -41,7 +37,9 @@ struct Format {
 class SpecimenReader : public ::testing::TestWithParam<Format> {
  protected:
   ExportFormat format() const { return parse_export_format(GetParam().name); }
-  std::string path(const std::string& stem) const { return temp_path(stem + extension(format())); }
+  std::string path(const std::string& stem) const {
+    return test::scratch_path("specimen-test", stem + extension(format()));
+  }
 
   // Writes `s` in this format and expects the reader to refuse it, naming the second sphere.
   void expect_refused_second(const SpecimenData& s, const std::string& stem,
@@ -126,7 +124,7 @@ INSTANTIATE_TEST_SUITE_P(Formats, SpecimenReader,
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST(SpecimenFile, OverflowingNumberIsRefusedAsNotFinite) {
-  const std::string p = temp_path("overflow.csv");
+  const std::string p = test::scratch_path("specimen-test", "overflow.csv");
   std::ofstream(p) << "x,y,z,r,cn\n0.01,0.01,0.01,0.002,0\n0.01,0.01,0.01,1e999,0\n";
   try {
     read_specimen(p, ExportFormat::csv);

@@ -14,17 +14,12 @@
 #include "drpack/core/error.hpp"
 #include "drpack/io/checkpoint.hpp"
 #include "support/builders.hpp"
+#include "support/scratch.hpp"
 
 namespace drpack {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string temp_path(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("drpack-state-test-" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return (d / name).string();
-}
 
 std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -92,7 +87,7 @@ void expect_damaged(const std::string& path, const std::string& what) {
 TEST(StateFile, IntactFileReadsBackBitwise) {
   omp_set_num_threads(1);
   const Checkpoint c = sample_state();
-  const std::string path = temp_path("intact.drpk");
+  const std::string path = test::scratch_path("state-test", "intact.drpk");
   write_checkpoint(path, c);
   const Checkpoint back = read_checkpoint(path);
   EXPECT_EQ(back.stage, c.stage);
@@ -124,7 +119,7 @@ TEST(StateFile, RollingMomentsAndTheLawContinueBitwise) {
   c.system.set_particle_contact(p);
   for (auto& v : c.system.particles.angular_velocity) v = {1.0, 2.0, 0.5};
   c.system.run(20);
-  const std::string path = temp_path("rolling.drpk");
+  const std::string path = test::scratch_path("state-test", "rolling.drpk");
   write_checkpoint(path, c);
   Checkpoint back = read_checkpoint(path);
   EXPECT_EQ(back.system.particle_contact().model, ContactModel::hertz_mindlin);
@@ -140,7 +135,7 @@ TEST(StateFile, RollingMomentsAndTheLawContinueBitwise) {
 
 TEST(StateFile, AnyFlippedByteIsRefusedAsDamaged) {
   omp_set_num_threads(1);
-  const std::string path = temp_path("flipped.drpk");
+  const std::string path = test::scratch_path("state-test", "flipped.drpk");
   write_checkpoint(path, sample_state());
   const std::string good = read_bytes(path);
   ASSERT_GT(good.size(), 200u);
@@ -157,7 +152,7 @@ TEST(StateFile, AnyFlippedByteIsRefusedAsDamaged) {
 
 TEST(StateFile, TruncatedFileIsRefused) {
   omp_set_num_threads(1);
-  const std::string path = temp_path("truncated.drpk");
+  const std::string path = test::scratch_path("state-test", "truncated.drpk");
   write_checkpoint(path, sample_state());
   const std::string good = read_bytes(path);
   const std::size_t size = good.size();
@@ -173,7 +168,7 @@ TEST(StateFile, TruncatedFileIsRefused) {
 
 TEST(StateFile, FileOfThePreviousVersionIsRefused) {
   omp_set_num_threads(1);
-  const std::string path = temp_path("old.drpk");
+  const std::string path = test::scratch_path("state-test", "old.drpk");
   write_checkpoint(path, sample_state());
   std::string old = read_bytes(path);
   old[7] = '2';  // DRPACKC2: no checksum, raw structs
@@ -189,7 +184,7 @@ TEST(StateFile, FileOfThePreviousVersionIsRefused) {
 TEST(StateFile, ArrayLengthBeyondTheFileIsAnErrorNotAnAllocation) {
   omp_set_num_threads(1);
   const Checkpoint c = sample_state();
-  const std::string path = temp_path("long.drpk");
+  const std::string path = test::scratch_path("state-test", "long.drpk");
   write_checkpoint(path, c);
   const std::string good = read_bytes(path);
   const std::size_t at = position_length_offset(c);
@@ -216,7 +211,7 @@ TEST(StateFile, ArrayLengthBeyondTheFileIsAnErrorNotAnAllocation) {
 
 TEST(StateFile, StringLengthBeyondTheFileIsAnError) {
   omp_set_num_threads(1);
-  const std::string path = temp_path("string.drpk");
+  const std::string path = test::scratch_path("state-test", "string.drpk");
   write_checkpoint(path, sample_state());
   std::string bad = read_bytes(path);
   const std::uint64_t len = std::uint64_t{1} << 50;
@@ -228,7 +223,8 @@ TEST(StateFile, StringLengthBeyondTheFileIsAnError) {
 
 TEST(StateFile, SameStateGivesTheSameBytes) {
   omp_set_num_threads(1);
-  const std::string a = temp_path("a.drpk"), b = temp_path("b.drpk");
+  const std::string a = test::scratch_path("state-test", "a.drpk"),
+                    b = test::scratch_path("state-test", "b.drpk");
   write_checkpoint(a, sample_state());
   Checkpoint dirty = sample_state();
   dirty_padding(dirty);
@@ -240,7 +236,8 @@ TEST(StateFile, SameStateGivesTheSameBytes) {
 
 TEST(StateFile, WriteReadWriteGivesTheSameBytes) {
   omp_set_num_threads(1);
-  const std::string a = temp_path("first.drpk"), b = temp_path("second.drpk");
+  const std::string a = test::scratch_path("state-test", "first.drpk"),
+                    b = test::scratch_path("state-test", "second.drpk");
   Checkpoint dirty = sample_state();
   dirty_padding(dirty);
   write_checkpoint(a, dirty);
