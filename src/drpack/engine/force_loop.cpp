@@ -31,11 +31,15 @@ void System::forces(bool then_kick) {
   }
   if (!finite) throw_not_finite();
   for (std::size_t w = 0; w < walls.size(); ++w) {  // in chunk order: deterministic
-    walls[w].force = {};
-    walls[w].contacts = 0;
+    Wall& wall = walls[w];
+    wall.force = {};
+    wall.contacts = 0;
+    wall.velocity_response = 0.0;
     for (int c = 0; c < nc; ++c) {
-      walls[w].force += chunk_wall_force_[c][w];
-      walls[w].contacts += chunk_wall_contacts_[c][w];
+      const WallLoad& load = chunk_wall_load_[c][w];
+      wall.force += load.force;
+      wall.contacts += load.contacts;
+      wall.velocity_response += load.velocity_response;
     }
   }
   for (int t = 0; t < nt; ++t)
@@ -150,8 +154,7 @@ void System::add_rolling_resistance(ContactBatch& b) {
 
 void System::wall_forces(int t, int chunk) {
   const RowChunk& rc = chunks_[chunk];
-  chunk_wall_force_[chunk].assign(walls.size(), Vec3{});
-  chunk_wall_contacts_[chunk].assign(walls.size(), 0);
+  chunk_wall_load_[chunk].assign(walls.size(), WallLoad{});
   Vec3* f = particles.force.data();
   Vec3* tq = particles.torque.data();
   const double limit = limits.max_overlap_fraction;
@@ -161,8 +164,7 @@ void System::wall_forces(int t, int chunk) {
     WallContacts& wc = wall_contacts_[wi];
     const Vec3 wall_velocity = wall.normal * wall.velocity;
     const RollingResistance rolling(wall.law.params());
-    Vec3 wall_force{};
-    int contacts = 0;
+    WallLoad load;
     // The candidates among this chunk's particles (candidates are sorted).
     const auto& cand = wc.candidates;
     const std::size_t first = std::lower_bound(cand.begin(), cand.end(), rc.lo) - cand.begin();
@@ -178,12 +180,11 @@ void System::wall_forces(int t, int chunk) {
       }
       const Vec3 v_rel = contact_relative_velocity(g, particles.velocity[i], particles.angular_velocity[i],
                                                    wall_velocity, {});
-      const ContactResult res =
-          wall.law.evaluate(g, v_rel, wc.sqrt_mass[c], particles.radius[i], wc.spring[c], dt_);
+      const double r = particles.radius[i];
+      const ContactResult res = wall.law.evaluate(g, v_rel, wc.sqrt_mass[c], r, wc.spring[c], dt_);
       f[i] += res.force;
       tq[i] += cross(g.normal, res.force) * g.arm_i;
       if (rolling.active()) {
-        const double r = particles.radius[i];
         const RollingContact contact{g.normal,
                                      particles.angular_velocity[i],
                                      res.normal_force,
@@ -192,12 +193,13 @@ void System::wall_forces(int t, int chunk) {
                                      rolling_inertia_about_contact(particles.mass[i], r)};
         tq[i] += rolling.evaluate(contact, wc.rolling[c], dt_);
       }
-      wall_force -= res.force;
-      ++contacts;
+      load.force -= res.force;
+      ++load.contacts;
+      load.velocity_response += wall.law.normal_stiffness(g.overlap, r) * dt_ +
+                                wall.law.normal_damping(g.overlap, wc.sqrt_mass[c], r);
       too_deep |= g.overlap > limit * particles.radius[i];
     }
-    chunk_wall_force_[chunk][wi] = wall_force;
-    chunk_wall_contacts_[chunk][wi] = contacts;
+    chunk_wall_load_[chunk][wi] = load;
   }
   thread_too_deep_[t] = thread_too_deep_[t] || too_deep;
 }

@@ -181,8 +181,12 @@ class System {
   bool chunks_valid_ = false;
   ChunkQueue drift_queue_, pair_queue_, reduce_queue_;
   std::vector<std::vector<Vec3>> chunk_spill_force_, chunk_spill_torque_;
-  std::vector<std::vector<Vec3>> chunk_wall_force_;
-  std::vector<std::vector<int>> chunk_wall_contacts_;
+  struct WallLoad {  // what one chunk's particles put on one wall
+    Vec3 force{};
+    int contacts = 0;
+    double velocity_response = 0.0;
+  };
+  std::vector<std::vector<WallLoad>> chunk_wall_load_;
   std::vector<char> thread_too_deep_;  // an overlap beyond limits.max_overlap_fraction
 };
 

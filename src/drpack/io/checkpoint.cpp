@@ -17,7 +17,7 @@ namespace drpack {
 namespace {
 
 // Version 3 added the checksum and writes structs field by field.
-constexpr char magic[8] = {'D', 'R', 'P', 'A', 'C', 'K', 'C', '5'};
+constexpr char magic[8] = {'D', 'R', 'P', 'A', 'C', 'K', 'C', '6'};
 
 // FNV-1a 64 over the whole file before the checksum (magic included): a flipped or lost byte in a
 // finished stage's file must not silently change the results that are built on it.
@@ -185,6 +185,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
           write_params(w, wall.law.params());
           w.pod(wall.force);
           w.pod(wall.contacts);
+          w.pod(wall.velocity_response);
           w.pod(wall.area);
         }
         write_params(w, s.particle_contact());
@@ -238,6 +239,7 @@ Checkpoint read_checkpoint(const std::string& path) {
     wall.law = ContactLaw(read_params(r));
     wall.force = r.pod<Vec3>();
     wall.contacts = r.pod<int>();
+    wall.velocity_response = r.pod<double>();
     wall.area = r.pod<double>();
     s.walls.push_back(std::move(wall));
   }

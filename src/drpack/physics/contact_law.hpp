@@ -25,9 +25,11 @@ class ContactLaw {
   void evaluate(ContactBatch& b, double dt, double overlap_limit) const {
     std::visit([&](const auto& l) { l.evaluate(b, dt, overlap_limit); }, law_);
   }
-  // Energy in the normal spring at this overlap, J; and its stiffness there (dF/d delta), N/m.
+  // Energy in the normal spring at this overlap, J; its stiffness there (dF/d delta), N/m; and
+  // its normal dashpot eta_n for the contact's sqrt(m*), N s/m.
   double elastic_energy(double overlap, double r_eff) const;
   double normal_stiffness(double overlap, double r_eff) const;
+  double normal_damping(double overlap, double sqrt_m_eff, double r_eff) const;
 
  private:
   static std::variant<LinearSpringDashpot, HertzMindlin> make(const ContactParams& p) {
@@ -46,6 +48,11 @@ inline double ContactLaw::normal_stiffness(double overlap, double r_eff) const {
   if (params().model == ContactModel::hertz_mindlin)
     return 2.0 * params().effective_youngs_modulus * std::sqrt(r_eff * overlap);
   return params().normal_stiffness;
+}
+
+inline double ContactLaw::normal_damping(double overlap, double sqrt_m_eff, double r_eff) const {
+  if (const auto* h = std::get_if<HertzMindlin>(&law_)) return h->normal_damping(overlap, sqrt_m_eff, r_eff);
+  return 2.0 * params().normal_damping_ratio * std::sqrt(params().normal_stiffness) * sqrt_m_eff;
 }
 
 }  // namespace drpack

@@ -60,6 +60,11 @@ class HertzMindlin {
     return 8.0 / 15.0 * params_.effective_youngs_modulus * std::sqrt(r_eff) * std::pow(overlap, 2.5);
   }
 
+  double normal_damping(double overlap, double sqrt_m_eff, double r_eff) const {
+    return damping_factor_ * std::sqrt(2.0 * params_.effective_youngs_modulus * std::sqrt(r_eff * overlap)) *
+           sqrt_m_eff;
+  }
+
  private:
   ContactParams params_;
   double damping_factor_;  // 2 sqrt(5/6) beta; times sqrt(S m*) gives a dashpot

@@ -3,11 +3,15 @@
 // Its velocity along its normal follows the stress error, v = G (sigma_target - sigma), with the
 // gain chosen as in PFC so that, were the contacts on the platen its only compliance, one step
 // would remove the fraction `relaxation` of the error. A change of platen velocity changes the
-// contact force at once through the dashpots as well as through the springs, so both count:
-//   G = relaxation A / (N_c (k_n dt + eta_n)),  eta_n = 2 beta_n sqrt(m k_n), m a typical particle.
+// contact force at once through the dashpots as well as through the springs, so both count,
+// contact by contact (Wall::velocity_response):
+//   G = relaxation A / sum_c (k_n,c dt + eta_n,c),  eta_n,c = 2 beta_n sqrt(m_c k_n) (linear law).
 // (With Table 1, eta_n / (k_n dt) is about 2: a spring-only gain would overshoot every step.)
-// The bed behind the contacts is softer than this, so the real response is slower and does not
-// overshoot. The speed is capped (a controller must not outrun the neighbour skin).
+// The dashpots go with the grains actually under the platen: on a wide grading (Cu 3.1) these
+// weigh up to 500 times the smallest, and a gain from the mean mass overshot every step, the
+// stress alternating between -14 and +60 kPa. The bed behind the contacts is softer than the
+// contacts, so the real response is slower and does not overshoot. The speed is capped (a
+// controller must not outrun the neighbour skin).
 #include <functional>
 
 #include "drpack/physics/wall.hpp"
@@ -18,7 +22,6 @@ struct ServoSettings {
   double target_stress = 14.0e3;  // Pa, compression positive
   double relaxation = 0.5;        // fraction of the error removed per step (0, 1]
   double max_speed = 0.1;         // m/s; also used to approach when nothing touches
-  double contact_mass = 0.0;      // kg, a typical particle mass (for eta_n); 0: springs only
 };
 
 class ServoPlatenMotion final : public WallMotion {
@@ -31,7 +34,7 @@ class ServoPlatenMotion final : public WallMotion {
   void advance(Wall& wall, double t_new, double dt) const override;
   const ServoSettings& settings() const { return settings_; }
   // The velocity the controller asks for, given the wall's last measured state.
-  double commanded_velocity(const Wall& wall, double dt) const;
+  double commanded_velocity(const Wall& wall) const;
 
  private:
   ServoSettings settings_;

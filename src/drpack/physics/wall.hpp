@@ -17,7 +17,8 @@ class WallMotion {
  public:
   virtual ~WallMotion() = default;
   // Moves the wall to time t_new (one step of size dt after its current time); sets offset and
-  // velocity. Controllers read wall.force / wall.contacts from the last force evaluation.
+  // velocity. Controllers read wall.force, wall.contacts and wall.velocity_response from the last
+  // force evaluation.
   virtual void advance(Wall& wall, double t_new, double dt) const = 0;
 };
 
@@ -30,7 +31,11 @@ struct Wall {
   std::shared_ptr<const WallMotion> motion;  // null: fixed
   Vec3 force{};                              // total force of the particles on the wall, last step
   int contacts = 0;                          // particles touching it, last step
-  double area = 0.0;                         // loaded area, m2, for stresses (0 when not needed)
+  // How much the normal force of its contacts changes in one step per unit normal speed of the
+  // wall: the sum over them of (dF_n/d delta dt + eta_n), N s/m, last step. A controller that
+  // divides by it cannot overshoot in one step whatever the grains under it weigh.
+  double velocity_response = 0.0;
+  double area = 0.0;  // loaded area, m2, for stresses (0 when not needed)
 
   // Normal stress the particles put on the wall (compression positive).
   double normal_stress() const { return area > 0.0 ? -dot(force, normal) / area : 0.0; }

@@ -32,8 +32,6 @@ std::shared_ptr<const WallMotion> make_servo(const System& system, const ServoSe
   ServoSettings capped = servo;
   // The controller must not outrun the neighbour skin (half of it per step at most).
   capped.max_speed = std::min(servo.max_speed, max_platen_speed(system));
-  if (capped.contact_mass == 0.0)
-    capped.contact_mass = system.particles.total_mass() / system.particles.size();
   return std::make_shared<ServoPlatenMotion>(capped, std::move(feed_forward));
 }
 

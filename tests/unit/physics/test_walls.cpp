@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <utility>
+
 #include "drpack/core/error.hpp"
 #include "drpack/physics/dead_load_platen.hpp"
 #include "drpack/physics/servo_platen.hpp"
@@ -32,35 +35,47 @@ TEST(ServoPlaten, ApproachesWhenFreePushesWhenUnderloadedBacksOffWhenOverloaded)
   ServoSettings s;
   s.target_stress = 14e3;
   s.max_speed = 0.1;
-  s.contact_mass = 1e-4;
   const ServoPlatenMotion servo(s);
-  EXPECT_DOUBLE_EQ(servo.commanded_velocity(w, 1e-6), 0.1);  // nothing touches: approach
+  EXPECT_DOUBLE_EQ(servo.commanded_velocity(w), 0.1);  // nothing touches: approach
   w.contacts = 10;
+  w.velocity_response = 10 * (1e7 * 1e-6 + 2 * 0.5 * std::sqrt(1e-4 * 1e7));
   w.force = {0, 0, 70.0};  // 7 kPa up on the platen: too little
-  EXPECT_GT(servo.commanded_velocity(w, 1e-6), 0.0);
+  EXPECT_GT(servo.commanded_velocity(w), 0.0);
   w.force = {0, 0, 280.0};  // 28 kPa: too much
-  EXPECT_LT(servo.commanded_velocity(w, 1e-6), 0.0);
+  EXPECT_LT(servo.commanded_velocity(w), 0.0);
   w.force = {0, 0, 1e9};
-  EXPECT_DOUBLE_EQ(servo.commanded_velocity(w, 1e-6), -0.1);  // capped
+  EXPECT_DOUBLE_EQ(servo.commanded_velocity(w), -0.1);  // capped
   w.force = {0, 0, 140.0};
-  EXPECT_NEAR(servo.commanded_velocity(w, 1e-6), 0.0, 1e-15);
+  EXPECT_NEAR(servo.commanded_velocity(w), 0.0, 1e-15);
 }
 
-TEST(ServoPlaten, GainCountsTheDashpotsSoOneStepDoesNotOvershoot) {
-  // Platen on N rigid-backed contacts: one step of the commanded velocity changes the force by
-  // N (k dt + eta) v, which must remove exactly `relaxation` of the error.
-  Wall w = test::plane("platen", {0, 0, -1}, -0.1, test::contact(1e7, 4e6, 0.8, 0.5));
-  w.area = 0.01;
-  w.contacts = 20;
-  w.force = {0, 0, 100.0};
-  ServoSettings s;
-  s.contact_mass = 1e-4;
-  s.max_speed = 1e3;
-  const double dt = 1e-6;
-  const double v = ServoPlatenMotion(s).commanded_velocity(w, dt);
-  const double eta = 2 * 0.5 * std::sqrt(1e-4 * 1e7);
-  const double stress_change = 20 * (1e7 * dt + eta) * v / w.area;
-  EXPECT_NEAR(stress_change, s.relaxation * (s.target_stress - 100.0 / w.area), 1e-6);
+TEST(ServoPlaten, GainCountsEachGrainsDashpotSoOneStepDoesNotOvershoot) {
+  // A platen on three grains of 1, 4 and 8 mm, 512 times apart in mass: one step at the
+  // commanded velocity must change the force they put on it by `relaxation` of the stress error,
+  // each contact's spring and dashpot counted (the dashpots differ 23-fold).
+  const ContactParams wall_law = test::contact(1e7, 4e6, 0.8, 0.5);
+  System s;
+  s.gravity = {};
+  s.set_particle_contact(test::contact(1e6, 4e5, 0.5, 0.5));
+  const double top = 0.02, dt = 1e-7;
+  for (const auto& [x, r] : {std::pair{0.0, 0.5e-3}, {0.01, 2e-3}, {0.03, 4e-3}})
+    s.particles.add({x, 0, top - r + 1e-6}, r, test::density);
+  s.walls.push_back(test::plane("platen", {0, 0, -1}, -top, wall_law));
+  Wall& w = s.walls[0];
+  w.area = 1e-4;
+  s.set_time_step(dt);
+  s.compute_forces();
+  ASSERT_EQ(w.contacts, 3);
+  ServoSettings set;
+  set.max_speed = 1e3;
+  const double v = ServoPlatenMotion(set).commanded_velocity(w);
+  double change = 0.0;  // each contact's normal force one step later, the grains held still
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    const double m = s.particles.mass[i];
+    change += 1e7 * v * dt + 2 * 0.5 * std::sqrt(m * 1e7) * v;
+  }
+  EXPECT_NEAR(change / w.area, set.relaxation * (set.target_stress - w.normal_stress()),
+              1e-9 * set.target_stress);
 }
 
 TEST(DeadLoadPlaten, FallsFreelyThenRestsWhereTheBedCarriesItsWeight) {
@@ -86,6 +101,7 @@ TEST(ServoPlaten, RidesWithTheTableAndCorrectsOnlyTheStress) {
   Wall w = test::plane("platen", {0, 0, -1}, -0.1, test::contact(1e7, 4e6, 0.8, 0.5));
   w.area = 0.01;
   w.contacts = 10;
+  w.velocity_response = 10 * (1e7 * 1e-6 + 2 * 0.5 * std::sqrt(1e-4 * 1e7));
   w.force = {0, 0, 140.0};  // exactly the 14 kPa target: the servo asks for nothing
   const ServoPlatenMotion riding(ServoSettings{}, [](double t) { return 0.2 * t; });
   riding.advance(w, 0.5, 1e-6);

@@ -31,6 +31,7 @@ TEST(VibrationPlaten, RidingServoMovesWithTheFloor) {
   Table t = table_with_one_sphere();
   VibrationSettings v;  // riding servo by default
   t.platen->contacts = 3;
+  t.platen->velocity_response = 3 * 20.0;  // N s/m: any positive response
   t.platen->force = t.platen->normal * (-v.servo.target_stress * t.platen->area);  // at the target
   const auto motion = platen_motion(t.system, t.box, *t.floor, v);
   const double dt = t.system.time_step();
