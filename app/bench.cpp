@@ -62,7 +62,7 @@ void run_bench(const BenchOptions& o) {
   ParticleStore p = load(o.packing, o.tile, box);
   EngineSettings engine;
   engine.time_step = o.time_step;
-  System s = make_box_system(std::move(p), box, Material{}, engine);
+  System s = make_container_system(std::move(p), box, Material{}, engine);
   s.run(2000);  // rebuild the contact history the file does not carry
   const std::size_t rebuilds0 = s.neighbor_rebuilds();
   const auto t0 = std::chrono::steady_clock::now();

@@ -37,8 +37,9 @@ TEST_P(GradingBand, DepositsAndCompactsWithinItsBand) {
   const Band& band = GetParam();
   const std::string out = std::filesystem::temp_directory_path().string() + "/drpack-band-" + band.grading;
   std::filesystem::remove_all(out);
-  const std::string cmd = std::string(DRPACK_BINARY) + " compact " DRPACK_SOURCE_DIR "/tests/regression/data/band_" +
-                          band.grading + ".toml --mu 0 -o " + out + " > " + out + ".log 2>&1";
+  const std::string cmd = std::string(DRPACK_BINARY) +
+                          " compact " DRPACK_SOURCE_DIR "/tests/regression/data/band_" + band.grading +
+                          ".toml --mu 0 -o " + out + " > " + out + ".log 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out << ".log";
 
   std::ifstream grading_file(out + "/loose/grading.json");

@@ -45,21 +45,22 @@ inline System table1_box(double lx, double ly, double lz, double mu) {
   return s;
 }
 
-// What one bounce of particle 0 off wall 0 measured: the rebound over the impact speed (normal
-// components) and how long the wall touched it, each contact edge taken at the half step.
-struct FloorImpact {
+// What one bounce of particle 0 off wall 0 measured: the rebound over the impact speed (along
+// `direction`, the wall's normal at the contact) and how long the wall touched it, each contact
+// edge taken at the half step.
+struct WallImpact {
   double restitution, duration;
 };
 
-inline FloorImpact bounce_off_floor(System& s, int max_steps) {
-  const double v_in = s.particles.velocity[0].z;
+inline WallImpact bounce_off_wall(System& s, int max_steps, const Vec3& direction = {0, 0, 1}) {
+  const double v_in = dot(s.particles.velocity[0], direction);
   double t_in = -1, t_out = -1;
   for (int n = 0; n < max_steps && t_out < 0; ++n) {
     s.step();
     if (s.walls[0].contacts > 0 && t_in < 0) t_in = s.time() - 0.5 * s.time_step();
     if (t_in >= 0 && s.walls[0].contacts == 0) t_out = s.time() - 0.5 * s.time_step();
   }
-  return {-s.particles.velocity[0].z / v_in, t_out - t_in};
+  return {-dot(s.particles.velocity[0], direction) / v_in, t_out - t_in};
 }
 
 }  // namespace drpack::test

@@ -8,7 +8,8 @@
 namespace drpack::test {
 
 inline std::string scratch_path(const std::string& tag, const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("drpack-" + tag + "-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("drpack-" + tag + "-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

@@ -36,7 +36,8 @@ inline System small_box_system() {
                   GradingInterpolation::log_size);
   PlacementSettings ps;
   ps.initial_porosity = 0.75;
-  return make_box_system(place_spheres(g, small_box, 2650.0, ps), small_box, Material{}, EngineSettings{});
+  return make_container_system(place_spheres(g, small_box, 2650.0, ps), small_box, Material{},
+                               EngineSettings{});
 }
 
 }  // namespace drpack::test

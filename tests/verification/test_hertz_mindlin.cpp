@@ -54,13 +54,13 @@ double hertz_duration(double k, double m, double v0) {
   return 2.0 * delta_max / v0 * integral;
 }
 
-test::FloorImpact impact_on_floor(const ContactParams& p, double v0) {
+test::WallImpact impact_on_floor(const ContactParams& p, double v0) {
   System s = sphere_above_floor(p, r + 1e-7, -v0);
   s.gravity = {};
   const double m = s.particles.mass[0];
   const double k = 4.0 / 3.0 * p.effective_youngs_modulus * std::sqrt(r);
   s.set_time_step(hertz_duration(k, m, v0) / 4000.0);
-  return test::bounce_off_floor(s, 400000);
+  return test::bounce_off_wall(s, 400000);
 }
 
 TEST(HertzMindlin, StaticOverlapCarriesTheWeight) {
@@ -78,7 +78,7 @@ TEST(HertzMindlin, StaticOverlapCarriesTheWeight) {
 TEST(HertzMindlin, UndampedImpactLastsHertzsTimeAndRebounds) {
   const ContactParams p = on_rigid_floor(1.0);
   for (double v0 : {0.1, 1.0}) {
-    const test::FloorImpact i = impact_on_floor(p, v0);
+    const test::WallImpact i = impact_on_floor(p, v0);
     System s = sphere_above_floor(p, r, 0.0);
     const double k = 4.0 / 3.0 * p.effective_youngs_modulus * std::sqrt(r);
     const double tc = hertz_duration(k, s.particles.mass[0], v0);

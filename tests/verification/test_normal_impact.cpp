@@ -8,7 +8,7 @@
 namespace drpack {
 namespace {
 
-using Impact = test::FloorImpact;
+using Impact = test::WallImpact;
 
 // Runs a sphere into a floor at 1 m/s, gravity off; steps are 1/2000 of the contact so the
 // discretisation error in e and t_c is well below the 1 % tolerance.
@@ -22,7 +22,7 @@ Impact sphere_on_wall(double b, bool no_tension) {
   const double m = s.particles.mass[0];
   const double tc = contact_duration(kn, m, b);
   s.set_time_step(tc / 2000.0);
-  return test::bounce_off_floor(s, 200000);
+  return test::bounce_off_wall(s, 200000);
 }
 
 Impact sphere_on_sphere(double b, bool no_tension, double* momentum_error) {

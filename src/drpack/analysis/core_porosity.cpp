@@ -17,13 +17,14 @@ BlockLayout block_layout(const Box3& region, double side) {
 }
 
 Box3 core_region(const Container& box, double top, double margin) {
-  const Box3 core{{margin, margin, margin}, {box.lx - margin, box.ly - margin, top - margin}};
+  const Box3 core = box.inset(margin, margin, top - margin);
   for (int axis = 0; axis < 3; ++axis)
     if (!(core.hi[axis] > core.lo[axis]))
       throw InputError("measurement.core_margin_dmax",
-                       fmt::format("a margin of {:.2f} mm leaves no core in a {:.1f} x {:.1f} mm box under a "
+                       fmt::format("a margin of {:.2f} mm leaves no core in a {:.1f} x {:.1f} mm {} under a "
                                    "bed top at {:.1f} mm",
-                                   margin * 1e3, box.lx * 1e3, box.ly * 1e3, top * 1e3));
+                                   margin * 1e3, box.lx * 1e3, box.ly * 1e3,
+                                   box.is_cylinder() ? "cylinder" : "box", top * 1e3));
   return core;
 }
 

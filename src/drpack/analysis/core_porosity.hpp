@@ -21,7 +21,8 @@ struct BlockLayout {
 // As many equal blocks as fit with every side at least `side` (at least one per axis).
 BlockLayout block_layout(const Box3& region, double side);
 
-// The core of a bed in the box [0, lx] x [0, ly] on a floor at z = 0 under a top at `top`.
+// The core of a bed in the container on a floor at z = 0 under a top at `top`: inset by the margin
+// from the side walls (in a cylinder, the square inscribed in the inset circle), the floor and the top.
 // Throws InputError("measurement.core_margin_dmax") when the margin leaves no core.
 Box3 core_region(const Container& box, double top, double margin);
 

@@ -44,7 +44,7 @@ PackingAnalysis analyze_packing(std::span<const Vec3> positions, std::span<const
   // The sphere's positions keep it one d_max from every wall and the top, as the paper's sphere is.
   const double top = bounds.platen ? *bounds.platen : bed_height(positions, radii);
   const double sphere_top = bounds.platen ? top : free_surface_level(positions, radii);
-  const Box3 room{{dm, dm, dm}, {bounds.box.lx - dm, bounds.box.ly - dm, sphere_top - dm}};
+  const Box3 room = bounds.box.inset(dm, dm, sphere_top - dm);
   out.primary_spread = sphere_porosity_spread(positions, radii, room, primary.radius, s.sphere_positions);
   const double layer = s.profile_layer_dmax * dm;
   out.height_profile = height_profile(positions, radii, bounds.box, top, layer);

@@ -18,7 +18,7 @@ double solid_volume_below(std::span<const Vec3> positions, std::span<const doubl
 
 double bulk_porosity(std::span<const Vec3> positions, std::span<const double> radii, const Container& box,
                      double height) {
-  return 1.0 - solid_volume_below(positions, radii, height) / (box.lx * box.ly * height);
+  return 1.0 - solid_volume_below(positions, radii, height) / (box.cross_section() * height);
 }
 
 double bed_height(std::span<const Vec3> positions, std::span<const double> radii) {

@@ -4,6 +4,7 @@
 #include <limits>
 #include <span>
 
+#include "drpack/analysis/container.hpp"
 #include "drpack/core/vec3.hpp"
 
 namespace drpack {
@@ -12,10 +13,6 @@ namespace drpack {
 struct PorosityEstimate {
   double value = std::numeric_limits<double>::quiet_NaN();
   double standard_error = std::numeric_limits<double>::quiet_NaN();
-};
-
-struct Container {
-  double lx = 0.1, ly = 0.1, lz = 0.3;  // m, walls at 0 and l on each axis
 };
 
 double solid_volume_below(std::span<const Vec3> positions, std::span<const double> radii, double height);

@@ -1,7 +1,8 @@
 #pragma once
 // Porosity profiles that show the wall-affected layers: against height (horizontal layers over
 // the whole cross-section) and against distance from the side walls (shells between two inset
-// boxes, over a height range away from the floor and the top). The core margin is read off them.
+// boxes, or two coaxial cylinders in a cylinder, over a height range away from the floor and the top). The
+// core margin is read off them.
 #include <span>
 #include <vector>
 
@@ -19,7 +20,7 @@ std::vector<ProfileLayer> height_profile(std::span<const Vec3> positions, std::s
                                          const Container& box, double top, double thickness);
 
 // Shells of `thickness` from the side walls inwards, between heights z_lo and z_hi, up to the
-// box's half width.
+// box's half width or the cylinder's radius.
 std::vector<ProfileLayer> wall_distance_profile(std::span<const Vec3> positions,
                                                 std::span<const double> radii, const Container& box,
                                                 double z_lo, double z_hi, double thickness);

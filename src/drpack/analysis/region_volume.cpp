@@ -142,7 +142,51 @@ double sliced_volume(const Vec3& lo, const Vec3& hi, double r, int axis) {
   return v;
 }
 
+// Area of the disk (radius a) whose centre is d from the centre of a circle of radius c, inside it.
+double disk_in_circle_area(double a, double d, double c) {
+  if (a <= 0.0 || d >= a + c) return 0.0;
+  if (d <= std::fabs(c - a)) return units::pi * std::min(a, c) * std::min(a, c);
+  const double alpha = std::acos(std::clamp((d * d + a * a - c * c) / (2.0 * d * a), -1.0, 1.0));
+  const double gamma = std::acos(std::clamp((d * d + c * c - a * a) / (2.0 * d * c), -1.0, 1.0));
+  const double k = (-d + a + c) * (d + a - c) * (d - a + c) * (d + a + c);
+  return a * a * alpha + c * c * gamma - 0.5 * std::sqrt(std::max(0.0, k));
+}
+
 }  // namespace
+
+double Cylinder3::volume() const { return units::pi * radius * radius * (z_hi - z_lo); }
+
+double sphere_cylinder_volume(const Vec3& centre, double radius, const Cylinder3& cylinder) {
+  const double r = radius, c = cylinder.radius;
+  if (!(r > 0.0)) return 0.0;
+  const double u_lo = std::max(cylinder.z_lo - centre.z, -r), u_hi = std::min(cylinder.z_hi - centre.z, r);
+  if (!(u_hi > u_lo)) return 0.0;
+  const double d = std::hypot(centre.x - cylinder.axis.x, centre.y - cylinder.axis.y);
+  if (d + r <= c) return ball_slab(u_lo, u_hi, r);
+  if (d - r >= c) return 0.0;
+  const auto area = [&](double u) {
+    return disk_in_circle_area(std::sqrt(std::max(0.0, (r - u) * (r + u))), d, c);
+  };
+  // The slice's circle touches the cylinder's where its radius is |c - d| or c + d: kinks of A(u).
+  std::vector<double> u{u_lo, u_hi};
+  for (double a : {std::fabs(c - d), c + d})
+    if (a < r)
+      for (double v : {-std::sqrt(r * r - a * a), std::sqrt(r * r - a * a)})
+        if (v > u_lo && v < u_hi) u.push_back(v);
+  std::sort(u.begin(), u.end());
+  const double tol = 1e-15 * ball_volume(r);
+  double v = 0.0;
+  for (std::size_t i = 0; i + 1 < u.size(); ++i) v += integrate(area, u[i], u[i + 1], tol);
+  return v;
+}
+
+double solid_volume_in_cylinder(std::span<const Vec3> positions, std::span<const double> radii,
+                                const Cylinder3& cylinder) {
+  double v = 0.0;
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    v += sphere_cylinder_volume(positions[i], radii[i], cylinder);
+  return v;
+}
 
 double sphere_box_volume(const Vec3& centre, double radius, const Box3& box) {
   const double r = radius;

@@ -23,4 +23,18 @@ double sphere_box_volume(const Vec3& centre, double radius, const Box3& box);
 // axis only) in closed form. radii[i] belongs to positions[i].
 double solid_volume_in_box(std::span<const Vec3> positions, std::span<const double> radii, const Box3& box);
 
+// A vertical cylinder (axis along z through `axis`.x, .y; radius `radius`) between two heights.
+struct Cylinder3 {
+  Vec3 axis;
+  double radius = 0.0, z_lo = 0.0, z_hi = 0.0;
+  double volume() const;
+};
+
+// Volume of the sphere inside the cylinder: slices across z, each the exact area of the slice's
+// disk inside the cylinder's circle, integrated between the heights where the two circles touch.
+// Exact to ~1e-13 of the sphere's volume, like sphere_box_volume.
+double sphere_cylinder_volume(const Vec3& centre, double radius, const Cylinder3& cylinder);
+double solid_volume_in_cylinder(std::span<const Vec3> positions, std::span<const double> radii,
+                                const Cylinder3& cylinder);
+
 }  // namespace drpack

@@ -26,8 +26,7 @@ double System::max_overlap_ratio() const {
     for (std::uint32_t j : pairs_.row(i))
       worst = std::max(worst, (r[i] + r[j] - norm(x[j] - x[i])) / std::min(r[i], r[j]));
   for (const Wall& w : walls)
-    for (std::size_t i = 0; i < particles.size(); ++i)
-      worst = std::max(worst, (r[i] - (dot(w.normal, x[i]) - w.offset)) / r[i]);
+    for (std::size_t i = 0; i < particles.size(); ++i) worst = std::max(worst, (r[i] - w.gap(x[i])) / r[i]);
   return worst;
 }
 
@@ -71,7 +70,7 @@ double System::elastic_energy() const {
     }
   for (const Wall& w : walls)
     for (std::size_t i = 0; i < particles.size(); ++i) {
-      const double overlap = r[i] - (dot(w.normal, particles.position[i]) - w.offset);
+      const double overlap = r[i] - w.gap(particles.position[i]);
       if (overlap > 0.0) e += w.law.elastic_energy(overlap, r[i]);
     }
   return e;
@@ -112,7 +111,7 @@ std::vector<ContactForce> System::contact_forces() const {
     const WallContacts& wc = wall_contacts_[wi];
     for (std::size_t c = 0; c < wc.candidates.size(); ++c) {
       const std::uint32_t i = wc.candidates[c];
-      const ContactGeometry g = sphere_plane(x[i], r[i], wall.normal, wall.offset);
+      const ContactGeometry g = wall.contact(x[i], r[i]);
       if (g.overlap <= 0.0) continue;
       Vec3 spring = wc.spring[c];
       const Vec3 v_rel = contact_relative_velocity(g, v[i], w[i], wall.normal * wall.velocity, {});

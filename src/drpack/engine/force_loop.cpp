@@ -171,8 +171,7 @@ void System::wall_forces(int t, int chunk) {
     const std::size_t last = std::lower_bound(cand.begin() + first, cand.end(), rc.hi) - cand.begin();
     for (std::size_t c = first; c < last; ++c) {
       const std::uint32_t i = wc.candidates[c];
-      const ContactGeometry g =
-          sphere_plane(particles.position[i], particles.radius[i], wall.normal, wall.offset);
+      const ContactGeometry g = wall.contact(particles.position[i], particles.radius[i]);
       if (g.overlap <= 0.0) {
         wc.spring[c] = {};
         wc.rolling[c] = {};

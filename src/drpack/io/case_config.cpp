@@ -103,6 +103,11 @@ class Reader {
     return v;
   }
 
+  // Whether the case file gives the key (in either unit), without reading it.
+  bool given(const std::string& key, Unit unit) const {
+    return root_.at_path(key).node() || (unit.alt_suffix && root_.at_path(key + unit.alt_suffix).node());
+  }
+
   std::string text(const std::string& key, const std::string& def, const std::vector<std::string>& choices,
                    const std::string& help) {
     const auto [value, used] = lookup(key, none);
@@ -362,8 +367,7 @@ void read_grading(Reader& r, CaseConfig& c, const std::string& base_dir) {
 bool sphere_fits(const CaseConfig& c, double diameter_dmax) {
   const double r = 0.5 * diameter_dmax * Grading(c.grading_points, c.interpolation).max_size();
   const Vec3& o = c.analysis.sphere_centre;
-  return o.x - r >= 0.0 && o.x + r <= c.box.lx && o.y - r >= 0.0 && o.y + r <= c.box.ly && o.z - r >= 0.0 &&
-         o.z + r <= c.box.lz;
+  return c.box.side_gap(o) >= r && o.z - r >= 0.0 && o.z + r <= c.box.lz;
 }
 
 // What the container must hold, known before any work: the largest sphere, a core, and every
@@ -371,8 +375,9 @@ bool sphere_fits(const CaseConfig& c, double diameter_dmax) {
 // walls' outside as pores).
 void check_geometry(const CaseConfig& c) {
   const double d_max = Grading(c.grading_points, c.interpolation).max_size();
-  for (auto [key, l] :
-       {std::pair{"container.x", c.box.lx}, {"container.y", c.box.ly}, {"container.z", c.box.lz}})
+  const char* width = c.box.is_cylinder() ? "container.diameter" : "container.x";
+  const char* depth = c.box.is_cylinder() ? "container.diameter" : "container.y";
+  for (auto [key, l] : {std::pair{width, c.box.lx}, {depth, c.box.ly}, {"container.z", c.box.lz}})
     if (l <= d_max)
       Reader::fail(key, fmt::format("{} mm is not larger than the largest diameter {} mm", l / units::mm,
                                     d_max / units::mm));
@@ -383,7 +388,7 @@ void check_geometry(const CaseConfig& c) {
   double mean_d3 = 0.0;
   for (int k = 0; k < 4096; ++k) mean_d3 += std::pow(grading.sample_diameter(rng), 3) / 4096.0;
   const double spheres =
-      (1.0 - c.placement.initial_porosity) * c.box.lx * c.box.ly * c.box.lz / (units::pi / 6.0 * mean_d3);
+      (1.0 - c.placement.initial_porosity) * c.box.cross_section() * c.box.lz / (units::pi / 6.0 * mean_d3);
   if (spheres > static_cast<double>(c.placement.max_spheres))
     Reader::fail(
         "placement.max_spheres",
@@ -418,8 +423,7 @@ void check_geometry(const CaseConfig& c) {
   // one, and a stop rule tested against it never passes (grading C's mu_c = 0.05 compaction,
   // docs/RESULTS.md); with 8 that is one in 300.
   const double dense_bed = (1.0 - c.placement.initial_porosity) / (1.0 - 0.33) * c.box.lz;
-  const Box3 dense_core{{margin, margin, margin},
-                        {c.box.lx - margin, c.box.ly - margin, dense_bed - d_max - margin}};
+  const Box3 dense_core = c.box.inset(margin, margin, dense_bed - d_max - margin);
   constexpr int min_blocks = 8;
   const BlockLayout dense_layout = block_layout(dense_core, a.block_dmax * d_max);
   if (dense_core.hi.z > dense_core.lo.z && dense_layout.count() < min_blocks)
@@ -449,15 +453,40 @@ void check_geometry(const CaseConfig& c) {
       Reader::fail(fmt::format("measurement.rev_dmax[{}]", k), outside(a.rev_diameters_dmax[k]));
 }
 
+// The box (x, y), or a cylinder (diameter): a case gives the keys of its shape only.
+void read_container(Reader& r, Container& box, const Container& d0) {
+  const std::string shape =
+      r.text("container.shape", "box", {"box", "cylinder"},
+             "the paper's box, or a cylindrical mould (a triaxial specimen's), axis vertical");
+  const bool cylinder = shape == "cylinder";
+  const auto refuse = [&](const char* key, const char* why) {
+    if (r.given(key, length)) Reader::fail(key, why);
+  };
+  if (cylinder) {
+    for (const char* key : {"container.x", "container.y"})
+      refuse(key, "a cylinder takes container.diameter, not x and y");
+  } else {
+    refuse("container.diameter",
+           "a box takes container.x and container.y; a diameter needs shape = \"cylinder\"");
+  }
+  box.lx = r.number("container.x", d0.lx, positive(), length, "box width");
+  box.ly = r.number("container.y", d0.ly, positive(), length, "box depth");
+  const double diameter = r.number("container.diameter", d0.lx, positive(), length,
+                                   "cylinder's inner diameter (shape = \"cylinder\")");
+  box.lz = r.number("container.z", d0.lz, positive(), length, "container height");
+  if (cylinder) {
+    box.shape = ContainerShape::cylinder;
+    box.lx = box.ly = diameter;
+  }
+}
+
 CaseConfig read(const toml::table& root, const std::string& base_dir, bool document) {
   Reader r(root, document);
   CaseConfig c;
   const CaseConfig d0;  // the structs' defaults: each default is written once, in its struct
   const Material& m0 = d0.material;
   c.name = r.text("case.name", d0.name, {}, "a name for the reports");
-  c.box.lx = r.number("container.x", d0.box.lx, positive(), length, "container width");
-  c.box.ly = r.number("container.y", d0.box.ly, positive(), length, "container depth");
-  c.box.lz = r.number("container.z", d0.box.lz, positive(), length, "container height");
+  read_container(r, c.box, d0.box);
   read_grading(r, c, base_dir);
 
   c.material.density =

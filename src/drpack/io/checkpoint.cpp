@@ -17,7 +17,7 @@ namespace drpack {
 namespace {
 
 // Version 3 added the checksum and writes structs field by field.
-constexpr char magic[8] = {'D', 'R', 'P', 'A', 'C', 'K', 'C', '6'};
+constexpr char magic[8] = {'D', 'R', 'P', 'A', 'C', 'K', 'C', '7'};
 
 // FNV-1a 64 over the whole file before the checksum (magic included): a flipped or lost byte in a
 // finished stage's file must not silently change the results that are built on it.
@@ -179,8 +179,11 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
         w.pod<std::uint64_t>(s.walls.size());
         for (const Wall& wall : s.walls) {
           w.str(wall.name);
+          w.pod(static_cast<std::uint8_t>(wall.shape));
           w.pod(wall.normal);
           w.pod(wall.offset);
+          w.pod(wall.axis);
+          w.pod(wall.radius);
           w.pod(wall.velocity);
           write_params(w, wall.law.params());
           w.pod(wall.force);
@@ -233,8 +236,13 @@ Checkpoint read_checkpoint(const std::string& path) {
   for (std::uint64_t k = 0; k < walls; ++k) {
     Wall wall;
     wall.name = r.str();
+    const auto shape = r.pod<std::uint8_t>();
+    if (shape > static_cast<std::uint8_t>(WallShape::cylinder)) r.fail("damaged file: unknown wall shape");
+    wall.shape = static_cast<WallShape>(shape);
     wall.normal = r.pod<Vec3>();
     wall.offset = r.pod<double>();
+    wall.axis = r.pod<Vec3>();
+    wall.radius = r.pod<double>();
     wall.velocity = r.pod<double>();
     wall.law = ContactLaw(read_params(r));
     wall.force = r.pod<Vec3>();

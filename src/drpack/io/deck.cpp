@@ -66,6 +66,9 @@ Deck deck_of_state(const System& state, const Container& box, double density, co
 }
 
 std::string deck_unsupported(const Deck& deck) {
+  if (deck.specimen.box.is_cylinder())
+    return "the decks rebuild a box only; this state is in a cylindrical mould (export its particles as csv, "
+           "lammps or yade and add the mould in the code's own terms)";
   for (const ContactParams* p : {&deck.particle, &deck.wall}) {
     if (p->model != ContactModel::linear)
       return "the decks write the linear spring-dashpot law only; this state uses Hertz-Mindlin";

@@ -29,10 +29,14 @@ SpecimenFile read_specimen_file(const std::string& path) {
     s.data.radius = std::move(p.radius);
     s.data.velocity = std::move(p.velocity);
     s.data.angular_velocity = std::move(p.angular_velocity);
-    // The container from the box walls (the platen or lid bounds it from above).
+    // The container from its walls: the box's, or the mould's (the platen or lid bounds it from above).
     for (const Wall& w : c.system.walls) {
       if (w.name == "x+") s.data.box.lx = -w.offset;
       if (w.name == "y+") s.data.box.ly = -w.offset;
+      if (w.shape == WallShape::cylinder) {
+        s.data.box.shape = ContainerShape::cylinder;
+        s.data.box.lx = s.data.box.ly = 2.0 * w.radius;
+      }
       if (w.name == lid_wall || w.name == platen_wall) s.data.box.lz = -w.offset;
       if (w.name == platen_wall) s.platen = -w.offset;
     }

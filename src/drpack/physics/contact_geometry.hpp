@@ -48,6 +48,20 @@ inline ContactGeometry sphere_plane(const Vec3& x, double r, const Vec3& plane_n
   return g;
 }
 
+// A sphere inside a vertical cylinder (axis along z through axis.x, axis.y; radius R): the normal
+// points from the axis through the sphere's centre, into the wall. A centre on the axis touches
+// nothing unless the sphere is wider than the cylinder, which the container check refuses.
+inline ContactGeometry sphere_in_cylinder(const Vec3& x, double r, const Vec3& axis, double radius) {
+  const Vec3 radial{x.x - axis.x, x.y - axis.y, 0.0};
+  const double rho = norm(radial);
+  ContactGeometry g;
+  g.normal = rho > 0.0 ? radial * (1.0 / rho) : Vec3{1.0, 0.0, 0.0};
+  g.overlap = r - (radius - rho);
+  g.arm_i = r - 0.5 * g.overlap;
+  g.arm_j = 0.0;
+  return g;
+}
+
 // Velocity of body i's contact point relative to body j's.
 inline Vec3 contact_relative_velocity(const ContactGeometry& g, const Vec3& vi, const Vec3& wi,
                                       const Vec3& vj, const Vec3& wj) {

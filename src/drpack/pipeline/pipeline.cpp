@@ -301,7 +301,7 @@ StageResult Pipeline::loose(std::uint64_t seed) {
     ParticleStore placed = place_spheres(grading, c.box, c.material.density, ps);
     write_grading_report(out_ + "/" + dir + "/grading.json", grading, placed);
     spdlog::info("generate: {} spheres at porosity {} (seed {})", placed.size(), ps.initial_porosity, seed);
-    System s = make_box_system(std::move(placed), c.box, c.material, c.engine);
+    System s = make_container_system(std::move(placed), c.box, c.material, c.engine);
     prepare_deposition(s, c.deposition);
     return s;
   };

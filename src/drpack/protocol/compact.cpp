@@ -14,7 +14,7 @@ void place_platen(System& system, const Container& box) {
   lid->name = platen_wall;
   lid->offset = -bed_height(system.particles.position, system.particles.radius);
   lid->velocity = 0.0;
-  lid->area = box.lx * box.ly;
+  lid->area = box.cross_section();
   system.invalidate_neighbors();
   system.set_clock(0.0, 0);
 }

@@ -71,7 +71,7 @@ ParticleStore place_spheres(const Grading& grading, const Container& box, double
                             const PlacementSettings& s) {
   validate(grading, box, s);
   Rng rng(s.seed);
-  const double target_volume = (1.0 - s.initial_porosity) * box.lx * box.ly * box.lz;
+  const double target_volume = (1.0 - s.initial_porosity) * box.cross_section() * box.lz;
   std::vector<double> diameters;
   double volume = 0.0;
   while (volume < target_volume) {
@@ -94,7 +94,7 @@ ParticleStore place_spheres(const Grading& grading, const Container& box, double
                                      "mm sphere): porosity {} cannot be reached in this container",
                                      p.size(), attempt, d / units::mm, s.initial_porosity));
       const Vec3 x{rng.uniform(r, box.lx - r), rng.uniform(r, box.ly - r), rng.uniform(r, box.lz - r)};
-      if (grid.overlaps(p, x, r)) continue;
+      if (box.side_gap(x) < r || grid.overlaps(p, x, r)) continue;  // a cylinder: inside its wall
       grid.insert(x, static_cast<std::uint32_t>(p.add(x, r, density)));
       break;
     }

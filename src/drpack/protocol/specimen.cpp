@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "drpack/core/error.hpp"
+#include "drpack/core/units.hpp"
 
 namespace drpack {
 
@@ -27,18 +28,29 @@ void apply_engine_settings(System& system, const EngineSettings& engine) {
     system.set_time_step_from_safety(engine.time_step_safety);
 }
 
-System make_box_system(ParticleStore particles, const Container& box, const Material& material,
-                       const EngineSettings& engine) {
+System make_container_system(ParticleStore particles, const Container& box, const Material& material,
+                             const EngineSettings& engine) {
   System s;
   s.particles = std::move(particles);
   s.gravity = {0.0, 0.0, -material.gravity};
   s.set_particle_contact(material.particle_particle);
   const ContactParams& pw = material.particle_wall;
-  const double floor_area = box.lx * box.ly;
-  s.walls.push_back(plane("x-", {1, 0, 0}, 0.0, pw, box.ly * box.lz));
-  s.walls.push_back(plane("x+", {-1, 0, 0}, -box.lx, pw, box.ly * box.lz));
-  s.walls.push_back(plane("y-", {0, 1, 0}, 0.0, pw, box.lx * box.lz));
-  s.walls.push_back(plane("y+", {0, -1, 0}, -box.ly, pw, box.lx * box.lz));
+  const double floor_area = box.cross_section();
+  if (box.is_cylinder()) {
+    Wall mould;
+    mould.name = mould_wall;
+    mould.shape = WallShape::cylinder;
+    mould.axis = box.axis();
+    mould.radius = box.radius();
+    mould.law = ContactLaw(pw);
+    mould.area = 2.0 * units::pi * box.radius() * box.lz;
+    s.walls.push_back(std::move(mould));
+  } else {
+    s.walls.push_back(plane("x-", {1, 0, 0}, 0.0, pw, box.ly * box.lz));
+    s.walls.push_back(plane("x+", {-1, 0, 0}, -box.lx, pw, box.ly * box.lz));
+    s.walls.push_back(plane("y-", {0, 1, 0}, 0.0, pw, box.lx * box.lz));
+    s.walls.push_back(plane("y+", {0, -1, 0}, -box.ly, pw, box.lx * box.lz));
+  }
   s.walls.push_back(plane(floor_wall, {0, 0, 1}, 0.0, pw, floor_area));
   s.walls.push_back(plane(lid_wall, {0, 0, -1}, -box.lz, pw, floor_area));
   apply_engine_settings(s, engine);

@@ -21,14 +21,16 @@ struct EngineSettings {
   double max_overlap_fraction = 0.25;
 };
 
-// Names of the box walls; the platen, when present, replaces "lid".
+// Names of the container's walls; the platen, when present, replaces "lid".
 inline constexpr const char* floor_wall = "floor";
 inline constexpr const char* lid_wall = "lid";
 inline constexpr const char* platen_wall = "platen";
+inline constexpr const char* mould_wall = "mould";  // a cylinder's curved wall
 
-// A closed box [0,lx] x [0,ly] x [0,lz] of plane walls around the given particles.
-System make_box_system(ParticleStore particles, const Container& box, const Material& material,
-                       const EngineSettings& engine);
+// The closed container around the given particles: the box [0,lx] x [0,ly] of plane walls x-, x+,
+// y-, y+, or the cylinder's mould wall; the floor at z = 0 and the lid at z = lz.
+System make_container_system(ParticleStore particles, const Container& box, const Material& material,
+                             const EngineSettings& engine);
 
 // Applies the engine settings (skin, time step) to a system whose particles are set.
 void apply_engine_settings(System& system, const EngineSettings& engine);

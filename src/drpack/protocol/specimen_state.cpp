@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "drpack/core/units.hpp"
 #include "drpack/protocol/specimen.hpp"
 
 namespace drpack {
@@ -20,7 +21,7 @@ void add_outer(SymmetricTensor& t, const Vec3& a, const Vec3& b, double scale) {
 
 SpecimenState measure_specimen_state(const System& system, const Container& box, double top) {
   SpecimenState st;
-  const double volume = box.lx * box.ly * top;
+  const double volume = box.cross_section() * top;
   double side_force = 0.0, side_area = 0.0, vertical = 0.0, floor = 0.0;
   const std::vector<ContactForce> contacts = system.contact_forces();
   for (const ContactForce& c : contacts) {
@@ -36,17 +37,20 @@ SpecimenState measure_specimen_state(const System& system, const Container& box,
          {&st.fabric.xx, &st.fabric.yy, &st.fabric.zz, &st.fabric.xy, &st.fabric.xz, &st.fabric.yz})
       *f /= n;
   }
-  // Wall stresses from the same contact forces (the particles push the walls by minus them).
-  std::vector<Vec3> on_wall(system.walls.size());
+  // Wall stresses from the same contact forces (the particles push the walls by minus them), each
+  // along its contact's normal into the wall: the branch's direction, also on a curved wall.
+  std::vector<double> push(system.walls.size());  // into the wall: > 0
   for (const ContactForce& c : contacts)
-    if (c.wall >= 0) on_wall[c.wall] -= c.force;
+    if (c.wall >= 0) push[c.wall] -= dot(c.force, c.branch) / norm(c.branch);
   for (std::size_t w = 0; w < system.walls.size(); ++w) {
     const Wall& wall = system.walls[w];
-    const double push = -dot(on_wall[w], wall.normal);  // into the wall: > 0
-    if (wall.name == platen_wall) vertical = push / (box.lx * box.ly);
-    if (wall.name == floor_wall) floor = push / (box.lx * box.ly);
-    if (wall.normal.z == 0.0) {
-      side_force += push;
+    if (wall.name == platen_wall) vertical = push[w] / box.cross_section();
+    if (wall.name == floor_wall) floor = push[w] / box.cross_section();
+    if (wall.shape == WallShape::cylinder) {
+      side_force += push[w];
+      side_area += 2.0 * units::pi * wall.radius * top;
+    } else if (wall.normal.z == 0.0) {
+      side_force += push[w];
       side_area += (wall.normal.x != 0.0 ? box.ly : box.lx) * top;
     }
   }

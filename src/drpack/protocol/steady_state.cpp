@@ -14,7 +14,7 @@ double porosity_below_platen(const System& system, const Container& box, double 
     if (w.name == platen_wall) top = -w.offset;
     if (w.name == floor_wall) bottom = w.offset;
   }
-  return 1.0 - solid_volume / (box.lx * box.ly * (top - bottom));
+  return 1.0 - solid_volume / (box.cross_section() * (top - bottom));
 }
 
 std::optional<double> platen_height(const System& system) {

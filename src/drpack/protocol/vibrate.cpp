@@ -22,7 +22,7 @@ std::shared_ptr<const WallMotion> platen_motion(System& system, const Container&
   }
   const double g_n = dot(system.gravity, platen->normal);
   if (!(g_n > 0.0)) throw SimulationError("a dead-load platen needs gravity pushing it onto the bed");
-  const double mass = settings.servo.target_stress * box.lx * box.ly / g_n;
+  const double mass = settings.servo.target_stress * box.cross_section() / g_n;
   return std::make_shared<DeadLoadMotion>(mass, g_n, max_platen_speed(system));
 }
 

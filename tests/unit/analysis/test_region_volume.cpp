@@ -41,15 +41,20 @@ class RadicalInverse {
 };
 
 // Quasi-Monte Carlo over the sphere's bounding cube: deterministic; 2^22 points give ~3e-5 of the volume.
-double qmc_volume(const Vec3& c, double r, const Box3& box) {
+template <class Region>
+double qmc_volume(const Vec3& c, double r, const Region& inside) {
   const long n = 1L << 22;
   RadicalInverse hx(2), hy(3), hz(5);
   long hits = 0;
   for (long i = 0; i < n; ++i) {
     const Vec3 p = c + r * Vec3{2.0 * hx.next() - 1.0, 2.0 * hy.next() - 1.0, 2.0 * hz.next() - 1.0};
-    if (norm2(p - c) <= r * r && box.contains(p)) ++hits;
+    if (norm2(p - c) <= r * r && inside(p)) ++hits;
   }
   return 8.0 * r * r * r * static_cast<double>(hits) / static_cast<double>(n);
+}
+
+double qmc_volume(const Vec3& c, double r, const Box3& box) {
+  return qmc_volume(c, r, [&](const Vec3& p) { return box.contains(p); });
 }
 
 const Vec3 c{0.1, -0.2, 0.3};
@@ -131,6 +136,47 @@ TEST(SphereBoxVolume, DoesNotDependOnTheAxisOrder) {
   const double v0 = sphere_box_volume(centre, 1.0, {lo, hi});
   for (int s = 1; s < 3; ++s)
     EXPECT_NEAR(sphere_box_volume(centre, 1.0, {permuted(lo, s), permuted(hi, s)}), v0, 1e-14);
+}
+
+// A cylinder given about the sphere's centre: axis offset (dx, dy) and radius in units of r.
+Cylinder3 cylinder_around(double dx, double dy, double radius, double z_lo, double z_hi) {
+  return {c + r * Vec3{dx, dy, 0.0}, r * radius, c.z + r * z_lo, c.z + r * z_hi};
+}
+
+void expect_matches_qmc(const Cylinder3& cyl) {
+  const auto inside = [&](const Vec3& p) {
+    return std::hypot(p.x - cyl.axis.x, p.y - cyl.axis.y) < cyl.radius && p.z >= cyl.z_lo && p.z < cyl.z_hi;
+  };
+  EXPECT_NEAR(sphere_cylinder_volume(c, r, cyl), qmc_volume(c, r, inside), 1e-4 * ball(r));
+}
+
+TEST(SphereCylinderVolume, CutByTheCurvedWallMatchesQuasiMonteCarlo) {
+  expect_matches_qmc(cylinder_around(1.2, 0.0, 1.5, -2, 2));   // the wall through the sphere
+  expect_matches_qmc(cylinder_around(0.1, -0.2, 0.5, -2, 2));  // a thin cylinder through it
+  expect_matches_qmc(cylinder_around(1.3, 0.4, 0.6, -2, 2));   // a thin one at its side
+}
+TEST(SphereCylinderVolume, CutByTheWallAndTheEndsMatchesQuasiMonteCarlo) {
+  expect_matches_qmc(cylinder_around(-1.0, 0.5, 1.6, -0.3, 0.55));
+  expect_matches_qmc(cylinder_around(0.0, 0.0, 0.8, 0.2, 2));
+}
+TEST(SphereCylinderVolume, WhollyInsideOrOutsideOrASlab) {
+  EXPECT_DOUBLE_EQ(sphere_cylinder_volume(c, r, cylinder_around(0.2, 0.1, 1.3, -2, 2)), ball(r));
+  EXPECT_EQ(sphere_cylinder_volume(c, r, cylinder_around(3.0, 0.0, 1.9, -2, 2)), 0.0);
+  // A cylinder that holds the sphere sideways cuts it like a slab: half of it above its centre.
+  EXPECT_NEAR(sphere_cylinder_volume(c, r, cylinder_around(0.0, 0.0, 1.5, 0.0, 2)), ball(r) / 2,
+              1e-14 * ball(r));
+  // The axis through the centre, radius r: what lies within r of the axis is the whole ball.
+  EXPECT_NEAR(sphere_cylinder_volume(c, r, cylinder_around(0.0, 0.0, 1.0, -2, 2)), ball(r), 1e-13 * ball(r));
+}
+// A coaxial cylinder of radius a < r leaves outside it the napkin ring of height 2 sqrt(r^2 - a^2),
+// whose volume is that of a ball of that height: 4/3 pi (r^2 - a^2)^(3/2).
+TEST(SphereCylinderVolume, CoaxialCylinderLeavesTheNapkinRing) {
+  for (double a : {0.1, 0.5, 0.9, 0.999}) {
+    const double ring = 4.0 / 3.0 * pi * std::pow(r * r * (1.0 - a * a), 1.5);
+    EXPECT_NEAR(sphere_cylinder_volume(c, r, cylinder_around(0.0, 0.0, a, -2, 2)), ball(r) - ring,
+                1e-13 * ball(r))
+        << a;
+  }
 }
 
 struct Lattice {

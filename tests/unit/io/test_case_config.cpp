@@ -3,6 +3,7 @@
 #include <iterator>
 
 #include "drpack/core/error.hpp"
+#include "drpack/core/units.hpp"
 #include "drpack/io/case_config.hpp"
 
 namespace drpack {
@@ -52,6 +53,27 @@ TEST(CaseConfig, ErrorsNameTheKey) {
   EXPECT_EQ(field_of(""), "grading");  // missing
   EXPECT_EQ(field_of(grading + "[material.particle]\nfriction = -0.1\n"), "material.particle.friction");
   EXPECT_EQ(field_of(grading + "[output]\nformats = [\"pdf\"]\n"), "output.formats[0]");
+}
+
+TEST(CaseConfig, ACylinderTakesADiameterAndHoldsItsSpheresInside) {
+  const std::string mould = grading + "[container]\nshape = \"cylinder\"\ndiameter_mm = 39.1\nz_mm = 240\n";
+  const CaseConfig c = parse(mould +
+                             "[measurement]\ncentre_mm = [19.55, 19.55, 30]\ndiameter_dmax = 4.5\n"
+                             "rev_dmax = [1.0]\nblock_dmax = 0.6\n");
+  EXPECT_TRUE(c.box.is_cylinder());
+  EXPECT_DOUBLE_EQ(c.box.lx, 39.1e-3);
+  EXPECT_DOUBLE_EQ(c.box.ly, 39.1e-3);
+  EXPECT_NEAR(c.box.cross_section(), units::pi * 0.25 * 39.1e-3 * 39.1e-3, 1e-18);
+  EXPECT_EQ(field_of(mould + "x_mm = 40\n"), "container.x");  // a cylinder has no sides
+  EXPECT_EQ(field_of(grading + "[container]\ndiameter_mm = 40\n"),
+            "container.diameter");  // a box no diameter
+  EXPECT_EQ(field_of(grading + "[container]\nshape = \"sphere\"\n"), "container.shape");
+  EXPECT_EQ(field_of(grading + "[container]\nshape = \"cylinder\"\ndiameter_mm = 6\nz_mm = 240\n"),
+            "container.diameter");  // narrower than d_max
+  // Inside the bounding box but through the curved wall: a 29 mm sphere off the axis.
+  EXPECT_EQ(field_of(mould + "[measurement]\ncentre_mm = [16, 16, 30]\ndiameter_dmax = 4.5\nrev_dmax = "
+                             "[1.0]\nblock_dmax = 0.6\n"),
+            "measurement.diameter_dmax");
 }
 
 TEST(CaseConfig, EveryNumberIsFiniteAndTheGeometryHoldsBeforeAnyWork) {

@@ -20,7 +20,7 @@ Table table_with_one_sphere() {
   Table t;
   ParticleStore p;
   p.add({0.025, 0.025, 0.002}, 2e-3, 2650.0);
-  t.system = make_box_system(std::move(p), t.box, Material{}, EngineSettings{});
+  t.system = make_container_system(std::move(p), t.box, Material{}, EngineSettings{});
   place_platen(t.system, t.box);
   t.floor = find_wall(t.system, floor_wall);
   t.platen = find_wall(t.system, platen_wall);
