@@ -102,7 +102,10 @@ void bind_specimen_class(py::module_& m) {
           [](const Specimen& s) {
             return std::array{s.data.box.lx, s.data.box.ly, s.data.box.lz};
           },
-          "(lx, ly, lz), m")
+          "(lx, ly, lz), m: the box, or a cylinder's bounding box (lx = ly = its diameter)")
+      .def_property_readonly(
+          "shape", [](const Specimen& s) { return s.data.box.is_cylinder() ? "cylinder" : "box"; },
+          "the container: 'box' or 'cylinder' (a mould, axis vertical through (lx/2, ly/2))")
       .def_property_readonly(
           "platen", [](const Specimen& s) { return s.platen; }, "m, or None (free surface)")
       .def("__len__", [](const Specimen& s) { return s.data.radius.size(); })

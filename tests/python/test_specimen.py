@@ -60,6 +60,7 @@ def test_analysis_of_arrays_equals_the_cli(state, cli, tiny_case, tiny_toml):
     path = f"{state.dir}/state.drpk"
     expected = cli_analysis(cli, path, str(tiny_toml))
     specimen = drpack.read_specimen(path)
+    assert specimen.shape == "box"
     from_arrays = drpack.analyze(specimen.positions, specimen.radii, box=specimen.box,
                                  platen=specimen.platen, settings=tiny_case.analysis)
     assert from_arrays.to_dict() == expected

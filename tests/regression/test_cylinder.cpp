@@ -28,8 +28,10 @@ namespace {
 TEST(CylinderMould, DepositsAndCompactsInsideItsWallUnderThePlaten) {
   const std::string out = std::filesystem::temp_directory_path().string() + "/drpack-cylinder";
   std::filesystem::remove_all(out);
-  const std::string cmd = std::string(DRPACK_BINARY) + " compact " DRPACK_SOURCE_DIR
-                          "/tests/regression/data/cylinder_tiny.toml --mu 0.3 -o " + out + " > " + out + ".log 2>&1";
+  const std::string cmd = std::string(DRPACK_BINARY) +
+                          " compact " DRPACK_SOURCE_DIR
+                          "/tests/regression/data/cylinder_tiny.toml --mu 0.3 -o " +
+                          out + " > " + out + ".log 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out << ".log";
   const StageRecord loose = read_stage_record(out + "/loose/result.json");
   const StageRecord dense = read_stage_record(out + "/compact/mu_0.300000/result.json");

@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 
 #include <nlohmann/json.hpp>
 
@@ -30,6 +31,8 @@ struct Band {
   const char* grading;
   double loose, dense;  // core porosity measured at commit 57edba5 (one thread)
 };
+
+void PrintTo(const Band& band, std::ostream* os) { *os << "grading " << band.grading; }  // names the test
 
 class GradingBand : public ::testing::TestWithParam<Band> {};
 

@@ -500,8 +500,9 @@ RunSummary Pipeline::summary_header() const {
       fmt::format("measurement sphere of {} x d_max centred at ({:.2f}, {:.2f}, {:.2f}) mm",
                   config_.analysis.sphere_diameter_dmax, c.x / units::mm, c.y / units::mm, c.z / units::mm);
   const auto core = fmt::format(
-      "core: the box inset by {} x d_max from the side walls, the floor and the top "
+      "core: the {} inset by {} x d_max from the side walls, the floor and the top "
       "(platen, or free surface less one d_max), errors from its sub-blocks",
+      config_.box.is_cylinder() ? "square prism inscribed in the cylinder" : "box",
       config_.analysis.core_margin_dmax);
   RunSummary s;
   s.drpack_version = DRPACK_VERSION;

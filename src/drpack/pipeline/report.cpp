@@ -311,8 +311,9 @@ void write_report(const std::string& out, const CaseConfig& config, const RunSum
                         pm(it.dr.value, "{:.3f}"), pm(it.dr.standard_error, "{:.3f}"), it.cn);
   }
   md +=
-      "\nStresses (kPa, compression positive) from the contacts (Love-Weber, over the box below the top), "
-      "on the walls, K0 = side walls / platen (floor under a free surface), and the fabric's zz part (1/3 "
+      "\nStresses (kPa, compression positive) from the contacts (Love-Weber, over the container below the "
+      "top), on the walls, K0 = side walls (or the mould) / platen (floor under a free surface), and the "
+      "fabric's zz part (1/3 "
       "when isotropic):\n\n| state | sigma_xx | sigma_yy | sigma_zz | vertical wall | side walls | K0 | "
       "fabric zz |\n|---|---|---|---|---|---|---|---|\n";
   const auto stress_row = [&](const char* label, const StateSummary& st) {
