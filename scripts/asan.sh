@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The unit and verification tests under AddressSanitizer and UndefinedBehaviorSanitizer (g++).
+# The unit and verification tests under AddressSanitizer and UndefinedBehaviorSanitizer (g++),
+# less the verification tier's four longest single-sphere runs.
 #   scripts/asan.sh [BUILD_DIR]
 # Any report fails the run: UBSan is made fatal, ASan is fatal already. Leak checking stays on.
 set -euo pipefail
@@ -15,5 +16,9 @@ export OMP_NUM_THREADS=2
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:exitcode=67"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 "$build"/tests/drpack_unit_tests --gtest_brief=1
-"$build"/tests/drpack_verification_tests --gtest_brief=1
+# Less four long single-sphere integrations (200 000 steps each, 53 of the tier's 100 s under
+# ASan): their short siblings run the same code (the sliding and rolling laws, the static
+# overlaps of the floor and the curved wall) through the same memory.
+long_runs="SlidingToRolling.*:RollingResistance.RollingSphere*:HertzMindlin.StaticOverlap*:CylinderWall.StaticOverlap*"
+"$build"/tests/drpack_verification_tests --gtest_brief=1 --gtest_filter="-$long_runs"
 echo "ASan+UBSan: unit and verification tests passed with no report"

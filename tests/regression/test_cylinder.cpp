@@ -30,7 +30,7 @@ TEST(CylinderMould, DepositsAndCompactsInsideItsWallUnderThePlaten) {
   std::filesystem::remove_all(out);
   const std::string cmd = std::string(DRPACK_BINARY) +
                           " compact " DRPACK_SOURCE_DIR
-                          "/tests/regression/data/cylinder_tiny.toml --mu 0.3 -o " +
+                          "/tests/regression/data/cylinder_tiny.toml --mu 0.3 --threads 1 -o " +
                           out + " > " + out + ".log 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out << ".log";
   const StageRecord loose = read_stage_record(out + "/loose/result.json");

@@ -1,6 +1,7 @@
 // The paper's section 3.5 gradings (examples/grading_{A,B,C}.toml) at a size CI can afford: a bed
 // of 2-3 d_max square (tests/regression/data/band_X.toml, 230-370 spheres) deposited and compacted at
-// mu_c = 0 through the CLI, with the example's own grading file.
+// mu_c = 0 through the CLI, with the example's own grading file, on one thread: the bands were
+// measured on one, and a bed of a few hundred spheres runs 2-4 times slower on two.
 //
 // What it checks, and the bands:
 // - the sample follows its grading at the fine end: d10 within 5 % of the curve's. Not Cu: a bed
@@ -42,7 +43,7 @@ TEST_P(GradingBand, DepositsAndCompactsWithinItsBand) {
   std::filesystem::remove_all(out);
   const std::string cmd = std::string(DRPACK_BINARY) +
                           " compact " DRPACK_SOURCE_DIR "/tests/regression/data/band_" + band.grading +
-                          ".toml --mu 0 -o " + out + " > " + out + ".log 2>&1";
+                          ".toml --mu 0 --threads 1 -o " + out + " > " + out + ".log 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out << ".log";
 
   std::ifstream grading_file(out + "/loose/grading.json");

@@ -37,9 +37,9 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double));
 static_assert(sizeof(System::PairHistory) == 2 * sizeof(std::uint32_t) + 2 * sizeof(Vec3));
 static_assert(sizeof(System::WallHistory) == 2 * sizeof(std::uint32_t) + 2 * sizeof(Vec3));
 
-class Writer {
+class StateWriter {
  public:
-  explicit Writer(std::ostream& out) : out_(out) {}
+  explicit StateWriter(std::ostream& out) : out_(out) {}
   template <class T>
   void pod(const T& v) {
     static_assert(raw_ok<T>, "write this struct field by field");
@@ -73,9 +73,9 @@ class Writer {
 
 // Reads the payload of a file already in memory, checking every length against what is left, so a
 // damaged length is an error and never a huge allocation.
-class Reader {
+class StateReader {
  public:
-  Reader(std::string_view payload, const std::string& path) : data_(payload), path_(path) {}
+  StateReader(std::string_view payload, const std::string& path) : data_(payload), path_(path) {}
   template <class T>
   T pod() {
     static_assert(raw_ok<T>);
@@ -113,7 +113,7 @@ class Reader {
   std::string path_;
 };
 
-void write_params(Writer& w, const ContactParams& p) {
+void write_params(StateWriter& w, const ContactParams& p) {
   w.pod(p.normal_stiffness);
   w.pod(p.shear_stiffness);
   w.pod(p.friction);
@@ -128,7 +128,7 @@ void write_params(Writer& w, const ContactParams& p) {
   w.pod(p.rolling_damping);
 }
 
-ContactParams read_params(Reader& r) {
+ContactParams read_params(StateReader& r) {
   ContactParams p;
   p.normal_stiffness = r.pod<double>();
   p.shear_stiffness = r.pod<double>();
@@ -168,7 +168,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   write_atomically(
       path,
       [&](std::ostream& out) {
-        Writer w(out);
+        StateWriter w(out);
         w.bytes(magic, sizeof magic);
         w.str(c.stage);
         w.str(c.inputs_hash);
@@ -218,7 +218,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   if (!in) throw InputError(path, "cannot open the checkpoint file");
   const std::string bytes((std::istreambuf_iterator<char>(in)), {});
   if (in.bad()) throw InputError(path, "cannot read the checkpoint file");
-  Reader r(checked_payload(bytes, path), path);
+  StateReader r(checked_payload(bytes, path), path);
   Checkpoint c;
   c.stage = r.str();
   c.inputs_hash = r.str();
