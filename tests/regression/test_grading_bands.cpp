@@ -1,7 +1,8 @@
 // The paper's section 3.5 gradings (examples/grading_{A,B,C}.toml) at a size CI can afford: a bed
 // of 2-3 d_max square (tests/regression/data/band_X.toml, 230-370 spheres) deposited and compacted at
 // mu_c = 0 through the CLI, with the example's own grading file, on one thread: the bands were
-// measured on one, and a bed of a few hundred spheres runs 2-4 times slower on two.
+// measured on one, and beds of a few hundred spheres ran slower on two in CI (A 44 s against 19 s,
+// B 45 against 15, C 91 against 74).
 //
 // What it checks, and the bands:
 // - the sample follows its grading at the fine end: d10 within 5 % of the curve's. Not Cu: a bed
