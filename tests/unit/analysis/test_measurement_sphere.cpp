@@ -3,7 +3,8 @@
 #include "drpack/analysis/measurement_sphere.hpp"
 #include "drpack/core/rng.hpp"
 
-namespace drpack {
+// A namespace of its own: its Lattice stays out of the other tests' way in a unity build.
+namespace drpack::test_measurement_sphere {
 namespace {
 
 TEST(LensVolume, MatchesMonteCarloIntegration) {
@@ -76,4 +77,4 @@ TEST(MeasurementSphere, MeanCoordinationOfCentresInside) {
 }
 
 }  // namespace
-}  // namespace drpack
+}  // namespace drpack::test_measurement_sphere

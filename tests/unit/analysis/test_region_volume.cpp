@@ -6,7 +6,8 @@
 #include "drpack/analysis/region_volume.hpp"
 #include "drpack/core/units.hpp"
 
-namespace drpack {
+// A namespace of its own: its Lattice stays out of the other tests' way in a unity build.
+namespace drpack::test_region_volume {
 namespace {
 
 constexpr double pi = units::pi;
@@ -253,4 +254,4 @@ TEST(Box3, VolumeAndHalfOpenContainment) {
 }
 
 }  // namespace
-}  // namespace drpack
+}  // namespace drpack::test_region_volume
