@@ -30,7 +30,7 @@ TEST(Container, ABoxIsItsSidesAndItsInsetBox) {
 TEST(Container, ACylinderIsACircleAndItsCoreTheInscribedSquare) {
   const Container c = mould(0.04, 0.08);
   EXPECT_NEAR(c.cross_section(), units::pi * 0.02 * 0.02, 1e-18);
-  EXPECT_DOUBLE_EQ(c.side_gap({0.02, 0.02, 0.01}), 0.02);  // on the axis
+  EXPECT_DOUBLE_EQ(c.side_gap({0.02, 0.02, 0.01}), 0.02);                  // on the axis
   EXPECT_NEAR(c.side_gap({0.02 + 0.012, 0.02 + 0.016, 0.0}), 0.0, 1e-15);  // on the wall (3-4-5)
   EXPECT_LT(c.side_gap({0.039, 0.039, 0.0}), 0.0);  // a corner of the bounding box is outside
   // The inset square's corners lie on the circle of radius R - margin: the largest square inside.
