@@ -36,7 +36,8 @@ file(GLOB_RECURSE DRPACK_SOURCES CONFIGURE_DEPENDS src/drpack/*.cpp)
 function(drpack_add_library name)
   add_library(${name} STATIC ${DRPACK_SOURCES})
   # Compiled in batches of 8 files (a unity build): 53 s instead of 81 s on 2 cores, the engine's
-  # speed unchanged (bench medians 1.82e7 and 1.77e7 particle-steps/s, one run each way).
+  # speed unchanged (bench, 3 alternating runs each: median 1.82e7 particle-steps/s, range
+  # 1.77-1.84e7, against 1.77e7, range 1.44-1.86e7).
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)

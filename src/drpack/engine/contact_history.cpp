@@ -83,12 +83,8 @@ void System::build_lists(std::span<const Vec3> positions, std::span<const double
   for (std::size_t w = 0; w < walls.size(); ++w) {
     WallContacts& wc = wall_contacts_[w];
     wc.offset_at_build = wall_offsets[w];
-    Wall at_build;  // the wall's surface where it stood when the lists were built
-    at_build.shape = walls[w].shape;
-    at_build.normal = walls[w].normal;
+    Wall at_build = walls[w];  // the wall's surface where it stood when the lists were built
     at_build.offset = wall_offsets[w];
-    at_build.axis = walls[w].axis;
-    at_build.radius = walls[w].radius;
     for (std::size_t i = 0; i < n; ++i) {
       const double gap = at_build.gap(positions[i]);
       if (gap < particles.radius[i] + skin_) {

@@ -51,8 +51,7 @@ inline double ContactLaw::normal_stiffness(double overlap, double r_eff) const {
 }
 
 inline double ContactLaw::normal_damping(double overlap, double sqrt_m_eff, double r_eff) const {
-  if (const auto* h = std::get_if<HertzMindlin>(&law_)) return h->normal_damping(overlap, sqrt_m_eff, r_eff);
-  return 2.0 * params().normal_damping_ratio * std::sqrt(params().normal_stiffness) * sqrt_m_eff;
+  return std::visit([&](const auto& l) { return l.normal_damping(overlap, sqrt_m_eff, r_eff); }, law_);
 }
 
 }  // namespace drpack

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "drpack/physics/contact_geometry.hpp"
+#include "drpack/physics/contact_law.hpp"
 #include "drpack/physics/linear_spring_dashpot.hpp"
 #include "drpack/physics/time_step.hpp"
 #include "support/builders.hpp"
@@ -27,6 +30,32 @@ TEST(ContactGeometry, RelativeVelocityIncludesSpin) {
   // Rolling without slip: v = w R along x with w about +y gives no contact-point velocity.
   const Vec3 v = contact_relative_velocity(g, {2.0, 0, 0}, {0, 2.0, 0}, {}, {});
   EXPECT_NEAR(norm(v), 0.0, 1e-12);
+}
+
+// What the servo's gain sums (Wall::velocity_response): each law's dF_n/d delta and dF_n/d v_n,
+// against finite differences of its own force, linear and Hertz-Mindlin.
+TEST(ContactLaw, NormalStiffnessAndDampingAreTheForcesDerivatives) {
+  ContactParams hertz;
+  hertz.model = ContactModel::hertz_mindlin;
+  hertz.effective_youngs_modulus = 1e8;
+  hertz.effective_shear_modulus = 4e7;
+  hertz.restitution = 0.3;
+  for (const ContactParams& p : {test::contact(1e7, 4e6, 0.5, 0.5), hertz}) {
+    const ContactLaw law(p);
+    const double r = 2e-3, sqrt_m = std::sqrt(9e-5), delta = 1e-5, h = 1e-9, v = 1e-3;
+    const auto f_n = [&](double overlap, double v_n) {
+      ContactGeometry g;
+      g.normal = {0, 0, -1};
+      g.overlap = overlap;
+      g.arm_i = r - 0.5 * overlap;
+      Vec3 spring{};
+      return law.evaluate(g, g.normal * v_n, sqrt_m, r, spring, 0.0).normal_force;
+    };
+    const double stiffness = (f_n(delta + h, 0.0) - f_n(delta - h, 0.0)) / (2 * h);
+    EXPECT_NEAR(law.normal_stiffness(delta, r), stiffness, 1e-6 * stiffness);
+    const double damping = (f_n(delta, v) - f_n(delta, 0.0)) / v;
+    EXPECT_NEAR(law.normal_damping(delta, sqrt_m, r), damping, 1e-9 * damping);
+  }
 }
 
 TEST(LinearSpringDashpot, SlidingCapsAtMuTimesNormalAndResetsTheSpring) {
