@@ -104,7 +104,7 @@ void bind_specimen_class(py::module_& m) {
           },
           "(lx, ly, lz), m: the box, or a cylinder's bounding box (lx = ly = its diameter)")
       .def_property_readonly(
-          "shape", [](const Specimen& s) { return s.data.box.is_cylinder() ? "cylinder" : "box"; },
+          "shape", [](const Specimen& s) { return s.data.box.shape_name(); },
           "the container: 'box' or 'cylinder' (a mould, axis vertical through (lx/2, ly/2))")
       .def_property_readonly(
           "platen", [](const Specimen& s) { return s.platen; }, "m, or None (free surface)")

@@ -9,10 +9,10 @@
 namespace drpack {
 
 std::vector<int> contact_counts(std::span<const Vec3> positions, std::span<const double> radii,
-                                double gap_tolerance) {
+                                double gap_tolerance, const PeriodicCell& cell) {
   NeighborList list;
   // The list holds pairs with gap < skin; the tolerance is "at most", so widen by one ulp-ish.
-  build_half_list(positions, radii, gap_tolerance * (1.0 + 1e-12), list);
+  build_half_list(positions, radii, gap_tolerance * (1.0 + 1e-12), list, cell);
   std::vector<int> cn(positions.size(), 0);
   for (std::size_t i = 0; i < list.rows(); ++i)
     for (std::uint32_t j : list.row(i)) {

@@ -5,13 +5,14 @@
 #include <span>
 #include <vector>
 
+#include "drpack/core/periodic_cell.hpp"
 #include "drpack/core/vec3.hpp"
 
 namespace drpack {
 
-// CN of every particle.
+// CN of every particle (across the faces of a periodic cell by the minimum image).
 std::vector<int> contact_counts(std::span<const Vec3> positions, std::span<const double> radii,
-                                double gap_tolerance);
+                                double gap_tolerance, const PeriodicCell& cell = {});
 
 struct CoordinationStats {
   double mean = 0.0;

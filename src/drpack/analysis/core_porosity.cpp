@@ -23,8 +23,7 @@ Box3 core_region(const Container& box, double top, double margin) {
       throw InputError("measurement.core_margin_dmax",
                        fmt::format("a margin of {:.2f} mm leaves no core in a {:.1f} x {:.1f} mm {} under a "
                                    "bed top at {:.1f} mm",
-                                   margin * 1e3, box.lx * 1e3, box.ly * 1e3,
-                                   box.is_cylinder() ? "cylinder" : "box", top * 1e3));
+                                   margin * 1e3, box.lx * 1e3, box.ly * 1e3, box.shape_name(), top * 1e3));
   return core;
 }
 

@@ -2,18 +2,28 @@
 
 #include <algorithm>
 
+#include "drpack/analysis/periodic_images.hpp"
+
 namespace drpack {
 
 namespace {
 double d_min(std::span<const double> r) { return 2.0 * *std::min_element(r.begin(), r.end()); }
 double d_max(std::span<const double> r) { return 2.0 * *std::max_element(r.begin(), r.end()); }
+
+// The spheres the volume measures see: in a periodic cell, with their images across the faces.
+ImagedPacking volume_view(std::span<const Vec3> positions, std::span<const double> radii,
+                          const Container& box) {
+  return with_lateral_images(positions, radii, box.periodic_cell(), d_max(radii));
+}
 }  // namespace
 
 SphereMeasurement measure_primary(std::span<const Vec3> positions, std::span<const double> radii,
-                                  const AnalysisSettings& s) {
+                                  const AnalysisSettings& s, const Container& box) {
   if (radii.empty()) return {};
-  const auto cn = contact_counts(positions, radii, s.cn_tolerance_dmin * d_min(radii));
-  return measure(positions, radii, cn, {s.sphere_centre, 0.5 * s.sphere_diameter_dmax * d_max(radii)});
+  const auto cn = contact_counts(positions, radii, s.cn_tolerance_dmin * d_min(radii), box.periodic_cell());
+  const ImagedPacking p = volume_view(positions, radii, box);
+  return measure(p.positions, p.radii, p.spread<int>(cn),
+                 {s.sphere_centre, 0.5 * s.sphere_diameter_dmax * d_max(radii)});
 }
 
 Box3 core_of(std::span<const Vec3> positions, std::span<const double> radii, const AnalysisSettings& s,
@@ -26,7 +36,8 @@ CoreMeasurement measure_core_porosity(std::span<const Vec3> positions, std::span
                                       const AnalysisSettings& s, const SpecimenBounds& bounds) {
   if (radii.empty()) return {};
   const Box3 core = core_of(positions, radii, s, bounds);
-  return measure_core(positions, radii, {}, core, block_layout(core, s.block_dmax * d_max(radii)));
+  const ImagedPacking p = volume_view(positions, radii, bounds.box);
+  return measure_core(p.positions, p.radii, {}, core, block_layout(core, s.block_dmax * d_max(radii)));
 }
 
 PackingAnalysis analyze_packing(std::span<const Vec3> positions, std::span<const double> radii,
@@ -34,32 +45,35 @@ PackingAnalysis analyze_packing(std::span<const Vec3> positions, std::span<const
                                 std::optional<BlockLayout> layout) {
   PackingAnalysis out;
   if (radii.empty()) return out;
-  const auto cn = contact_counts(positions, radii, s.cn_tolerance_dmin * d_min(radii));
+  const std::vector<int> cn =
+      contact_counts(positions, radii, s.cn_tolerance_dmin * d_min(radii), bounds.box.periodic_cell());
+  const ImagedPacking p = volume_view(positions, radii, bounds.box);
+  const std::vector<int> cn_all = p.spread<int>(cn);
   const double dm = d_max(radii);
   const MeasurementSphere primary{s.sphere_centre, 0.5 * s.sphere_diameter_dmax * dm};
-  out.primary = measure(positions, radii, cn, primary);
+  out.primary = measure(p.positions, p.radii, cn_all, primary);
   const Box3 core = core_of(positions, radii, s, bounds);
-  out.core =
-      measure_core(positions, radii, cn, core, layout ? *layout : block_layout(core, s.block_dmax * dm));
+  out.core = measure_core(p.positions, p.radii, cn_all, core,
+                          layout ? *layout : block_layout(core, s.block_dmax * dm));
   // The sphere's positions keep it one d_max from every wall and the top, as the paper's sphere is.
   const double top = bounds.platen ? *bounds.platen : bed_height(positions, radii);
   const double sphere_top = bounds.platen ? top : free_surface_level(positions, radii);
   const Box3 room = bounds.box.inset(dm, dm, sphere_top - dm);
-  out.primary_spread = sphere_porosity_spread(positions, radii, room, primary.radius, s.sphere_positions);
+  out.primary_spread = sphere_porosity_spread(p.positions, p.radii, room, primary.radius, s.sphere_positions);
   const double layer = s.profile_layer_dmax * dm;
-  out.height_profile = height_profile(positions, radii, bounds.box, top, layer);
-  out.wall_profile = wall_distance_profile(positions, radii, bounds.box, core.lo.z, core.hi.z, layer);
+  out.height_profile = height_profile(p.positions, p.radii, bounds.box, top, layer);
+  out.wall_profile = wall_distance_profile(p.positions, p.radii, bounds.box, core.lo.z, core.hi.z, layer);
   for (double k : s.rev_diameters_dmax)
-    out.rev.push_back(measure(positions, radii, cn, {s.sphere_centre, 0.5 * k * dm}));
-  std::vector<std::size_t> inside;
+    out.rev.push_back(measure(p.positions, p.radii, cn_all, {s.sphere_centre, 0.5 * k * dm}));
+  std::vector<std::size_t> inside;  // the particles themselves, not their images
   for (std::size_t i = 0; i < positions.size(); ++i)
-    if (norm(positions[i] - primary.centre) < primary.radius) inside.push_back(i);
+    if (norm(p.positions[i] - primary.centre) < primary.radius) inside.push_back(i);
   out.coordination = coordination_stats(cn, inside);
   out.coordination_all = coordination_stats(cn);
   out.cn_size = cn_versus_size(radii, cn, inside);
   out.top = top;
   out.held_by_platen = bounds.platen.has_value();
-  out.bulk_porosity = bulk_porosity(positions, radii, bounds.box, top);
+  out.bulk_porosity = bulk_porosity(p.positions, p.radii, bounds.box, top);
   return out;
 }
 

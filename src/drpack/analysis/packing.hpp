@@ -61,6 +61,6 @@ CoreMeasurement measure_core_porosity(std::span<const Vec3> positions, std::span
 
 // Porosity and mean CN in the stated sphere only: the cheap measurement used in time series.
 SphereMeasurement measure_primary(std::span<const Vec3> positions, std::span<const double> radii,
-                                  const AnalysisSettings& settings);
+                                  const AnalysisSettings& settings, const Container& box);
 
 }  // namespace drpack

@@ -23,6 +23,7 @@ std::vector<ProfileLayer> height_profile(std::span<const Vec3> positions, std::s
 std::vector<ProfileLayer> wall_distance_profile(std::span<const Vec3> positions,
                                                 std::span<const double> radii, const Container& box,
                                                 double z_lo, double z_hi, double thickness) {
+  if (box.is_periodic()) return {};  // no side walls
   // The region at least d from the side walls: an inset box, or a coaxial cylinder R - d.
   struct Inner {
     double volume, solid;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "drpack/core/error.hpp"
 #include "drpack/neighbor/cell_grid.hpp"
 
@@ -25,6 +27,9 @@ void System::rebuild_neighbors() {
   const bool same = pairs_.rows() == particles.size();
   auto pairs = same ? pair_history() : std::vector<PairHistory>{};
   auto wall_records = same ? wall_history() : std::vector<WallHistory>{};
+  // Back into the periodic cell: between rebuilds a particle strays from it by at most half the skin.
+  if (periodic_.active())
+    for (Vec3& x : particles.position) x = periodic_.wrap(x);
   reorder_spatially(pairs, wall_records);
   std::vector<double> offsets;
   for (const Wall& w : walls) offsets.push_back(w.offset);
@@ -39,7 +44,7 @@ void System::rebuild_neighbors() {
 void System::reorder_spatially(std::vector<PairHistory>& pairs, std::vector<WallHistory>& wall_records) {
   const std::size_t n = particles.size();
   CellGrid grid;
-  grid.build(particles.position, 2.0 * particles.max_radius() + skin_);
+  grid.build(particles.position, 2.0 * particles.max_radius() + skin_, periodic_);
   const auto order = grid.cell_order();  // new index k holds old particle order[k]
   bool identity = true;
   for (std::size_t k = 0; k < n && identity; ++k) identity = order[k] == k;
@@ -67,7 +72,8 @@ void System::reorder_spatially(std::vector<PairHistory>& pairs, std::vector<Wall
 
 void System::build_lists(std::span<const Vec3> positions, std::span<const double> wall_offsets) {
   const std::size_t n = particles.size();
-  build_half_list(positions, particles.radius, skin_, pairs_);
+  check_periods();
+  build_half_list(positions, particles.radius, skin_, pairs_, periodic_);
   chunks_valid_ = false;
   pair_spring_.assign(pairs_.pairs(), Vec3{});
   pair_rolling_.assign(pairs_.pairs(), Vec3{});
@@ -95,6 +101,17 @@ void System::build_lists(std::span<const Vec3> positions, std::span<const double
     wc.spring.assign(wc.candidates.size(), Vec3{});
     wc.rolling.assign(wc.candidates.size(), Vec3{});
   }
+}
+
+void System::check_periods() const {
+  if (!periodic_.active() || particles.size() == 0) return;
+  const double reach = 2.0 * (2.0 * particles.max_radius() + skin_);
+  for (int a = 0; a < 2; ++a)
+    if (periodic_.periodic(a) && !(periodic_.period(a) > reach))
+      throw SimulationError(
+          fmt::format("the periodic cell's {} period {:.4g} mm is not above twice the longest interaction "
+                      "({:.4g} mm): a particle would touch two images of another",
+                      a == 0 ? "x" : "y", periodic_.period(a) * 1e3, reach * 1e3));
 }
 
 void System::inject(const std::vector<PairHistory>& pairs, const std::vector<WallHistory>& walls_history) {

@@ -24,7 +24,8 @@ double System::max_overlap_ratio() const {
   const auto& r = particles.radius;
   for (std::size_t i = 0; i < pairs_.rows(); ++i)
     for (std::uint32_t j : pairs_.row(i))
-      worst = std::max(worst, (r[i] + r[j] - norm(x[j] - x[i])) / std::min(r[i], r[j]));
+      worst =
+          std::max(worst, (r[i] + r[j] - norm(periodic_.minimum_image(x[j] - x[i]))) / std::min(r[i], r[j]));
   for (const Wall& w : walls)
     for (std::size_t i = 0; i < particles.size(); ++i) worst = std::max(worst, (r[i] - w.gap(x[i])) / r[i]);
   return worst;
@@ -65,7 +66,8 @@ double System::elastic_energy() const {
   const auto& r = particles.radius;
   for (std::size_t i = 0; i < pairs_.rows(); ++i)
     for (std::uint32_t j : pairs_.row(i)) {
-      const double overlap = r[i] + r[j] - norm(particles.position[j] - particles.position[i]);
+      const double overlap =
+          r[i] + r[j] - norm(periodic_.minimum_image(particles.position[j] - particles.position[i]));
       if (overlap > 0.0) e += particle_law_.elastic_energy(overlap, r[i] * r[j] / (r[i] + r[j]));
     }
   for (const Wall& w : walls)
@@ -96,7 +98,7 @@ std::vector<ContactForce> System::contact_forces() const {
   for (std::size_t i = 0; i < pairs_.rows(); ++i)
     for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
       const std::uint32_t j = pairs_.index[k];
-      const Vec3 d = x[j] - x[i];
+      const Vec3 d = periodic_.minimum_image(x[j] - x[i]);
       const double d2 = norm2(d);
       if (d2 >= (r[i] + r[j]) * (r[i] + r[j])) continue;
       const ContactGeometry g = sphere_sphere(d, d2, r[i], r[j]);

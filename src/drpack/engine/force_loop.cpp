@@ -67,6 +67,7 @@ void System::pair_forces(int t, int chunk) {
   Vec3* spring = pair_spring_.data();
   Vec3* rolling = pair_rolling_.data();
   const bool rolls = particle_rolling_.active();
+  const bool periodic = periodic_.active();
   // One batch per thread, in that thread's own memory: with the batches side by side in one
   // array the second thread ran about 15 % slower on the same rows (docs/PERFORMANCE.md).
   static thread_local ContactBatch b;
@@ -87,7 +88,7 @@ void System::pair_forces(int t, int chunk) {
     const double ri = r[i];
     for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
       const std::uint32_t j = index[k];
-      const Vec3 d = x[j] - xi;
+      const Vec3 d = periodic ? periodic_.minimum_image(x[j] - xi) : x[j] - xi;
       const double d2 = norm2(d);
       const double touch = ri + r[j];
       const bool touching = !(d2 >= touch * touch);  // a NaN counts as touching: it must surface

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "drpack/core/particles.hpp"
+#include "drpack/core/periodic_cell.hpp"
 #include "drpack/engine/chunk_queue.hpp"
 #include "drpack/neighbor/verlet_list.hpp"
 #include "drpack/physics/contact_law.hpp"
@@ -54,6 +55,14 @@ class System {
     particle_rolling_ = RollingResistance(p);
   }
   const ContactParams& particle_contact() const { return particle_law_.params(); }
+
+  // Periodic in x and y (a laterally periodic cell), or not (the default). Each period must exceed
+  // twice the longest interaction, 2 (d_max + skin), so that only the minimum image can touch.
+  void set_periodic_cell(const PeriodicCell& cell) {
+    periodic_ = cell;
+    lists_valid_ = false;
+  }
+  const PeriodicCell& periodic_cell() const { return periodic_; }
 
   // Neighbour skin (m). Changing it forces a rebuild.
   void set_skin(double skin);
@@ -133,6 +142,7 @@ class System {
   bool needs_rebuild() const;
   void reorder_spatially(std::vector<PairHistory>& pairs, std::vector<WallHistory>& walls);
   void build_lists(std::span<const Vec3> positions, std::span<const double> wall_offsets);
+  void check_periods() const;  // SimulationError when a period is too short for the particles
   void inject(const std::vector<PairHistory>& pairs, const std::vector<WallHistory>& walls);
   // A chunk of rows [lo, hi) and how far its pairs reach: partners in [hi, reach) are written to
   // the chunk's spill buffer, so no two chunks write the same particle and a chunk computes the
@@ -157,6 +167,7 @@ class System {
   double max_overlap_ratio() const;  // the deepest overlap / smaller radius, for the message
 
   ContactLaw particle_law_;
+  PeriodicCell periodic_;
   RollingResistance particle_rolling_{ContactParams{}};
   double skin_ = 3.0e-4;
   double dt_ = 1.0e-6;

@@ -363,11 +363,17 @@ void read_grading(Reader& r, CaseConfig& c, const std::string& base_dir) {
   r.record_resolved("grading.points_m_percent", pts);
 }
 
+// The shortest period of a periodic cell, x d_max.
+constexpr double periodic_min_dmax = 2.5;
+
 // Whether a measurement sphere of this diameter (x d_max) at the stated centre lies in the box.
 bool sphere_fits(const CaseConfig& c, double diameter_dmax) {
   const double r = 0.5 * diameter_dmax * Grading(c.grading_points, c.interpolation).max_size();
   const Vec3& o = c.analysis.sphere_centre;
-  return c.box.side_gap(o) >= r && o.z - r >= 0.0 && o.z + r <= c.box.lz;
+  // A periodic cell's images reach one d_max beyond its faces: its spheres stay inside the cell.
+  const double side =
+      c.box.is_periodic() ? std::min({o.x, o.y, c.box.lx - o.x, c.box.ly - o.y}) : c.box.side_gap(o);
+  return side >= r && o.z - r >= 0.0 && o.z + r <= c.box.lz;
 }
 
 // What the container must hold, known before any work: the largest sphere, a core, and every
@@ -381,6 +387,15 @@ void check_geometry(const CaseConfig& c) {
     if (l <= d_max)
       Reader::fail(key, fmt::format("{} mm is not larger than the largest diameter {} mm", l / units::mm,
                                     d_max / units::mm));
+  // Only the nearest image of a sphere may touch another: each period above twice the longest
+  // interaction, d_max plus the skin, with room to spare for the skin and the CN tolerance.
+  if (c.box.is_periodic())
+    for (auto [key, l] : {std::pair{"container.x", c.box.lx}, {"container.y", c.box.ly}})
+      if (l < periodic_min_dmax * d_max)
+        Reader::fail(key,
+                     fmt::format("a periodic cell's period of {} mm is below {} x the largest diameter "
+                                 "({} mm): a sphere would touch two images of another",
+                                 l / units::mm, periodic_min_dmax, periodic_min_dmax * d_max / units::mm));
   // The sphere count the placement will need, from the grading's mean sphere volume (sampled
   // with a fixed seed), checked before memory grows with no message.
   const Grading grading(c.grading_points, c.interpolation);
@@ -453,11 +468,13 @@ void check_geometry(const CaseConfig& c) {
       Reader::fail(fmt::format("measurement.rev_dmax[{}]", k), outside(a.rev_diameters_dmax[k]));
 }
 
-// The box (x, y), or a cylinder (diameter): a case gives the keys of its shape only.
+// The box or the periodic cell (x, y), or a cylinder (diameter): a case gives the keys of its
+// shape only.
 void read_container(Reader& r, Container& box, const Container& d0) {
   const std::string shape =
-      r.text("container.shape", "box", {"box", "cylinder"},
-             "the paper's box, or a cylindrical mould (a triaxial specimen's), axis vertical");
+      r.text("container.shape", "box", {"box", "cylinder", "periodic"},
+             "the paper's box, a cylindrical mould (a triaxial specimen's, axis vertical), or a "
+             "laterally periodic cell (x and y its periods, no side walls)");
   const bool cylinder = shape == "cylinder";
   const auto refuse = [&](const char* key, const char* why) {
     if (r.given(key, length)) Reader::fail(key, why);
@@ -467,10 +484,11 @@ void read_container(Reader& r, Container& box, const Container& d0) {
       refuse(key, "a cylinder takes container.diameter, not x and y");
   } else {
     refuse("container.diameter",
-           "a box takes container.x and container.y; a diameter needs shape = \"cylinder\"");
+           "a box or a periodic cell takes container.x and container.y; a diameter needs shape = "
+           "\"cylinder\"");
   }
-  box.lx = r.number("container.x", d0.lx, positive(), length, "box width");
-  box.ly = r.number("container.y", d0.ly, positive(), length, "box depth");
+  box.lx = r.number("container.x", d0.lx, positive(), length, "box width, or the periodic cell's x period");
+  box.ly = r.number("container.y", d0.ly, positive(), length, "box depth, or the periodic cell's y period");
   const double diameter = r.number("container.diameter", d0.lx, positive(), length,
                                    "cylinder's inner diameter (shape = \"cylinder\")");
   box.lz = r.number("container.z", d0.lz, positive(), length, "container height");
@@ -478,6 +496,7 @@ void read_container(Reader& r, Container& box, const Container& d0) {
     box.shape = ContainerShape::cylinder;
     box.lx = box.ly = diameter;
   }
+  if (shape == "periodic") box.shape = ContainerShape::periodic;
 }
 
 CaseConfig read(const toml::table& root, const std::string& base_dir, bool document) {

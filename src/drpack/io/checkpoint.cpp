@@ -17,7 +17,7 @@ namespace drpack {
 namespace {
 
 // Version 3 added the checksum and writes structs field by field.
-constexpr char magic[8] = {'D', 'R', 'P', 'A', 'C', 'K', 'C', '7'};
+constexpr char magic[8] = {'D', 'R', 'P', 'A', 'C', 'K', 'C', '8'};
 
 // FNV-1a 64 over the whole file before the checksum (magic included): a flipped or lost byte in a
 // finished stage's file must not silently change the results that are built on it.
@@ -193,6 +193,8 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
         }
         write_params(w, s.particle_contact());
         w.pod(s.gravity);
+        w.pod(s.periodic_cell().lx);
+        w.pod(s.periodic_cell().ly);
         w.pod(s.limits.max_overlap_fraction);
         w.pod(s.skin());
         w.pod(s.time_step());
@@ -253,6 +255,11 @@ Checkpoint read_checkpoint(const std::string& path) {
   }
   s.set_particle_contact(read_params(r));
   s.gravity = r.pod<Vec3>();
+  PeriodicCell cell;
+  cell.lx = r.pod<double>();
+  cell.ly = r.pod<double>();
+  if (!(cell.lx >= 0.0 && cell.ly >= 0.0)) r.fail("damaged file: a negative period");
+  s.set_periodic_cell(cell);
   s.limits.max_overlap_fraction = r.pod<double>();
   s.set_skin(r.pod<double>());
   const double dt = r.pod<double>();

@@ -69,6 +69,9 @@ std::string deck_unsupported(const Deck& deck) {
   if (deck.specimen.box.is_cylinder())
     return "the decks rebuild a box only; this state is in a cylindrical mould (export its particles as csv, "
            "lammps or yade and add the mould in the code's own terms)";
+  if (deck.specimen.box.is_periodic())
+    return "the decks rebuild a walled box only; this state is a laterally periodic cell (export its "
+           "particles as csv, lammps or yade and set the code's periodic boundaries)";
   for (const ContactParams* p : {&deck.particle, &deck.wall}) {
     if (p->model != ContactModel::linear)
       return "the decks write the linear spring-dashpot law only; this state uses Hertz-Mindlin";

@@ -29,7 +29,8 @@ SpecimenFile read_specimen_file(const std::string& path) {
     s.data.radius = std::move(p.radius);
     s.data.velocity = std::move(p.velocity);
     s.data.angular_velocity = std::move(p.angular_velocity);
-    // The container from its walls: the box's, or the mould's (the platen or lid bounds it from above).
+    // The container from its walls: the box's, or the mould's (the platen or lid bounds it from
+    // above); a periodic cell's from its periods.
     for (const Wall& w : c.system.walls) {
       if (w.name == "x+") s.data.box.lx = -w.offset;
       if (w.name == "y+") s.data.box.ly = -w.offset;
@@ -39,6 +40,11 @@ SpecimenFile read_specimen_file(const std::string& path) {
       }
       if (w.name == lid_wall || w.name == platen_wall) s.data.box.lz = -w.offset;
       if (w.name == platen_wall) s.platen = -w.offset;
+    }
+    if (const PeriodicCell cell = c.system.periodic_cell(); cell.active()) {
+      s.data.box.shape = ContainerShape::periodic;
+      s.data.box.lx = cell.lx;
+      s.data.box.ly = cell.ly;
     }
     validate_specimen(s.data, path);
     return s;

@@ -502,7 +502,9 @@ RunSummary Pipeline::summary_header() const {
   const auto core = fmt::format(
       "core: the {} inset by {} x d_max from the side walls, the floor and the top "
       "(platen, or free surface less one d_max), errors from its sub-blocks",
-      config_.box.is_cylinder() ? "square prism inscribed in the cylinder" : "box",
+      config_.box.is_cylinder()   ? "square prism inscribed in the cylinder"
+      : config_.box.is_periodic() ? "periodic cell's whole layer (no side walls)"
+                                  : "box",
       config_.analysis.core_margin_dmax);
   RunSummary s;
   s.drpack_version = DRPACK_VERSION;

@@ -54,7 +54,7 @@ StageOutcome run_under_platen(const char* stage, System& system, const Container
                           "core_porosity_se",
                           "translational_kinetic_energy"};
   const auto sample = [&](const System& s) {
-    const auto m = measure_primary(s.particles.position, s.particles.radius, analysis);
+    const auto m = measure_primary(s.particles.position, s.particles.radius, analysis, box);
     double stress = 0.0, position = 0.0;
     for (const Wall& w : s.walls)
       if (w.name == platen_wall) {

@@ -25,7 +25,7 @@ StageOutcome run_deposition(System& system, const Container& box, const Depositi
                           "core_porosity_se",
                           "translational_kinetic_energy"};
   const auto sample = [&](const System& s) {
-    const auto m = measure_primary(s.particles.position, s.particles.radius, analysis);
+    const auto m = measure_primary(s.particles.position, s.particles.radius, analysis, box);
     const auto core = measure_core_porosity(s.particles.position, s.particles.radius, analysis, {box, {}});
     return std::vector<double>{s.time(),
                                s.kinetic_energy(),

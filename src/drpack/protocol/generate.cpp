@@ -8,6 +8,7 @@
 
 #include "drpack/core/error.hpp"
 #include "drpack/core/units.hpp"
+#include "drpack/neighbor/cell_grid.hpp"
 
 namespace drpack {
 
@@ -16,20 +17,22 @@ namespace {
 // A coarse grid of placed spheres for the overlap test: cells of the largest diameter.
 class PlacementGrid {
  public:
-  PlacementGrid(const Container& box, double cell) : cell_(cell) {
+  PlacementGrid(const Container& box, double cell) : cell_(cell), periodic_(box.periodic_cell()) {
     n_[0] = std::max(1, static_cast<int>(box.lx / cell));
     n_[1] = std::max(1, static_cast<int>(box.ly / cell));
     n_[2] = std::max(1, static_cast<int>(box.lz / cell));
     cells_.resize(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2]);
   }
   bool overlaps(const ParticleStore& p, const Vec3& x, double r) const {
-    const int c[3] = {coord(x.x, 0), coord(x.y, 1), coord(x.z, 2)};
-    for (int k = std::max(c[2] - 1, 0); k <= std::min(c[2] + 1, n_[2] - 1); ++k)
-      for (int j = std::max(c[1] - 1, 0); j <= std::min(c[1] + 1, n_[1] - 1); ++j)
-        for (int i = std::max(c[0] - 1, 0); i <= std::min(c[0] + 1, n_[0] - 1); ++i)
-          for (std::uint32_t q : cells_[flat(i, j, k)]) {
+    const AxisNeighbors ni = axis_neighbors(coord(x.x, 0), n_[0], periodic_.periodic(0));
+    const AxisNeighbors nj = axis_neighbors(coord(x.y, 1), n_[1], periodic_.periodic(1));
+    const AxisNeighbors nk = axis_neighbors(coord(x.z, 2), n_[2], false);
+    for (int k = 0; k < nk.count; ++k)
+      for (int j = 0; j < nj.count; ++j)
+        for (int i = 0; i < ni.count; ++i)
+          for (std::uint32_t q : cells_[flat(ni.cell[i], nj.cell[j], nk.cell[k])]) {
             const double touch = r + p.radius[q];
-            if (norm2(p.position[q] - x) < touch * touch) return true;
+            if (norm2(periodic_.minimum_image(p.position[q] - x)) < touch * touch) return true;
           }
     return false;
   }
@@ -43,6 +46,7 @@ class PlacementGrid {
     return (static_cast<std::size_t>(k) * n_[1] + j) * n_[0] + i;
   }
   double cell_;
+  PeriodicCell periodic_;
   int n_[3];
   std::vector<std::vector<std::uint32_t>> cells_;
 };
@@ -93,7 +97,10 @@ ParticleStore place_spheres(const Grading& grading, const Container& box, double
                          fmt::format("placement stalled after {} spheres ({} attempts for a {:.3f} "
                                      "mm sphere): porosity {} cannot be reached in this container",
                                      p.size(), attempt, d / units::mm, s.initial_porosity));
-      const Vec3 x{rng.uniform(r, box.lx - r), rng.uniform(r, box.ly - r), rng.uniform(r, box.lz - r)};
+      // Across a periodic cell's faces a sphere may sit anywhere: its part beyond is its image's.
+      const double side = box.is_periodic() ? 0.0 : r;
+      const Vec3 x{rng.uniform(side, box.lx - side), rng.uniform(side, box.ly - side),
+                   rng.uniform(r, box.lz - r)};
       if (box.side_gap(x) < r || grid.overlaps(p, x, r)) continue;  // a cylinder: inside its wall
       grid.insert(x, static_cast<std::uint32_t>(p.add(x, r, density)));
       break;

@@ -45,6 +45,8 @@ System make_container_system(ParticleStore particles, const Container& box, cons
     mould.law = ContactLaw(pw);
     mould.area = 2.0 * units::pi * box.radius() * box.lz;
     s.walls.push_back(std::move(mould));
+  } else if (box.is_periodic()) {
+    s.set_periodic_cell(box.periodic_cell());  // no side walls: the layer continues
   } else {
     s.walls.push_back(plane("x-", {1, 0, 0}, 0.0, pw, box.ly * box.lz));
     s.walls.push_back(plane("x+", {-1, 0, 0}, -box.lx, pw, box.ly * box.lz));

@@ -28,7 +28,8 @@ inline constexpr const char* platen_wall = "platen";
 inline constexpr const char* mould_wall = "mould";  // a cylinder's curved wall
 
 // The closed container around the given particles: the box [0,lx] x [0,ly] of plane walls x-, x+,
-// y-, y+, or the cylinder's mould wall; the floor at z = 0 and the lid at z = lz.
+// y-, y+, the cylinder's mould wall, or no side walls in a periodic cell; the floor at z = 0 and
+// the lid at z = lz.
 System make_container_system(ParticleStore particles, const Container& box, const Material& material,
                              const EngineSettings& engine);
 

@@ -20,7 +20,7 @@ struct SpecimenState {
   std::size_t particle_contacts = 0;
   double vertical_wall_stress = 0;  // Pa: the platen's, or the floor's under a free surface
   double lateral_wall_stress = 0;   // Pa: the four side walls' mean over the specimen's height
-  double k0 = 0;                    // lateral / vertical wall stress
+  double k0 = 0;  // lateral / vertical wall stress; a periodic cell's (sxx + syy) / (2 szz) of `stress`
 };
 
 // `top`: the platen, or the bed's surface; the side walls' loaded area is their width times it.

@@ -76,6 +76,25 @@ TEST(CaseConfig, ACylinderTakesADiameterAndHoldsItsSpheresInside) {
             "measurement.diameter_dmax");
 }
 
+TEST(CaseConfig, APeriodicCellTakesItsPeriodsAndRefusesShortOnes) {
+  const std::string cell = grading + "[container]\nshape = \"periodic\"\nx_mm = 30\ny_mm = 20\nz_mm = 150\n";
+  const std::string sphere =
+      "[measurement]\ncentre_mm = [15, 10, 30]\ndiameter_dmax = 2.0\nrev_dmax = [1.0]\n";
+  const CaseConfig c = parse(cell + sphere);
+  EXPECT_TRUE(c.box.is_periodic());
+  EXPECT_EQ(c.box.periodic_cell(), (PeriodicCell{30e-3, 20e-3}));
+  EXPECT_DOUBLE_EQ(c.box.cross_section(), 30e-3 * 20e-3);
+  EXPECT_EQ(field_of(cell + "diameter_mm = 30\n"), "container.diameter");
+  // 2.5 d_max = 16.25 mm: a 16 mm period would let a sphere touch two images of another.
+  EXPECT_EQ(
+      field_of(grading + "[container]\nshape = \"periodic\"\nx_mm = 30\ny_mm = 16\nz_mm = 150\n" + sphere),
+      "container.y");
+  // The images reach one d_max beyond the faces: the measurement sphere stays in the cell.
+  EXPECT_EQ(
+      field_of(cell + "[measurement]\ncentre_mm = [3, 10, 30]\ndiameter_dmax = 2.0\nrev_dmax = [1.0]\n"),
+      "measurement.diameter_dmax");
+}
+
 TEST(CaseConfig, EveryNumberIsFiniteAndTheGeometryHoldsBeforeAnyWork) {
   EXPECT_EQ(field_of(grading + "[container]\nx_mm = inf\n"), "container.x_mm");
   EXPECT_EQ(field_of(grading + "[compaction]\nmax_time = inf\n"), "compaction.max_time");

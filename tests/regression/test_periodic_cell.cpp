@@ -1,0 +1,86 @@
+// A laterally periodic cell end to end through the CLI (tests/regression/data/periodic_tiny.toml:
+// the paper's grading in a 25 x 25 mm cell, periodic in x and y): deposition, then QVC at
+// mu_c = 0.3 under the platen.
+//
+// What it checks, and the bands:
+// - the cell keeps its spheres: every centre in the cell laterally (within the skin: positions
+//   wrap at each list rebuild) and above the floor, and the contacts across its faces exist (more
+//   than the same spheres have with the faces as walls);
+// - both stages stop on their rule, so the platen holds 14 kPa (5 % at one instant);
+// - K0 comes from the stress tensor, there being no side walls: between 0.2 and 1 (a bed at rest);
+// - the core spans the whole cell laterally, and its porosity has a finite error; loose
+//   0.37-0.44 and QVC at 0.3 denser than loose by less than 0.03 (one compaction of this size
+//   moves porosity by 0.01-0.02; the core's error here is about 0.007).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "drpack/analysis/coordination.hpp"
+#include "drpack/io/checkpoint.hpp"
+#include "drpack/io/results.hpp"
+#include "drpack/protocol/specimen.hpp"
+#include "drpack/protocol/specimen_state.hpp"
+
+namespace drpack::test_periodic_cell {
+namespace {
+
+TEST(PeriodicCellCase, DepositsAndCompactsAcrossItsFacesUnderThePlaten) {
+  const std::string out = std::filesystem::temp_directory_path().string() + "/drpack-periodic";
+  std::filesystem::remove_all(out);
+  const std::string cmd = std::string(DRPACK_BINARY) +
+                          " compact " DRPACK_SOURCE_DIR
+                          "/tests/regression/data/periodic_tiny.toml --mu 0.3 --threads 1 -o " +
+                          out + " > " + out + ".log 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out << ".log";
+  const StageRecord loose = read_stage_record(out + "/loose/result.json");
+  const StageRecord dense = read_stage_record(out + "/compact/mu_0.300000/result.json");
+  EXPECT_TRUE(loose.converged);
+  EXPECT_TRUE(dense.converged);
+
+  const Checkpoint state = read_checkpoint(out + "/compact/mu_0.300000/state.drpk");
+  const System& s = state.system;
+  const double period = 0.025;
+  ASSERT_EQ(s.periodic_cell(), (PeriodicCell{period, period}));
+  for (const Vec3& x : s.particles.position) {
+    EXPECT_GT(x.x, -s.skin());
+    EXPECT_LT(x.x, period + s.skin());
+    EXPECT_GT(x.y, -s.skin());
+    EXPECT_LT(x.y, period + s.skin());
+    EXPECT_GT(x.z, 0.0);
+  }
+  for (const Wall& w : s.walls) EXPECT_NE(w.normal.z, 0.0) << w.name;  // floor and platen only
+  const double gap = 0.02 * 2.0 * s.particles.min_radius();
+  long across = 0, walled = 0;
+  for (int c : contact_counts(s.particles.position, s.particles.radius, gap, s.periodic_cell())) across += c;
+  for (int c : contact_counts(s.particles.position, s.particles.radius, gap)) walled += c;
+  EXPECT_GT(across, walled + 50);
+
+  const Wall* platen = nullptr;
+  for (const Wall& w : s.walls)
+    if (w.name == platen_wall) platen = &w;
+  ASSERT_NE(platen, nullptr);
+  EXPECT_NEAR(platen->area, period * period, 1e-15);
+  Container cell;
+  cell.shape = ContainerShape::periodic;
+  cell.lx = cell.ly = period;
+  cell.lz = 0.075;
+  const SpecimenState st = measure_specimen_state(s, cell, -platen->offset);
+  EXPECT_NEAR(st.vertical_wall_stress, 14e3, 0.05 * 14e3);
+  EXPECT_GT(st.k0, 0.2);
+  EXPECT_LT(st.k0, 1.0);
+
+  const CoreMeasurement& core = dense.analysis.core;
+  EXPECT_EQ(core.region.lo.x, 0.0);
+  EXPECT_EQ(core.region.hi.x, period);
+  EXPECT_TRUE(dense.analysis.wall_profile.empty());  // no side walls to keep from
+  EXPECT_TRUE(std::isfinite(core.porosity.standard_error));
+  EXPECT_GT(loose.porosity_for_dr.value, 0.37);
+  EXPECT_LT(loose.porosity_for_dr.value, 0.44);
+  EXPECT_LT(dense.porosity_for_dr.value, loose.porosity_for_dr.value + 0.005);
+  EXPECT_GT(dense.porosity_for_dr.value, loose.porosity_for_dr.value - 0.03);
+}
+
+}  // namespace
+}  // namespace drpack::test_periodic_cell
