@@ -20,6 +20,7 @@
 #include <fmt/format.h>
 
 #include "drpack/analysis/core_porosity.hpp"
+#include "drpack/analysis/periodic_images.hpp"
 #include "drpack/io/checkpoint.hpp"
 #include "drpack/io/deck.hpp"
 #include "drpack/io/specimen_file.hpp"
@@ -52,14 +53,21 @@ class PeerDecks : public ::testing::Test {
       state_ = given;
       return;
     }
-    std::ifstream in(DRPACK_SOURCE_DIR "/tests/regression/data/resume.toml");
+    state_ = compacted("resume", "0.500000");
+  }
+
+  // A tests/regression/data case compacted at mu_c (as the folder names it): its state file.
+  static std::string compacted(const std::string& name, const std::string& mu) {
+    std::ifstream in(DRPACK_SOURCE_DIR "/tests/regression/data/" + name + ".toml");
     std::string text((std::istreambuf_iterator<char>(in)), {});
     text = std::regex_replace(text, std::regex("\\.\\./\\.\\./\\.\\./data"), DRPACK_SOURCE_DIR "/data");
-    std::ofstream(root_ + "/case.toml") << text;
-    const std::string cmd = std::string("OMP_NUM_THREADS=1 ") + DRPACK_BINARY + " compact " + root_ +
-                            "/case.toml --mu 0.5 -o " + root_ + "/out >> " + root_ + "/run.log 2>&1";
-    ASSERT_EQ(std::system(cmd.c_str()), 0);
-    state_ = root_ + "/out/compact/mu_0.500000/state.drpk";
+    const std::string dir = root_ + "/" + name;
+    fs::create_directories(dir);
+    std::ofstream(dir + "/case.toml") << text;
+    const std::string cmd = std::string("OMP_NUM_THREADS=1 ") + DRPACK_BINARY + " compact " + dir +
+                            "/case.toml --mu " + mu + " -o " + dir + "/out >> " + dir + "/run.log 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << "see " << dir << "/run.log";
+    return dir + "/out/compact/mu_" + mu + "/state.drpk";
   }
 
   struct Hold {
@@ -68,10 +76,11 @@ class PeerDecks : public ::testing::Test {
   };
 
   // Writes the deck, runs `command` in its folder, and reads what it printed and left.
-  Hold run(DeckFormat format, const std::string& command, const std::regex& row, const std::string& after) {
-    const std::string dir = root_ + "/" + deck_format_name(format);
-    const SpecimenFile f = read_specimen_file(state_);
-    deck_ = deck_of_state(read_checkpoint(state_).system, f.data.box, f.data.density, state_);
+  Hold run(DeckFormat format, const std::string& command, const std::regex& row, const std::string& after,
+           const std::string& state = state_) {
+    const std::string dir = root_ + "/" + deck_format_name(format) + (state == state_ ? "" : "-other");
+    const SpecimenFile f = read_specimen_file(state);
+    deck_ = deck_of_state(read_checkpoint(state).system, f.data.box, f.data.density, state);
     if (const char* steps = std::getenv("DRPACK_DECK_STEPS")) deck_.hold_steps = std::stoi(steps);
     write_deck(dir, deck_, format);
     const std::string cmd = "cd " + dir + " && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
@@ -111,9 +120,13 @@ class PeerDecks : public ::testing::Test {
     const double r_max = *std::max_element(deck_.specimen.radius.begin(), deck_.specimen.radius.end());
     const Box3 core = core_region(deck_.specimen.box, deck_.platen->height, r_max);
     const BlockLayout one{1, 1, 1};
-    const double before =
-        measure_core(deck_.specimen.position, deck_.specimen.radius, {}, core, one).porosity.value;
-    const double now = measure_core(h.after, deck_.specimen.radius, {}, core, one).porosity.value;
+    const auto core_porosity = [&](const std::vector<Vec3>& x) {  // a periodic cell's through its images
+      const ImagedPacking p =
+          with_lateral_images(x, deck_.specimen.radius, deck_.specimen.box.periodic_cell(), 2 * r_max);
+      return measure_core(p.positions, p.radii, {}, core, one).porosity.value;
+    };
+    const double before = core_porosity(deck_.specimen.position);
+    const double now = core_porosity(h.after);
     EXPECT_NEAR(now, before, 1e-4);
     double stress = 0.0;
     const std::size_t from = h.rows.size() - h.rows.size() / 5;
@@ -152,6 +165,23 @@ TEST_F(PeerDecks, LiggghtsHoldsTheSpecimenUnderItsPlaten) {
   if (!installed("liggghts")) GTEST_SKIP() << "liggghts not installed";
   const Hold h = run(DeckFormat::liggghts, "liggghts -in in.liggghts -log none", thermo_row, "after.dump");
   expect_static(h, "LIGGGHTS");
+}
+
+// A laterally periodic cell (tests/regression/data/periodic_tiny.toml at mu_c = 0.3): the decks
+// set periodic boundaries in x and y and no side walls.
+TEST_F(PeerDecks, LammpsAndLiggghtsHoldAPeriodicCellUnderItsPlaten) {
+  const std::string periodic = compacted("periodic_tiny", "0.300000");
+  if (installed("lmp")) {
+    const Hold h = run(DeckFormat::lammps, "lmp -in in.lammps -log none", thermo_row, "after.dump", periodic);
+    ASSERT_TRUE(deck_.specimen.box.is_periodic());
+    expect_static(h, "LAMMPS, periodic");
+  }
+  if (installed("liggghts")) {
+    const Hold h =
+        run(DeckFormat::liggghts, "liggghts -in in.liggghts -log none", thermo_row, "after.dump", periodic);
+    expect_static(h, "LIGGGHTS, periodic");
+  }
+  if (!installed("lmp") && !installed("liggghts")) GTEST_SKIP() << "neither lmp nor liggghts installed";
 }
 
 TEST_F(PeerDecks, YadeHoldsTheSpecimenUnderItsPlaten) {

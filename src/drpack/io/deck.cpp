@@ -37,7 +37,9 @@ const char* deck_format_name(DeckFormat f) {
 Deck deck_of_state(const System& state, const Container& box, double density, const std::string& source) {
   Deck d;
   const ParticleStore& p = state.particles;
-  d.specimen.position = p.position;
+  // Into the periodic cell: the peers' periodic boxes expect their atoms inside.
+  const PeriodicCell cell = box.periodic_cell();
+  for (const Vec3& x : p.position) d.specimen.position.push_back(cell.wrap(x));
   d.specimen.radius = p.radius;
   d.specimen.velocity = p.velocity;
   d.specimen.angular_velocity = p.angular_velocity;
@@ -65,13 +67,13 @@ Deck deck_of_state(const System& state, const Container& box, double density, co
   return d;
 }
 
-std::string deck_unsupported(const Deck& deck) {
+std::string deck_unsupported(const Deck& deck, DeckFormat format) {
   if (deck.specimen.box.is_cylinder())
     return "the decks rebuild a box only; this state is in a cylindrical mould (export its particles as csv, "
            "lammps or yade and add the mould in the code's own terms)";
-  if (deck.specimen.box.is_periodic())
-    return "the decks rebuild a walled box only; this state is a laterally periodic cell (export its "
-           "particles as csv, lammps or yade and set the code's periodic boundaries)";
+  if (deck.specimen.box.is_periodic() && format != DeckFormat::lammps && format != DeckFormat::liggghts)
+    return "the LAMMPS and LIGGGHTS decks rebuild a periodic cell, this one a walled box only (export the "
+           "particles as csv or yade and set the code's periodic cell)";
   for (const ContactParams* p : {&deck.particle, &deck.wall}) {
     if (p->model != ContactModel::linear)
       return "the decks write the linear spring-dashpot law only; this state uses Hertz-Mindlin";
@@ -81,7 +83,7 @@ std::string deck_unsupported(const Deck& deck) {
 }
 
 std::string write_deck(const std::string& dir, const Deck& deck, DeckFormat format) {
-  if (const std::string why = deck_unsupported(deck); !why.empty()) throw InputError("deck", why);
+  if (const std::string why = deck_unsupported(deck, format); !why.empty()) throw InputError("deck", why);
   std::filesystem::create_directories(dir);
   switch (format) {
     case DeckFormat::lammps:

@@ -35,13 +35,15 @@ enum class DeckFormat { lammps, liggghts, yade, pfc };
 std::optional<DeckFormat> parse_deck_format(const std::string& name);
 const char* deck_format_name(DeckFormat f);
 
-// The deck of a drpack state: the box, the platen (the wall named "platen") at the stress its
-// contacts carry now, the laws and the time step of the state. `source` names it in the scripts.
+// The deck of a drpack state: the box (a periodic cell's positions wrapped into it), the platen (the wall
+// named "platen") at the stress its contacts carry now, the laws and the time step of the state. `source`
+// names it in the scripts.
 Deck deck_of_state(const System& state, const Container& box, double density, const std::string& source);
 
-// Why a deck cannot be written for this state, or empty: the decks map the linear law only, so
-// far (Hertz-Mindlin and rolling resistance are drpack's own options).
-std::string deck_unsupported(const Deck& deck);
+// Why a deck of this format cannot be written for this state, or empty: the decks map the linear
+// law only, so far (Hertz-Mindlin and rolling resistance are drpack's own options), rebuild boxes,
+// and periodic cells in LAMMPS and LIGGGHTS.
+std::string deck_unsupported(const Deck& deck, DeckFormat format);
 
 // Writes the specimen and the script into `dir` (created if missing; files replaced atomically).
 // Returns the script's path. Throws InputError("deck") for a law the target code cannot express.

@@ -42,11 +42,11 @@ std::string write_lammps(const std::string& dir, const Deck& d) {
   const std::string wall = granular_law(d.wall);
   std::string s = header(d, "#", "LAMMPS", "after.dump");
   s += fmt::format(
-      "\nunits si\natom_style sphere\natom_modify map array\nboundary f f f\nnewton off\ncomm_modify vel "
+      "\nunits si\natom_style sphere\natom_modify map array\nboundary {}\nnewton off\ncomm_modify vel "
       "yes\n"
       "read_data specimen.data{}\n"
       "group grains type 1\n",
-      d.platen ? " extra/atom/types 1" : "");
+      b.is_periodic() ? "p p f" : "f f f", d.platen ? " extra/atom/types 1" : "");
   if (d.platen) {
     // The driver atom (type 3, excluded from every pair): a piston as heavy as the specimen.
     const double dia = 0.1 * d_min(d);
@@ -62,12 +62,15 @@ std::string write_lammps(const std::string& dir, const Deck& d) {
       "pair_style granular\npair_coeff * * {}\n"
       "timestep {:.9g}\n\n",
       0.1 * d_min(d), d.platen ? " exclude type 1 3" : "", pair_coeff(d.particle), d.time_step);
-  s += fmt::format(
-      "# the box walls: the particle mass is the wall contact's effective mass, as in drpack\n"
-      "fix side_x grains wall/gran {0} xplane 0.0 {1:.17g}\n"
-      "fix side_y grains wall/gran {0} yplane 0.0 {2:.17g}\n"
-      "fix floor grains wall/gran {0} zplane 0.0 NULL\n",
-      wall, b.lx, b.ly);
+  s += "# the walls: the particle mass is the wall contact's effective mass, as in drpack\n";
+  if (b.is_periodic())
+    s += "# no side walls: the cell is periodic in x and y\n";
+  else
+    s += fmt::format(
+        "fix side_x grains wall/gran {0} xplane 0.0 {1:.17g}\n"
+        "fix side_y grains wall/gran {0} yplane 0.0 {2:.17g}\n",
+        wall, b.lx, b.ly);
+  s += fmt::format("fix floor grains wall/gran {} zplane 0.0 NULL\n", wall);
   if (d.platen)
     s += fmt::format(
         "\n# the platen: a plane that follows the driver atom {0}, loaded with {1:.9g} N down and pushed up\n"

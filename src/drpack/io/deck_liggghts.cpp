@@ -57,10 +57,10 @@ std::string write_liggghts(const std::string& dir, const Deck& d) {
       "# hooke/stiffness damps per unit effective mass: gamma = 2 beta sqrt(k / m_eff) for the pair of two\n"
       "# median spheres (m = {:.6g} kg) and a median sphere on a wall; other pairs get beta sqrt(m_eff / "
       "m_median)\n"
-      "\natom_style granular\natom_modify map array\nboundary f f f\nnewton off\ncommunicate single vel yes\n"
+      "\natom_style granular\natom_modify map array\nboundary {}\nnewton off\ncommunicate single vel yes\n"
       "units si\nread_data specimen.data\ngroup grains type 1\n"
       "neighbor {:.9g} bin\nneigh_modify delay 0\n\n",
-      m, 0.1 * d_min(d));
+      m, b.is_periodic() ? "p p f" : "f f f", 0.1 * d_min(d));
   const int types = d.platen ? 3 : 2;
   s += per_pair("kn", d.particle.normal_stiffness, d.wall.normal_stiffness, types);
   s += per_pair("kt", d.particle.shear_stiffness, d.wall.shear_stiffness, types);
@@ -71,14 +71,18 @@ std::string write_liggghts(const std::string& dir, const Deck& d) {
   s += per_pair("coefficientFriction", d.particle.friction, d.wall.friction, types);
   // Tangential damping is on by default; a keyword after the models would end a wall fix's model.
   const std::string law = "model hooke/stiffness tangential history";
-  s += fmt::format(
-      "\npair_style gran {0}{4}\npair_coeff * *\ntimestep {1:.9g}\n\n"
-      "fix side_x0 all wall/gran {0} primitive type 2 xplane 0.0\n"
-      "fix side_x1 all wall/gran {0} primitive type 2 xplane {2:.17g}\n"
-      "fix side_y0 all wall/gran {0} primitive type 2 yplane 0.0\n"
-      "fix side_y1 all wall/gran {0} primitive type 2 yplane {3:.17g}\n"
-      "fix floor all wall/gran {0} primitive type 2 zplane 0.0\n",
-      law, d.time_step, b.lx, b.ly, d.particle.no_tension ? " limitForce on" : "");
+  s += fmt::format("\npair_style gran {}{}\npair_coeff * *\ntimestep {:.9g}\n\n", law,
+                   d.particle.no_tension ? " limitForce on" : "", d.time_step);
+  if (b.is_periodic())
+    s += "# no side walls: the cell is periodic in x and y\n";
+  else
+    s += fmt::format(
+        "fix side_x0 all wall/gran {0} primitive type 2 xplane 0.0\n"
+        "fix side_x1 all wall/gran {0} primitive type 2 xplane {1:.17g}\n"
+        "fix side_y0 all wall/gran {0} primitive type 2 yplane 0.0\n"
+        "fix side_y1 all wall/gran {0} primitive type 2 yplane {2:.17g}\n",
+        law, b.lx, b.ly);
+  s += fmt::format("fix floor all wall/gran {} primitive type 2 zplane 0.0\n", law);
   std::string platen_columns;
   if (d.platen) {
     write_platen_stl(dir + "/platen.stl", b, d.platen->height);

@@ -448,7 +448,7 @@ void Pipeline::export_specimen(const StageResult& s, const std::string& basename
     if (const auto deck = parse_deck_format(f)) {
       const std::string source = fmt::format("{} ({}, stage {})", config_.name, out_, s.record.stage);
       const Deck deck_data = deck_of_state(sys, config_.box, config_.material.density, source);
-      if (const std::string why = deck_unsupported(deck_data); !why.empty())
+      if (const std::string why = deck_unsupported(deck_data, *deck); !why.empty())
         spdlog::warn("no {} of the {} state: {}", f, basename, why);
       else
         write_deck(out_ + "/exports/" + basename + "_" + f, deck_data, *deck);

@@ -94,6 +94,30 @@ TEST_F(DeckFiles, LammpsUsesTsujiDampingAndCarriesTheLoad) {
   EXPECT_TRUE(fs::exists(dir_ + "/specimen.data"));
 }
 
+// A periodic cell: LAMMPS and LIGGGHTS get periodic boundaries in x and y and no side walls, the
+// spheres wrapped into the cell; YADE and PFC (walled boxes only, so far) are refused by name.
+TEST_F(DeckFiles, APeriodicCellGetsPeriodicBoundariesOrARefusal) {
+  Container cell = column_.box;
+  cell.shape = ContainerShape::periodic;
+  cell.lx = cell.ly = 10.0 * column_.r;
+  System& s = column_.s;
+  std::erase_if(s.walls, [](const Wall& w) { return w.normal.z == 0.0; });  // floor and platen only
+  s.set_periodic_cell(cell.periodic_cell());
+  s.particles.position[0].x -= cell.lx;  // strayed out through a face since the last wrap
+  const Deck d = deck_of_state(s, cell, test::density, "a periodic column");
+  EXPECT_NEAR(d.specimen.position[0].x, column_.r, 1e-15);
+  for (DeckFormat f : {DeckFormat::lammps, DeckFormat::liggghts}) {
+    const std::string text = slurp(write_deck(dir_ + "/" + deck_format_name(f), d, f));
+    EXPECT_NE(text.find("boundary p p f"), std::string::npos) << deck_format_name(f);
+    EXPECT_EQ(text.find("xplane"), std::string::npos) << deck_format_name(f);
+    EXPECT_NE(text.find("zplane 0.0"), std::string::npos) << deck_format_name(f);
+  }
+  for (DeckFormat f : {DeckFormat::yade, DeckFormat::pfc}) {
+    EXPECT_NE(deck_unsupported(d, f).find("periodic"), std::string::npos);
+    EXPECT_THROW(write_deck(dir_, d, f), InputError);
+  }
+}
+
 TEST_F(DeckFiles, PfcCreatesEverySphereAndTheLinearModel) {
   const std::string text = slurp(write_deck(dir_, deck_, DeckFormat::pfc));
   EXPECT_NE(
