@@ -78,7 +78,9 @@ class PeerDecks : public ::testing::Test {
   // Writes the deck, runs `command` in its folder, and reads what it printed and left.
   Hold run(DeckFormat format, const std::string& command, const std::regex& row, const std::string& after,
            const std::string& state = state_) {
-    const std::string dir = root_ + "/" + deck_format_name(format) + (state == state_ ? "" : "-other");
+    // Each state its own folders: the resume case's, or that of the case it was compacted from.
+    const std::string label = state == state_ ? "" : "-" + fs::relative(state, root_).begin()->string();
+    const std::string dir = root_ + "/" + deck_format_name(format) + label;
     const SpecimenFile f = read_specimen_file(state);
     deck_ = deck_of_state(read_checkpoint(state).system, f.data.box, f.data.density, state);
     if (const char* steps = std::getenv("DRPACK_DECK_STEPS")) deck_.hold_steps = std::stoi(steps);
@@ -180,6 +182,23 @@ TEST_F(PeerDecks, LammpsAndLiggghtsHoldAPeriodicCellUnderItsPlaten) {
     const Hold h =
         run(DeckFormat::liggghts, "liggghts -in in.liggghts -log none", thermo_row, "after.dump", periodic);
     expect_static(h, "LIGGGHTS, periodic");
+  }
+  if (!installed("lmp") && !installed("liggghts")) GTEST_SKIP() << "neither lmp nor liggghts installed";
+}
+
+// A cylindrical mould (tests/regression/data/cylinder_tiny.toml at mu_c = 0.3): LAMMPS's curved
+// wall is a wall/gran/region on a cylinder region, LIGGGHTS's a zcylinder primitive.
+TEST_F(PeerDecks, LammpsAndLiggghtsHoldAMouldUnderItsPlaten) {
+  const std::string mould = compacted("cylinder_tiny", "0.300000");
+  if (installed("lmp")) {
+    const Hold h = run(DeckFormat::lammps, "lmp -in in.lammps -log none", thermo_row, "after.dump", mould);
+    ASSERT_TRUE(deck_.specimen.box.is_cylinder());
+    expect_static(h, "LAMMPS, mould");
+  }
+  if (installed("liggghts")) {
+    const Hold h =
+        run(DeckFormat::liggghts, "liggghts -in in.liggghts -log none", thermo_row, "after.dump", mould);
+    expect_static(h, "LIGGGHTS, mould");
   }
   if (!installed("lmp") && !installed("liggghts")) GTEST_SKIP() << "neither lmp nor liggghts installed";
 }

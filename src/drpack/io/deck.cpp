@@ -59,7 +59,7 @@ Deck deck_of_state(const System& state, const Container& box, double density, co
     System s = state;
     s.compute_forces();
     const Wall& w = s.walls[static_cast<std::size_t>(platen - state.walls.begin())];
-    d.platen = DeckPlaten{-w.offset, -dot(w.force, w.normal) / (box.lx * box.ly)};
+    d.platen = DeckPlaten{-w.offset, -dot(w.force, w.normal) / box.cross_section()};
     // Room above the platen for it to move: codes with fixed box bounds lose what leaves them.
     const double d_max = 2.0 * *std::max_element(p.radius.begin(), p.radius.end());
     d.specimen.box.lz = std::max(box.lz, d.platen->height + 2.0 * d_max);
@@ -68,10 +68,11 @@ Deck deck_of_state(const System& state, const Container& box, double density, co
 }
 
 std::string deck_unsupported(const Deck& deck, DeckFormat format) {
-  if (deck.specimen.box.is_cylinder())
-    return "the decks rebuild a box only; this state is in a cylindrical mould (export its particles as csv, "
-           "lammps or yade and add the mould in the code's own terms)";
-  if (deck.specimen.box.is_periodic() && format != DeckFormat::lammps && format != DeckFormat::liggghts)
+  const bool lammps_family = format == DeckFormat::lammps || format == DeckFormat::liggghts;
+  if (deck.specimen.box.is_cylinder() && !lammps_family)
+    return "the LAMMPS and LIGGGHTS decks rebuild a cylindrical mould, this one a box only (export the "
+           "particles as csv or yade and add the mould in the code's own terms)";
+  if (deck.specimen.box.is_periodic() && !lammps_family)
     return "the LAMMPS and LIGGGHTS decks rebuild a periodic cell, this one a walled box only (export the "
            "particles as csv or yade and set the code's periodic cell)";
   for (const ContactParams* p : {&deck.particle, &deck.wall}) {

@@ -42,7 +42,7 @@ Deck deck_of_state(const System& state, const Container& box, double density, co
 
 // Why a deck of this format cannot be written for this state, or empty: the decks map the linear
 // law only, so far (Hertz-Mindlin and rolling resistance are drpack's own options), rebuild boxes,
-// and periodic cells in LAMMPS and LIGGGHTS.
+// and cylindrical moulds and periodic cells in LAMMPS and LIGGGHTS.
 std::string deck_unsupported(const Deck& deck, DeckFormat format);
 
 // Writes the specimen and the script into `dir` (created if missing; files replaced atomically).

@@ -65,6 +65,11 @@ std::string write_lammps(const std::string& dir, const Deck& d) {
   s += "# the walls: the particle mass is the wall contact's effective mass, as in drpack\n";
   if (b.is_periodic())
     s += "# no side walls: the cell is periodic in x and y\n";
+  else if (b.is_cylinder())
+    s += fmt::format(
+        "region mould cylinder z {1:.17g} {2:.17g} {3:.17g} EDGE EDGE side in units box\n"
+        "fix mould grains wall/gran/region {0} region mould\n",
+        wall, b.axis().x, b.axis().y, b.radius());
   else
     s += fmt::format(
         "fix side_x grains wall/gran {0} xplane 0.0 {1:.17g}\n"
@@ -85,7 +90,7 @@ std::string write_lammps(const std::string& dir, const Deck& d) {
         "variable platen_stress equal -c_on_grains/{6:.9g}\n"
         "fix load platen addforce 0.0 0.0 v_platen_force\n"
         "fix guide platen setforce 0.0 0.0 NULL\n",
-        n + 1, platen_load(d), d.platen->height, 0.5 * b.lx, 0.5 * b.ly, wall, b.lx * b.ly);
+        n + 1, platen_load(d), d.platen->height, 0.5 * b.lx, 0.5 * b.ly, wall, b.cross_section());
   s += fmt::format(
       "\nfix weight grains gravity {:.9g} vector 0 0 -1\n"
       "fix move all nve/sphere\n"

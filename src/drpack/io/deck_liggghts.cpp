@@ -75,6 +75,9 @@ std::string write_liggghts(const std::string& dir, const Deck& d) {
                    d.particle.no_tension ? " limitForce on" : "", d.time_step);
   if (b.is_periodic())
     s += "# no side walls: the cell is periodic in x and y\n";
+  else if (b.is_cylinder())
+    s += fmt::format("fix mould all wall/gran {} primitive type 2 zcylinder {:.17g} {:.17g} {:.17g}\n", law,
+                     b.radius(), b.axis().x, b.axis().y);
   else
     s += fmt::format(
         "fix side_x0 all wall/gran {0} primitive type 2 xplane 0.0\n"
@@ -106,7 +109,7 @@ std::string write_liggghts(const std::string& dir, const Deck& d) {
         "variable platen_stress equal f_platen[3]/{9:.9g}\n"
         "variable platen_dz equal z[{0}]-{5:.17g}\n",
         driver, platen_load(d), d.platen->stress, 0.5 * b.lx, 0.5 * b.ly, d.platen->height + d_max(d), dia,
-        grain_mass(d) / (units::pi / 6.0 * dia * dia * dia), law, b.lx * b.ly);
+        grain_mass(d) / (units::pi / 6.0 * dia * dia * dia), law, b.cross_section());
     platen_columns = " v_platen_stress v_platen_dz";
   }
   s += fmt::format(

@@ -36,7 +36,7 @@ inline double d_max(const Deck& d) {
 
 // The platen's dead load, N.
 inline double platen_load(const Deck& d) {
-  return d.platen ? d.platen->stress * d.specimen.box.lx * d.specimen.box.ly : 0.0;
+  return d.platen ? d.platen->stress * d.specimen.box.cross_section() : 0.0;
 }
 
 // The radius of the median sphere by count: for codes whose damping is set once per material,

@@ -65,7 +65,7 @@ std::string write_yade(const std::string& dir, const Deck& d) {
         "def platen_stress():\n"
         "    return sum(abs(i.phys.normalForce[2]) for i in O.bodies[platen].intrs() if i.isReal) / "
         "{5:.9g}\n",
-        platen_load(d), d.platen->stress, d.platen->height, grain_mass(d), d.gravity, b.lx * b.ly);
+        platen_load(d), d.platen->stress, d.platen->height, grain_mass(d), d.gravity, b.cross_section());
   }
   s += fmt::format(
       "\ndef kinetic():\n"

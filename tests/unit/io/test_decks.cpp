@@ -118,6 +118,29 @@ TEST_F(DeckFiles, APeriodicCellGetsPeriodicBoundariesOrARefusal) {
   }
 }
 
+// A cylindrical mould: LAMMPS's wall is a wall/gran/region on a cylinder region about the axis,
+// LIGGGHTS's a zcylinder primitive; the platen's load is the stress on pi R^2. YADE and PFC refuse.
+TEST_F(DeckFiles, AMouldGetsItsCurvedWallOrARefusal) {
+  Container mould = column_.box;
+  mould.shape = ContainerShape::cylinder;
+  Deck d = deck_;
+  d.specimen.box = mould;
+  const std::string lammps = slurp(write_deck(dir_ + "/lammps", d, DeckFormat::lammps));
+  EXPECT_NE(lammps.find(fmt::format("region mould cylinder z {:.17g} {:.17g} {:.17g} EDGE EDGE side in",
+                                    mould.axis().x, mould.axis().y, mould.radius())),
+            std::string::npos)
+      << lammps;
+  EXPECT_EQ(lammps.find("xplane"), std::string::npos);
+  EXPECT_NE(lammps.find(fmt::format("-c_on_grains-{:.9g}", d.platen->stress * mould.cross_section())),
+            std::string::npos);
+  const std::string liggghts = slurp(write_deck(dir_ + "/liggghts", d, DeckFormat::liggghts));
+  EXPECT_NE(liggghts.find(fmt::format("zcylinder {:.17g} {:.17g} {:.17g}", mould.radius(), mould.axis().x,
+                                      mould.axis().y)),
+            std::string::npos);
+  for (DeckFormat f : {DeckFormat::yade, DeckFormat::pfc})
+    EXPECT_NE(deck_unsupported(d, f).find("cylindrical mould"), std::string::npos);
+}
+
 TEST_F(DeckFiles, PfcCreatesEverySphereAndTheLinearModel) {
   const std::string text = slurp(write_deck(dir_, deck_, DeckFormat::pfc));
   EXPECT_NE(
