@@ -76,6 +76,10 @@ TEST(PeriodicCellCase, DepositsAndCompactsAcrossItsFacesUnderThePlaten) {
   EXPECT_EQ(core.region.hi.x, period);
   EXPECT_TRUE(dense.analysis.wall_profile.empty());  // no side walls to keep from
   EXPECT_TRUE(std::isfinite(core.porosity.standard_error));
+  // The bulk porosity below the platen counts each sphere once (not its images), and the walls'
+  // looser layers lie only at the floor and the platen: it is a little above the core's.
+  EXPECT_GT(dense.analysis.bulk_porosity, core.porosity.value);
+  EXPECT_LT(dense.analysis.bulk_porosity, core.porosity.value + 0.05);
   EXPECT_GT(loose.porosity_for_dr.value, 0.37);
   EXPECT_LT(loose.porosity_for_dr.value, 0.44);
   EXPECT_LT(dense.porosity_for_dr.value, loose.porosity_for_dr.value + 0.005);

@@ -73,7 +73,7 @@ PackingAnalysis analyze_packing(std::span<const Vec3> positions, std::span<const
   out.cn_size = cn_versus_size(radii, cn, inside);
   out.top = top;
   out.held_by_platen = bounds.platen.has_value();
-  out.bulk_porosity = bulk_porosity(p.positions, p.radii, bounds.box, top);
+  out.bulk_porosity = bulk_porosity(positions, radii, bounds.box, top);  // whole spheres: no images
   return out;
 }
 
