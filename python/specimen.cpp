@@ -52,11 +52,20 @@ SpecimenData from_arrays(const Array& positions, const Array& radii) {
   return d;
 }
 
-Container container(const std::array<double, 3>& box) {
+Container container(const std::array<double, 3>& box, const std::string& shape) {
   for (double l : box)
     if (!(std::isfinite(l) && l > 0.0))
       throw InputError("box", fmt::format("sides must be > 0 m, got {}", l));
-  return {box[0], box[1], box[2]};
+  Container c{box[0], box[1], box[2]};
+  if (shape == "cylinder") {
+    if (box[0] != box[1]) throw InputError("box", "a cylinder's bounding box has lx = ly (its diameter)");
+    c.shape = ContainerShape::cylinder;
+  } else if (shape == "periodic") {
+    c.shape = ContainerShape::periodic;
+  } else if (shape != "box") {
+    throw InputError("shape", fmt::format("must be 'box', 'cylinder' or 'periodic', got '{}'", shape));
+  }
+  return c;
 }
 
 Analysis analyze(const SpecimenData& d, std::optional<double> platen, const AnalysisSettings& a) {
@@ -105,7 +114,8 @@ void bind_specimen_class(py::module_& m) {
           "(lx, ly, lz), m: the box, or a cylinder's bounding box (lx = ly = its diameter)")
       .def_property_readonly(
           "shape", [](const Specimen& s) { return s.data.box.shape_name(); },
-          "the container: 'box' or 'cylinder' (a mould, axis vertical through (lx/2, ly/2))")
+          "the container: 'box', 'cylinder' (a mould, axis vertical through (lx/2, ly/2)) or 'periodic' "
+          "(a cell periodic in x and y, periods lx and ly)")
       .def_property_readonly(
           "platen", [](const Specimen& s) { return s.platen; }, "m, or None (free surface)")
       .def("__len__", [](const Specimen& s) { return s.data.radius.size(); })
@@ -173,16 +183,17 @@ void bind_specimen(py::module_& m) {
   m.def(
       "analyze",
       [](const Array& positions, const Array& radii, const std::array<double, 3>& box,
-         std::optional<double> platen, const AnalysisSettings& settings) {
+         std::optional<double> platen, const AnalysisSettings& settings, const std::string& shape) {
         SpecimenData d = from_arrays(positions, radii);
-        d.box = container(box);
+        d.box = container(box, shape);
         return analyze(d, platen, settings);
       },
       py::arg("positions"), py::arg("radii"), py::arg("box"), py::arg("platen") = py::none(),
-      py::arg("settings") = AnalysisSettings{},
+      py::arg("settings") = AnalysisSettings{}, py::arg("shape") = "box",
       "porosity of the core (with its standard error) and of the measurement sphere, CN, REV and "
       "CN-versus-size of spheres in the box [0, lx] x [0, ly] x [0, lz] (m); `platen`: the height of "
-      "a platen on the bed, else the bed's free surface is used");
+      "a platen on the bed, else the bed's free surface is used; `shape`: 'box', 'cylinder' (the "
+      "box its bounding box) or 'periodic' (x and y periodic with periods lx and ly)");
   m.def(
       "contact_counts",
       [](const Array& positions, const Array& radii, double gap) {

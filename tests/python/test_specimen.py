@@ -89,3 +89,24 @@ def test_bad_arrays_name_what_is_wrong():
     assert caught.value.field == "box"
     with pytest.raises(drpack.InputError):
         drpack.analyze(positions, np.array([0.001, 0.001, -0.001, 0.001]), box=(0.02, 0.02, 0.02))
+
+
+def test_a_periodic_lattice_is_measured_through_its_images():
+    """A simple cubic lattice shifted against the faces of a periodic cell: the core sees the
+    spheres across the faces, so it has the lattice's porosity exactly."""
+    a, r, n = 2e-3, 0.9e-3, 5
+    sites = [((i * a + 0.7e-3) % (n * a), (j * a + 0.5e-3) % (n * a), (k + 0.5) * a)
+             for i in range(n) for j in range(n) for k in range(8)]
+    positions, radii = np.array(sites), np.full(len(sites), r)
+    settings = drpack.AnalysisSettings()
+    settings.sphere_centre, settings.sphere_diameter_dmax = (5e-3, 5e-3, 8e-3), 2.0
+    settings.core_margin_dmax, settings.block_dmax = a / (2 * r), 1.0  # a margin of one period
+    box = (n * a, n * a, 8 * a)
+    exact = 1.0 - 4.0 / 3.0 * np.pi * r**3 / a**3
+    cell = drpack.analyze(positions, radii, box=box, platen=8 * a, settings=settings, shape="periodic")
+    # The core is whole periods of the lattice: one lattice spacing above the floor and below the
+    # platen, and the whole cell laterally.
+    assert cell.core_porosity == pytest.approx(exact, abs=1e-12)
+    with pytest.raises(drpack.InputError) as caught:
+        drpack.analyze(positions, radii, box=box, shape="sphere")
+    assert caught.value.field == "shape"
