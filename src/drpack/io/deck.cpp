@@ -37,9 +37,7 @@ const char* deck_format_name(DeckFormat f) {
 Deck deck_of_state(const System& state, const Container& box, double density, const std::string& source) {
   Deck d;
   const ParticleStore& p = state.particles;
-  // Into the periodic cell: the peers' periodic boxes expect their atoms inside.
-  const PeriodicCell cell = box.periodic_cell();
-  for (const Vec3& x : p.position) d.specimen.position.push_back(cell.wrap(x));
+  d.specimen.position = p.position;
   d.specimen.radius = p.radius;
   d.specimen.velocity = p.velocity;
   d.specimen.angular_velocity = p.angular_velocity;

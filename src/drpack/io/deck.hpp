@@ -35,7 +35,7 @@ enum class DeckFormat { lammps, liggghts, yade, pfc };
 std::optional<DeckFormat> parse_deck_format(const std::string& name);
 const char* deck_format_name(DeckFormat f);
 
-// The deck of a drpack state: the box (a periodic cell's positions wrapped into it), the platen (the wall
+// The deck of a drpack state: the box, the platen (the wall
 // named "platen") at the stress its contacts carry now, the laws and the time step of the state. `source`
 // names it in the scripts.
 Deck deck_of_state(const System& state, const Container& box, double density, const std::string& source);

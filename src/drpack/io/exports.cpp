@@ -270,7 +270,20 @@ void validate_specimen(const SpecimenData& s, const std::string& source, std::sp
   }
 }
 
-void write_specimen(const std::string& path, const SpecimenData& s, ExportFormat format) {
+namespace {
+// A periodic cell's spheres as other codes expect them, inside the cell: between the engine's
+// wraps a sphere strays out through a face by up to half a skin.
+const SpecimenData& in_cell(const SpecimenData& s, SpecimenData& wrapped) {
+  if (!s.box.is_periodic()) return s;
+  wrapped = s;
+  for (Vec3& x : wrapped.position) x = s.box.periodic_cell().wrap(x);
+  return wrapped;
+}
+}  // namespace
+
+void write_specimen(const std::string& path, const SpecimenData& given, ExportFormat format) {
+  SpecimenData wrapped;
+  const SpecimenData& s = in_cell(given, wrapped);
   write_atomically(path, [&](std::ostream& out) {
     switch (format) {
       case ExportFormat::csv:
@@ -290,7 +303,8 @@ void write_specimen(const std::string& path, const SpecimenData& s, ExportFormat
 }
 
 void write_lammps_data(const std::string& path, const SpecimenData& s, int atom_types) {
-  write_atomically(path, [&](std::ostream& out) { write_lammps(out, s, atom_types); });
+  SpecimenData wrapped;
+  write_atomically(path, [&](std::ostream& out) { write_lammps(out, in_cell(s, wrapped), atom_types); });
 }
 
 SpecimenData read_specimen(const std::string& path, ExportFormat format) {

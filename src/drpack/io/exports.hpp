@@ -29,6 +29,7 @@ enum class ExportFormat { csv, vtp, lammps, yade };
 ExportFormat parse_export_format(const std::string& name);  // throws InputError("format")
 const char* extension(ExportFormat f);
 
+// A periodic cell's spheres are written wrapped into the cell.
 void write_specimen(const std::string& path, const SpecimenData& s, ExportFormat format);
 // The LAMMPS data file with more atom types declared (the spheres are type 1, the walls' material
 // type 2): a deck's driver atom needs a type of its own, and LIGGGHTS cannot add one on reading.

@@ -105,9 +105,11 @@ TEST_F(DeckFiles, APeriodicCellGetsPeriodicBoundariesOrARefusal) {
   s.set_periodic_cell(cell.periodic_cell());
   s.particles.position[0].x -= cell.lx;  // strayed out through a face since the last wrap
   const Deck d = deck_of_state(s, cell, test::density, "a periodic column");
-  EXPECT_NEAR(d.specimen.position[0].x, column_.r, 1e-15);
   for (DeckFormat f : {DeckFormat::lammps, DeckFormat::liggghts}) {
     const std::string text = slurp(write_deck(dir_ + "/" + deck_format_name(f), d, f));
+    const SpecimenData data =
+        read_specimen(dir_ + "/" + deck_format_name(f) + "/specimen.data", ExportFormat::lammps);
+    EXPECT_NEAR(data.position[0].x, column_.r, 1e-15) << deck_format_name(f);  // wrapped into the cell
     EXPECT_NE(text.find("boundary p p f"), std::string::npos) << deck_format_name(f);
     EXPECT_EQ(text.find("xplane"), std::string::npos) << deck_format_name(f);
     EXPECT_NE(text.find("zplane 0.0"), std::string::npos) << deck_format_name(f);
