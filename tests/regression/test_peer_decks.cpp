@@ -53,21 +53,26 @@ class PeerDecks : public ::testing::Test {
       state_ = given;
       return;
     }
-    state_ = compacted("resume", "0.500000");
-  }
-
-  // A tests/regression/data case compacted at mu_c (as the folder names it): its state file.
-  static std::string compacted(const std::string& name, const std::string& mu) {
-    std::ifstream in(DRPACK_SOURCE_DIR "/tests/regression/data/" + name + ".toml");
+    std::ifstream in(DRPACK_SOURCE_DIR "/tests/regression/data/resume.toml");
     std::string text((std::istreambuf_iterator<char>(in)), {});
     text = std::regex_replace(text, std::regex("\\.\\./\\.\\./\\.\\./data"), DRPACK_SOURCE_DIR "/data");
-    const std::string dir = root_ + "/" + name;
-    fs::create_directories(dir);
-    std::ofstream(dir + "/case.toml") << text;
-    const std::string cmd = std::string("OMP_NUM_THREADS=1 ") + DRPACK_BINARY + " compact " + dir +
-                            "/case.toml --mu " + mu + " -o " + dir + "/out >> " + dir + "/run.log 2>&1";
-    EXPECT_EQ(std::system(cmd.c_str()), 0) << "see " << dir << "/run.log";
-    return dir + "/out/compact/mu_" + mu + "/state.drpk";
+    std::ofstream(root_ + "/case.toml") << text;
+    const std::string cmd = std::string("OMP_NUM_THREADS=1 ") + DRPACK_BINARY + " compact " + root_ +
+                            "/case.toml --mu 0.5 -o " + root_ + "/out >> " + root_ + "/run.log 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    state_ = root_ + "/out/compact/mu_0.500000/state.drpk";
+  }
+
+  // A tests/regression/data case compacted at mu_c = 0.3, in the folder its own regression test
+  // (test_periodic_cell, test_cylinder) uses with the same command: when that test has run, the
+  // stage cache reuses its stages instead of computing them again.
+  static std::string compacted(const std::string& name, const std::string& folder) {
+    const std::string out = (fs::temp_directory_path() / folder).string();
+    const std::string cmd = std::string(DRPACK_BINARY) +
+                            " compact " DRPACK_SOURCE_DIR "/tests/regression/data/" + name +
+                            ".toml --mu 0.3 --threads 1 -o " + out + " >> " + root_ + "/run.log 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << "see " << root_ << "/run.log";
+    return out + "/compact/mu_0.300000/state.drpk";
   }
 
   struct Hold {
@@ -79,7 +84,9 @@ class PeerDecks : public ::testing::Test {
   Hold run(DeckFormat format, const std::string& command, const std::regex& row, const std::string& after,
            const std::string& state = state_) {
     // Each state its own folders: the resume case's, or that of the case it was compacted from.
-    const std::string label = state == state_ ? "" : "-" + fs::relative(state, root_).begin()->string();
+    const std::string label =
+        state == state_ ? ""
+                        : "-" + fs::path(state).parent_path().parent_path().parent_path().filename().string();
     const std::string dir = root_ + "/" + deck_format_name(format) + label;
     const SpecimenFile f = read_specimen_file(state);
     deck_ = deck_of_state(read_checkpoint(state).system, f.data.box, f.data.density, state);
@@ -172,7 +179,7 @@ TEST_F(PeerDecks, LiggghtsHoldsTheSpecimenUnderItsPlaten) {
 // A laterally periodic cell (tests/regression/data/periodic_tiny.toml at mu_c = 0.3): the decks
 // set periodic boundaries in x and y and no side walls.
 TEST_F(PeerDecks, LammpsAndLiggghtsHoldAPeriodicCellUnderItsPlaten) {
-  const std::string periodic = compacted("periodic_tiny", "0.300000");
+  const std::string periodic = compacted("periodic_tiny", "drpack-periodic");
   if (installed("lmp")) {
     const Hold h = run(DeckFormat::lammps, "lmp -in in.lammps -log none", thermo_row, "after.dump", periodic);
     ASSERT_TRUE(deck_.specimen.box.is_periodic());
@@ -189,7 +196,7 @@ TEST_F(PeerDecks, LammpsAndLiggghtsHoldAPeriodicCellUnderItsPlaten) {
 // A cylindrical mould (tests/regression/data/cylinder_tiny.toml at mu_c = 0.3): LAMMPS's curved
 // wall is a wall/gran/region on a cylinder region, LIGGGHTS's a zcylinder primitive.
 TEST_F(PeerDecks, LammpsAndLiggghtsHoldAMouldUnderItsPlaten) {
-  const std::string mould = compacted("cylinder_tiny", "0.300000");
+  const std::string mould = compacted("cylinder_tiny", "drpack-cylinder");
   if (installed("lmp")) {
     const Hold h = run(DeckFormat::lammps, "lmp -in in.lammps -log none", thermo_row, "after.dump", mould);
     ASSERT_TRUE(deck_.specimen.box.is_cylinder());
