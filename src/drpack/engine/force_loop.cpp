@@ -52,10 +52,15 @@ void System::chunk_forces(int t, int c) {
   std::fill(particles.torque.begin() + rc.lo, particles.torque.begin() + rc.hi, Vec3{});
   chunk_spill_force_[c].assign(rc.reach - rc.hi, Vec3{});
   chunk_spill_torque_[c].assign(rc.reach - rc.hi, Vec3{});
-  pair_forces(t, c);
+  // The minimum image as a template parameter: a branch in the hot loop cost the walled box 6 %.
+  if (periodic_.active())
+    pair_forces<true>(t, c);
+  else
+    pair_forces<false>(t, c);
   wall_forces(t, c);
 }
 
+template <bool periodic>
 void System::pair_forces(int t, int chunk) {
   const RowChunk& rc = chunks_[chunk];
   const Vec3* x = particles.position.data();
@@ -67,7 +72,6 @@ void System::pair_forces(int t, int chunk) {
   Vec3* spring = pair_spring_.data();
   Vec3* rolling = pair_rolling_.data();
   const bool rolls = particle_rolling_.active();
-  const bool periodic = periodic_.active();
   // One batch per thread, in that thread's own memory: with the batches side by side in one
   // array the second thread ran about 15 % slower on the same rows (docs/PERFORMANCE.md).
   static thread_local ContactBatch b;
@@ -88,7 +92,8 @@ void System::pair_forces(int t, int chunk) {
     const double ri = r[i];
     for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
       const std::uint32_t j = index[k];
-      const Vec3 d = periodic ? periodic_.minimum_image(x[j] - xi) : x[j] - xi;
+      Vec3 d = x[j] - xi;
+      if constexpr (periodic) d = periodic_.minimum_image(d);
       const double d2 = norm2(d);
       const double touch = ri + r[j];
       const bool touching = !(d2 >= touch * touch);  // a NaN counts as touching: it must surface

@@ -156,6 +156,7 @@ class System {
   void kick_and_drift();
   void forces(bool then_kick);
   void chunk_forces(int thread, int chunk);
+  template <bool periodic>
   void pair_forces(int thread, int chunk);
   void scatter(const ContactBatch& batch, const RowChunk& rc, Vec3* spill_force, Vec3* spill_torque);
   void add_rolling_resistance(ContactBatch& batch);

@@ -46,7 +46,9 @@ TEST(PeriodicImages, TheCoreOfAShiftedLatticeHasItsExactPorosity) {
     for (double b : m.block_porosity) EXPECT_NEAR(b, exact, 1e-12) << shift;
     // Without the images the spheres across the faces are lost.
     const CoreMeasurement cut = measure_core(x, r, {}, core, {1, 1, 1});
-    if (shift > 0.0) EXPECT_GT(cut.porosity.value, exact + 1e-3) << shift;
+    if (shift > 0.0) {
+      EXPECT_GT(cut.porosity.value, exact + 1e-3) << shift;
+    }
   }
 }
 

@@ -36,8 +36,9 @@ TEST(CaseConfig, UnitsConvertAtTheEdge) {
 
 TEST(CaseConfig, ShippedExamplesParse) {
   for (const auto& entry : std::filesystem::directory_iterator(DRPACK_SOURCE_DIR "/examples"))
-    if (entry.path().extension() == ".toml")
+    if (entry.path().extension() == ".toml") {
       EXPECT_NO_THROW(read_case_file(entry.path().string())) << entry.path();
+    }
   const CaseConfig paper = read_case_file(DRPACK_SOURCE_DIR "/examples/paper.toml");
   EXPECT_DOUBLE_EQ(*paper.target.dr, 0.8);
   EXPECT_TRUE(paper.repeat_seeds.empty());  // the method only; the repeat seeds are commented in
