@@ -14,31 +14,26 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
 
 #include "drpack/io/checkpoint.hpp"
 #include "drpack/io/results.hpp"
 #include "drpack/protocol/specimen.hpp"
 #include "drpack/protocol/specimen_state.hpp"
+#include "support/tiny_compaction.hpp"
 
 namespace drpack {
 namespace {
 
 TEST(CylinderMould, DepositsAndCompactsInsideItsWallUnderThePlaten) {
-  const std::string out = std::filesystem::temp_directory_path().string() + "/drpack-cylinder";
-  std::filesystem::remove_all(out);
-  const std::string cmd = std::string(DRPACK_BINARY) +
-                          " compact " DRPACK_SOURCE_DIR
-                          "/tests/regression/data/cylinder_tiny.toml --mu 0.3 --threads 1 -o " +
-                          out + " > " + out + ".log 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out << ".log";
-  const StageRecord loose = read_stage_record(out + "/loose/result.json");
-  const StageRecord dense = read_stage_record(out + "/compact/mu_0.300000/result.json");
+  const test::TinyCompaction run =
+      test::compact_tiny_case("cylinder_tiny", "drpack-cylinder", /*fresh=*/true);
+  ASSERT_EQ(run.status, 0) << "see " << run.out << ".log";
+  const StageRecord loose = read_stage_record(run.result("loose"));
+  const StageRecord dense = read_stage_record(run.result("compact/mu_0.300000"));
   EXPECT_TRUE(loose.converged);
   EXPECT_TRUE(dense.converged);
 
-  const Checkpoint state = read_checkpoint(out + "/compact/mu_0.300000/state.drpk");
+  const Checkpoint state = read_checkpoint(run.state());
   const System& s = state.system;
   Container mould;
   mould.shape = ContainerShape::cylinder;

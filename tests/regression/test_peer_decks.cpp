@@ -24,6 +24,7 @@
 #include "drpack/io/checkpoint.hpp"
 #include "drpack/io/deck.hpp"
 #include "drpack/io/specimen_file.hpp"
+#include "support/tiny_compaction.hpp"
 
 namespace drpack {
 namespace {
@@ -33,6 +34,9 @@ namespace fs = std::filesystem;
 bool installed(const char* program) {
   return std::system(fmt::format("command -v {} >/dev/null 2>&1", program).c_str()) == 0;
 }
+
+// step time ke stress z, as the thermo lines print them
+const std::regex thermo_row(R"(^\s*(\d+\s+[-0-9.eE+]+\s+[-0-9.eE+]+\s+[-0-9.eE+]+\s+[-0-9.eE+]+)\s*$)");
 
 class PeerDecks : public ::testing::Test {
  protected:
@@ -63,16 +67,24 @@ class PeerDecks : public ::testing::Test {
     state_ = root_ + "/out/compact/mu_0.500000/state.drpk";
   }
 
-  // A tests/regression/data case compacted at mu_c = 0.3, in the folder its own regression test
-  // (test_periodic_cell, test_cylinder) uses with the same command: when that test has run, the
-  // stage cache reuses its stages instead of computing them again.
+  // A tiny case compacted as its own regression test compacts it (support/tiny_compaction.hpp):
+  // after that test, the stage cache reuses its stages.
   static std::string compacted(const std::string& name, const std::string& folder) {
-    const std::string out = (fs::temp_directory_path() / folder).string();
-    const std::string cmd = std::string(DRPACK_BINARY) +
-                            " compact " DRPACK_SOURCE_DIR "/tests/regression/data/" + name +
-                            ".toml --mu 0.3 --threads 1 -o " + out + " >> " + root_ + "/run.log 2>&1";
-    EXPECT_EQ(std::system(cmd.c_str()), 0) << "see " << root_ << "/run.log";
-    return out + "/compact/mu_0.300000/state.drpk";
+    const test::TinyCompaction run = test::compact_tiny_case(name, folder, /*fresh=*/false);
+    EXPECT_EQ(run.status, 0) << "see " << run.out << ".log";
+    return run.state();
+  }
+
+  // The LAMMPS and LIGGGHTS decks of a state in a container only those two rebuild.
+  void hold_in_lammps_and_liggghts(const std::string& state, const std::string& what) {
+    if (!installed("lmp") && !installed("liggghts")) GTEST_SKIP() << "neither lmp nor liggghts installed";
+    if (installed("lmp"))
+      expect_static(run(DeckFormat::lammps, "lmp -in in.lammps -log none", thermo_row, "after.dump", state),
+                    ("LAMMPS, " + what).c_str());
+    if (installed("liggghts"))
+      expect_static(
+          run(DeckFormat::liggghts, "liggghts -in in.liggghts -log none", thermo_row, "after.dump", state),
+          ("LIGGGHTS, " + what).c_str());
   }
 
   struct Hold {
@@ -160,9 +172,6 @@ class PeerDecks : public ::testing::Test {
 
 std::string PeerDecks::root_, PeerDecks::state_;
 
-// step time ke stress z, as the thermo lines print them
-const std::regex thermo_row(R"(^\s*(\d+\s+[-0-9.eE+]+\s+[-0-9.eE+]+\s+[-0-9.eE+]+\s+[-0-9.eE+]+)\s*$)");
-
 TEST_F(PeerDecks, LammpsHoldsTheSpecimenUnderItsPlaten) {
   if (!installed("lmp")) GTEST_SKIP() << "lmp not installed";
   const Hold h = run(DeckFormat::lammps, "lmp -in in.lammps -log none", thermo_row, "after.dump");
@@ -179,35 +188,21 @@ TEST_F(PeerDecks, LiggghtsHoldsTheSpecimenUnderItsPlaten) {
 // A laterally periodic cell (tests/regression/data/periodic_tiny.toml at mu_c = 0.3): the decks
 // set periodic boundaries in x and y and no side walls.
 TEST_F(PeerDecks, LammpsAndLiggghtsHoldAPeriodicCellUnderItsPlaten) {
-  const std::string periodic = compacted("periodic_tiny", "drpack-periodic");
-  if (installed("lmp")) {
-    const Hold h = run(DeckFormat::lammps, "lmp -in in.lammps -log none", thermo_row, "after.dump", periodic);
-    ASSERT_TRUE(deck_.specimen.box.is_periodic());
-    expect_static(h, "LAMMPS, periodic");
+  const std::string state = compacted("periodic_tiny", "drpack-periodic");
+  hold_in_lammps_and_liggghts(state, "periodic");
+  if (!IsSkipped()) {
+    EXPECT_TRUE(deck_.specimen.box.is_periodic());
   }
-  if (installed("liggghts")) {
-    const Hold h =
-        run(DeckFormat::liggghts, "liggghts -in in.liggghts -log none", thermo_row, "after.dump", periodic);
-    expect_static(h, "LIGGGHTS, periodic");
-  }
-  if (!installed("lmp") && !installed("liggghts")) GTEST_SKIP() << "neither lmp nor liggghts installed";
 }
 
 // A cylindrical mould (tests/regression/data/cylinder_tiny.toml at mu_c = 0.3): LAMMPS's curved
 // wall is a wall/gran/region on a cylinder region, LIGGGHTS's a zcylinder primitive.
 TEST_F(PeerDecks, LammpsAndLiggghtsHoldAMouldUnderItsPlaten) {
-  const std::string mould = compacted("cylinder_tiny", "drpack-cylinder");
-  if (installed("lmp")) {
-    const Hold h = run(DeckFormat::lammps, "lmp -in in.lammps -log none", thermo_row, "after.dump", mould);
-    ASSERT_TRUE(deck_.specimen.box.is_cylinder());
-    expect_static(h, "LAMMPS, mould");
+  const std::string state = compacted("cylinder_tiny", "drpack-cylinder");
+  hold_in_lammps_and_liggghts(state, "mould");
+  if (!IsSkipped()) {
+    EXPECT_TRUE(deck_.specimen.box.is_cylinder());
   }
-  if (installed("liggghts")) {
-    const Hold h =
-        run(DeckFormat::liggghts, "liggghts -in in.liggghts -log none", thermo_row, "after.dump", mould);
-    expect_static(h, "LIGGGHTS, mould");
-  }
-  if (!installed("lmp") && !installed("liggghts")) GTEST_SKIP() << "neither lmp nor liggghts installed";
 }
 
 TEST_F(PeerDecks, YadeHoldsTheSpecimenUnderItsPlaten) {
