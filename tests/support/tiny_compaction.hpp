@@ -19,8 +19,9 @@ struct TinyCompaction {
 inline TinyCompaction compact_tiny_case(const std::string& name, const std::string& folder, bool fresh) {
   TinyCompaction c{(std::filesystem::temp_directory_path() / folder).string()};
   if (fresh) std::filesystem::remove_all(c.out);
-  const std::string cmd = std::string(DRPACK_BINARY) + " compact " DRPACK_SOURCE_DIR "/tests/regression/data/" +
-                          name + ".toml --mu 0.3 --threads 1 -o " + c.out + " >> " + c.out + ".log 2>&1";
+  const std::string cmd = std::string(DRPACK_BINARY) +
+                          " compact " DRPACK_SOURCE_DIR "/tests/regression/data/" + name +
+                          ".toml --mu 0.3 --threads 1 -o " + c.out + " >> " + c.out + ".log 2>&1";
   c.status = std::system(cmd.c_str());
   return c;
 }
