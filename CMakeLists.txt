@@ -22,6 +22,11 @@ if(Python3_FOUND)
 endif()
 option(DRPACK_PYTHON "Build the Python module drpack (pybind11)" ${pybind11_FOUND})
 
+# The LAMMPS engine (`engine.backend = "lammps"`): on where liblammps is found (Debian liblammps-dev
+# with mpi-default-dev), off otherwise, so that a build without them still configures.
+find_package(LAMMPS CONFIG QUIET)
+option(DRPACK_LAMMPS "Build the LAMMPS engine (liblammps)" ${LAMMPS_FOUND})
+
 find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
@@ -31,6 +36,9 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 
 file(GLOB_RECURSE DRPACK_SOURCES CONFIGURE_DEPENDS src/drpack/*.cpp)
+if(NOT DRPACK_LAMMPS)
+  list(FILTER DRPACK_SOURCES EXCLUDE REGEX "engine/lammps_(engine|link)\\.cpp$")
+endif()
 # The library, once for the CLI and the tests (drpack_lib) and, with the Python module, once more
 # position independent (python/CMakeLists.txt): -fPIC costs the engine about 10 %.
 function(drpack_add_library name)
@@ -54,6 +62,10 @@ function(drpack_add_library name)
   target_compile_definitions(${name} PUBLIC DRPACK_VERSION="${PROJECT_VERSION}")
   target_link_libraries(${name} PUBLIC OpenMP::OpenMP_CXX fmt::fmt spdlog::spdlog
     Eigen3::Eigen nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+  if(DRPACK_LAMMPS)
+    target_compile_definitions(${name} PUBLIC DRPACK_HAVE_LAMMPS)
+    target_link_libraries(${name} PUBLIC LAMMPS::lammps)
+  endif()
 endfunction()
 drpack_add_library(drpack_lib)
 add_library(drpack::drpack ALIAS drpack_lib)

@@ -16,6 +16,9 @@
 #include "commands.hpp"
 #include "drpack/core/error.hpp"
 #include "drpack/protocol/stage.hpp"
+#ifdef DRPACK_HAVE_LAMMPS
+#include "drpack/engine/lammps_link.hpp"
+#endif
 
 namespace {
 // The first SIGINT or SIGTERM asks the running stage to checkpoint and stop; a second one, for a
@@ -42,6 +45,13 @@ void prefer_short_openmp_spin(char** argv) {
 
 int main(int argc, char** argv) {
   prefer_short_openmp_spin(argv);
+#ifdef DRPACK_HAVE_LAMMPS
+  // Under mpirun the ranks other than 0 only serve the LAMMPS engine's calls (lammps_link.hpp).
+  if (drpack::serve_lammps_ranks()) return 0;
+  struct Release {
+    ~Release() { drpack::release_lammps_ranks(); }
+  } release;
+#endif
   CLI::App app{"drpack: granular specimens at any relative density (Huang et al. 2015, QVC)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", DRPACK_VERSION);

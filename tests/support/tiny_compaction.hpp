@@ -16,10 +16,12 @@ struct TinyCompaction {
   std::string result(const std::string& stage) const { return out + "/" + stage + "/result.json"; }
 };
 
-inline TinyCompaction compact_tiny_case(const std::string& name, const std::string& folder, bool fresh) {
+// `launcher`: a command the CLI runs under, such as "mpirun -np 2", or none.
+inline TinyCompaction compact_tiny_case(const std::string& name, const std::string& folder, bool fresh,
+                                        const std::string& launcher = "") {
   TinyCompaction c{(std::filesystem::temp_directory_path() / folder).string()};
   if (fresh) std::filesystem::remove_all(c.out);
-  const std::string cmd = std::string(DRPACK_BINARY) +
+  const std::string cmd = launcher + (launcher.empty() ? "" : " ") + std::string(DRPACK_BINARY) +
                           " compact " DRPACK_SOURCE_DIR "/tests/regression/data/" + name +
                           ".toml --mu 0.3 --threads 1 -o " + c.out + " >> " + c.out + ".log 2>&1";
   c.status = std::system(cmd.c_str());

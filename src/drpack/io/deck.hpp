@@ -49,11 +49,4 @@ std::string deck_unsupported(const Deck& deck, DeckFormat format);
 // Returns the script's path. Throws InputError("deck") for a law the target code cannot express.
 std::string write_deck(const std::string& dir, const Deck& deck, DeckFormat format);
 
-// LAMMPS's Tsuji damping: the damping coefficient is alpha(e) sqrt(m_eff k_n), a polynomial in the
-// restitution input e (LAMMPS pair granular docs). drpack's ratio beta gives alpha = 2 beta, so the
-// input is the e with alpha(e) = 2 beta; alpha falls from 1.2728 at e = 0 to 0.0003 at e = 1, so
-// beta must lie in [0, 0.6364] (below 0.00015 it gets e = 1). Throws InputError("deck") outside it.
-double tsuji_alpha(double restitution);
-double tsuji_restitution_for_damping_ratio(double beta);
-
 }  // namespace drpack

@@ -6,40 +6,17 @@
 #include <fmt/format.h>
 
 #include "drpack/core/error.hpp"
+#include "drpack/engine/lammps_law.hpp"
 #include "drpack/io/atomic_file.hpp"
 #include "drpack/io/deck_writers.hpp"
 
 namespace drpack::deck {
 
-namespace {
-
-// hooke kn e tangential linear_history kt x_t mu damping tsuji: the tangential damping is x_t
-// times the normal one, so x_t = beta_s sqrt(k_s) / (beta_n sqrt(k_n)).
-std::string granular_law(const ContactParams& p) {
-  const double e = tsuji_restitution_for_damping_ratio(p.normal_damping_ratio);
-  if (p.normal_damping_ratio == 0.0 && p.shear_damping_ratio != 0.0)
-    throw InputError("deck", "LAMMPS scales the tangential damping by the normal one, which is zero here");
-  const double x_t = p.normal_damping_ratio == 0.0
-                         ? 0.0
-                         : p.shear_damping_ratio * std::sqrt(p.shear_stiffness) /
-                               (p.normal_damping_ratio * std::sqrt(p.normal_stiffness));
-  return fmt::format(
-      "granular hooke {:.9g} {:.9g} tangential linear_history {:.9g} {:.9g} {:.9g} damping tsuji{}",
-      p.normal_stiffness, e, p.shear_stiffness, x_t, p.friction, p.no_tension ? " limit_damping" : "");
-}
-
-std::string pair_coeff(const ContactParams& p) {
-  // pair_coeff takes the same words as a wall fix after its "granular".
-  return granular_law(p).substr(std::string("granular ").size());
-}
-
-}  // namespace
-
 std::string write_lammps(const std::string& dir, const Deck& d) {
   write_specimen(dir + "/specimen.data", d.specimen, ExportFormat::lammps);
   const Container& b = d.specimen.box;
   const std::size_t n = d.specimen.radius.size();
-  const std::string wall = granular_law(d.wall);
+  const std::string wall = lammps_granular_law(d.wall);
   std::string s = header(d, "#", "LAMMPS", "after.dump");
   s += fmt::format(
       "\nunits si\natom_style sphere\natom_modify map array\nboundary {}\nnewton off\ncomm_modify vel "
@@ -61,7 +38,7 @@ std::string write_lammps(const std::string& dir, const Deck& d) {
       "\nneighbor {:.9g} bin\nneigh_modify delay 0{}\n"
       "pair_style granular\npair_coeff * * {}\n"
       "timestep {:.9g}\n\n",
-      0.1 * d_min(d), d.platen ? " exclude type 1 3" : "", pair_coeff(d.particle), d.time_step);
+      0.1 * d_min(d), d.platen ? " exclude type 1 3" : "", lammps_pair_coeff(d.particle), d.time_step);
   s += "# the walls: the particle mass is the wall contact's effective mass, as in drpack\n";
   if (b.is_periodic())
     s += "# no side walls: the cell is periodic in x and y\n";

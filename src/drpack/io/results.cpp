@@ -169,6 +169,7 @@ json stage_record_json(const StageRecord& r, const AnalysisContext& context) {
             {"time_step_s", r.time_step},
             {"wall_seconds", r.wall_seconds},
             {"threads", r.threads},
+            {"engine", r.engine},
             {"analysis", analysis}};
   j.update(estimate_json(r.porosity_for_dr, "porosity_for_dr", "porosity_for_dr_standard_error"));
   return j;
@@ -185,6 +186,7 @@ StageRecord stage_record_of_json(const json& j) {
   r.time_step = num(j, "time_step_s");
   r.wall_seconds = num(j, "wall_seconds");
   r.threads = j.at("threads").get<int>();
+  r.engine = j.value("engine", "drpack");  // older records were all drpack's
   // An analysis of an older layout leaves the key empty: the stage is analysed again from its
   // state instead of being rerun.
   const json& a = j.at("analysis");
@@ -446,6 +448,7 @@ json summary_json(const RunSummary& s) {
             {"case", s.case_name},
             {"case_file_hash", s.case_file_hash},
             {"threads", s.threads},
+            {"engine", s.engine},
             {"porosity_measure", s.porosity_measure},
             {"particles", s.particles},
             {"core_margin_mm", s.core_margin_mm},
@@ -473,6 +476,7 @@ RunSummary summary_of_json(const json& j) {
   s.case_name = j.at("case").get<std::string>();
   s.case_file_hash = j.at("case_file_hash").get<std::string>();
   s.threads = j.at("threads").get<int>();
+  s.engine = j.value("engine", "drpack");
   s.porosity_measure = j.at("porosity_measure").get<std::string>();
   s.particles = j.at("particles").get<std::size_t>();
   s.core_margin_mm = num(j, "core_margin_mm");

@@ -43,6 +43,7 @@ struct StageRecord {
   std::size_t particles = 0;
   PackingAnalysis analysis;
   PorosityEstimate porosity_for_dr;  // on the measure Dr is taken from
+  std::string engine = "drpack";     // who ran it: "drpack", or "lammps, N MPI ranks"
 };
 
 nlohmann::json stage_record_json(const StageRecord& r, const AnalysisContext& context);
@@ -140,7 +141,8 @@ struct RunSummary {
   std::string case_name;
   std::string case_file_hash;
   int threads = 1;
-  std::string porosity_measure;  // in words
+  std::string engine = "drpack";  // as StageRecord::engine
+  std::string porosity_measure;   // in words
   std::size_t particles = 0;
   double core_margin_mm = 0.0;
   std::optional<StateSummary> loose, dense, vibration;

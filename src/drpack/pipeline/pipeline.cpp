@@ -238,6 +238,11 @@ StageResult Pipeline::run_stage_cached(
     return prior_wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   StageHooks hooks;
+  const std::unique_ptr<Engine> engine = make_engine(config_.engine.backend, dir + "/lammps.log");
+  if (config_.engine.backend != EngineKind::drpack) {
+    fs::create_directories(dir);  // LAMMPS's log goes there
+    hooks.engine = engine.get();
+  }
   hooks.progress = progress_ ? progress_ : progress_printer(name);
   hooks.progress_every_wall_seconds = progress_ ? progress_every_ : progress_interval_seconds();
   hooks.checkpoint = [&](const System& s, const StageState& st) {
@@ -271,6 +276,7 @@ StageResult Pipeline::run_stage_cached(
               system.particles.size(),
               analyse(system, layout, dir),
               {}};
+  r.record.engine = engine->name();
   read_measures(r);
   spdlog::info("{}: {} after {:.3f} s simulated ({:.0f} s wall): n = {:.4f} +- {:.4f}, CN = {:.3f}", name,
                outcome.converged ? "converged" : "stopped at max_time", outcome.time, elapsed(),
@@ -352,7 +358,11 @@ std::vector<StageResult> Pipeline::sweep() {
   const auto& mus = config_.calibration.frictions;
   std::vector<StageResult> out(mus.size());
   std::exception_ptr error;
-  const int parallel = std::max(1, std::min<int>(config_.calibration.parallel_runs, omp_get_max_threads()));
+  // LAMMPS runs one stage at a time over all its ranks.
+  const int parallel =
+      config_.engine.backend == EngineKind::lammps
+          ? 1
+          : std::max(1, std::min<int>(config_.calibration.parallel_runs, omp_get_max_threads()));
 #pragma omp parallel for num_threads(parallel) schedule(dynamic, 1) if (parallel > 1)
   for (std::size_t k = 0; k < mus.size(); ++k) {
     // Once a compaction has failed or was interrupted, the ones not yet begun are not started: a
@@ -605,6 +615,7 @@ void Pipeline::run_all() {
   RunSummary summary = summary_header();
   const StageResult lo = loose();
   summary.particles = lo.state.system.particles.size();
+  summary.engine = lo.record.engine;
   summary.loose = state_summary(lo);
   summary.core_margin_mm = lo.core().region.lo.x / units::mm;
   summary.wall_seconds["deposit"] = lo.record.wall_seconds;

@@ -2,7 +2,7 @@
 // What the protocols share: the material (paper Table 1), the container, and the engine settings,
 // and the one way a box system is put together from them.
 #include "drpack/analysis/porosity.hpp"
-#include "drpack/engine/system.hpp"
+#include "drpack/engine/engine.hpp"
 #include "drpack/physics/time_step.hpp"
 
 namespace drpack {
@@ -15,6 +15,7 @@ struct Material {
 };
 
 struct EngineSettings {
+  EngineKind backend = EngineKind::drpack;
   double time_step = 0.0;                              // s; 0: automatic
   double time_step_safety = default_time_step_safety;  // x the stability limit, when automatic
   double skin_dmin = 0.1;                              // neighbour skin, x d_min

@@ -39,8 +39,18 @@ StageOutcome run_stage(const char* name, System& system, StopCriterion& criterio
 
   StageOutcome out;
   if (state.series.rows.empty()) state.series.rows.push_back(sample(system));
+  const auto next_event = [&](std::uint64_t k) {  // the next step that samples, checks or reads a clock
+    std::uint64_t n = hooks.engine->max_steps_per_advance(system);
+    for (const std::uint64_t period : {sample_every, check_every, std::uint64_t{256}})
+      n = std::min(n, period - k % period);
+    const double left = (limits.max_time - system.time()) / dt;
+    return std::max<std::uint64_t>(1, std::min(n, static_cast<std::uint64_t>(std::ceil(left - 1e-9))));
+  };
   while (system.time() < limits.max_time) {
-    system.step();
+    if (hooks.engine)
+      hooks.engine->advance(system, next_event(system.steps()));
+    else
+      system.step();
     criterion.on_step(system);
     const std::uint64_t k = system.steps();
     if (k % sample_every == 0) state.series.rows.push_back(sample(system));

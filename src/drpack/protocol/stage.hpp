@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "drpack/engine/system.hpp"
+#include "drpack/engine/engine.hpp"
 
 namespace drpack {
 
@@ -46,6 +46,9 @@ struct StageProgress {
 };
 
 struct StageHooks {
+  // Who advances the system: drpack's own engine when null. Another engine (LAMMPS) steps in
+  // blocks of up to its max_steps_per_advance(), and the criterion sees the state between blocks.
+  Engine* engine = nullptr;
   std::function<void(const System&, const StageState&)> checkpoint;
   double checkpoint_every_wall_seconds = 60.0;  // as output.checkpoint_interval's default
   std::function<void(const StageProgress&)> progress;

@@ -44,15 +44,6 @@ struct Column {
   }
 };
 
-TEST(Decks, TsujiRestitutionGivesTheDampingRatio) {
-  // PEERS.md: e = 0.076939 gives alpha = 1, a damping ratio of 0.5.
-  EXPECT_NEAR(tsuji_restitution_for_damping_ratio(0.5), 0.076939, 1e-6);
-  EXPECT_EQ(tsuji_restitution_for_damping_ratio(0.0), 1.0);  // the least damping Tsuji gives
-  for (double beta : {0.01, 0.1, 0.3, 0.5, 0.6})
-    EXPECT_NEAR(tsuji_alpha(tsuji_restitution_for_damping_ratio(beta)), 2.0 * beta, 1e-12);
-  EXPECT_THROW(tsuji_restitution_for_damping_ratio(0.7), InputError);
-}
-
 TEST(Decks, StateGivesThePlatenAndItsStress) {
   Column c;
   const Deck d = deck_of_state(c.s, c.box, test::density, "a column");

@@ -1,0 +1,43 @@
+#pragma once
+// Who advances a System: drpack's own time loop, or another code (LAMMPS through its library).
+// The protocols drive either through this interface and read the state from the System between
+// calls (particles, walls and their loads, clock), so they never know which one runs.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "drpack/engine/system.hpp"
+
+namespace drpack {
+
+enum class EngineKind : std::uint8_t { drpack, lammps };
+
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  // Advances `system` by `steps` time steps; on return its particles, walls (offsets, forces,
+  // contacts) and clock are the new state.
+  virtual void advance(System& system, std::uint64_t steps) = 0;
+  // The most steps one advance() of this system takes: a caller that must see every step (a stop
+  // criterion's running mean) sees every this many.
+  virtual std::uint64_t max_steps_per_advance(const System& system) const = 0;
+  virtual std::string name() const = 0;
+};
+
+// drpack's own engine: System::step(), one step per call.
+class OwnEngine final : public Engine {
+ public:
+  void advance(System& system, std::uint64_t steps) override { system.run(steps); }
+  std::uint64_t max_steps_per_advance(const System&) const override { return 1; }
+  std::string name() const override { return "drpack"; }
+};
+
+// Whether this build has the LAMMPS engine (CMake found liblammps).
+bool lammps_engine_available();
+
+// A fresh engine of the given kind for one stage. `log_path`: where LAMMPS writes its log (its
+// errors end the process after writing there). Throws InputError("engine.backend") for LAMMPS in
+// a build without it.
+std::unique_ptr<Engine> make_engine(EngineKind kind, const std::string& log_path);
+
+}  // namespace drpack

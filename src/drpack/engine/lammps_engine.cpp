@@ -1,0 +1,273 @@
+#include "drpack/engine/lammps_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "drpack/core/error.hpp"
+#include "drpack/engine/lammps_law.hpp"
+
+namespace drpack {
+
+namespace {
+
+constexpr const char* field = "engine.backend";
+
+// The loads the particles put on each wall now, with the wall's own law, as System's force loop
+// measures them: the springs' history is not known here, so the tangential part is the dashpot's
+// alone; the normal force, which is what controllers and stresses read, is exact. The response is
+// that of a command held for `hold` steps: the springs over the whole hold, the dashpots once.
+void measure_wall_loads(System& s, std::uint64_t hold) {
+  const ParticleStore& p = s.particles;
+  for (Wall& wall : s.walls) {
+    wall.force = {};
+    wall.contacts = 0;
+    wall.velocity_response = 0.0;
+    const Vec3 wall_velocity = wall.normal * wall.velocity;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const ContactGeometry g = wall.contact(p.position[i], p.radius[i]);
+      if (g.overlap <= 0.0) continue;
+      const Vec3 v_rel =
+          contact_relative_velocity(g, p.velocity[i], p.angular_velocity[i], wall_velocity, {});
+      const double r = p.radius[i], sqrt_m = std::sqrt(p.mass[i]);
+      Vec3 spring{};
+      wall.force -= wall.law.evaluate(g, v_rel, sqrt_m, r, spring, 0.0).force;
+      ++wall.contacts;
+      wall.velocity_response +=
+          wall.law.normal_stiffness(g.overlap, r) * s.time_step() * static_cast<double>(hold) +
+          wall.law.normal_damping(g.overlap, sqrt_m, r);
+    }
+  }
+}
+
+bool any_wall_moves(const System& s) {
+  return std::any_of(s.walls.begin(), s.walls.end(), [](const Wall& w) { return w.motion != nullptr; });
+}
+
+void refuse_unmapped(const ContactParams& p, const std::string& what) {
+  if (p.model != ContactModel::linear)
+    throw InputError(field, fmt::format("the LAMMPS engine runs the linear law only; the {} law is "
+                                        "Hertz-Mindlin (use backend = \"drpack\")",
+                                        what));
+  if (p.rolling_friction != 0.0)
+    throw InputError(field, fmt::format("the LAMMPS engine has no rolling resistance; the {} law has "
+                                        "rolling_friction {} (use backend = \"drpack\")",
+                                        what, p.rolling_friction));
+}
+
+// The domain LAMMPS needs: the periodic axes exactly, the others around every sphere and wall.
+struct Extent {
+  double lo = std::numeric_limits<double>::max(), hi = -std::numeric_limits<double>::max();
+  void add(double v) { lo = std::min(lo, v), hi = std::max(hi, v); }
+};
+
+std::array<Extent, 3> domain_of(const System& s) {
+  std::array<Extent, 3> e;
+  const ParticleStore& p = s.particles;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (int a = 0; a < 3; ++a) {
+      e[a].add(p.position[i][a] - p.radius[i]);
+      e[a].add(p.position[i][a] + p.radius[i]);
+    }
+  for (const Wall& w : s.walls) {
+    if (w.shape == WallShape::cylinder) {
+      e[0].add(w.axis.x - w.radius), e[0].add(w.axis.x + w.radius);
+      e[1].add(w.axis.y - w.radius), e[1].add(w.axis.y + w.radius);
+      continue;
+    }
+    for (int a = 0; a < 3; ++a)
+      if (std::abs(w.normal[a]) > 0.999) e[a].add(w.offset * w.normal[a]);
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (s.periodic_cell().periodic(a)) {
+      e[a] = {0.0, s.periodic_cell().period(a)};
+      continue;
+    }
+    // Room for walls that move (the platen rises a little, the vibration table's floor sinks).
+    const double margin = 0.05 * (e[a].hi - e[a].lo) + 4.0 * p.max_radius();
+    e[a].lo -= margin, e[a].hi += margin;
+  }
+  return e;
+}
+
+std::string region_of(const Wall& w, int k, const std::array<Extent, 3>& domain) {
+  if (w.shape == WallShape::cylinder) {
+    if (w.motion) throw InputError(field, "the LAMMPS engine cannot move a cylindrical wall");
+    return fmt::format("region w{} cylinder z {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} side in units box", k,
+                       w.axis.x, w.axis.y, w.radius, domain[2].lo, domain[2].hi);
+  }
+  const Vec3 point = w.normal * w.offset;
+  std::string move;
+  if (w.motion) {
+    move = " move";
+    for (int a = 0; a < 3; ++a) move += w.normal[a] != 0.0 ? fmt::format(" v_w{}_d{}", k, "xyz"[a]) : " NULL";
+  }
+  return fmt::format("region w{} plane {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} side in{} units box",
+                     k, point.x, point.y, point.z, w.normal.x, w.normal.y, w.normal.z, move);
+}
+
+}  // namespace
+
+LammpsEngine::LammpsEngine(std::string log_path) : log_path_(std::move(log_path)) {}
+
+std::string LammpsEngine::name() const {
+  if (!lammps_) return "lammps";
+  return fmt::format("lammps, {} MPI rank{}", lammps_->ranks(), lammps_->ranks() == 1 ? "" : "s");
+}
+
+std::uint64_t LammpsEngine::max_steps_per_advance(const System& system) const {
+  return any_wall_moves(system) ? 4 : 256;
+}
+
+void LammpsEngine::start(const System& s) {
+  refuse_unmapped(s.particle_contact(), "particle");
+  for (const Wall& w : s.walls) refuse_unmapped(w.law.params(), "wall");
+  lammps_ = std::make_unique<LammpsLink>(log_path_);
+  const auto command = [&](const std::string& line) { lammps_->command(line); };
+  const auto domain = domain_of(s);
+  const PeriodicCell& cell = s.periodic_cell();
+  command("units si");
+  command("atom_style sphere");
+  command("atom_modify map array");
+  command(fmt::format("boundary {} {} f", cell.periodic(0) ? "p" : "f", cell.periodic(1) ? "p" : "f"));
+  command("newton off");
+  command("comm_modify vel yes");
+  command(fmt::format("region domain block {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} units box",
+                      domain[0].lo, domain[0].hi, domain[1].lo, domain[1].hi, domain[2].lo, domain[2].hi));
+  command("create_box 1 domain");
+
+  const ParticleStore& p = s.particles;
+  std::vector<int> type(p.size(), 1);
+  std::vector<double> x(3 * p.size()), v(3 * p.size()), w(3 * p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3 xi = cell.wrap(p.position[i]);
+    for (int a = 0; a < 3; ++a) {
+      x[3 * i + a] = xi[a];
+      v[3 * i + a] = p.velocity[i][a];
+      w[3 * i + a] = p.angular_velocity[i][a];
+    }
+  }
+  if (const double held = lammps_->create_atoms(type, x, v); held != static_cast<double>(p.size()))
+    throw SimulationError(
+        fmt::format("LAMMPS holds {} of the {} spheres after create_atoms", held, p.size()));
+  lammps_->scatter("radius", 1, p.radius);
+  lammps_->scatter("rmass", 1, p.mass);
+  lammps_->scatter("omega", 3, w);
+
+  command(fmt::format("neighbor {:.17g} bin", s.skin()));
+  command("neigh_modify delay 0");
+  command("pair_style granular");
+  command("pair_coeff * * " + lammps_pair_coeff(s.particle_contact(), field));
+  command(fmt::format("timestep {:.17g}", s.time_step()));
+  start_offset_.clear();
+  for (std::size_t k = 0; k < s.walls.size(); ++k) {
+    const Wall& wall = s.walls[k];
+    start_offset_.push_back(wall.offset);
+    if (wall.motion) {
+      command(fmt::format("variable w{}_d equal 0", k));
+      for (int a = 0; a < 3; ++a)
+        if (wall.normal[a] != 0.0)
+          command(fmt::format("variable w{0}_d{1} equal {2:.17g}*v_w{0}_d", k, "xyz"[a], wall.normal[a]));
+    }
+    command(region_of(wall, static_cast<int>(k), domain));
+    command(fmt::format("fix w{0} all wall/gran/region {1} region w{0}", k,
+                        lammps_granular_law(wall.law.params(), field)));
+  }
+  const double g = norm(s.gravity);
+  if (g > 0.0)
+    command(fmt::format("fix weight all gravity {:.17g} vector {:.17g} {:.17g} {:.17g}", g, s.gravity.x / g,
+                        s.gravity.y / g, s.gravity.z / g));
+  command("fix integrate all nve/sphere");
+  command("thermo_style custom step");
+  command("thermo 0");
+}
+
+std::vector<Wall> LammpsEngine::move_walls(const System& s, std::uint64_t steps) {
+  const double dt = s.time_step();
+  const double step0 = lammps_->step();
+  std::vector<Wall> then = s.walls;
+  for (std::size_t k = 0; k < s.walls.size(); ++k) {
+    if (!then[k].motion) continue;
+    for (std::uint64_t j = 1; j <= steps; ++j)
+      then[k].motion->advance(then[k], s.time() + static_cast<double>(j) * dt, dt);
+    const double d0 = s.walls[k].offset - start_offset_[k], d1 = then[k].offset - start_offset_[k];
+    lammps_->command(fmt::format("variable w{}_d equal {:.17g}+{:.17g}*(step-{:.17g})", k, d0,
+                                 (d1 - d0) / static_cast<double>(steps), step0));
+  }
+  return then;
+}
+
+void LammpsEngine::gather(System& s) {
+  ParticleStore& p = s.particles;
+  const auto read = [&](const char* name, std::vector<Vec3>& into) {
+    lammps_->gather(name, 3, buffer_);
+    for (std::size_t i = 0; i < p.size(); ++i)
+      into[i] = {buffer_[3 * i], buffer_[3 * i + 1], buffer_[3 * i + 2]};
+  };
+  read("x", p.position);
+  read("v", p.velocity);
+  read("omega", p.angular_velocity);
+  read("f", p.force);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p.force[i] -= s.gravity * p.mass[i];  // contacts only, as drpack's
+}
+
+// A moving wall must not run past a sphere it has not touched yet: drpack's engine sees the new
+// contact the next step, a block only at its end, so over a long block a platen approaching at
+// its top speed would drive into the first sphere it meets (a stress spike of several times the
+// target). The block is cut at the step that makes the first new contact.
+std::uint64_t LammpsEngine::steps_before_new_contact(const System& s, std::uint64_t steps) const {
+  const double dt = s.time_step();
+  std::uint64_t allowed = steps;
+  for (const Wall& wall : s.walls) {
+    if (!wall.motion || wall.shape != WallShape::plane) continue;
+    Wall next = wall;
+    next.motion->advance(next, s.time() + dt, dt);
+    const double travel = std::abs(next.offset - wall.offset);  // per step
+    if (travel == 0.0) continue;
+    double gap = std::numeric_limits<double>::max();
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+      const double g = wall.gap(s.particles.position[i]) - s.particles.radius[i];
+      if (g > 0.0) gap = std::min(gap, g);
+    }
+    allowed = std::min(allowed, static_cast<std::uint64_t>(gap / travel) + 1);
+  }
+  return std::max<std::uint64_t>(1, allowed);
+}
+
+void LammpsEngine::run_block(System& s, std::uint64_t steps) {
+  const bool moving = any_wall_moves(s);
+  if (moving) measure_wall_loads(s, steps);
+  const std::vector<Wall> then = move_walls(s, steps);
+  // Each run writes a few lines: after the set-up (kept in the log), the runs go to a second log
+  // that starts afresh every 2 000 runs, so that it holds the last ones and any error, not 20 MB.
+  if (runs_ % 2000 == 1) lammps_->command(fmt::format("log {}.runs", log_path_));
+  lammps_->command(fmt::format("run {}{}", steps, runs_ == 0 ? " post no" : " pre no post no"));
+  ++runs_;
+  gather(s);
+  for (std::size_t k = 0; k < s.walls.size(); ++k) {
+    s.walls[k].offset = then[k].offset;
+    s.walls[k].velocity = then[k].velocity;
+  }
+  s.set_clock(s.time() + static_cast<double>(steps) * s.time_step(), s.steps() + steps);
+  measure_wall_loads(s, moving ? steps : 1);
+}
+
+void LammpsEngine::advance(System& s, std::uint64_t steps) {
+  if (!lammps_) start(s);
+  const bool moving = any_wall_moves(s);
+  while (steps > 0) {
+    std::uint64_t block = steps;
+    if (moving) {
+      measure_wall_loads(s, block);
+      block = steps_before_new_contact(s, block);
+    }
+    run_block(s, block);
+    steps -= block;
+  }
+}
+
+}  // namespace drpack

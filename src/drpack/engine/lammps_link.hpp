@@ -1,0 +1,47 @@
+#pragma once
+// Every call drpack makes into LAMMPS, made on every MPI rank. Only rank 0 runs drpack itself
+// (the protocols, the analysis, every file and log line); the other ranks wait in
+// serve_lammps_ranks() and make each call rank 0 broadcasts to them, so that LAMMPS, whose calls
+// are collective, decomposes the domain over all ranks while drpack's logic runs once.
+// Built only with the LAMMPS engine.
+#include <string>
+#include <vector>
+
+namespace drpack {
+
+class LammpsLink {
+ public:
+  // Opens LAMMPS on every rank; `log_path` is LAMMPS's log (written by its rank 0).
+  explicit LammpsLink(const std::string& log_path);
+  ~LammpsLink();  // closes it on every rank
+  LammpsLink(const LammpsLink&) = delete;
+  LammpsLink& operator=(const LammpsLink&) = delete;
+
+  // One input line. A LAMMPS built without exceptions (Debian's) ends the process on an error,
+  // after writing it to the log; one built with them makes this throw SimulationError.
+  void command(const std::string& line);
+  // Atoms of type `type[i]` with ids 1..n; x and v hold 3 values per atom. Returns the number
+  // LAMMPS holds afterwards.
+  double create_atoms(const std::vector<int>& type, const std::vector<double>& x,
+                      const std::vector<double>& v);
+  // A per-atom property of `count` doubles per atom, by atom id (atom_modify map array).
+  void scatter(const std::string& name, int count, const std::vector<double>& data);
+  void gather(const std::string& name, int count, std::vector<double>& data);
+
+  double step() const;  // the current time step number
+  int ranks() const { return ranks_; }
+
+ private:
+  void* lmp_ = nullptr;
+  std::string log_path_;
+  int ranks_ = 1;
+};
+
+// On an MPI rank other than 0 (a process started by mpirun): serves rank 0's LAMMPS calls until
+// rank 0 releases it, then returns true (the process should end). On rank 0, or without MPI,
+// returns false at once.
+bool serve_lammps_ranks();
+// On rank 0, once at the end (also after an error): lets the other ranks return.
+void release_lammps_ranks();
+
+}  // namespace drpack

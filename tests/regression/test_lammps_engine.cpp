@@ -1,0 +1,81 @@
+// The LAMMPS engine end to end through the CLI (tests/regression/data/lammps_tiny.toml: the paper's
+// grading in a 30 x 30 mm box, about 350 spheres): deposition and QVC at mu_c = 0.3 on one MPI
+// rank, then the same compaction from the same loose state on two ranks (mpirun).
+//
+// What it checks, and the bands:
+// - both stages stop on their rule, and each record names the engine and its ranks;
+// - the servo holds the platen at 14 kPa within 1 % at the end (drpack's servo, moving LAMMPS's
+//   region; the stop rule asks for 2 % over its window);
+// - QVC made the specimen denser than its loose state;
+// - one and two ranks agree on the core porosity within 2 combined standard errors: the
+//   decomposition changes the order of LAMMPS's sums, so the two runs part ways like two
+//   repeats of one specimen, by less than the specimen's noise.
+// Skipped in a build without LAMMPS; the two-rank half is skipped where mpirun is missing.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "drpack/engine/engine.hpp"
+#include "drpack/io/checkpoint.hpp"
+#include "drpack/io/results.hpp"
+#include "drpack/protocol/specimen.hpp"
+#include "support/tiny_compaction.hpp"
+
+namespace drpack::test_lammps_engine {
+namespace {
+
+namespace fs = std::filesystem;
+
+double platen_stress(const test::TinyCompaction& run) {
+  const Checkpoint c = read_checkpoint(run.state());
+  for (const Wall& w : c.system.walls)
+    if (w.name == platen_wall) return w.normal_stress();
+  ADD_FAILURE() << "no platen in " << run.state();
+  return 0.0;
+}
+
+std::string mpirun(int ranks) {
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) return {};
+  // Open MPI refuses root (CI's containers) without these.
+  return std::string("mpirun") + (::geteuid() == 0 ? " --allow-run-as-root" : "") + " --oversubscribe -np " +
+         std::to_string(ranks);
+}
+
+TEST(LammpsEngineCase, CompactsUnderTheServoOnOneAndOnTwoRanks) {
+  if (!lammps_engine_available()) GTEST_SKIP() << "built without LAMMPS";
+  const test::TinyCompaction one = test::compact_tiny_case("lammps_tiny", "drpack-lammps-1", /*fresh=*/true);
+  ASSERT_EQ(one.status, 0) << "see " << one.out << ".log";
+  const StageRecord loose = read_stage_record(one.result("loose"));
+  const StageRecord dense = read_stage_record(one.result("compact/mu_0.300000"));
+  EXPECT_TRUE(loose.converged);
+  EXPECT_TRUE(dense.converged);
+  EXPECT_EQ(loose.engine, "lammps, 1 MPI rank");
+  EXPECT_EQ(dense.engine, "lammps, 1 MPI rank");
+  EXPECT_NEAR(platen_stress(one), 14.0e3, 0.01 * 14.0e3);
+  const PorosityEstimate n1 = dense.porosity_for_dr;
+  EXPECT_LT(n1.value, loose.porosity_for_dr.value);
+  EXPECT_GT(n1.standard_error, 0.0);
+
+  const std::string launcher = mpirun(2);
+  if (launcher.empty()) GTEST_SKIP() << "no mpirun: the two-rank half is not run";
+  const fs::path two_dir = fs::temp_directory_path() / "drpack-lammps-2";
+  fs::remove_all(two_dir);
+  fs::create_directories(two_dir);
+  fs::copy(one.out + "/loose", two_dir / "loose", fs::copy_options::recursive);  // the same loose state
+  const test::TinyCompaction two = test::compact_tiny_case("lammps_tiny", "drpack-lammps-2", false, launcher);
+  ASSERT_EQ(two.status, 0) << "see " << two.out << ".log";
+  const StageRecord dense2 = read_stage_record(two.result("compact/mu_0.300000"));
+  EXPECT_TRUE(dense2.converged);
+  EXPECT_EQ(dense2.engine, "lammps, 2 MPI ranks");
+  EXPECT_EQ(read_stage_record(two.result("loose")).engine, "lammps, 1 MPI rank");  // reused, not rerun
+  EXPECT_NEAR(platen_stress(two), 14.0e3, 0.01 * 14.0e3);
+  const PorosityEstimate n2 = dense2.porosity_for_dr;
+  EXPECT_LT(std::abs(n1.value - n2.value), 2.0 * std::hypot(n1.standard_error, n2.standard_error))
+      << n1.value << " +- " << n1.standard_error << " on one rank, " << n2.value << " +- "
+      << n2.standard_error << " on two";
+}
+
+}  // namespace
+}  // namespace drpack::test_lammps_engine
