@@ -63,15 +63,27 @@ void run_bench(const BenchOptions& o) {
   EngineSettings engine;
   engine.time_step = o.time_step;
   System s = make_container_system(std::move(p), box, Material{}, engine);
-  s.run(2000);  // rebuild the contact history the file does not carry
+  const EngineKind kind = o.engine == "lammps" ? EngineKind::lammps : EngineKind::drpack;
+  const std::unique_ptr<Engine> runner =
+      make_engine(kind, (std::filesystem::temp_directory_path() / "drpack-bench-lammps.log").string());
+  // As a stage runs it: in blocks, the state read back between them.
+  const auto run = [&](std::uint64_t steps) {
+    for (std::uint64_t done = 0; done < steps;) {
+      const std::uint64_t n = std::min(steps - done, runner->max_steps_per_advance(s));
+      runner->advance(s, n);
+      done += n;
+    }
+  };
+  run(2000);  // rebuild the contact history the file does not carry
   const std::size_t rebuilds0 = s.neighbor_rebuilds();
   const auto t0 = std::chrono::steady_clock::now();
-  s.run(static_cast<std::uint64_t>(o.steps));
+  run(static_cast<std::uint64_t>(o.steps));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double rate = static_cast<double>(s.particles.size()) * o.steps / wall;
   nlohmann::json j = {{"particles", s.particles.size()},
                       {"steps", o.steps},
                       {"threads", o.threads},
+                      {"engine", runner->name()},
                       {"wall_seconds", wall},
                       {"particle_steps_per_second", rate},
                       {"time_step_s", s.time_step()},

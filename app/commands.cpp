@@ -28,7 +28,7 @@ namespace drpack::cli {
 namespace {
 
 struct Options {
-  std::string case_file, out_dir = "drpack-out", file, format, output, grading_csv;
+  std::string case_file, out_dir = "drpack-out", file, format, output, grading_csv, engine;
   double mu = 0.0, dr = -1.0;
   int threads = 0, bench_threads = 1, steps = 20000;
   double bench_time_step = 1.0e-6;
@@ -40,6 +40,12 @@ struct Options {
 Pipeline make_pipeline() {
   CaseConfig c = read_case_file(opt.case_file);
   if (opt.threads > 0) c.threads = opt.threads;
+  if (!opt.engine.empty()) {
+    if (opt.engine == "lammps" && !lammps_engine_available())
+      throw InputError("--engine", "this drpack was built without LAMMPS (see engine.backend)");
+    c.engine.backend = opt.engine == "lammps" ? EngineKind::lammps : EngineKind::drpack;
+    c.resolved["engine"]["backend"] = opt.engine;  // the stages' hashes see it, as the case's own key
+  }
   return Pipeline(std::move(c), read_case_text(opt.case_file), opt.out_dir);
 }
 
@@ -47,6 +53,8 @@ void add_case(CLI::App* cmd) {
   cmd->add_option("case", opt.case_file, "case file (TOML)")->required();
   cmd->add_option("-o,--out", opt.out_dir, "output directory (reused and resumed)");
   cmd->add_option("--threads", opt.threads, "OpenMP threads (default: the case's, else all cores)");
+  cmd->add_option("--engine", opt.engine, "who runs the stages, as engine.backend (default: the case's)")
+      ->check(CLI::IsMember({"drpack", "lammps"}));
 }
 
 void analyze_file() {
@@ -122,6 +130,8 @@ void register_commands(CLI::App& app) {
   bench->add_option("--time-step", opt.bench_time_step, "time step, s (default: the peers' 1e-6)");
   bench->add_option("--tile", opt.tile, "lay N x N copies of the packing side by side (default 1)");
   bench->add_flag("--json", opt.json, "print one JSON object");
+  bench->add_option("--engine", opt.engine, "drpack (default) or lammps (under mpirun: its ranks)")
+      ->check(CLI::IsMember({"drpack", "lammps"}));
   app.add_subcommand("config-reference", "print every case-file key as a Markdown table");
 }
 
@@ -134,7 +144,8 @@ void dispatch(const CLI::App& app) {
     return;
   }
   if (name == "bench")
-    return run_bench({opt.packing, opt.bench_threads, opt.steps, opt.bench_time_step, opt.tile, opt.json});
+    return run_bench({opt.packing, opt.bench_threads, opt.steps, opt.bench_time_step, opt.tile, opt.json,
+                      opt.engine.empty() ? "drpack" : opt.engine});
   if (name == "target" && !(opt.dr >= 0.0 && opt.dr <= 1.0))
     throw InputError("--dr", fmt::format("must be in [0, 1], got {}", opt.dr));
   Pipeline p = make_pipeline();

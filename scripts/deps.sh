@@ -4,6 +4,9 @@ set -euo pipefail
 packages=(cmake ninja-build g++ libgtest-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev
           libspdlog-dev libfmt-dev libeigen3-dev nlohmann-json3-dev gnuplot-nox povray clang-format
           pybind11-dev python3-dev python3-numpy python3-pytest)
+# The LAMMPS engine's (engine.backend = "lammps"): the library, MPI's headers and mpirun. Without
+# their recommends, which pull in LAMMPS's documentation.
+lammps_packages=(liblammps-dev mpi-default-dev mpi-default-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
@@ -14,4 +17,16 @@ if [ ${#missing[@]} -gt 0 ]; then
   [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
   $sudo_cmd apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${missing[@]}"
+fi
+lammps_missing=()
+for p in "${lammps_packages[@]}"; do
+  dpkg -s "$p" >/dev/null 2>&1 || lammps_missing+=("$p")
+done
+if [ ${#lammps_missing[@]} -gt 0 ]; then
+  echo "installing: ${lammps_missing[*]}"
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${lammps_missing[@]}" ||
+    echo "LAMMPS's library was not installed: drpack builds without its LAMMPS engine"
 fi

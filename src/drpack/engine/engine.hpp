@@ -22,6 +22,9 @@ class Engine {
   // criterion's running mean) sees every this many.
   virtual std::uint64_t max_steps_per_advance(const System& system) const = 0;
   virtual std::string name() const = 0;
+  // At a stage's end: leaves `system` as drpack's own engine would, ready for what reads it next
+  // (the specimen's stress needs its contact lists and forces).
+  virtual void finish(System& system) { (void)system; }
 };
 
 // drpack's own engine: System::step(), one step per call.

@@ -58,7 +58,8 @@ void refuse_unmapped(const ContactParams& p, const std::string& what) {
                                         what, p.rolling_friction));
 }
 
-// The domain LAMMPS needs: the periodic axes exactly, the others around every sphere and wall.
+// The domain LAMMPS starts from: the periodic axes exactly, the others around every sphere and
+// wall.
 struct Extent {
   double lo = std::numeric_limits<double>::max(), hi = -std::numeric_limits<double>::max();
   void add(double v) { lo = std::min(lo, v), hi = std::max(hi, v); }
@@ -132,7 +133,9 @@ void LammpsEngine::start(const System& s) {
   command("units si");
   command("atom_style sphere");
   command("atom_modify map array");
-  command(fmt::format("boundary {} {} f", cell.periodic(0) ? "p" : "f", cell.periodic(1) ? "p" : "f"));
+  // Shrink-wrapped (m) where not periodic: the box follows a sphere that leaves the walls' reach
+  // (on an open side) instead of losing it; the region above is its least extent.
+  command(fmt::format("boundary {} {} m", cell.periodic(0) ? "p" : "m", cell.periodic(1) ? "p" : "m"));
   command("newton off");
   command("comm_modify vel yes");
   command(fmt::format("region domain block {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} units box",

@@ -7,7 +7,7 @@
 // - the particle law as pair granular (hooke + linear_history + Tsuji damping, mapped as
 //   ../shared/reference/PEERS.md states), and each wall's law on its wall/gran fix;
 // - each plane wall as a region plane under fix wall/gran/region, a cylinder as a region
-//   cylinder; x and y periodic where the System's cell is;
+//   cylinder; x and y periodic where the System's cell is, the other sides shrink-wrapped;
 // - gravity, the time step and the neighbour skin.
 // A wall with a motion (the servo platen, the vibration table's floor) moves as drpack's own
 // WallMotion says: before each block drpack advances a copy of the wall through the block's steps
@@ -40,6 +40,8 @@ class LammpsEngine final : public Engine {
   void advance(System& system, std::uint64_t steps) override;
   // 16 steps while a wall moves (its controller's update), else 256.
   std::uint64_t max_steps_per_advance(const System& system) const override;
+  // Builds drpack's lists on the state LAMMPS left and computes its forces (springs at zero).
+  void finish(System& system) override { system.compute_forces(); }
   // "lammps", with its ranks once started: "lammps, 2 MPI ranks".
   std::string name() const override;
 

@@ -81,6 +81,7 @@ StageOutcome run_stage(const char* name, System& system, StopCriterion& criterio
       hooks.checkpoint(system, state);
     }
   }
+  if (hooks.engine) hooks.engine->finish(system);
   if (state.series.rows.empty() || system.steps() % sample_every != 0)
     state.series.rows.push_back(sample(system));
   state.criterion = criterion.state();

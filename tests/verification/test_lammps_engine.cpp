@@ -1,0 +1,99 @@
+// The LAMMPS engine on the closed forms drpack's own engine is verified on (docs/verification.md):
+// LAMMPS runs the contacts with the laws mapped as PEERS.md states, drpack reads the state back.
+// Each test runs both engines and holds both to the same bands.
+// - A sphere's normal impact on the floor: restitution exp(-pi beta / sqrt(1 - beta^2)) and
+//   contact duration pi / (omega sqrt(1 - beta^2)), omega^2 = k / m (the wall's law).
+// - Two equal spheres head on: the same restitution with m* = m / 2 (the pair law), and momentum
+//   kept to rounding.
+// - A sphere launched sliding on the floor rolls from t = 2 v0 / (7 mu g) at 5 v0 / 7 (the
+//   tangential spring, friction and the spin LAMMPS integrates).
+// Skipped in a build without LAMMPS.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "drpack/core/units.hpp"
+#include "drpack/engine/engine.hpp"
+#include "support/builders.hpp"
+
+namespace drpack {
+namespace {
+
+class BothEngines : public ::testing::TestWithParam<EngineKind> {
+ protected:
+  void SetUp() override {
+    if (GetParam() == EngineKind::lammps && !lammps_engine_available())
+      GTEST_SKIP() << "built without LAMMPS";
+    engine_ = make_engine(GetParam(), ::testing::TempDir() + "/drpack-verification-lammps.log");
+  }
+  void advance(System& s, std::uint64_t steps) { engine_->advance(s, steps); }
+  std::unique_ptr<Engine> engine_;
+};
+
+double closed_form_restitution(double beta) {
+  return std::exp(-units::pi * beta / std::sqrt(1.0 - beta * beta));
+}
+
+TEST_P(BothEngines, NormalImpactOnTheFloorHasTheDampedOscillatorsRestitutionAndDuration) {
+  System s;
+  const double r = 1.0e-3, kn = 1.0e7, beta = 0.5, v0 = 0.1;
+  s.gravity = {};
+  s.walls.push_back(test::plane("floor", {0, 0, 1}, 0.0, test::contact(kn, 4e6, 0.8, beta)));
+  s.particles.add({0.0, 0.0, r + 1.0e-6}, r, test::density);
+  s.particles.velocity[0] = {0, 0, -v0};
+  s.set_time_step(1.0e-8);
+  double t_in = -1, t_out = -1;
+  for (int n = 0; n < 20000 && t_out < 0; ++n) {
+    advance(s, 1);
+    if (s.walls[0].contacts > 0 && t_in < 0) t_in = s.time() - 0.5 * s.time_step();
+    if (t_in >= 0 && s.walls[0].contacts == 0) t_out = s.time() - 0.5 * s.time_step();
+  }
+  const double omega = std::sqrt(kn / s.particles.mass[0]);
+  const double duration = units::pi / (omega * std::sqrt(1.0 - beta * beta));
+  EXPECT_NEAR(s.particles.velocity[0].z / v0, closed_form_restitution(beta), 2e-3);
+  EXPECT_NEAR(t_out - t_in, duration, 0.01 * duration);
+}
+
+TEST_P(BothEngines, HeadOnPairKeepsMomentumAndHasThePairLawsRestitution) {
+  System s;
+  const double r = 1.0e-3, v0 = 0.1, beta = 0.5;
+  s.gravity = {};
+  s.set_particle_contact(test::contact(1.0e6, 4.0e5, 0.8, beta));
+  s.particles.add({0.0, 0.0, 0.0}, r, test::density);
+  s.particles.add({2.0 * r + 1.0e-6, 0.0, 0.0}, r, test::density);
+  s.particles.velocity[0] = {v0 / 2, 0, 0};
+  s.particles.velocity[1] = {-v0 / 2, 0, 0};
+  s.set_time_step(2.0e-8);
+  advance(s, 4000);  // contact lasts pi / (omega sqrt(1 - beta^2)) = 0.78 ms / 39 = 20 us
+  const double rel = s.particles.velocity[1].x - s.particles.velocity[0].x;
+  EXPECT_NEAR(rel / v0, closed_form_restitution(beta), 2e-3);
+  EXPECT_NEAR(s.particles.velocity[0].x + s.particles.velocity[1].x, 0.0, 1e-12);
+}
+
+TEST_P(BothEngines, SphereSlidingOnTheFloorRollsAtFiveSevenths) {
+  System s;
+  const double r = 2.0e-3, kn = 1.0e7, mu = 0.5, v0 = 0.5, g = 9.81;
+  s.walls.push_back(test::plane("floor", {0, 0, 1}, 0.0, test::contact(kn, 4e6, mu, 0.5)));
+  s.particles.add({0, 0, r}, r, test::density);
+  s.particles.position[0].z = r - s.particles.mass[0] * g / kn;  // at the static overlap
+  s.particles.velocity[0] = {v0, 0, 0};
+  s.set_time_step(2.0e-7);
+  const double t_roll = 2.0 * v0 / (7.0 * mu * g);
+  double t_stick = -1.0;
+  while (s.time() < 2.0 * t_roll) {
+    advance(s, 50);  // 1e-5 s: 0.03 % of t_roll
+    const double slip = s.particles.velocity[0].x - s.particles.angular_velocity[0].y * r;
+    if (t_stick < 0 && slip < 1e-3 * v0) t_stick = s.time();
+  }
+  EXPECT_NEAR(t_stick, t_roll, 0.01 * t_roll);
+  EXPECT_NEAR(s.particles.velocity[0].x, 5.0 / 7.0 * v0, 0.01 * 5.0 / 7.0 * v0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Engines, BothEngines, ::testing::Values(EngineKind::drpack, EngineKind::lammps),
+                         [](const auto& info) {
+                           return info.param == EngineKind::lammps ? "lammps" : "drpack";
+                         });
+
+}  // namespace
+}  // namespace drpack
