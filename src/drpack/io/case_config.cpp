@@ -545,7 +545,8 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
         Reader::fail("material.contact_model", "the LAMMPS engine runs the linear law only (engine.backend)");
       if (law->rolling_friction != 0.0)
         Reader::fail(std::string(key) + ".rolling_friction", "the LAMMPS engine has no rolling resistance");
-      lammps_granular_law(*law, key);  // a damping Tsuji cannot give is refused here, by name
+      // A damping Tsuji's cannot give is refused here, by name.
+      lammps_granular_law(*law, (std::string(key) + ".damping_normal").c_str());
     }
   }
 

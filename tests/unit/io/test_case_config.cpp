@@ -37,12 +37,37 @@ TEST(CaseConfig, UnitsConvertAtTheEdge) {
 TEST(CaseConfig, ShippedExamplesParse) {
   for (const auto& entry : std::filesystem::directory_iterator(DRPACK_SOURCE_DIR "/examples"))
     if (entry.path().extension() == ".toml") {
+      // A case for the LAMMPS engine is refused, by name, in a build without it.
+      if (!lammps_engine_available() &&
+          entry.path().filename().string().find("lammps") != std::string::npos) {
+        EXPECT_THROW(read_case_file(entry.path().string()), InputError) << entry.path();
+        continue;
+      }
       EXPECT_NO_THROW(read_case_file(entry.path().string())) << entry.path();
     }
   const CaseConfig paper = read_case_file(DRPACK_SOURCE_DIR "/examples/paper.toml");
   EXPECT_DOUBLE_EQ(*paper.target.dr, 0.8);
   EXPECT_TRUE(paper.repeat_seeds.empty());  // the method only; the repeat seeds are commented in
   EXPECT_FALSE(paper.vibration_enabled);
+}
+
+TEST(CaseConfig, TheLammpsEngineTakesTheLinearLawOnly) {
+  if (!lammps_engine_available()) {
+    EXPECT_EQ(field_of(grading + "[engine]\nbackend = \"lammps\"\n"), "engine.backend");
+    return;
+  }
+  EXPECT_EQ(parse(grading + "[engine]\nbackend = \"lammps\"\n").engine.backend, EngineKind::lammps);
+  EXPECT_EQ(
+      field_of(grading + "[engine]\nbackend = \"lammps\"\n[material]\ncontact_model = \"hertz_mindlin\"\n"
+                         "particle = { youngs_modulus_MPa = 7e4, poisson_ratio = 0.25, restitution = 0.5 }\n"
+                         "wall = { youngs_modulus_MPa = 2e5, poisson_ratio = 0.3, restitution = 0.5 }\n"),
+      "material.contact_model");
+  EXPECT_EQ(
+      field_of(grading + "[engine]\nbackend = \"lammps\"\n[material.particle]\nrolling_friction = 0.1\n"),
+      "material.particle.rolling_friction");
+  EXPECT_EQ(field_of(grading + "[engine]\nbackend = \"lammps\"\n[material.wall]\ndamping_normal = 0.9\n"),
+            "material.wall.damping_normal");
+  EXPECT_EQ(field_of(grading + "[engine]\nbackend = \"pfc\"\n"), "engine.backend");
 }
 
 TEST(CaseConfig, ErrorsNameTheKey) {
