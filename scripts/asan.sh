@@ -20,5 +20,11 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # ASan): their short siblings run the same code (the sliding and rolling laws, the static
 # overlaps of the floor and the curved wall) through the same memory.
 long_runs="SlidingToRolling.*:RollingResistance.RollingSphere*:HertzMindlin.StaticOverlap*:CylinderWall.StaticOverlap*"
-"$build"/tests/drpack_verification_tests --gtest_brief=1 --gtest_filter="-$long_runs"
+# The LAMMPS engine's tests (where it is built) run with leak checking off: Open MPI, hwloc and
+# LAMMPS keep their start-up allocations to the end (about 120 kB in 3 000 blocks), which LSan
+# reports as leaks of theirs. ASan's and UBSan's other checks stay on for them.
+lammps_runs="Engines/*lammps"
+"$build"/tests/drpack_verification_tests --gtest_brief=1 --gtest_filter="-$long_runs:$lammps_runs"
+ASAN_OPTIONS="detect_leaks=0:abort_on_error=0:exitcode=67" \
+  "$build"/tests/drpack_verification_tests --gtest_brief=1 --gtest_filter="$lammps_runs"
 echo "ASan+UBSan: unit and verification tests passed with no report"

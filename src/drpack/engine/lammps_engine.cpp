@@ -259,6 +259,13 @@ void LammpsEngine::run_block(System& s, std::uint64_t steps) {
   measure_wall_loads(s, moving ? steps : 1);
 }
 
+void LammpsEngine::finish(System& s) {
+  std::vector<double> offsets;
+  for (const Wall& w : s.walls) offsets.push_back(w.offset);
+  s.restore_neighbor_state({{}, {}, s.particles.position, offsets});
+  s.compute_forces();
+}
+
 void LammpsEngine::advance(System& s, std::uint64_t steps) {
   if (!lammps_) start(s);
   const bool moving = any_wall_moves(s);

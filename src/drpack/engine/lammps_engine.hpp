@@ -40,8 +40,9 @@ class LammpsEngine final : public Engine {
   void advance(System& system, std::uint64_t steps) override;
   // 16 steps while a wall moves (its controller's update), else 256.
   std::uint64_t max_steps_per_advance(const System& system) const override;
-  // Builds drpack's lists on the state LAMMPS left and computes its forces (springs at zero).
-  void finish(System& system) override { system.compute_forces(); }
+  // Builds drpack's lists afresh on the state LAMMPS left, without the history they held when the
+  // stage began (it is not this state's), and computes its forces (springs at zero).
+  void finish(System& system) override;
   // "lammps", with its ranks once started: "lammps, 2 MPI ranks".
   std::string name() const override;
 
