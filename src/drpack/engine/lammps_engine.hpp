@@ -38,7 +38,7 @@ class LammpsEngine final : public Engine {
   LammpsEngine& operator=(const LammpsEngine&) = delete;
 
   void advance(System& system, std::uint64_t steps) override;
-  // 16 steps while a wall moves (its controller's update), else 256.
+  // 4 steps while a wall moves (its controller's update: docs/lammps.md says why), else 256.
   std::uint64_t max_steps_per_advance(const System& system) const override;
   // Builds drpack's lists afresh on the state LAMMPS left, without the history they held when the
   // stage began (it is not this state's), and computes its forces (springs at zero).
