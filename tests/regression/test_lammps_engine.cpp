@@ -1,12 +1,15 @@
 // The LAMMPS engine end to end through the CLI (tests/regression/data/lammps_tiny.toml: the paper's
 // grading in a 30 x 30 mm box, about 350 spheres): deposition and QVC at mu_c = 0.3 on one MPI
-// rank, then the same compaction from the same loose state on two ranks (mpirun).
+// rank, then the same compaction from the same loose state on two ranks (mpirun), stopped by a
+// SIGTERM once it has checkpointed and run again.
 //
 // What it checks, and the bands:
 // - both stages stop on their rule, and each record names the engine and its ranks;
 // - the servo holds the platen at 14 kPa within 1 % at the end (drpack's servo, moving LAMMPS's
 //   region; the stop rule asks for 2 % over its window);
 // - QVC made the specimen denser than its loose state;
+// - the stopped run resumes from its checkpoint and LAMMPS's restart (the springs with it);
+// - a compaction starts from the loose state's LAMMPS restart (its springs);
 // - one and two ranks agree on the core porosity within 2 combined standard errors: the
 //   decomposition changes the order of LAMMPS's sums, so the two runs part ways like two
 //   repeats of one specimen, by less than the specimen's noise.
@@ -16,6 +19,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "drpack/engine/engine.hpp"
 #include "drpack/io/checkpoint.hpp"
@@ -36,6 +41,12 @@ double platen_stress(const test::TinyCompaction& run) {
   return 0.0;
 }
 
+bool contains(const std::string& path, const std::string& text) {
+  std::ifstream in(path);
+  const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return all.find(text) != std::string::npos;
+}
+
 std::string mpirun(int ranks) {
   if (std::system("command -v mpirun > /dev/null 2>&1") != 0) return {};
   // Open MPI refuses root (CI's containers) without these.
@@ -54,6 +65,8 @@ TEST(LammpsEngineCase, CompactsUnderTheServoOnOneAndOnTwoRanks) {
   EXPECT_EQ(loose.engine, "lammps, 1 MPI rank");
   EXPECT_EQ(dense.engine, "lammps, 1 MPI rank");
   EXPECT_NEAR(platen_stress(one), 14.0e3, 0.01 * 14.0e3);
+  EXPECT_TRUE(contains(one.out + "/compact/mu_0.300000/lammps.log",
+                       "read_restart " + one.out + "/loose/state.lammps"));
   const PorosityEstimate n1 = dense.porosity_for_dr;
   EXPECT_LT(n1.value, loose.porosity_for_dr.value);
   EXPECT_GT(n1.standard_error, 0.0);
@@ -64,8 +77,23 @@ TEST(LammpsEngineCase, CompactsUnderTheServoOnOneAndOnTwoRanks) {
   fs::remove_all(two_dir);
   fs::create_directories(two_dir);
   fs::copy(one.out + "/loose", two_dir / "loose", fs::copy_options::recursive);  // the same loose state
+  // Stopped by SIGTERM to mpirun once its first checkpoint is written (every 2 s here), then run
+  // again: it resumes from drpack's checkpoint and LAMMPS's restart beside it.
+  const std::string stage = (two_dir / "compact/mu_0.300000").string();
+  const std::string stop = "sh -c '" + launcher +
+                           " " DRPACK_BINARY " compact " DRPACK_SOURCE_DIR
+                           "/tests/regression/data/lammps_tiny.toml --mu 0.3 --threads 1 -o " +
+                           two_dir.string() + " > " + two_dir.string() + ".log 2>&1 & pid=$!; while [ ! -f " +
+                           stage +
+                           "/checkpoint.drpk ]; do sleep 0.2; done; sleep 1; kill -TERM $pid; wait $pid'";
+  EXPECT_NE(std::system(stop.c_str()), 0) << "the run was not stopped";
+  ASSERT_TRUE(fs::exists(stage + "/checkpoint.lammps"));
   const test::TinyCompaction two = test::compact_tiny_case("lammps_tiny", "drpack-lammps-2", false, launcher);
   ASSERT_EQ(two.status, 0) << "see " << two.out << ".log";
+  EXPECT_TRUE(contains(two.out + ".log", "resuming from the checkpoint"));
+  EXPECT_TRUE(contains(stage + "/lammps.log", "read_restart " + stage + "/checkpoint.lammps"));
+  EXPECT_FALSE(fs::exists(stage + "/checkpoint.lammps"));  // gone with the finished stage's checkpoint
+  EXPECT_TRUE(fs::exists(stage + "/state.lammps"));
   const StageRecord dense2 = read_stage_record(two.result("compact/mu_0.300000"));
   EXPECT_TRUE(dense2.converged);
   EXPECT_EQ(dense2.engine, "lammps, 2 MPI ranks");

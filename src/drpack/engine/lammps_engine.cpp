@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "drpack/core/error.hpp"
 #include "drpack/engine/lammps_law.hpp"
@@ -60,10 +62,6 @@ void refuse_unmapped(const ContactParams& p, const std::string& what) {
 
 // The domain LAMMPS starts from: the periodic axes exactly, the others around every sphere and
 // wall.
-struct Extent {
-  double lo = std::numeric_limits<double>::max(), hi = -std::numeric_limits<double>::max();
-  void add(double v) { lo = std::min(lo, v), hi = std::max(hi, v); }
-};
 
 std::array<Extent, 3> domain_of(const System& s) {
   std::array<Extent, 3> e;
@@ -112,7 +110,8 @@ std::string region_of(const Wall& w, int k, const std::array<Extent, 3>& domain)
 
 }  // namespace
 
-LammpsEngine::LammpsEngine(std::string log_path) : log_path_(std::move(log_path)) {}
+LammpsEngine::LammpsEngine(std::string log_path, std::string restart)
+    : log_path_(std::move(log_path)), restart_(std::move(restart)) {}
 
 std::string LammpsEngine::name() const {
   if (!lammps_) return "lammps";
@@ -123,47 +122,92 @@ std::uint64_t LammpsEngine::max_steps_per_advance(const System& system) const {
   return any_wall_moves(system) ? 4 : 256;
 }
 
+// Particle i is atom id[i] + 1 in LAMMPS: drpack's engine reorders its particles, their ids stay.
+std::vector<std::size_t> slots_of(const ParticleStore& p) {
+  std::vector<std::size_t> slot(p.size());
+  std::vector<char> seen(p.size(), 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    slot[i] = p.id[i];
+    if (slot[i] >= p.size() || seen[slot[i]]++)
+      throw SimulationError("the LAMMPS engine needs the particles' ids to be 0 to n-1, each once");
+  }
+  return slot;
+}
+
+void LammpsEngine::create_atoms(const System& s) {
+  const ParticleStore& p = s.particles;
+  const std::size_t n = p.size();
+  std::vector<int> id(n), type(n, 1);
+  std::vector<double> x(3 * n), v(3 * n), w(3 * n), radius(n), mass(n);
+  for (std::size_t i = 0; i < n; ++i) {  // by id, as LAMMPS's scatter takes them
+    const std::size_t k = slot_[i];
+    id[k] = static_cast<int>(k + 1);
+    const Vec3 xi = s.periodic_cell().wrap(p.position[i]);
+    for (int a = 0; a < 3; ++a) {
+      x[3 * k + a] = xi[a];
+      v[3 * k + a] = p.velocity[i][a];
+      w[3 * k + a] = p.angular_velocity[i][a];
+    }
+    radius[k] = p.radius[i];
+    mass[k] = p.mass[i];
+  }
+  if (const double held = lammps_->create_atoms(id, type, x, v); held != static_cast<double>(n))
+    throw SimulationError(fmt::format("LAMMPS holds {} of the {} spheres after create_atoms", held, n));
+  lammps_->scatter("radius", 1, radius);
+  lammps_->scatter("rmass", 1, mass);
+  lammps_->scatter("omega", 3, w);
+}
+
+bool LammpsEngine::read_restart(const System& s) {
+  lammps_->command("read_restart " + restart_);
+  std::vector<double> x;
+  lammps_->gather("x", 3, x);
+  if (x.size() != 3 * s.particles.size()) return false;
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    const std::size_t k = slot_[i];
+    const Vec3 d =
+        s.periodic_cell().minimum_image(Vec3{x[3 * k], x[3 * k + 1], x[3 * k + 2]} - s.particles.position[i]);
+    if (norm(d) > 1e-12) return false;  // the same doubles, up to a periodic wrap
+  }
+  return true;
+}
+
 void LammpsEngine::start(const System& s) {
   refuse_unmapped(s.particle_contact(), "particle");
   for (const Wall& w : s.walls) refuse_unmapped(w.law.params(), "wall");
+  slot_ = slots_of(s.particles);
   lammps_ = std::make_unique<LammpsLink>(log_path_);
   const auto command = [&](const std::string& line) { lammps_->command(line); };
   const auto domain = domain_of(s);
   const PeriodicCell& cell = s.periodic_cell();
-  command("units si");
-  command("atom_style sphere");
-  command("atom_modify map array");
-  // Shrink-wrapped (m) where not periodic: the box follows a sphere that leaves the walls' reach
-  // (on an open side) instead of losing it; the region above is its least extent.
-  command(fmt::format("boundary {} {} m", cell.periodic(0) ? "p" : "m", cell.periodic(1) ? "p" : "m"));
-  command("newton off");
-  command("comm_modify vel yes");
-  command(fmt::format("region domain block {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} units box",
-                      domain[0].lo, domain[0].hi, domain[1].lo, domain[1].hi, domain[2].lo, domain[2].hi));
-  command("create_box 1 domain");
-
-  const ParticleStore& p = s.particles;
-  std::vector<int> type(p.size(), 1);
-  std::vector<double> x(3 * p.size()), v(3 * p.size()), w(3 * p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec3 xi = cell.wrap(p.position[i]);
-    for (int a = 0; a < 3; ++a) {
-      x[3 * i + a] = xi[a];
-      v[3 * i + a] = p.velocity[i][a];
-      w[3 * i + a] = p.angular_velocity[i][a];
-    }
+  const bool restarted = !restart_.empty() && std::filesystem::exists(restart_);
+  if (restarted && !read_restart(s)) {
+    // A restart of another state (a run stopped between writing it and drpack's checkpoint): the
+    // box and the settings are kept, the atoms are drpack's, without their springs.
+    spdlog::warn("{} is not the state this stage continues from: it goes on without its springs", restart_);
+    command("delete_atoms group all");
+    create_atoms(s);
   }
-  if (const double held = lammps_->create_atoms(type, x, v); held != static_cast<double>(p.size()))
-    throw SimulationError(
-        fmt::format("LAMMPS holds {} of the {} spheres after create_atoms", held, p.size()));
-  lammps_->scatter("radius", 1, p.radius);
-  lammps_->scatter("rmass", 1, p.mass);
-  lammps_->scatter("omega", 3, w);
-
+  if (!restarted) {
+    command("units si");
+    command("atom_style sphere");
+    command("atom_modify map array");
+    // Shrink-wrapped (m) where not periodic: the box follows a sphere that leaves the walls' reach
+    // (on an open side) instead of losing it; the region is its least extent.
+    command(fmt::format("boundary {} {} m", cell.periodic(0) ? "p" : "m", cell.periodic(1) ? "p" : "m"));
+    command("newton off");
+    command(fmt::format("region domain block {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} units box",
+                        domain[0].lo, domain[0].hi, domain[1].lo, domain[1].hi, domain[2].lo, domain[2].hi));
+    command("create_box 1 domain");
+    create_atoms(s);
+  }
+  command("comm_modify vel yes");
   command(fmt::format("neighbor {:.17g} bin", s.skin()));
   command("neigh_modify delay 0");
-  command("pair_style granular");
-  command("pair_coeff * * " + lammps_pair_coeff(s.particle_contact(), field));
+  if (!restarted) command("pair_style granular");  // a restart keeps its pair and the pairs' history
+  // The cutoff given: after read_restart it would be zero, and contacts missed (PEERS.md).
+  command(fmt::format("pair_coeff * * {} cutoff {:.17g}", lammps_pair_coeff(s.particle_contact(), field),
+                      2.0 * s.particles.max_radius()));
   command(fmt::format("timestep {:.17g}", s.time_step()));
   start_offset_.clear();
   for (std::size_t k = 0; k < s.walls.size(); ++k) {
@@ -176,6 +220,7 @@ void LammpsEngine::start(const System& s) {
           command(fmt::format("variable w{0}_d{1} equal {2:.17g}*v_w{0}_d", k, "xyz"[a], wall.normal[a]));
     }
     command(region_of(wall, static_cast<int>(k), domain));
+    // The same fix id as in a restart: LAMMPS gives it back the wall contacts' springs.
     command(fmt::format("fix w{0} all wall/gran/region {1} region w{0}", k,
                         lammps_granular_law(wall.law.params(), field)));
   }
@@ -186,6 +231,13 @@ void LammpsEngine::start(const System& s) {
   command("fix integrate all nve/sphere");
   command("thermo_style custom step");
   command("thermo 0");
+}
+
+void LammpsEngine::save(const std::string& path) {
+  if (!lammps_) return;
+  const std::string partial = path + ".partial";
+  lammps_->command("write_restart " + partial);
+  std::filesystem::rename(partial, path);
 }
 
 std::vector<Wall> LammpsEngine::move_walls(const System& s, std::uint64_t steps) {

@@ -18,10 +18,14 @@
 // After each block drpack gathers positions, velocities, spins and forces, and measures each
 // wall's load with its own law on them (normal force, contacts, response), so stop criteria,
 // samples and analysis read the same System either engine leaves.
-// Not carried: the tangential springs. LAMMPS starts each stage with none, and the System it
-// leaves has none, so a resumed or following stage starts from its contacts' normal forces only.
+// The tangential springs live in LAMMPS: save() writes a LAMMPS restart (atoms, the pairs' and the
+// walls' contact history) beside drpack's checkpoint and at a stage's end, and a stage that
+// resumes, or starts from a state LAMMPS left, reads it back first. The System drpack reads has
+// no springs (its stress tensor sees the normal forces and the dashpots).
 // A multi-rank run (mpirun) decomposes the domain in LAMMPS; every rank gathers the whole state
 // and runs drpack's own logic on it, identically.
+#include <array>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,9 +35,16 @@
 
 namespace drpack {
 
+// The extent of LAMMPS's domain along one axis.
+struct Extent {
+  double lo = std::numeric_limits<double>::max(), hi = -std::numeric_limits<double>::max();
+  void add(double v) { lo = std::min(lo, v), hi = std::max(hi, v); }
+};
+
 class LammpsEngine final : public Engine {
  public:
-  explicit LammpsEngine(std::string log_path);
+  // `restart`: a file save() wrote for the state the first advance() starts from, or none.
+  LammpsEngine(std::string log_path, std::string restart);
   LammpsEngine(const LammpsEngine&) = delete;
   LammpsEngine& operator=(const LammpsEngine&) = delete;
 
@@ -43,18 +54,22 @@ class LammpsEngine final : public Engine {
   // Builds drpack's lists afresh on the state LAMMPS left, without the history they held when the
   // stage began (it is not this state's), and computes its forces (springs at zero).
   void finish(System& system) override;
+  void save(const std::string& path) override;
   // "lammps", with its ranks once started: "lammps, 2 MPI ranks".
   std::string name() const override;
 
  private:
   void start(const System& system);
+  void create_atoms(const System& system);
+  bool read_restart(const System& system);  // false: the file is not this state's
   // Sets each moving wall's region path for the next `steps` and returns where the walls end.
   std::vector<Wall> move_walls(const System& system, std::uint64_t steps);
   void gather(System& system);
   std::uint64_t steps_before_new_contact(const System& system, std::uint64_t steps) const;
   void run_block(System& system, std::uint64_t steps);
 
-  std::string log_path_;
+  std::string log_path_, restart_;
+  std::vector<std::size_t> slot_;  // particle i is LAMMPS's atom slot_[i] + 1 (its stable id)
   std::unique_ptr<LammpsLink> lammps_;
   std::uint64_t runs_ = 0;            // LAMMPS run commands so far: the first sets up, the others continue
   std::vector<double> start_offset_;  // each wall's offset when its region was defined

@@ -72,12 +72,11 @@ void do_command(void* lmp, std::string line) {
   share(line);
   lammps_command(lmp, line.c_str());
 }
-void do_create_atoms(void* lmp, std::vector<int> type, std::vector<double> x, std::vector<double> v) {
-  share(type), share(x), share(v);
-  const int n = static_cast<int>(type.size());
-  std::vector<int> id(type.size());
-  for (int i = 0; i < n; ++i) id[i] = i + 1;
-  lammps_create_atoms(lmp, n, id.data(), type.data(), x.data(), v.data(), nullptr, 0);
+void do_create_atoms(void* lmp, std::vector<int> id, std::vector<int> type, std::vector<double> x,
+                     std::vector<double> v) {
+  share(id), share(type), share(x), share(v);
+  lammps_create_atoms(lmp, static_cast<int>(id.size()), id.data(), type.data(), x.data(), v.data(), nullptr,
+                      0);
 }
 void do_scatter(void* lmp, std::string name, int count, std::vector<double> data) {
   share(name), share(count), share(data);
@@ -114,10 +113,10 @@ void LammpsLink::command(const std::string& line) {
   }
 }
 
-double LammpsLink::create_atoms(const std::vector<int>& type, const std::vector<double>& x,
-                                const std::vector<double>& v) {
+double LammpsLink::create_atoms(const std::vector<int>& id, const std::vector<int>& type,
+                                const std::vector<double>& x, const std::vector<double>& v) {
   announce(create_atoms_op);
-  do_create_atoms(lmp_, type, x, v);
+  do_create_atoms(lmp_, id, type, x, v);
   return lammps_get_natoms(lmp_);
 }
 
@@ -156,7 +155,7 @@ bool serve_lammps_ranks() {
         do_command(lmp, {});
         break;
       case create_atoms_op:
-        do_create_atoms(lmp, {}, {}, {});
+        do_create_atoms(lmp, {}, {}, {}, {});
         break;
       case scatter_op:
         do_scatter(lmp, {}, 0, {});

@@ -20,9 +20,9 @@ class LammpsLink {
   // One input line. A LAMMPS built without exceptions (Debian's) ends the process on an error,
   // after writing it to the log; one built with them makes this throw SimulationError.
   void command(const std::string& line);
-  // Atoms of type `type[i]` with ids 1..n; x and v hold 3 values per atom. Returns the number
+  // Atoms `id[i]` (1..n) of type `type[i]`; x and v hold 3 values per atom. Returns the number
   // LAMMPS holds afterwards.
-  double create_atoms(const std::vector<int>& type, const std::vector<double>& x,
+  double create_atoms(const std::vector<int>& id, const std::vector<int>& type, const std::vector<double>& x,
                       const std::vector<double>& v);
   // A per-atom property of `count` doubles per atom, by atom id (atom_modify map array).
   void scatter(const std::string& name, int count, const std::vector<double>& data);
