@@ -13,7 +13,8 @@
 // - one and two ranks agree on the core porosity within 2 combined standard errors: the
 //   decomposition changes the order of LAMMPS's sums, so the two runs part ways like two
 //   repeats of one specimen, by less than the specimen's noise.
-// Skipped in a build without LAMMPS; the two-rank half is skipped where mpirun is missing.
+// Skipped in a build without LAMMPS; the two-rank half is skipped where mpirun is missing or
+// cannot start two processes (`mpirun -np 2 true` fails).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -47,11 +48,13 @@ bool contains(const std::string& path, const std::string& text) {
   return all.find(text) != std::string::npos;
 }
 
+// The launcher, or none where mpirun is missing or cannot start `ranks` processes at all here.
 std::string mpirun(int ranks) {
-  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) return {};
-  // Open MPI refuses root (CI's containers) without these.
-  return std::string("mpirun") + (::geteuid() == 0 ? " --allow-run-as-root" : "") + " --oversubscribe -np " +
-         std::to_string(ranks);
+  // Open MPI refuses root (CI's containers) without --allow-run-as-root.
+  const std::string launcher = std::string("mpirun") + (::geteuid() == 0 ? " --allow-run-as-root" : "") +
+                               " --oversubscribe -np " + std::to_string(ranks);
+  if (std::system((launcher + " true > /dev/null 2>&1").c_str()) != 0) return {};
+  return launcher;
 }
 
 TEST(LammpsEngineCase, CompactsUnderTheServoOnOneAndOnTwoRanks) {
@@ -72,7 +75,7 @@ TEST(LammpsEngineCase, CompactsUnderTheServoOnOneAndOnTwoRanks) {
   EXPECT_GT(n1.standard_error, 0.0);
 
   const std::string launcher = mpirun(2);
-  if (launcher.empty()) GTEST_SKIP() << "no mpirun: the two-rank half is not run";
+  if (launcher.empty()) GTEST_SKIP() << "no working mpirun: the two-rank half is not run";
   const fs::path two_dir = fs::temp_directory_path() / "drpack-lammps-2";
   fs::remove_all(two_dir);
   fs::create_directories(two_dir);
