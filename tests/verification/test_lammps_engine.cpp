@@ -7,6 +7,8 @@
 //   kept to rounding.
 // - A sphere launched sliding on the floor rolls from t = 2 v0 / (7 mu g) at 5 v0 / 7 (the
 //   tangential spring, friction and the spin LAMMPS integrates).
+// - Free spheres stored out of their id order each follow their own line (LAMMPS's atoms are
+//   drpack's particles by id).
 // Skipped in a build without LAMMPS.
 #include <gtest/gtest.h>
 
@@ -88,6 +90,25 @@ TEST_P(BothEngines, SphereSlidingOnTheFloorRollsAtFiveSevenths) {
   }
   EXPECT_NEAR(t_stick, t_roll, 0.01 * t_roll);
   EXPECT_NEAR(s.particles.velocity[0].x, 5.0 / 7.0 * v0, 0.01 * 5.0 / 7.0 * v0);
+}
+
+TEST_P(BothEngines, EverySphereKeepsItsIdentityWhateverItsPlaceInTheStore) {
+  // Three free spheres, stored out of their id order, each on its own straight line.
+  System s;
+  s.gravity = {};
+  const Vec3 start[] = {{0.0, 0.0, 0.0}, {0.01, 0.0, 0.0}, {0.0, 0.01, 0.0}};
+  const Vec3 speed[] = {{0.1, 0.0, 0.0}, {0.0, 0.2, 0.0}, {0.0, 0.0, -0.3}};
+  for (int k = 0; k < 3; ++k) s.particles.add(start[k], 1.0e-3 * (k + 1), test::density, speed[k]);
+  s.particles.id = {2, 0, 1};
+  s.set_time_step(1.0e-6);
+  advance(s, 1000);
+  for (std::size_t i = 0; i < 3; ++i) {
+    // The sphere of radius r_k started at start[k] with speed[k] (its radius says which it is).
+    const int k = static_cast<int>(std::lround(s.particles.radius[i] / 1.0e-3)) - 1;
+    const Vec3 expected = start[k] + speed[k] * 1.0e-3;
+    EXPECT_NEAR(norm(s.particles.position[i] - expected), 0.0, 1e-12) << "sphere " << k;
+    EXPECT_NEAR(norm(s.particles.velocity[i] - speed[k]), 0.0, 1e-12) << "sphere " << k;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, BothEngines, ::testing::Values(EngineKind::drpack, EngineKind::lammps),

@@ -258,9 +258,11 @@ std::vector<Wall> LammpsEngine::move_walls(const System& s, std::uint64_t steps)
 void LammpsEngine::gather(System& s) {
   ParticleStore& p = s.particles;
   const auto read = [&](const char* name, std::vector<Vec3>& into) {
-    lammps_->gather(name, 3, buffer_);
-    for (std::size_t i = 0; i < p.size(); ++i)
-      into[i] = {buffer_[3 * i], buffer_[3 * i + 1], buffer_[3 * i + 2]};
+    lammps_->gather(name, 3, buffer_);  // by atom id
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const std::size_t k = slot_[i];
+      into[i] = {buffer_[3 * k], buffer_[3 * k + 1], buffer_[3 * k + 2]};
+    }
   };
   read("x", p.position);
   read("v", p.velocity);
