@@ -8,8 +8,7 @@
 // - the servo holds the platen at 14 kPa within 1 % at the end (drpack's servo, moving LAMMPS's
 //   region; the stop rule asks for 2 % over its window);
 // - QVC made the specimen denser than its loose state;
-// - the stopped run resumes from its checkpoint and LAMMPS's restart (the springs with it);
-// - a compaction starts from the loose state's LAMMPS restart (its springs);
+// - the stopped run resumes from its checkpoint (drpack's state; LAMMPS starts again from it);
 // - one and two ranks agree on the core porosity within 2 combined standard errors: the
 //   decomposition changes the order of LAMMPS's sums, so the two runs part ways like two
 //   repeats of one specimen, by less than the specimen's noise.
@@ -68,8 +67,6 @@ TEST(LammpsEngineCase, CompactsUnderTheServoOnOneAndOnTwoRanks) {
   EXPECT_EQ(loose.engine, "lammps, 1 MPI rank");
   EXPECT_EQ(dense.engine, "lammps, 1 MPI rank");
   EXPECT_NEAR(platen_stress(one), 14.0e3, 0.01 * 14.0e3);
-  EXPECT_TRUE(contains(one.out + "/compact/mu_0.300000/lammps.log",
-                       "read_restart " + one.out + "/loose/state.lammps"));
   const PorosityEstimate n1 = dense.porosity_for_dr;
   EXPECT_LT(n1.value, loose.porosity_for_dr.value);
   EXPECT_GT(n1.standard_error, 0.0);
@@ -81,7 +78,7 @@ TEST(LammpsEngineCase, CompactsUnderTheServoOnOneAndOnTwoRanks) {
   fs::create_directories(two_dir);
   fs::copy(one.out + "/loose", two_dir / "loose", fs::copy_options::recursive);  // the same loose state
   // Stopped by SIGTERM to mpirun once its first checkpoint is written (every 2 s here), then run
-  // again: it resumes from drpack's checkpoint and LAMMPS's restart beside it.
+  // again: it resumes from drpack's checkpoint.
   const std::string stage = (two_dir / "compact/mu_0.300000").string();
   const std::string stop = "sh -c '" + launcher +
                            " " DRPACK_BINARY " compact " DRPACK_SOURCE_DIR
@@ -90,13 +87,11 @@ TEST(LammpsEngineCase, CompactsUnderTheServoOnOneAndOnTwoRanks) {
                            stage +
                            "/checkpoint.drpk ]; do sleep 0.2; done; sleep 1; kill -TERM $pid; wait $pid'";
   EXPECT_NE(std::system(stop.c_str()), 0) << "the run was not stopped";
-  ASSERT_TRUE(fs::exists(stage + "/checkpoint.lammps"));
+  ASSERT_TRUE(fs::exists(stage + "/checkpoint.drpk"));
   const test::TinyCompaction two = test::compact_tiny_case("lammps_tiny", "drpack-lammps-2", false, launcher);
   ASSERT_EQ(two.status, 0) << "see " << two.out << ".log";
   EXPECT_TRUE(contains(two.out + ".log", "resuming from the checkpoint"));
-  EXPECT_TRUE(contains(stage + "/lammps.log", "read_restart " + stage + "/checkpoint.lammps"));
-  EXPECT_FALSE(fs::exists(stage + "/checkpoint.lammps"));  // gone with the finished stage's checkpoint
-  EXPECT_TRUE(fs::exists(stage + "/state.lammps"));
+  EXPECT_FALSE(fs::exists(stage + "/checkpoint.drpk"));  // gone with the finished stage
   const StageRecord dense2 = read_stage_record(two.result("compact/mu_0.300000"));
   EXPECT_TRUE(dense2.converged);
   EXPECT_EQ(dense2.engine, "lammps, 2 MPI ranks");

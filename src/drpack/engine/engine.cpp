@@ -15,13 +15,12 @@ bool lammps_engine_available() {
 #endif
 }
 
-std::unique_ptr<Engine> make_engine(EngineKind kind, const std::string& log_path,
-                                    const std::string& start_from) {
+std::unique_ptr<Engine> make_engine(EngineKind kind, const std::string& log_path) {
   if (kind == EngineKind::drpack) return std::make_unique<OwnEngine>();
 #ifdef DRPACK_HAVE_LAMMPS
-  return std::make_unique<LammpsEngine>(log_path, start_from);
+  return std::make_unique<LammpsEngine>(log_path);
 #else
-  (void)log_path, (void)start_from;
+  (void)log_path;
   throw InputError("engine.backend",
                    "this drpack was built without LAMMPS: install liblammps-dev and mpi-default-dev "
                    "(Debian) and build again (CMake finds them)");

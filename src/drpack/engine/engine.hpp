@@ -25,9 +25,6 @@ class Engine {
   // At a stage's end: leaves `system` as drpack's own engine would, ready for what reads it next
   // (the specimen's stress needs its contact lists and forces).
   virtual void finish(System& system) { (void)system; }
-  // Writes what the engine holds beyond `system` (LAMMPS: a restart file, with the contacts'
-  // springs) to `path`, replaced whole; drpack's engine holds nothing beyond it.
-  virtual void save(const std::string& path) { (void)path; }
 };
 
 // drpack's own engine: System::step(), one step per call.
@@ -42,10 +39,8 @@ class OwnEngine final : public Engine {
 bool lammps_engine_available();
 
 // A fresh engine of the given kind for one stage. `log_path`: where LAMMPS writes its log (its
-// errors end the process after writing there). `start_from`: what save() wrote for the state the
-// stage starts from, used when that file exists. Throws InputError("engine.backend") for LAMMPS in
+// errors end the process after writing there). Throws InputError("engine.backend") for LAMMPS in
 // a build without it.
-std::unique_ptr<Engine> make_engine(EngineKind kind, const std::string& log_path,
-                                    const std::string& start_from = "");
+std::unique_ptr<Engine> make_engine(EngineKind kind, const std::string& log_path);
 
 }  // namespace drpack

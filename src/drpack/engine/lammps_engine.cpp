@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <limits>
 
 #include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include "drpack/core/error.hpp"
 #include "drpack/engine/lammps_law.hpp"
@@ -110,8 +108,7 @@ std::string region_of(const Wall& w, int k, const std::array<Extent, 3>& domain)
 
 }  // namespace
 
-LammpsEngine::LammpsEngine(std::string log_path, std::string restart)
-    : log_path_(std::move(log_path)), restart_(std::move(restart)) {}
+LammpsEngine::LammpsEngine(std::string log_path) : log_path_(std::move(log_path)) {}
 
 std::string LammpsEngine::name() const {
   if (!lammps_) return "lammps";
@@ -158,20 +155,6 @@ void LammpsEngine::create_atoms(const System& s) {
   lammps_->scatter("omega", 3, w);
 }
 
-bool LammpsEngine::read_restart(const System& s) {
-  lammps_->command("read_restart " + restart_);
-  std::vector<double> x;
-  lammps_->gather("x", 3, x);
-  if (x.size() != 3 * s.particles.size()) return false;
-  for (std::size_t i = 0; i < s.particles.size(); ++i) {
-    const std::size_t k = slot_[i];
-    const Vec3 d =
-        s.periodic_cell().minimum_image(Vec3{x[3 * k], x[3 * k + 1], x[3 * k + 2]} - s.particles.position[i]);
-    if (norm(d) > 1e-12) return false;  // the same doubles, up to a periodic wrap
-  }
-  return true;
-}
-
 void LammpsEngine::start(const System& s) {
   refuse_unmapped(s.particle_contact(), "particle");
   for (const Wall& w : s.walls) refuse_unmapped(w.law.params(), "wall");
@@ -180,34 +163,22 @@ void LammpsEngine::start(const System& s) {
   const auto command = [&](const std::string& line) { lammps_->command(line); };
   const auto domain = domain_of(s);
   const PeriodicCell& cell = s.periodic_cell();
-  const bool restarted = !restart_.empty() && std::filesystem::exists(restart_);
-  if (restarted && !read_restart(s)) {
-    // A restart of another state (a run stopped between writing it and drpack's checkpoint): the
-    // box and the settings are kept, the atoms are drpack's, without their springs.
-    spdlog::warn("{} is not the state this stage continues from: it goes on without its springs", restart_);
-    command("delete_atoms group all");
-    create_atoms(s);
-  }
-  if (!restarted) {
-    command("units si");
-    command("atom_style sphere");
-    command("atom_modify map array");
-    // Shrink-wrapped (m) where not periodic: the box follows a sphere that leaves the walls' reach
-    // (on an open side) instead of losing it; the region is its least extent.
-    command(fmt::format("boundary {} {} m", cell.periodic(0) ? "p" : "m", cell.periodic(1) ? "p" : "m"));
-    command("newton off");
-    command(fmt::format("region domain block {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} units box",
-                        domain[0].lo, domain[0].hi, domain[1].lo, domain[1].hi, domain[2].lo, domain[2].hi));
-    command("create_box 1 domain");
-    create_atoms(s);
-  }
+  command("units si");
+  command("atom_style sphere");
+  command("atom_modify map array");
+  // Shrink-wrapped (m) where not periodic: the box follows a sphere that leaves the walls' reach
+  // (on an open side) instead of losing it; the region is its least extent.
+  command(fmt::format("boundary {} {} m", cell.periodic(0) ? "p" : "m", cell.periodic(1) ? "p" : "m"));
+  command("newton off");
   command("comm_modify vel yes");
+  command(fmt::format("region domain block {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} units box",
+                      domain[0].lo, domain[0].hi, domain[1].lo, domain[1].hi, domain[2].lo, domain[2].hi));
+  command("create_box 1 domain");
+  create_atoms(s);
   command(fmt::format("neighbor {:.17g} bin", s.skin()));
   command("neigh_modify delay 0");
-  if (!restarted) command("pair_style granular");  // a restart keeps its pair and the pairs' history
-  // The cutoff given: after read_restart it would be zero, and contacts missed (PEERS.md).
-  command(fmt::format("pair_coeff * * {} cutoff {:.17g}", lammps_pair_coeff(s.particle_contact(), field),
-                      2.0 * s.particles.max_radius()));
+  command("pair_style granular");
+  command("pair_coeff * * " + lammps_pair_coeff(s.particle_contact(), field));
   command(fmt::format("timestep {:.17g}", s.time_step()));
   start_offset_.clear();
   for (std::size_t k = 0; k < s.walls.size(); ++k) {
@@ -220,7 +191,6 @@ void LammpsEngine::start(const System& s) {
           command(fmt::format("variable w{0}_d{1} equal {2:.17g}*v_w{0}_d", k, "xyz"[a], wall.normal[a]));
     }
     command(region_of(wall, static_cast<int>(k), domain));
-    // The same fix id as in a restart: LAMMPS gives it back the wall contacts' springs.
     command(fmt::format("fix w{0} all wall/gran/region {1} region w{0}", k,
                         lammps_granular_law(wall.law.params(), field)));
   }
@@ -231,13 +201,6 @@ void LammpsEngine::start(const System& s) {
   command("fix integrate all nve/sphere");
   command("thermo_style custom step");
   command("thermo 0");
-}
-
-void LammpsEngine::save(const std::string& path) {
-  if (!lammps_) return;
-  const std::string partial = path + ".partial";
-  lammps_->command("write_restart " + partial);
-  std::filesystem::rename(partial, path);
 }
 
 std::vector<Wall> LammpsEngine::move_walls(const System& s, std::uint64_t steps) {

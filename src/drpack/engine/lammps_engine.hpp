@@ -18,12 +18,11 @@
 // After each block drpack gathers positions, velocities, spins and forces, and measures each
 // wall's load with its own law on them (normal force, contacts, response), so stop criteria,
 // samples and analysis read the same System either engine leaves.
-// The tangential springs live in LAMMPS: save() writes a LAMMPS restart (atoms, the pairs' and the
-// walls' contact history) beside drpack's checkpoint and at a stage's end, and a stage that
-// resumes, or starts from a state LAMMPS left, reads it back first. The System drpack reads has
-// no springs (its stress tensor sees the normal forces and the dashpots).
-// A multi-rank run (mpirun) decomposes the domain in LAMMPS; every rank gathers the whole state
-// and runs drpack's own logic on it, identically.
+// Not carried: the tangential springs. LAMMPS starts each stage with none, and the System it
+// leaves has none, so a resumed or following stage starts from its contacts' normal forces only
+// (LAMMPS 29 Sep 2021 crashed reading back its own restarts of pair granular's history: tried and
+// taken out, docs/lammps.md).
+// Under mpirun only rank 0 runs this; the other ranks serve its LAMMPS calls (lammps_link.hpp).
 #include <array>
 #include <limits>
 #include <memory>
@@ -43,8 +42,7 @@ struct Extent {
 
 class LammpsEngine final : public Engine {
  public:
-  // `restart`: a file save() wrote for the state the first advance() starts from, or none.
-  LammpsEngine(std::string log_path, std::string restart);
+  explicit LammpsEngine(std::string log_path);
   LammpsEngine(const LammpsEngine&) = delete;
   LammpsEngine& operator=(const LammpsEngine&) = delete;
 
@@ -54,21 +52,19 @@ class LammpsEngine final : public Engine {
   // Builds drpack's lists afresh on the state LAMMPS left, without the history they held when the
   // stage began (it is not this state's), and computes its forces (springs at zero).
   void finish(System& system) override;
-  void save(const std::string& path) override;
   // "lammps", with its ranks once started: "lammps, 2 MPI ranks".
   std::string name() const override;
 
  private:
   void start(const System& system);
   void create_atoms(const System& system);
-  bool read_restart(const System& system);  // false: the file is not this state's
   // Sets each moving wall's region path for the next `steps` and returns where the walls end.
   std::vector<Wall> move_walls(const System& system, std::uint64_t steps);
   void gather(System& system);
   std::uint64_t steps_before_new_contact(const System& system, std::uint64_t steps) const;
   void run_block(System& system, std::uint64_t steps);
 
-  std::string log_path_, restart_;
+  std::string log_path_;
   std::vector<std::size_t> slot_;  // particle i is LAMMPS's atom slot_[i] + 1 (its stable id)
   std::unique_ptr<LammpsLink> lammps_;
   std::uint64_t runs_ = 0;            // LAMMPS run commands so far: the first sets up, the others continue

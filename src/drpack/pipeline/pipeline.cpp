@@ -216,7 +216,7 @@ StageResult Pipeline::run_stage_cached(
     const std::string& name, const std::string& dir_rel, const std::string& hash,
     const std::function<System()>& prepare,
     const std::function<StageOutcome(System&, const StageHooks&, StageState&)>& run, int threads,
-    std::optional<BlockLayout> layout, const std::string& start_from) {
+    std::optional<BlockLayout> layout) {
   if (std::optional<StageResult> kept = reuse(name, dir_rel, hash, layout)) return std::move(*kept);
   const std::string dir = out_ + "/" + dir_rel;
   const std::string state_path = dir + "/state.drpk", ckpt_path = dir + "/checkpoint.drpk";
@@ -238,11 +238,7 @@ StageResult Pipeline::run_stage_cached(
     return prior_wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   StageHooks hooks;
-  // The engine's own part of a state (LAMMPS's restart, with the springs) beside drpack's: the
-  // checkpoint's when resuming, else the one of the state the stage starts from.
-  const std::string engine_ckpt = dir + "/checkpoint.lammps", engine_state = dir + "/state.lammps";
-  const std::unique_ptr<Engine> engine =
-      make_engine(config_.engine.backend, dir + "/lammps.log", resumed ? engine_ckpt : start_from);
+  const std::unique_ptr<Engine> engine = make_engine(config_.engine.backend, dir + "/lammps.log");
   if (config_.engine.backend != EngineKind::drpack) {
     fs::create_directories(dir);  // LAMMPS's log goes there
     hooks.engine = engine.get();
@@ -250,7 +246,6 @@ StageResult Pipeline::run_stage_cached(
   hooks.progress = progress_ ? progress_ : progress_printer(name);
   hooks.progress_every_wall_seconds = progress_ ? progress_every_ : progress_interval_seconds();
   hooks.checkpoint = [&](const System& s, const StageState& st) {
-    engine->save(engine_ckpt);
     write_checkpoint(ckpt_path, {name, hash, false, elapsed(), s, st});
   };
   hooks.checkpoint_every_wall_seconds = config_.output.checkpoint_interval;
@@ -289,11 +284,9 @@ StageResult Pipeline::run_stage_cached(
   write_series_csv(dir + "/series.csv", state.series);
   r.state = {name, hash, true, elapsed(), std::move(system), std::move(state)};
   // The state first: a result.json is only ever beside the state it describes.
-  engine->save(engine_state);
   write_checkpoint(state_path, r.state);
   write_stage_record(dir + "/result.json", r.record, analysis_context());
   fs::remove(ckpt_path);
-  fs::remove(engine_ckpt);
   return r;
 }
 
@@ -357,7 +350,7 @@ StageResult Pipeline::compact(double mu) {
   };
   return run_stage_cached(fmt::format("compact mu={:.4f}", mu), layout::compaction(mu),
                           compact_hash(base.hash, config_.resolved, mu), prepare, run, threads,
-                          base.core().layout, base.dir + "/state.lammps");
+                          base.core().layout);
 }
 
 std::vector<StageResult> Pipeline::sweep() {
@@ -432,7 +425,7 @@ StageResult Pipeline::reequilibrate(const StageResult& tgt) {
     return run_compaction(s, config_.box, cs, config_.analysis, h, st);
   };
   return run_stage_cached("re-equilibrate", layout::reequilibrated, hash_of({tgt.hash, "reequilibrate"}),
-                          prepare, run, omp_get_max_threads(), tgt.core().layout, tgt.dir + "/state.lammps");
+                          prepare, run, omp_get_max_threads(), tgt.core().layout);
 }
 
 StageResult Pipeline::vibrate() {
@@ -447,8 +440,7 @@ StageResult Pipeline::vibrate() {
   };
   return run_stage_cached("vibrate", layout::vibration,
                           hash_of({base.hash, config_.resolved["vibration"], config_.resolved["compaction"]}),
-                          prepare, run, omp_get_max_threads(), base.core().layout,
-                          base.dir + "/state.lammps");
+                          prepare, run, omp_get_max_threads(), base.core().layout);
 }
 
 void Pipeline::export_specimen(const StageResult& s, const std::string& basename) const {

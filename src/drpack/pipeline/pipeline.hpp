@@ -75,7 +75,7 @@ class Pipeline {
       const std::string& name, const std::string& dir, const std::string& hash,
       const std::function<System()>& prepare,
       const std::function<StageOutcome(System&, const StageHooks&, StageState&)>& run, int threads,
-      std::optional<BlockLayout> layout, const std::string& start_from = "");
+      std::optional<BlockLayout> layout);
   std::optional<StageResult> reuse(const std::string& name, const std::string& dir_rel,
                                    const std::string& hash, std::optional<BlockLayout> layout) const;
   StageResult reequilibrate(const StageResult& target);
