@@ -83,8 +83,8 @@ TEST(LammpsEngineCase, CompactsUnderTheServoOnOneAndOnTwoRanks) {
   const std::string stop = "sh -c '" + launcher +
                            " " DRPACK_BINARY " compact " DRPACK_SOURCE_DIR
                            "/tests/regression/data/lammps_tiny.toml --mu 0.3 --threads 1 -o " +
-                           two_dir.string() + " > " + two_dir.string() + ".log 2>&1 & pid=$!; while [ ! -f " +
-                           stage +
+                           two_dir.string() + " > " + two_dir.string() +
+                           ".log 2>&1 & pid=$!; while kill -0 $pid 2> /dev/null && [ ! -f " + stage +
                            "/checkpoint.drpk ]; do sleep 0.2; done; sleep 1; kill -TERM $pid; wait $pid'";
   EXPECT_NE(std::system(stop.c_str()), 0) << "the run was not stopped";
   ASSERT_TRUE(fs::exists(stage + "/checkpoint.drpk"));
