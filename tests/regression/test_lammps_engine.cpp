@@ -1,5 +1,5 @@
 // The LAMMPS engine end to end through the CLI (tests/regression/data/lammps_tiny.toml: the paper's
-// grading in a 30 x 30 mm box, about 350 spheres): deposition and QVC at mu_c = 0.3 on one MPI
+// grading in a 25 x 25 x 60 mm box, about 200 spheres): deposition and QVC at mu_c = 0.3 on one MPI
 // rank, then the same compaction from the same loose state on two ranks (mpirun), stopped by a
 // SIGTERM once it has checkpointed and run again.
 //
