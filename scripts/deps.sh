@@ -7,26 +7,20 @@ packages=(cmake ninja-build g++ libgtest-dev libbenchmark-dev libtomlplusplus-de
 # The LAMMPS engine's (engine.backend = "lammps"): the library, MPI's headers and mpirun. Without
 # their recommends, which pull in LAMMPS's documentation.
 lammps_packages=(liblammps-dev mpi-default-dev mpi-default-bin)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
+# Installs those of the given packages that are missing; apt-get options first.
+install_missing() {
+  local options=() missing=()
+  while [ $# -gt 0 ] && [ "${1#-}" != "$1" ]; do options+=("$1"); shift; done
+  for p in "$@"; do
+    dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
   echo "installing: ${missing[*]}"
-  sudo_cmd=""
+  local sudo_cmd=""
   [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
   $sudo_cmd apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${missing[@]}"
-fi
-lammps_missing=()
-for p in "${lammps_packages[@]}"; do
-  dpkg -s "$p" >/dev/null 2>&1 || lammps_missing+=("$p")
-done
-if [ ${#lammps_missing[@]} -gt 0 ]; then
-  echo "installing: ${lammps_missing[*]}"
-  sudo_cmd=""
-  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
-  $sudo_cmd apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${lammps_missing[@]}" ||
-    echo "LAMMPS's library was not installed: drpack builds without its LAMMPS engine"
-fi
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${options[@]}" "${missing[@]}"
+}
+install_missing "${packages[@]}"
+install_missing --no-install-recommends "${lammps_packages[@]}" ||
+  echo "LAMMPS's library was not installed: drpack builds without its LAMMPS engine"

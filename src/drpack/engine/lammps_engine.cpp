@@ -1,6 +1,7 @@
 #include "drpack/engine/lammps_engine.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -60,6 +61,10 @@ void refuse_unmapped(const ContactParams& p, const std::string& what) {
 
 // The domain LAMMPS starts from: the periodic axes exactly, the others around every sphere and
 // wall.
+struct Extent {
+  double lo = std::numeric_limits<double>::max(), hi = -std::numeric_limits<double>::max();
+  void add(double v) { lo = std::min(lo, v), hi = std::max(hi, v); }
+};
 
 std::array<Extent, 3> domain_of(const System& s) {
   std::array<Extent, 3> e;

@@ -23,8 +23,6 @@
 // (LAMMPS 29 Sep 2021 crashed reading back its own restarts of pair granular's history: tried and
 // taken out, docs/lammps.md).
 // Under mpirun only rank 0 runs this; the other ranks serve its LAMMPS calls (lammps_link.hpp).
-#include <array>
-#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,12 +31,6 @@
 #include "drpack/engine/lammps_link.hpp"
 
 namespace drpack {
-
-// The extent of LAMMPS's domain along one axis.
-struct Extent {
-  double lo = std::numeric_limits<double>::max(), hi = -std::numeric_limits<double>::max();
-  void add(double v) { lo = std::min(lo, v), hi = std::max(hi, v); }
-};
 
 class LammpsEngine final : public Engine {
  public:
