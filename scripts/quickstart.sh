@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job on the small default case: installs what is missing, builds, and runs the whole
-# pipeline of examples/quick.toml (U153 in a 5 x 5 x 15 cm box, Dr = 0.8) into runs/quick.
+# pipeline of examples/quick.toml (U153 in a periodic cell 6 x 6 x 15 cm, Dr = 0.8) into runs/quick.
 # A rerun reuses finished stages and resumes an interrupted one.
 set -euo pipefail
 cd "$(dirname "$0")/.."

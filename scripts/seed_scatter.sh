@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The loose state of a case for several seeds, and the scatter of its core and sphere porosity
 # beside the errors each run reports (docs/RESULTS.md, "How good is the error estimate?").
-#   scripts/seed_scatter.sh examples/quick.toml 1 9 [OUT_DIR]
+#   scripts/seed_scatter.sh examples/reduced_box.toml 1 9 [OUT_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 case_file=$1 first=$2 last=$3 out=${4:-runs/seeds}

@@ -1,15 +1,18 @@
-// The shipped quick case end to end (reduced box, about 1 800 spheres): generate, deposit,
-// sweep, fit, Dr = 0.8 closed loop, re-equilibration; checked against tolerance bands.
+// The shipped quick case end to end (a laterally periodic cell 6 x 6 cm, about 2 600 spheres):
+// generate, deposit, sweep, fit, Dr = 0.8 closed loop, re-equilibration; checked against
+// tolerance bands.
 //
 // Bands and why (porosities are the core's, the default Dr measure):
 // - loose 0.39-0.42: the paper's 0.406-0.408 for the full box; the core leaves out the looser
-//   wall layers, and our reconstructed grading moves it by about 0.01. Its standard error is
-//   0.002-0.004 here (docs/RESULTS.md); finite and below 0.006 is asked.
-// - densest 0.34-0.37: the paper's 0.338 in its sphere; the core of the half-size box is 0.355.
+//   layers at the floor and the surface, and our reconstructed grading moves it by about 0.01.
+//   Its standard error is about 0.002 here (docs/RESULTS.md); finite and below 0.006 is asked.
+// - densest 0.34-0.37: the paper's 0.338 in its sphere; this cell's core is 0.347-0.350.
 // - the sweep's porosity rises with mu_c (0.003 of slack: about one standard error), the
 //   weighted fit has R2 > 0.98 (the paper: 0.997; ours 0.998) and reports finite errors.
+// - Dr's standard error below 0.04: issue #11 asks 0.03 of the quick case, and two seeds gave
+//   0.021 and 0.028; one run's error scatters with the specimen, so the band leaves room.
 // - the closed loop ends within max(tolerance, 2 standard errors of Dr) of 0.8: the tolerance
-//   is 0.02, but one compaction of this box resolves Dr to about 0.04, so stopping inside
+//   is 0.02, but one compaction of this cell resolves Dr to about 0.025, so stopping inside
 //   0.02 is partly luck (the run says so, and the test asks it to).
 #include <gtest/gtest.h>
 
@@ -32,8 +35,8 @@ TEST(QuickPipeline, ReachesTheRequestedRelativeDensity) {
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out << ".log";
   const RunSummary s = read_summary(out + "/summary.json");
 
-  EXPECT_GT(s.particles, 1700u);
-  EXPECT_LT(s.particles, 1950u);
+  EXPECT_GT(s.particles, 2500u);
+  EXPECT_LT(s.particles, 2800u);
   ASSERT_TRUE(s.loose && s.dense && s.fit && s.target);
   const double loose = s.loose->porosity.value, dense = s.dense->porosity.value;
   EXPECT_GT(loose, 0.39);
@@ -46,12 +49,13 @@ TEST(QuickPipeline, ReachesTheRequestedRelativeDensity) {
     EXPECT_GT(state->core_particles, 500u);
   }
   EXPECT_GT(s.dense->cn, s.loose->cn);
-  // The specimen's state: the platen holds its 14 kPa (the stop rule's 2 %), the side walls carry
-  // a fraction of it (K0 of a granular bed, 0.2-1), and the fabric's trace is 1.
+  // The specimen's state: the platen holds its 14 kPa (the stop rule's 2 %), the horizontal
+  // stress is a fraction of the vertical (K0 from the stress tensor: 0.91-0.92 in the
+  // frictionless densest state of two seeds; 0.2-1.2 is asked), and the fabric's trace is 1.
   const SpecimenState& st = s.dense->stresses;
   EXPECT_NEAR(st.vertical_wall_stress, 14e3, 0.02 * 14e3);
   EXPECT_GT(st.k0, 0.2);
-  EXPECT_LT(st.k0, 1.0);
+  EXPECT_LT(st.k0, 1.2);
   EXPECT_NEAR(st.fabric.xx + st.fabric.yy + st.fabric.zz, 1.0, 1e-12);
   EXPECT_GT(st.stress.zz, 0.0);
 
@@ -72,10 +76,10 @@ TEST(QuickPipeline, ReachesTheRequestedRelativeDensity) {
   EXPECT_DOUBLE_EQ(t.tolerance, 0.02);
   const double dr_se = t.dr_achieved.standard_error;
   EXPECT_GT(dr_se, 0.0);
-  EXPECT_LT(dr_se, 0.08);
+  EXPECT_LT(dr_se, 0.04);
   EXPECT_LE(std::fabs(t.dr_achieved.value - 0.8), std::max(0.02, 2.0 * dr_se));
   EXPECT_EQ(t.within_tolerance, std::fabs(t.dr_achieved.value - 0.8) <= 0.02);
-  EXPECT_FALSE(t.tolerance_resolvable);  // this box resolves about 0.04: it must say so
+  EXPECT_FALSE(t.tolerance_resolvable);  // this cell resolves about 0.025: it must say so
   EXPECT_TRUE(std::filesystem::exists(out + "/loose/profile_height.csv"));
   EXPECT_TRUE(std::filesystem::exists(out + "/loose/profile_wall.csv"));
   EXPECT_TRUE(std::filesystem::exists(out + "/exports/target.data"));

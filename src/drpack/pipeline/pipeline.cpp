@@ -290,6 +290,19 @@ StageResult Pipeline::run_stage_cached(
   return r;
 }
 
+void Pipeline::announce_estimate(const System& s) {
+  const ParticleStore& p = s.particles;
+  double solid = 0.0, top = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    solid += 4.0 / 3.0 * units::pi * std::pow(p.radius[i], 3);
+    top = std::max(top, p.position[i].z + p.radius[i]);
+  }
+  RunEstimate e = estimate_run(config_, p.size(), solid, top, s.time_step());
+  if (!estimate_whole_run_) e.sweep = e.sweep_longest = e.target = {};
+  expected_deposition_ = e.deposition;
+  spdlog::info("{}", describe(e, omp_get_max_threads()));
+}
+
 StageResult Pipeline::loose(std::uint64_t seed) {
   if (const auto it = loose_cache_.find(seed); it != loose_cache_.end()) return it->second;
   const auto& c = config_;
@@ -309,10 +322,14 @@ StageResult Pipeline::loose(std::uint64_t seed) {
     spdlog::info("generate: {} spheres at porosity {} (seed {})", placed.size(), ps.initial_porosity, seed);
     System s = make_container_system(std::move(placed), c.box, c.material, c.engine);
     prepare_deposition(s, c.deposition);
+    announce_estimate(s);
     return s;
   };
   const auto run = [&](System& s, const StageHooks& h, StageState& st) {
-    return run_deposition(s, c.box, c.deposition, c.analysis, h, st);
+    DepositionSettings ds = c.deposition;
+    ds.limits.expected_low = expected_deposition_.low;
+    ds.limits.expected_high = expected_deposition_.high;
+    return run_deposition(s, c.box, ds, c.analysis, h, st);
   };
   StageResult r = run_stage_cached(fmt::format("deposit seed {}", seed), dir, hash, prepare, run,
                                    omp_get_max_threads(), std::nullopt);
@@ -346,6 +363,9 @@ StageResult Pipeline::compact(double mu) {
   const auto run = [&](System& s, const StageHooks& h, StageState& st) {
     CompactionSettings cs = config_.compaction;
     cs.friction = mu;
+    const TimeRange expected = compaction_time(mu);
+    cs.limits.expected_low = expected.low;
+    cs.limits.expected_high = expected.high;
     return run_compaction(s, config_.box, cs, config_.analysis, h, st);
   };
   return run_stage_cached(fmt::format("compact mu={:.4f}", mu), layout::compaction(mu),
@@ -612,6 +632,7 @@ void Pipeline::summarize_repeatability(RunSummary& summary) {
 }
 
 void Pipeline::run_all() {
+  estimate_whole_run_ = true;
   RunSummary summary = summary_header();
   const StageResult lo = loose();
   summary.particles = lo.state.system.particles.size();

@@ -11,6 +11,7 @@
 #include "drpack/io/case_config.hpp"
 #include "drpack/io/checkpoint.hpp"
 #include "drpack/io/results.hpp"
+#include "drpack/pipeline/time_estimate.hpp"
 #include "drpack/protocol/calibrate.hpp"
 #include "drpack/protocol/target.hpp"
 
@@ -79,6 +80,8 @@ class Pipeline {
   std::optional<StageResult> reuse(const std::string& name, const std::string& dir_rel,
                                    const std::string& hash, std::optional<BlockLayout> layout) const;
   StageResult reequilibrate(const StageResult& target);
+  // Logs what the run will cost (time_estimate.hpp) from the freshly placed spheres.
+  void announce_estimate(const System& placed);
   void export_specimen(const StageResult& s, const std::string& basename) const;
   PackingAnalysis analyse(const System& s, std::optional<BlockLayout> layout, const std::string& dir) const;
   void read_measures(StageResult& r) const;
@@ -105,6 +108,8 @@ class Pipeline {
   std::map<std::uint64_t, StageResult> loose_cache_;
   std::function<void(const StageProgress&)> progress_;  // empty: the progress line on stderr
   double progress_every_ = 1.0;
+  bool estimate_whole_run_ = false;  // run_all(): the estimate before the deposition covers every stage
+  TimeRange expected_deposition_;    // from the fresh placement; unknown (0) on a resumed deposition
 };
 
 std::string hash_text(const std::string& text);  // FNV-1a 64, hex

@@ -312,8 +312,8 @@ void write_report(const std::string& out, const CaseConfig& config, const RunSum
   }
   md +=
       "\nStresses (kPa, compression positive) from the contacts (Love-Weber, over the container below the "
-      "top), on the walls, K0 = side walls (or the mould) / platen (floor under a free surface), and the "
-      "fabric's zz part (1/3 "
+      "top), on the walls, K0 = side walls (or the mould) / platen (floor under a free surface), or in a "
+      "periodic cell the contacts' mean horizontal / vertical stress, and the fabric's zz part (1/3 "
       "when isotropic):\n\n| state | sigma_xx | sigma_yy | sigma_zz | vertical wall | side walls | K0 | "
       "fabric zz |\n|---|---|---|---|---|---|---|---|\n";
   const auto stress_row = [&](const char* label, const StateSummary& st) {

@@ -73,6 +73,10 @@ StageOutcome run_stage(const char* name, System& system, StopCriterion& criterio
       p.wall_seconds = since(start);
       const double rate = (system.steps() - first_step) * dt / std::max(p.wall_seconds, 1e-9);
       p.eta_seconds = (limits.max_time - system.time()) / std::max(rate, 1e-30);
+      p.expected_low = limits.expected_low;
+      p.expected_high = limits.expected_high;
+      p.eta_low_seconds = std::max(0.0, limits.expected_low - system.time()) / std::max(rate, 1e-30);
+      p.eta_high_seconds = std::max(0.0, limits.expected_high - system.time()) / std::max(rate, 1e-30);
       hooks.progress(p);
     }
     if (hooks.checkpoint && since(last_checkpoint) >= hooks.checkpoint_every_wall_seconds) {

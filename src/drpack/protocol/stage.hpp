@@ -43,6 +43,10 @@ struct StageProgress {
   double porosity = 0.0;  // last sample
   double wall_seconds = 0.0;
   double eta_seconds = 0.0;  // to max_time at the current rate: an upper bound
+  // To the range where the stop is expected (StageLimits), at the current rate; 0 when unknown
+  // or passed.
+  double expected_low = 0.0, expected_high = 0.0;  // s simulated
+  double eta_low_seconds = 0.0, eta_high_seconds = 0.0;
 };
 
 struct StageHooks {
@@ -59,6 +63,9 @@ struct StageLimits {
   double max_time = 1.0;            // s of simulated time (stage clock)
   double check_interval = 1.0e-3;   // s between criterion checks
   double sample_interval = 5.0e-3;  // s between time-series rows
+  // Where the stop is expected, s simulated (a range, for the progress line's ETA; not a limit);
+  // 0: unknown.
+  double expected_low = 0.0, expected_high = 0.0;
 };
 
 struct StageOutcome {

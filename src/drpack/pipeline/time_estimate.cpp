@@ -1,0 +1,96 @@
+#include "drpack/pipeline/time_estimate.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace drpack {
+
+namespace {
+
+// Settling after the fall: 0.13-0.16 s in the reduced box, the periodic cells and the full box.
+constexpr TimeRange settling{0.12, 0.18};
+// Stops measured under the platen: 0.09-0.21 s with friction; 0.28-0.79 s at mu_c = 0 (the
+// reduced box 0.28-0.32, the 6 cm periodic cell 0.39-0.66, the full box 0.79).
+constexpr TimeRange with_friction{0.09, 0.21}, frictionless{0.28, 0.80};
+constexpr TimeRange reequilibration{0.02, 0.05};
+constexpr double bulk_porosity_of_the_bed = 0.42;
+constexpr int target_compactions_low = 1, target_compactions_high = 3;
+
+TimeRange scaled(TimeRange t, double k) { return {t.low * k, t.high * k}; }
+
+std::string duration(double seconds) {
+  if (seconds < 120.0) return fmt::format("{:.0f} s", seconds);
+  if (seconds < 7200.0) return fmt::format("{:.0f} min", seconds / 60.0);
+  return fmt::format("{:.1f} h", seconds / 3600.0);
+}
+
+double particle_steps(double simulated, const RunEstimate& e) {
+  return simulated / e.time_step * static_cast<double>(e.spheres);
+}
+
+}  // namespace
+
+TimeRange deposition_time(const CaseConfig& c, double solid_volume, double highest_sphere_z) {
+  const double bed = solid_volume / (c.box.cross_section() * (1.0 - bulk_porosity_of_the_bed));
+  const double drop = std::max(0.0, highest_sphere_z - bed);
+  const double g = c.material.gravity, v0 = c.deposition.initial_speed;
+  const double fall = (std::sqrt(v0 * v0 + 2.0 * g * drop) - v0) / g;
+  return {fall + settling.low, fall + settling.high};
+}
+
+TimeRange compaction_time(double friction) { return friction == 0.0 ? frictionless : with_friction; }
+
+RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_volume,
+                         double highest_sphere_z, double time_step) {
+  RunEstimate e;
+  e.spheres = spheres;
+  e.time_step = time_step;
+  e.deposition = deposition_time(c, solid_volume, highest_sphere_z);
+  for (double mu : c.calibration.frictions) {
+    const TimeRange t = compaction_time(mu);
+    e.sweep += t;
+    e.sweep_longest = {std::max(e.sweep_longest.low, t.low), std::max(e.sweep_longest.high, t.high)};
+  }
+  e.parallel_runs = std::max(1, c.calibration.parallel_runs);
+  if (c.target.dr) {
+    e.target = {target_compactions_low * with_friction.low, target_compactions_high * with_friction.high};
+    if (c.reequilibrate) e.target += reequilibration;
+  }
+  return e;
+}
+
+double reference_rate_per_thread(std::size_t spheres) { return spheres < 5000 ? 0.85e7 : 1.2e7; }
+
+TimeRange wall_time(const RunEstimate& e, double rate_per_thread, int threads) {
+  const int t = std::max(1, threads), side_by_side = std::min(t, e.parallel_runs);
+  const double all_threads = rate_per_thread * t;
+  const auto at = [&](double simulated, double rate) { return particle_steps(simulated, e) / rate; };
+  // The sweep's compactions share the threads one each; its longest is a floor.
+  const auto sweep = [&](double summed, double longest) {
+    return std::max(at(summed, rate_per_thread * side_by_side), at(longest, rate_per_thread));
+  };
+  return {at(e.deposition.low + e.target.low, all_threads) + sweep(e.sweep.low, e.sweep_longest.low),
+          at(e.deposition.high + e.target.high, all_threads) + sweep(e.sweep.high, e.sweep_longest.high)};
+}
+
+std::string describe(const RunEstimate& e, int threads) {
+  const double rate = reference_rate_per_thread(e.spheres);
+  const TimeRange wall = wall_time(e, rate, threads);
+  const auto steps = [&](const TimeRange& t) {
+    return fmt::format("{:.1e}-{:.1e}", particle_steps(t.low, e), particle_steps(t.high, e));
+  };
+  std::string text = fmt::format(
+      "estimate: {} spheres at dt {:.3g} s. Particle-steps: deposition {} ({:.2f}-{:.2f} s simulated)",
+      e.spheres, e.time_step, steps(e.deposition), e.deposition.low, e.deposition.high);
+  if (e.sweep.high > 0.0) text += fmt::format(", sweep {}", steps(e.sweep));
+  if (e.target.high > 0.0) text += fmt::format(", target {}", steps(e.target));
+  text += fmt::format(
+      ". At the reference machine's {:.1e} particle-steps/s per thread on {} thread(s): {} to {} of wall "
+      "time (the progress lines measure this machine's rate)",
+      rate, threads, duration(wall.low), duration(wall.high));
+  return text;
+}
+
+}  // namespace drpack

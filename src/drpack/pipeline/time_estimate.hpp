@@ -1,0 +1,52 @@
+#pragma once
+// What a run will cost, said before it runs. Each stage ends when its stop rule finds the state
+// resolved, which no formula knows in advance, so the simulated time of each stage is a range: the
+// stops measured on the reference cases (docs/PERFORMANCE.md, "What a run will cost"). Times in
+// particle-steps follow from the spheres and the time step; wall time from a rate, which is the
+// reference machine's before the run and the measured one in the progress line.
+#include <cstddef>
+#include <string>
+
+#include "drpack/io/case_config.hpp"
+
+namespace drpack {
+
+struct TimeRange {
+  double low = 0.0, high = 0.0;  // s
+  TimeRange& operator+=(const TimeRange& o) {
+    low += o.low;
+    high += o.high;
+    return *this;
+  }
+};
+
+// The deposition: the fall of the highest sphere onto the bed it will form (its height from the
+// solid volume at a bulk porosity of 0.42), then the settling measured after it.
+TimeRange deposition_time(const CaseConfig& c, double solid_volume, double highest_sphere_z);
+// One compaction under the platen at friction mu (mu = 0 creeps for longest).
+TimeRange compaction_time(double friction);
+
+struct RunEstimate {
+  std::size_t spheres = 0;
+  double time_step = 0.0;
+  TimeRange deposition, sweep, target;  // simulated; the sweep summed over its compactions
+  TimeRange sweep_longest;              // the sweep's longest compaction (its critical path)
+  int parallel_runs = 1;                // sweep compactions side by side, one thread each
+};
+
+RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_volume,
+                         double highest_sphere_z, double time_step);
+
+// Wall seconds, low and high, at `rate_per_thread` particle-steps/s per thread on `threads`.
+TimeRange wall_time(const RunEstimate& e, double rate_per_thread, int threads);
+
+// The reference machine's engine rate per thread with every thread busy, particle-steps/s, for
+// the estimate before a run: the 2-core VM's stages ran at 0.8-0.9e7 per thread on 2 600 spheres
+// and 1.2-1.25e7 on 14 334 (docs/PERFORMANCE.md), and its benchmark at 1.15-1.2e7 per thread on
+// 2 threads from 129k to 917k spheres.
+double reference_rate_per_thread(std::size_t spheres);
+
+// One log line: particle-steps of each part and the wall time at the reference rate.
+std::string describe(const RunEstimate& e, int threads);
+
+}  // namespace drpack

@@ -1,0 +1,78 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "drpack/io/case_config.hpp"
+#include "drpack/pipeline/time_estimate.hpp"
+
+namespace drpack {
+namespace {
+
+CaseConfig shipped(const char* name) {
+  return read_case_file(std::string(DRPACK_SOURCE_DIR "/examples/") + name);
+}
+
+// The placement at porosity 0.8 fills the box: a fifth of it is solid, the highest sphere at its top.
+TimeRange deposition_of(const CaseConfig& c) {
+  return deposition_time(c, 0.2 * c.box.cross_section() * c.box.lz, c.box.lz);
+}
+
+TEST(TimeEstimate, DepositionIsTheFallOntoTheBedThenTheSettling) {
+  const CaseConfig c = shipped("paper.toml");
+  const double bed = 0.2 * c.box.lz / (1.0 - 0.42), drop = c.box.lz - bed, v0 = 0.8, g = 9.81;
+  const double fall = (std::sqrt(v0 * v0 + 2 * g * drop) - v0) / g;  // 0.135 s
+  const TimeRange t = deposition_of(c);
+  EXPECT_NEAR(t.low, fall + 0.12, 1e-12);
+  EXPECT_NEAR(t.high, fall + 0.18, 1e-12);
+}
+
+TEST(TimeEstimate, RangesHoldTheStopsMeasuredOnTheReferenceCases) {
+  // Deposition stops (docs/RESULTS.md): the reduced box 0.212 and 0.239 s, the 6 cm periodic cell
+  // 0.212-0.226 s, the full box 0.286 s.
+  for (double t : {0.212, 0.239}) {
+    EXPECT_GE(t, deposition_of(shipped("reduced_box.toml")).low);
+    EXPECT_LE(t, deposition_of(shipped("reduced_box.toml")).high);
+  }
+  for (double t : {0.212, 0.226}) {
+    EXPECT_GE(t, deposition_of(shipped("quick.toml")).low);
+    EXPECT_LE(t, deposition_of(shipped("quick.toml")).high);
+  }
+  EXPECT_GE(0.286, deposition_of(shipped("paper.toml")).low);
+  EXPECT_LE(0.286, deposition_of(shipped("paper.toml")).high);
+  // Compactions: with friction 0.09-0.21 s; frictionless 0.281 (reduced box), 0.388-0.664
+  // (periodic cell), 0.794 s (full box).
+  for (double t : {0.09, 0.13, 0.21}) {
+    EXPECT_GE(t, compaction_time(0.2).low);
+    EXPECT_LE(t, compaction_time(0.2).high);
+  }
+  for (double t : {0.281, 0.388, 0.505, 0.664, 0.794}) {
+    EXPECT_GE(t, compaction_time(0.0).low);
+    EXPECT_LE(t, compaction_time(0.0).high);
+  }
+}
+
+TEST(TimeEstimate, WallTimeOfTheQuickCaseHoldsItsMeasuredRun) {
+  // The quick case on 2 threads took 390 s (docs/RESULTS.md); its 2 635 spheres at dt 7.1e-7 s.
+  const CaseConfig c = shipped("quick.toml");
+  const RunEstimate e = estimate_run(c, 2635, 0.2 * c.box.cross_section() * c.box.lz, c.box.lz, 7.1e-7);
+  const TimeRange wall = wall_time(e, reference_rate_per_thread(e.spheres), 2);
+  EXPECT_LT(wall.low, 390.0);
+  EXPECT_GT(wall.high, 390.0);
+  EXPECT_LT(wall.high, 3.0 * wall.low);  // a range that says something
+}
+
+TEST(TimeEstimate, TheSweepCannotBeFasterThanItsLongestCompactionOnOneThread) {
+  const CaseConfig c = shipped("paper.toml");
+  RunEstimate e = estimate_run(c, 14334, 0.2 * c.box.cross_section() * c.box.lz, c.box.lz, 7.1e-7);
+  e.deposition = e.target = {};
+  e.parallel_runs = 64;  // every compaction side by side, one thread each
+  const double rate = 1e7;
+  const TimeRange on_64 = wall_time(e, rate, 64);
+  EXPECT_NEAR(on_64.high, e.sweep_longest.high / e.time_step * 14334 / rate, 1e-6 * on_64.high);
+  EXPECT_LT(on_64.high, wall_time(e, rate, 1).high);
+  EXPECT_NE(describe(e, 2).find("14334 spheres"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace drpack
