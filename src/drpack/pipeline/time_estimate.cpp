@@ -53,7 +53,8 @@ RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_
     e.sweep += t;
     e.sweep_longest = {std::max(e.sweep_longest.low, t.low), std::max(e.sweep_longest.high, t.high)};
   }
-  e.parallel_runs = std::max(1, c.calibration.parallel_runs);
+  e.on_lammps = c.engine.backend == EngineKind::lammps;
+  e.parallel_runs = e.on_lammps ? 1 : std::max(1, c.calibration.parallel_runs);  // as Pipeline::sweep
   if (c.target.dr) {
     e.target = {target_compactions_low * with_friction.low, target_compactions_high * with_friction.high};
     if (c.reequilibrate) e.target += reequilibration;
@@ -90,6 +91,10 @@ std::string describe(const RunEstimate& e, int threads) {
       ". At the reference machine's {:.1e} particle-steps/s per thread on {} thread(s): {} to {} of wall "
       "time (the progress lines measure this machine's rate)",
       rate, threads, duration(wall.low), duration(wall.high));
+  if (e.on_lammps)
+    text +=
+        "; that rate is drpack's own engine's: the LAMMPS engine ran about 3 times slower per "
+        "particle-step on one rank (docs/PERFORMANCE.md)";
   return text;
 }
 

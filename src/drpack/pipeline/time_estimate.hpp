@@ -32,6 +32,7 @@ struct RunEstimate {
   TimeRange deposition, sweep, target;  // simulated; the sweep summed over its compactions
   TimeRange sweep_longest;              // the sweep's longest compaction (its critical path)
   int parallel_runs = 1;                // sweep compactions side by side, one thread each
+  bool on_lammps = false;               // the rate is drpack's engine's; LAMMPS runs slower
 };
 
 RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_volume,
