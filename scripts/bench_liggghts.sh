@@ -15,7 +15,8 @@ steps=${3:-2000}
 repeats=${4:-3}
 command -v liggghts >/dev/null || { echo "LIGGGHTS missing: apt-get install liggghts"; exit 1; }
 work=$(mktemp -d)
-./build/drpack export "$state" --format liggghts-deck -o "$work/deck" >/dev/null
+./build/drpack export "$state" --format liggghts-deck -o "$work/deck" >"$work/export.log" 2>&1 ||
+  { cat "$work/export.log"; exit 1; }
 # Tile the deck's specimen and widen its side walls; a second copy splits the domain along x for
 # two processes (the bed fills only the lower part of the box, so a split in z leaves one idle).
 python3 - "$work/deck" "$tile" <<'PY'
