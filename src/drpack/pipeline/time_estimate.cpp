@@ -18,8 +18,6 @@ constexpr TimeRange reequilibration{0.02, 0.05};
 constexpr double bulk_porosity_of_the_bed = 0.42;
 constexpr int target_compactions_low = 1, target_compactions_high = 3;
 
-TimeRange scaled(TimeRange t, double k) { return {t.low * k, t.high * k}; }
-
 std::string duration(double seconds) {
   if (seconds < 120.0) return fmt::format("{:.0f} s", seconds);
   if (seconds < 7200.0) return fmt::format("{:.0f} min", seconds / 60.0);
