@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "drpack/analysis/porosity.hpp"
 #include "drpack/analysis/relative_density.hpp"
 #include "drpack/core/error.hpp"
 #include "drpack/core/units.hpp"
@@ -292,12 +293,8 @@ StageResult Pipeline::run_stage_cached(
 
 void Pipeline::announce_estimate(const System& s) {
   const ParticleStore& p = s.particles;
-  double solid = 0.0, top = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    solid += 4.0 / 3.0 * units::pi * std::pow(p.radius[i], 3);
-    top = std::max(top, p.position[i].z + p.radius[i]);
-  }
-  RunEstimate e = estimate_run(config_, p.size(), solid, top, s.time_step());
+  RunEstimate e =
+      estimate_run(config_, p.size(), p.solid_volume(), bed_height(p.position, p.radius), s.time_step());
   if (!estimate_whole_run_) e.sweep = e.sweep_longest = e.target = {};
   expected_deposition_ = e.deposition;
   spdlog::info("{}", describe(e, omp_get_max_threads()));
@@ -378,11 +375,7 @@ std::vector<StageResult> Pipeline::sweep() {
   const auto& mus = config_.calibration.frictions;
   std::vector<StageResult> out(mus.size());
   std::exception_ptr error;
-  // LAMMPS runs one stage at a time over all its ranks.
-  const int parallel =
-      config_.engine.backend == EngineKind::lammps
-          ? 1
-          : std::max(1, std::min<int>(config_.calibration.parallel_runs, omp_get_max_threads()));
+  const int parallel = sweep_side_by_side(config_, omp_get_max_threads());
 #pragma omp parallel for num_threads(parallel) schedule(dynamic, 1) if (parallel > 1)
   for (std::size_t k = 0; k < mus.size(); ++k) {
     // Once a compaction has failed or was interrupted, the ones not yet begun are not started: a

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -38,6 +39,11 @@ TimeRange deposition_time(const CaseConfig& c, double solid_volume, double highe
   return {fall + settling.low, fall + settling.high};
 }
 
+int sweep_side_by_side(const CaseConfig& c, int threads) {
+  if (c.engine.backend == EngineKind::lammps) return 1;
+  return std::max(1, std::min(c.calibration.parallel_runs, threads));
+}
+
 TimeRange compaction_time(double friction) { return friction == 0.0 ? frictionless : with_friction; }
 
 RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_volume,
@@ -52,7 +58,7 @@ RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_
     e.sweep_longest = {std::max(e.sweep_longest.low, t.low), std::max(e.sweep_longest.high, t.high)};
   }
   e.on_lammps = c.engine.backend == EngineKind::lammps;
-  e.parallel_runs = e.on_lammps ? 1 : std::max(1, c.calibration.parallel_runs);  // as Pipeline::sweep
+  e.parallel_runs = sweep_side_by_side(c, std::numeric_limits<int>::max());
   if (c.target.dr) {
     e.target = {target_compactions_low * with_friction.low, target_compactions_high * with_friction.high};
     if (c.reequilibrate) e.target += reequilibration;
@@ -63,7 +69,7 @@ RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_
 double reference_rate_per_thread(std::size_t spheres) { return spheres < 5000 ? 0.85e7 : 1.2e7; }
 
 TimeRange wall_time(const RunEstimate& e, double rate_per_thread, int threads) {
-  const int t = std::max(1, threads), side_by_side = std::min(t, e.parallel_runs);
+  const int t = std::max(1, threads), side_by_side = std::min(t, e.parallel_runs);  // sweep_side_by_side
   const double all_threads = rate_per_thread * t;
   const auto at = [&](double simulated, double rate) { return particle_steps(simulated, e) / rate; };
   // The sweep's compactions share the threads one each; its longest is a floor.

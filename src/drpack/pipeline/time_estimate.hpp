@@ -31,9 +31,14 @@ struct RunEstimate {
   double time_step = 0.0;
   TimeRange deposition, sweep, target;  // simulated; the sweep summed over its compactions
   TimeRange sweep_longest;              // the sweep's longest compaction (its critical path)
-  int parallel_runs = 1;                // sweep compactions side by side, one thread each
+  int parallel_runs = 1;                // sweep compactions side by side at most (sweep_side_by_side)
   bool on_lammps = false;               // the rate is drpack's engine's; LAMMPS runs slower
 };
+
+// How many of the sweep's compactions run side by side on `threads` threads, one thread each
+// (Pipeline::sweep): calibration.parallel_runs, at most one per thread; on LAMMPS one at a time,
+// over all its ranks.
+int sweep_side_by_side(const CaseConfig& c, int threads);
 
 RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_volume,
                          double highest_sphere_z, double time_step);

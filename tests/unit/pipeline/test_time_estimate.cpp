@@ -74,5 +74,15 @@ TEST(TimeEstimate, TheSweepCannotBeFasterThanItsLongestCompactionOnOneThread) {
   EXPECT_NE(describe(e, 2).find("14334 spheres"), std::string::npos);
 }
 
+TEST(TimeEstimate, TheSweepRunsAtMostOneCompactionPerThreadAndOneOnLammps) {
+  CaseConfig c = shipped("quick.toml");
+  c.calibration.parallel_runs = 2;
+  EXPECT_EQ(sweep_side_by_side(c, 1), 1);
+  EXPECT_EQ(sweep_side_by_side(c, 8), 2);
+  EXPECT_EQ(estimate_run(c, 2635, 1e-5, 0.15, 7.1e-7).parallel_runs, 2);
+  c.engine.backend = EngineKind::lammps;
+  EXPECT_EQ(sweep_side_by_side(c, 8), 1);
+}
+
 }  // namespace
 }  // namespace drpack
