@@ -24,7 +24,16 @@ long_runs="SlidingToRolling.*:RollingResistance.RollingSphere*:HertzMindlin.Stat
 # LAMMPS keep their start-up allocations to the end (about 120 kB in 3 000 blocks), which LSan
 # reports as leaks of theirs. ASan's and UBSan's other checks stay on for them.
 lammps_runs="Engines/*lammps"
-"$build"/tests/drpack_verification_tests --gtest_brief=1 --gtest_filter="-$long_runs:$lammps_runs"
+# The verification tier in two halves side by side, one thread each (gtest's sharding): 69 s in
+# one process, most of it single-sphere integrations that one thread runs as fast as two.
+shard() {
+  OMP_NUM_THREADS=1 GTEST_TOTAL_SHARDS=2 GTEST_SHARD_INDEX=$1 \
+    "$build"/tests/drpack_verification_tests --gtest_brief=1 --gtest_filter="-$long_runs:$lammps_runs"
+}
+shard 0 &
+first=$!
+shard 1
+wait "$first"
 ASAN_OPTIONS="detect_leaks=0:abort_on_error=0:exitcode=67" \
   "$build"/tests/drpack_verification_tests --gtest_brief=1 --gtest_filter="$lammps_runs"
 echo "ASan+UBSan: unit and verification tests passed with no report"

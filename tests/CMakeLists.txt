@@ -16,12 +16,47 @@ function(drpack_test_tier tier)
   target_compile_options(drpack_${tier}_tests PRIVATE -Wall -Wextra -Wpedantic)
   target_compile_definitions(drpack_${tier}_tests PRIVATE
     DRPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DRPACK_BINARY="$<TARGET_FILE:drpack>")
-  gtest_discover_tests(drpack_${tier}_tests PROPERTIES LABELS ${tier} DISCOVERY_TIMEOUT 60)
+  drpack_discover_tier(${tier} ${ARGN})
+endfunction()
+
+# Each test runs on one thread (scripts/test.sh runs CTest with -j2), except where it says so: a
+# test of the threads sets its count itself, and the tests marked PROCESSORS 2 below run on both
+# cores and get them to themselves. `groups`: pairs of a gtest filter and the extra properties of
+# the tests it picks; the tests no filter picks get none.
+function(drpack_discover_tier tier)
+  set(taken "")
+  set(groups ${ARGN})
+  while(groups)
+    list(POP_FRONT groups filter properties)
+    string(REPLACE "|" ";" properties "${properties}")
+    gtest_discover_tests(drpack_${tier}_tests TEST_FILTER "${filter}" DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS ${tier} ${properties})
+    string(APPEND taken ":${filter}")
+  endwhile()
+  set(rest "*")
+  if(taken)
+    string(SUBSTRING "${taken}" 1 -1 taken)
+    set(rest "-${taken}")
+  endif()
+  gtest_discover_tests(drpack_${tier}_tests TEST_FILTER "${rest}" DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${tier} ENVIRONMENT OMP_NUM_THREADS=1)
 endfunction()
 
 drpack_test_tier(unit)
 drpack_test_tier(verification)
-drpack_test_tier(regression)
+# The pipelines run the sweep's compactions side by side, one per thread; LAMMPS's case runs on 2
+# MPI ranks. The shipped quick case takes 6-7 minutes: it is labelled `long` as well as
+# regression, and CI's run leaves it out (scripts/test.sh long runs it). The tiny cases of
+# support/tiny_compaction.hpp share their folders (the peer decks reuse what the mould and
+# periodic cell tests compacted), so those tests run one at a time.
+# COST: the longest start first (a clean clone has no timings of its own for CTest to go by), so
+# that the run does not end on one long test with the other core idle; seconds on the 2-core VM.
+drpack_test_tier(regression
+  "TinyPipeline.*" "PROCESSORS|2|COST|80"
+  "QuickPipeline.*" "PROCESSORS|2|LABELS|long"
+  "LammpsEngineCase.*" "PROCESSORS|2|COST|30|ENVIRONMENT|OMP_NUM_THREADS=1"
+  "Section35/*" "COST|60|ENVIRONMENT|OMP_NUM_THREADS=1"
+  "PeerDecks.*:CylinderMould.*:PeriodicCellCase.*" "RESOURCE_LOCK|tiny_compactions|ENVIRONMENT|OMP_NUM_THREADS=1")
 
 # The readers' mutation fuzzer (tests/fuzz): a short smoke run of each reader per CTest run;
 # scripts/fuzz.sh runs each for as long as asked (10 minutes for the record in docs/).
