@@ -50,6 +50,9 @@ TEST(Resume, KillNineThenRerunContinuesFromTheCheckpointBitwise) {
   std::ifstream log(base + "-resumed.log");
   const std::string text((std::istreambuf_iterator<char>(log)), {});
   EXPECT_NE(text.find("resuming from the checkpoint"), std::string::npos) << text;
+  // The resumed deposition was not placed in this process, yet it states its cost (and its
+  // progress lines their expected stop): the seed places it again for the estimate.
+  EXPECT_NE(text.find("estimate: "), std::string::npos) << text;
 
   const Checkpoint a = read_checkpoint(base + "/straight/loose/state.drpk");
   const Checkpoint b = read_checkpoint(killed + "/loose/state.drpk");

@@ -291,13 +291,12 @@ StageResult Pipeline::run_stage_cached(
   return r;
 }
 
-void Pipeline::announce_estimate(const System& s) {
-  const ParticleStore& p = s.particles;
-  RunEstimate e =
-      estimate_run(config_, p.size(), p.solid_volume(), bed_height(p.position, p.radius), s.time_step());
+TimeRange Pipeline::announce_estimate(const ParticleStore& placed, double time_step) const {
+  RunEstimate e = estimate_run(config_, placed.size(), placed.solid_volume(),
+                               bed_height(placed.position, placed.radius), time_step);
   if (!estimate_whole_run_) e.sweep = e.sweep_longest = e.target = {};
-  expected_deposition_ = e.deposition;
   spdlog::info("{}", describe(e, omp_get_max_threads()));
+  return e.deposition;
 }
 
 StageResult Pipeline::loose(std::uint64_t seed) {
@@ -310,22 +309,30 @@ StageResult Pipeline::loose(std::uint64_t seed) {
                                     placement, cfg["deposition"], measurement_for_state(cfg)});
   const std::string dir =
       seed == c.placement.seed ? layout::loose : fmt::format("{}_seed_{}", layout::loose, seed);
-  const auto prepare = [&, seed] {
+  const auto place = [&, seed](const Grading& grading) {
     PlacementSettings ps = c.placement;
     ps.seed = seed;
+    return place_spheres(grading, c.box, c.material.density, ps);
+  };
+  TimeRange expected;  // the deposition's simulated time, from the placement
+  const auto prepare = [&] {
     const Grading grading = c.grading();
-    ParticleStore placed = place_spheres(grading, c.box, c.material.density, ps);
+    ParticleStore placed = place(grading);
     write_grading_report(out_ + "/" + dir + "/grading.json", grading, placed);
-    spdlog::info("generate: {} spheres at porosity {} (seed {})", placed.size(), ps.initial_porosity, seed);
+    spdlog::info("generate: {} spheres at porosity {} (seed {})", placed.size(), c.placement.initial_porosity,
+                 seed);
     System s = make_container_system(std::move(placed), c.box, c.material, c.engine);
     prepare_deposition(s, c.deposition);
-    announce_estimate(s);
+    expected = announce_estimate(s.particles, s.time_step());
     return s;
   };
   const auto run = [&](System& s, const StageHooks& h, StageState& st) {
+    // A resumed deposition was not placed in this process: the seed places it again, for the
+    // estimate and the progress lines' expected stop.
+    if (expected.high == 0.0) expected = announce_estimate(place(c.grading()), s.time_step());
     DepositionSettings ds = c.deposition;
-    ds.limits.expected_low = expected_deposition_.low;
-    ds.limits.expected_high = expected_deposition_.high;
+    ds.limits.expected_low = expected.low;
+    ds.limits.expected_high = expected.high;
     return run_deposition(s, c.box, ds, c.analysis, h, st);
   };
   StageResult r = run_stage_cached(fmt::format("deposit seed {}", seed), dir, hash, prepare, run,

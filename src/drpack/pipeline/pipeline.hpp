@@ -80,8 +80,9 @@ class Pipeline {
   std::optional<StageResult> reuse(const std::string& name, const std::string& dir_rel,
                                    const std::string& hash, std::optional<BlockLayout> layout) const;
   StageResult reequilibrate(const StageResult& target);
-  // Logs what the run will cost (time_estimate.hpp) from the freshly placed spheres.
-  void announce_estimate(const System& placed);
+  // Logs what the run will cost (time_estimate.hpp) from the spheres as placed; returns the
+  // deposition's simulated time.
+  TimeRange announce_estimate(const ParticleStore& placed, double time_step) const;
   void export_specimen(const StageResult& s, const std::string& basename) const;
   PackingAnalysis analyse(const System& s, std::optional<BlockLayout> layout, const std::string& dir) const;
   void read_measures(StageResult& r) const;
@@ -109,7 +110,6 @@ class Pipeline {
   std::function<void(const StageProgress&)> progress_;  // empty: the progress line on stderr
   double progress_every_ = 1.0;
   bool estimate_whole_run_ = false;  // run_all(): the estimate before the deposition covers every stage
-  TimeRange expected_deposition_;    // from the fresh placement; unknown (0) on a resumed deposition
 };
 
 std::string hash_text(const std::string& text);  // FNV-1a 64, hex
