@@ -21,32 +21,41 @@ namespace drpack::cli {
 
 namespace {
 
+// The walls enclose the spheres to the whole mm; spheres at a wall overlap it (about a um), so an
+// extent just over a whole mm is that mm, not the next one (which would free the bed).
+double walled_extent(const std::vector<Vec3>& x, const std::vector<double>& r, double Vec3::*axis) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) m = std::max(m, x[i].*axis + r[i]);
+  return std::ceil(m * 1000.0 - 1e-3) / 1000.0;
+}
+
+// The packing laid out `tile` x `tile` times side by side in `box`. A state of a periodic cell
+// stays one (its copies join across the faces), with each centre wrapped into the cell; any other
+// packing gets side walls at its extent.
 ParticleStore load(const std::string& path, int tile, Container& box) {
   std::vector<Vec3> x;
   std::vector<double> r;
+  PeriodicCell cell;
   if (std::filesystem::path(path).extension() == ".drpk") {
     const Checkpoint c = read_checkpoint(path);
     x = c.system.particles.position;
     r = c.system.particles.radius;
+    cell = c.system.periodic_cell();
   } else {
     const SpecimenData d = read_specimen(path, ExportFormat::csv);
     x = d.position;
     r = d.radius;
   }
   if (x.empty()) throw InputError(path, "the packing holds no spheres");
-  double mx = 0, my = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    mx = std::max(mx, x[i].x + r[i]);
-    my = std::max(my, x[i].y + r[i]);
-  }
-  // The walls enclose the spheres to the whole mm; spheres at a wall overlap it (about a um), so
-  // an extent just over a whole mm is that mm, not the next one (which would free the bed).
-  const double lx = std::ceil(mx * 1000.0 - 1e-3) / 1000.0, ly = std::ceil(my * 1000.0 - 1e-3) / 1000.0;
+  for (Vec3& p : x) p = cell.wrap(p);
+  const double lx = cell.periodic(0) ? cell.lx : walled_extent(x, r, &Vec3::x);
+  const double ly = cell.periodic(1) ? cell.ly : walled_extent(x, r, &Vec3::y);
   ParticleStore p;
   for (int a = 0; a < tile; ++a)
     for (int b = 0; b < tile; ++b)
       for (std::size_t i = 0; i < x.size(); ++i) p.add(x[i] + Vec3{a * lx, b * ly, 0.0}, r[i], 2650.0);
   box = {tile * lx, tile * ly, 3.0 * lx};
+  if (cell.active()) box.shape = ContainerShape::periodic;
   return p;
 }
 
@@ -89,9 +98,10 @@ void run_bench(const BenchOptions& o) {
                       {"time_step_s", s.time_step()},
                       {"neighbor_pairs", s.neighbor_pairs()},
                       {"neighbor_rebuilds", s.neighbor_rebuilds() - rebuilds0},
-                      {"box_m", {box.lx, box.ly, box.lz}}};  // what a peer must use too
+                      {"box_m", {box.lx, box.ly, box.lz}},  // what a peer must use too
+                      {"periodic", box.is_periodic()}};
   // That the bed stayed settled: its contacts held and it did not move.
-  const auto cn = contact_counts(s.particles.position, s.particles.radius, 0.0);
+  const auto cn = contact_counts(s.particles.position, s.particles.radius, 0.0, s.periodic_cell());
   j["coordination_number"] = coordination_stats(cn).mean;
   j["kinetic_energy_j"] = s.kinetic_energy();
   rusage usage{};

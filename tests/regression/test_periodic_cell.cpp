@@ -14,6 +14,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "drpack/analysis/coordination.hpp"
 #include "drpack/io/checkpoint.hpp"
@@ -79,6 +83,32 @@ TEST(PeriodicCellCase, DepositsAndCompactsAcrossItsFacesUnderThePlaten) {
   EXPECT_LT(loose.porosity_for_dr.value, 0.44);
   EXPECT_LT(dense.porosity_for_dr.value, loose.porosity_for_dr.value + 0.005);
   EXPECT_GT(dense.porosity_for_dr.value, loose.porosity_for_dr.value - 0.03);
+}
+
+// `drpack bench` on the cell's loose bed keeps it periodic: 2 x 2 copies join across the faces,
+// so the bed holds its contacts (walls at the spheres' extent cut through the spheres that wrap,
+// and the run stopped at its first step on their overlap).
+TEST(PeriodicCellCase, BenchTilesTheCellAndItsBedHoldsItsContacts) {
+  const test::TinyCompaction run =
+      test::compact_tiny_case("periodic_tiny", "drpack-periodic", /*fresh=*/false);
+  ASSERT_EQ(run.status, 0) << "see " << run.out << ".log";
+  const std::string out = run.out + "-bench.json", bed = run.out + "/loose/state.drpk";
+  const std::string cmd = std::string(DRPACK_BINARY) + " bench --packing " + bed +
+                          " --tile 2 --steps 500 --time-step 5e-7 --json > " + out + " 2> " + out + ".log";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out << ".log";
+  std::ifstream in(out);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const Checkpoint state = read_checkpoint(bed);
+  EXPECT_EQ(j["particles"].get<std::size_t>(), 4 * state.system.particles.size());
+  EXPECT_TRUE(j["periodic"].get<bool>());
+  EXPECT_NEAR(j["box_m"][0].get<double>(), 0.05, 1e-12);
+  // The bed's mean contacts per sphere (gap 0, across the faces), which the copies keep under
+  // gravity: within 15 % after 2 500 steps (its springs are rebuilt from none).
+  const double cn_state =
+      coordination_stats(contact_counts(state.system.particles.position, state.system.particles.radius, 0.0,
+                                        state.system.periodic_cell()))
+          .mean;
+  EXPECT_NEAR(j["coordination_number"].get<double>(), cn_state, 0.15 * cn_state);
 }
 
 }  // namespace

@@ -17,14 +17,24 @@ struct PeriodicCell {
   double period(int axis) const { return axis == 0 ? lx : axis == 1 ? ly : 0.0; }
 
   Vec3 minimum_image(Vec3 d) const {
-    if (lx > 0.0) d.x -= lx * std::nearbyint(d.x / lx);
-    if (ly > 0.0) d.y -= ly * std::nearbyint(d.y / ly);
+    if (lx > 0.0) d.x = image_axis(d.x, lx);
+    if (ly > 0.0) d.y = image_axis(d.y, ly);
     return d;
   }
   Vec3 wrap(Vec3 p) const { return {wrap_axis(p.x, lx), wrap_axis(p.y, ly), p.z}; }
   bool operator==(const PeriodicCell&) const = default;
 
  private:
+  // d - l nearbyint(d / l), bitwise. The contact loop's separations are within 1.5 periods (the
+  // centres wrap into the cell at each list rebuild and move less than the skin between), where
+  // that is one subtraction. nearbyint itself is a library call without SSE4.1 (the default
+  // x86-64 target): 3.5 % of a periodic cell's compaction (perf, examples/quick.toml).
+  static double image_axis(double d, double l) {
+    const double q = d / l;
+    if (std::fabs(q) <= 0.5) return d;  // nearbyint rounds +-0.5 to 0: ties to even
+    if (std::fabs(q) < 1.5) return q > 0.0 ? d - l : d + l;
+    return d - l * std::nearbyint(q);
+  }
   static double wrap_axis(double v, double l) {
     if (!(l > 0.0)) return v;
     const double w = v - l * std::floor(v / l);
