@@ -4,7 +4,7 @@
 // - TinyPipeline (tests/regression/data/pipeline_tiny.toml, a 4 x 4 cm periodic cell, about 800
 //   spheres, Dr = 0.5): about a minute on 2 threads, in every CTest run;
 // - QuickPipeline (the shipped examples/quick.toml, a 6 x 6 cm periodic cell, about 2 600 spheres,
-//   Dr = 0.8): 6-7 minutes on 2 threads, so it carries the `long` label (scripts/test.sh long).
+//   Dr = 0.8): 4-7 minutes on 2 threads, so it carries the `long` label (scripts/test.sh long).
 //
 // Bands and why (porosities are the core's, the default Dr measure):
 // - loose 0.39-0.42 in the quick cell: the paper's 0.406-0.408 for the full box; the core leaves
