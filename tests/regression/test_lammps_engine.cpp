@@ -5,8 +5,9 @@
 //
 // What it checks, and the bands:
 // - both stages stop on their rule, and each record names the engine and its ranks;
-// - the servo holds the platen at 14 kPa within 1 % at the end (drpack's servo, moving LAMMPS's
-//   region; the stop rule asks for 2 % over its window);
+// - the servo holds the platen at 14 kPa (drpack's servo, moving LAMMPS's region): its mean over
+//   the stop rule's window within 1 % (the case's compaction.stress_tolerance, which a converged
+//   stage has met), and the last instant within 3 %;
 // - QVC made the specimen denser than its loose state;
 // - the stopped run resumes from its checkpoint (drpack's state; LAMMPS starts again from it);
 // - one and two ranks agree on the core porosity within 2 combined standard errors: the
@@ -32,6 +33,12 @@ namespace drpack::test_lammps_engine {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The stop rule holds the platen's mean stress over its window within 1 % of 14 kPa (the case's
+// compaction.stress_tolerance), which a converged stage has passed. One instant of it scatters
+// more on 200 spheres: a resumed two-rank stage ended at 13.68 kPa (2.3 %) with its window's
+// mean inside 2 %, when the case still had the default tolerance of 2 %.
+constexpr double instant_tolerance = 0.03;
 
 double platen_stress(const test::TinyCompaction& run) {
   const Checkpoint c = read_checkpoint(run.state());
@@ -66,7 +73,7 @@ TEST(LammpsEngineCase, CompactsUnderTheServoOnOneAndOnTwoRanks) {
   EXPECT_TRUE(dense.converged);
   EXPECT_EQ(loose.engine, "lammps, 1 MPI rank");
   EXPECT_EQ(dense.engine, "lammps, 1 MPI rank");
-  EXPECT_NEAR(platen_stress(one), 14.0e3, 0.01 * 14.0e3);
+  EXPECT_NEAR(platen_stress(one), 14.0e3, instant_tolerance * 14.0e3);
   const PorosityEstimate n1 = dense.porosity_for_dr;
   EXPECT_LT(n1.value, loose.porosity_for_dr.value);
   EXPECT_GT(n1.standard_error, 0.0);
@@ -96,7 +103,7 @@ TEST(LammpsEngineCase, CompactsUnderTheServoOnOneAndOnTwoRanks) {
   EXPECT_TRUE(dense2.converged);
   EXPECT_EQ(dense2.engine, "lammps, 2 MPI ranks");
   EXPECT_EQ(read_stage_record(two.result("loose")).engine, "lammps, 1 MPI rank");  // reused, not rerun
-  EXPECT_NEAR(platen_stress(two), 14.0e3, 0.01 * 14.0e3);
+  EXPECT_NEAR(platen_stress(two), 14.0e3, instant_tolerance * 14.0e3);
   const PorosityEstimate n2 = dense2.porosity_for_dr;
   EXPECT_LT(std::abs(n1.value - n2.value), 2.0 * std::hypot(n1.standard_error, n2.standard_error))
       << n1.value << " +- " << n1.standard_error << " on one rank, " << n2.value << " +- "

@@ -2,7 +2,9 @@
 // trend that the elapsed time makes larger than a fraction of the core's error, or motion, is not.
 #include <gtest/gtest.h>
 
+#include "drpack/protocol/specimen.hpp"
 #include "drpack/protocol/steady_state.hpp"
+#include "support/builders.hpp"
 #include "support/small_box.hpp"
 
 namespace drpack {
@@ -25,6 +27,7 @@ struct Bed {
       for (std::size_t i = 0; i < start.size(); ++i)
         system.particles.position[i].z = start[i].z * (1.0 - squeeze * (t - t0));
       system.set_clock(t, 0);
+      c.on_step(system);
       any = c.check(system) || any;
     }
     return any;
@@ -58,6 +61,28 @@ TEST(SteadyState, MotionKeepsTheStageGoing) {
   for (auto& v : bed.system.particles.velocity) v = {0.0, 0.0, 0.01};  // 5e-5 J/kg, above 1e-5
   SteadyStateCriterion c = bed.criterion();
   EXPECT_FALSE(bed.held(c, 0.1, 0.05));
+}
+
+// Under a platen the rule also asks the platen's mean stress over the window to be within
+// stress_tolerance of the target: 1.5 % off is refused at 1 % and accepted at 2 %, 0.5 % off
+// accepted at 1 %.
+TEST(SteadyState, TheMeanPlatenStressMustBeWithinTheTolerance) {
+  const auto stops = [](double off, double tolerance) -> bool {
+    Bed bed;
+    bed.settings.stress_tolerance = tolerance;
+    Wall platen =
+        test::plane(platen_wall, {0, 0, -1}, -test::small_box.lz, test::contact(1e7, 4e6, 0.5, 0.5));
+    platen.area = test::small_box.cross_section();
+    platen.force = {0.0, 0.0, 14e3 * (1.0 + off) * platen.area};
+    EXPECT_NEAR(platen.normal_stress(), 14e3 * (1.0 + off), 1e-9);
+    bed.system.walls.push_back(platen);
+    SteadyStateCriterion c{bed.settings, test::small_box, 14e3, bed.system.particles, bed.analysis};
+    return bed.held(c, 0.1, 0.02);
+  };
+  EXPECT_FALSE(stops(-0.015, 0.01));
+  EXPECT_FALSE(stops(0.015, 0.01));
+  EXPECT_TRUE(stops(-0.015, 0.02));
+  EXPECT_TRUE(stops(0.005, 0.01));
 }
 
 TEST(SteadyState, ItsMemorySurvivesACheckpoint) {
