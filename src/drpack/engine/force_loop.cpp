@@ -159,54 +159,60 @@ void System::add_rolling_resistance(ContactBatch& b) {
 }
 
 void System::wall_forces(int t, int chunk) {
-  const RowChunk& rc = chunks_[chunk];
   chunk_wall_load_[chunk].assign(walls.size(), WallLoad{});
+  bool too_deep = false;
+  for (std::size_t wi = 0; wi < walls.size(); ++wi)
+    chunk_wall_load_[chunk][wi] =
+        walls[wi].law.visit([&](const auto& law) { return wall_contacts(law, wi, chunk, too_deep); });
+  thread_too_deep_[t] = thread_too_deep_[t] || too_deep;
+}
+
+// One wall's contacts with one chunk's particles, under the wall's law `law` (ContactLaw::visit).
+template <class Law>
+System::WallLoad System::wall_contacts(const Law& law, std::size_t wi, int chunk, bool& too_deep) {
+  const RowChunk& rc = chunks_[chunk];
   Vec3* f = particles.force.data();
   Vec3* tq = particles.torque.data();
   const double limit = limits.max_overlap_fraction;
-  bool too_deep = false;
-  for (std::size_t wi = 0; wi < walls.size(); ++wi) {
-    const Wall& wall = walls[wi];
-    WallContacts& wc = wall_contacts_[wi];
-    const Vec3 wall_velocity = wall.normal * wall.velocity;
-    const RollingResistance rolling(wall.law.params());
-    WallLoad load;
-    // The candidates among this chunk's particles (candidates are sorted).
-    const auto& cand = wc.candidates;
-    const std::size_t first = std::lower_bound(cand.begin(), cand.end(), rc.lo) - cand.begin();
-    const std::size_t last = std::lower_bound(cand.begin() + first, cand.end(), rc.hi) - cand.begin();
-    for (std::size_t c = first; c < last; ++c) {
-      const std::uint32_t i = wc.candidates[c];
-      const ContactGeometry g = wall.contact(particles.position[i], particles.radius[i]);
-      if (g.overlap <= 0.0) {
-        wc.spring[c] = {};
-        wc.rolling[c] = {};
-        continue;
-      }
-      const Vec3 v_rel = contact_relative_velocity(g, particles.velocity[i], particles.angular_velocity[i],
-                                                   wall_velocity, {});
-      const double r = particles.radius[i];
-      const ContactResult res = wall.law.evaluate(g, v_rel, wc.sqrt_mass[c], r, wc.spring[c], dt_);
-      f[i] += res.force;
-      tq[i] += cross(g.normal, res.force) * g.arm_i;
-      if (rolling.active()) {
-        const RollingContact contact{g.normal,
-                                     particles.angular_velocity[i],
-                                     res.normal_force,
-                                     wall.law.normal_stiffness(g.overlap, r),
-                                     r,
-                                     rolling_inertia_about_contact(particles.mass[i], r)};
-        tq[i] += rolling.evaluate(contact, wc.rolling[c], dt_);
-      }
-      load.force -= res.force;
-      ++load.contacts;
-      load.velocity_response += wall.law.normal_stiffness(g.overlap, r) * dt_ +
-                                wall.law.normal_damping(g.overlap, wc.sqrt_mass[c], r);
-      too_deep |= g.overlap > limit * particles.radius[i];
+  const Wall& wall = walls[wi];
+  WallContacts& wc = wall_contacts_[wi];
+  const Vec3 wall_velocity = wall.normal * wall.velocity;
+  const RollingResistance rolling(wall.law.params());
+  WallLoad load;
+  // The candidates among this chunk's particles (candidates are sorted).
+  const auto& cand = wc.candidates;
+  const std::size_t first = std::lower_bound(cand.begin(), cand.end(), rc.lo) - cand.begin();
+  const std::size_t last = std::lower_bound(cand.begin() + first, cand.end(), rc.hi) - cand.begin();
+  for (std::size_t c = first; c < last; ++c) {
+    const std::uint32_t i = wc.candidates[c];
+    const ContactGeometry g = wall.contact(particles.position[i], particles.radius[i]);
+    if (g.overlap <= 0.0) {
+      wc.spring[c] = {};
+      wc.rolling[c] = {};
+      continue;
     }
-    chunk_wall_load_[chunk][wi] = load;
+    const Vec3 v_rel =
+        contact_relative_velocity(g, particles.velocity[i], particles.angular_velocity[i], wall_velocity, {});
+    const double r = particles.radius[i];
+    const ContactResult res = law.evaluate(g, v_rel, wc.sqrt_mass[c], r, wc.spring[c], dt_);
+    f[i] += res.force;
+    tq[i] += cross(g.normal, res.force) * g.arm_i;
+    const double stiffness = law.normal_stiffness(g.overlap, r);
+    if (rolling.active()) {
+      const RollingContact contact{g.normal,
+                                   particles.angular_velocity[i],
+                                   res.normal_force,
+                                   stiffness,
+                                   r,
+                                   rolling_inertia_about_contact(particles.mass[i], r)};
+      tq[i] += rolling.evaluate(contact, wc.rolling[c], dt_);
+    }
+    load.force -= res.force;
+    ++load.contacts;
+    load.velocity_response += stiffness * dt_ + law.normal_damping(g.overlap, wc.sqrt_mass[c], r);
+    too_deep |= g.overlap > limit * particles.radius[i];
   }
-  thread_too_deep_[t] = thread_too_deep_[t] || too_deep;
+  return load;
 }
 
 void System::reduce_and_kick(int chunk, double half_dt, bool& finite) {

@@ -198,6 +198,9 @@ class System {
     int contacts = 0;
     double velocity_response = 0.0;
   };
+  // One wall's contacts with one chunk's particles (force_loop.cpp), the law as its own type.
+  template <class Law>
+  WallLoad wall_contacts(const Law& law, std::size_t wall, int chunk, bool& too_deep);
   std::vector<std::vector<WallLoad>> chunk_wall_load_;
   std::vector<char> thread_too_deep_;  // an overlap beyond limits.max_overlap_fraction
 };

@@ -25,6 +25,12 @@ class ContactLaw {
   void evaluate(ContactBatch& b, double dt, double overlap_limit) const {
     std::visit([&](const auto& l) { l.evaluate(b, dt, overlap_limit); }, law_);
   }
+  // f(law) with the law as its own type: a loop over many contacts asks which law once, not per
+  // contact (the wall loop: its per-contact dispatch was most of its cost).
+  template <class F>
+  decltype(auto) visit(F&& f) const {
+    return std::visit(std::forward<F>(f), law_);
+  }
   // Energy in the normal spring at this overlap, J; its stiffness there (dF/d delta), N/m; and
   // its normal dashpot eta_n for the contact's sqrt(m*), N s/m.
   double elastic_energy(double overlap, double r_eff) const;
@@ -45,9 +51,7 @@ inline double ContactLaw::elastic_energy(double overlap, double r_eff) const {
 }
 
 inline double ContactLaw::normal_stiffness(double overlap, double r_eff) const {
-  if (params().model == ContactModel::hertz_mindlin)
-    return 2.0 * params().effective_youngs_modulus * std::sqrt(r_eff * overlap);
-  return params().normal_stiffness;
+  return std::visit([&](const auto& l) { return l.normal_stiffness(overlap, r_eff); }, law_);
 }
 
 inline double ContactLaw::normal_damping(double overlap, double sqrt_m_eff, double r_eff) const {

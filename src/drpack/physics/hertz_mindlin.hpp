@@ -60,6 +60,10 @@ class HertzMindlin {
     return 8.0 / 15.0 * params_.effective_youngs_modulus * std::sqrt(r_eff) * std::pow(overlap, 2.5);
   }
 
+  // dF/d delta of the elastic normal force: S_n = 2 E* sqrt(R* delta).
+  double normal_stiffness(double overlap, double r_eff) const {
+    return 2.0 * params_.effective_youngs_modulus * std::sqrt(r_eff * overlap);
+  }
   double normal_damping(double overlap, double sqrt_m_eff, double r_eff) const {
     return damping_factor_ * std::sqrt(2.0 * params_.effective_youngs_modulus * std::sqrt(r_eff * overlap)) *
            sqrt_m_eff;

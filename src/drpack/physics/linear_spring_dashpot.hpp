@@ -51,6 +51,8 @@ class LinearSpringDashpot {
   // overlap_limit x the smaller radius in b.worst_excess.
   void evaluate(ContactBatch& b, double dt, double overlap_limit) const;
 
+  // The normal spring's stiffness, N/m (the same at every overlap).
+  double normal_stiffness(double /*overlap*/, double /*r_eff*/) const { return params_.normal_stiffness; }
   // The normal dashpot eta_n = 2 beta_n sqrt(k_n m*), N s/m (the same at every overlap).
   double normal_damping(double /*overlap*/, double sqrt_m_eff, double /*r_eff*/) const {
     return normal_damping_factor_ * sqrt_m_eff;
