@@ -21,8 +21,9 @@ endfunction()
 
 # Each test runs on one thread (scripts/test.sh runs CTest with -j2), except where it says so: a
 # test of the threads sets its count itself, and the tests marked PROCESSORS 2 below run on both
-# cores and get them to themselves. `groups`: pairs of a gtest filter and the extra properties of
-# the tests it picks; the tests no filter picks get none.
+# cores and get them to themselves. The arguments after the tier: pairs of a gtest filter and the
+# properties of the tests it picks ("|" between them); the tests no filter picks get
+# OMP_NUM_THREADS=1 and nothing else.
 function(drpack_discover_tier tier)
   set(taken "")
   set(groups ${ARGN})
