@@ -121,13 +121,41 @@ void expect_within_bands(const Bands& b) {
 }
 
 TEST(TinyPipeline, ReachesTheRequestedRelativeDensity) {
-  expect_within_bands({"tests/regression/data/pipeline_tiny.toml", "drpack-pipeline-tiny", 700, 900, 0.38,
-                       0.43, 0.33, 0.38, 0.008, 300, 0.006, 0.95, 0.5, 0.05, 0.1, std::nullopt});
+  expect_within_bands({.case_file = "tests/regression/data/pipeline_tiny.toml",
+                       .folder = "drpack-pipeline-tiny",
+                       .particles_low = 700,
+                       .particles_high = 900,
+                       .loose_low = 0.38,
+                       .loose_high = 0.43,
+                       .dense_low = 0.33,
+                       .dense_high = 0.38,
+                       .porosity_error_max = 0.008,
+                       .core_particles_min = 300,
+                       .sweep_slack = 0.006,
+                       .r2_min = 0.95,
+                       .dr = 0.5,
+                       .tolerance = 0.05,
+                       .dr_error_max = 0.1,
+                       .tolerance_resolvable = std::nullopt});
 }
 
 TEST(QuickPipeline, ReachesTheRequestedRelativeDensity) {
-  expect_within_bands({"examples/quick.toml", "drpack-quick-regression", 2500, 2800, 0.39, 0.42, 0.34, 0.37,
-                       0.006, 500, 0.003, 0.98, 0.8, 0.02, 0.04, false});
+  expect_within_bands({.case_file = "examples/quick.toml",
+                       .folder = "drpack-quick-regression",
+                       .particles_low = 2500,
+                       .particles_high = 2800,
+                       .loose_low = 0.39,
+                       .loose_high = 0.42,
+                       .dense_low = 0.34,
+                       .dense_high = 0.37,
+                       .porosity_error_max = 0.006,
+                       .core_particles_min = 500,
+                       .sweep_slack = 0.003,
+                       .r2_min = 0.98,
+                       .dr = 0.8,
+                       .tolerance = 0.02,
+                       .dr_error_max = 0.04,
+                       .tolerance_resolvable = false});
 }
 
 }  // namespace

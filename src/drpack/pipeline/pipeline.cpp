@@ -314,7 +314,7 @@ StageResult Pipeline::loose(std::uint64_t seed) {
     ps.seed = seed;
     return place_spheres(grading, c.box, c.material.density, ps);
   };
-  TimeRange expected;  // the deposition's simulated time, from the placement
+  std::optional<TimeRange> expected;  // the deposition's simulated time, from the placement
   const auto prepare = [&] {
     const Grading grading = c.grading();
     ParticleStore placed = place(grading);
@@ -329,10 +329,10 @@ StageResult Pipeline::loose(std::uint64_t seed) {
   const auto run = [&](System& s, const StageHooks& h, StageState& st) {
     // A resumed deposition was not placed in this process: the seed places it again, for the
     // estimate and the progress lines' expected stop.
-    if (expected.high == 0.0) expected = announce_estimate(place(c.grading()), s.time_step());
+    if (!expected) expected = announce_estimate(place(c.grading()), s.time_step());
     DepositionSettings ds = c.deposition;
-    ds.limits.expected_low = expected.low;
-    ds.limits.expected_high = expected.high;
+    ds.limits.expected_low = expected->low;
+    ds.limits.expected_high = expected->high;
     return run_deposition(s, c.box, ds, c.analysis, h, st);
   };
   StageResult r = run_stage_cached(fmt::format("deposit seed {}", seed), dir, hash, prepare, run,
