@@ -1,14 +1,19 @@
-// Claim: what limits the time step in a settled bed is a sphere held by several wall contacts,
-// not one contact. Their springs couple the sphere's spin and slide into modes stiffer than one
-// contact's, and the dashpots, which scale with the springs, damp those modes more heavily, which
-// shortens the explicit limit further. scripts/time_step_modes.py runs drpack's integrator on the
-// linearised contacts of one sphere: the largest stable step is 0.536 of the single-contact
-// limit in a corner of two walls and the floor, 0.395 in a square tube of four walls. The
-// engine must show the same: a small disturbance decays just below the limit and grows above it.
+// Claim: what limits the time step in a settled bed is a sphere held by several contacts, not
+// one contact. Their springs couple the sphere's spin and slide into modes stiffer than one
+// contact's. With the dashpots evaluated half a step late (velocity Verlet, the peers), the
+// dashpots, which scale with the springs, damp those modes more heavily, which shortens the
+// explicit limit further: scripts/time_step_modes.py runs that integrator on the linearised
+// contacts of one sphere, and the largest stable step is 0.536 of the single-contact limit in a
+// corner of two walls and the floor, 0.395 in a square tube of four walls. drpack centres the
+// wall dashpots (physics/centred_dashpot.hpp), and damping then no longer shortens the limit:
+// the corner is stable up to 1.5 of it, the tube up to 1.35. The engine must show both: a small
+// disturbance decays just below each limit and grows above it.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
+#include "drpack/core/error.hpp"
 #include "drpack/physics/time_step.hpp"
 #include "support/builders.hpp"
 
@@ -24,14 +29,20 @@ const ContactParams& wall_law() {
   return p;
 }
 
-// Runs `steps` at `fraction` of the single-contact limit; returns |spin| at the end over its start.
-// Stable, the spin decays to round-off (1e-15 rad/s and below); unstable, it grows until the
-// contacts slide.
-double spin_growth(System s, double fraction, int steps) {
+// Runs `steps` at `fraction` of the single-contact limit with the wall dashpots' `timing`;
+// returns |spin| at the end over its start. Stable, the spin decays to round-off (1e-15 rad/s and
+// below); unstable, it grows until the contacts slide (or the overlap runs away: that counts as
+// growth too).
+double spin_growth(System s, double fraction, int steps, DashpotTiming timing = DashpotTiming::lagged) {
   const double single = contact_critical_time_step(wall_law(), s.particles.mass[0], s.particles.radius[0]);
+  s.set_wall_dashpot(timing);
   s.set_time_step(fraction * single);
   const double start = norm(s.particles.angular_velocity[0]);
-  s.run(static_cast<std::uint64_t>(steps));
+  try {
+    s.run(static_cast<std::uint64_t>(steps));
+  } catch (const SimulationError&) {
+    return std::numeric_limits<double>::infinity();
+  }
   return norm(s.particles.angular_velocity[0]) / start;
 }
 
@@ -65,17 +76,30 @@ System tube() {
   return s;
 }
 
-TEST(DampedStability, ASphereInACornerIsStableBelow0536OfTheSingleContactLimit) {
+TEST(DampedStability, ASphereInACornerIsStableBelow0536OfTheSingleContactLimitWithLaggedDashpots) {
   EXPECT_LT(spin_growth(corner(), 0.53, 20000), 1e-3);
   EXPECT_GT(spin_growth(corner(), 0.55, 20000), 1e3);
 }
 
-TEST(DampedStability, ASphereInASquareTubeIsStableBelow0395OfTheSingleContactLimit) {
+TEST(DampedStability, ASphereInASquareTubeIsStableBelow0395OfTheSingleContactLimitWithLaggedDashpots) {
   EXPECT_LT(spin_growth(tube(), 0.39, 20000), 1e-3);
   EXPECT_GT(spin_growth(tube(), 0.41, 20000), 1e3);
 }
 
-TEST(DampedStability, TheAutomaticStepStaysBelowTheCorner) { EXPECT_LT(default_time_step_safety, 0.536); }
+TEST(DampedStability, CentredWallDashpotsKeepTheCornerStableTo15OfTheLimit) {
+  EXPECT_LT(spin_growth(corner(), 1.5, 20000, DashpotTiming::centred), 1e-3);
+  EXPECT_GT(spin_growth(corner(), 1.6, 20000, DashpotTiming::centred), 1e3);
+}
+
+TEST(DampedStability, CentredWallDashpotsKeepTheTubeStableTo135OfTheLimit) {
+  EXPECT_LT(spin_growth(tube(), 1.35, 20000, DashpotTiming::centred), 1e-3);
+  EXPECT_GT(spin_growth(tube(), 1.40, 20000, DashpotTiming::centred), 1e3);
+}
+
+TEST(DampedStability, TheAutomaticStepsStayBelowTheCorner) {
+  EXPECT_LT(default_time_step_safety(DashpotTiming::lagged), 0.536);
+  EXPECT_LT(default_time_step_safety(DashpotTiming::centred), 1.5);
+}
 
 }  // namespace
 }  // namespace drpack::verify_damped_stability

@@ -160,6 +160,7 @@ void System::add_rolling_resistance(ContactBatch& b) {
 
 void System::wall_forces(int t, int chunk) {
   chunk_wall_load_[chunk].assign(walls.size(), WallLoad{});
+  chunk_wall_dashpots_[chunk].clear();
   bool too_deep = false;
   for (std::size_t wi = 0; wi < walls.size(); ++wi)
     chunk_wall_load_[chunk][wi] =
@@ -195,6 +196,9 @@ System::WallLoad System::wall_contacts(const Law& law, std::size_t wi, int chunk
         contact_relative_velocity(g, particles.velocity[i], particles.angular_velocity[i], wall_velocity, {});
     const double r = particles.radius[i];
     const ContactResult res = law.evaluate(g, v_rel, wc.sqrt_mass[c], r, wc.spring[c], dt_);
+    if (wall_dashpot_ == DashpotTiming::centred && (res.normal_dashpot > 0.0 || res.shear_dashpot > 0.0))
+      chunk_wall_dashpots_[chunk].push_back(
+          {i, static_cast<std::uint32_t>(wi), g.normal, g.arm_i, res.normal_dashpot, res.shear_dashpot});
     f[i] += res.force;
     tq[i] += cross(g.normal, res.force) * g.arm_i;
     const double stiffness = law.normal_stiffness(g.overlap, r);
@@ -228,11 +232,42 @@ void System::reduce_and_kick(int chunk, double half_dt, bool& finite) {
       tq[i] += st[i - o.hi];
     }
   }
-  if (half_dt == 0.0) return;
+  if (half_dt == 0.0) return;  // not a step: the velocities are full-step ones already
+  if (wall_dashpot_ == DashpotTiming::centred) centre_wall_dashpots(chunk, half_dt);
   const bool ok = half_kick(rc, half_dt);
   if (!ok) {
 #pragma omp atomic write
     finite = false;
+  }
+}
+
+// The chunk's spheres on walls get the forces and torques of their wall dashpots evaluated at the
+// full-step velocity (physics/centred_dashpot.hpp), and each wall the opposite change.
+void System::centre_wall_dashpots(int chunk, double half_dt) {
+  auto& contacts = chunk_wall_dashpots_[chunk];
+  if (contacts.empty()) return;
+  // Wall by wall, each run sorted by particle: grouped by particle, walls in order (deterministic).
+  std::sort(contacts.begin(), contacts.end(), [](const WallDashpot& a, const WallDashpot& b) {
+    return a.particle != b.particle ? a.particle < b.particle : a.wall < b.wall;
+  });
+  std::vector<WallLoad>& load = chunk_wall_load_[chunk];
+  for (std::size_t begin = 0, end = 0; begin < contacts.size(); begin = end) {
+    const std::uint32_t i = contacts[begin].particle;
+    while (end < contacts.size() && contacts[end].particle == i) ++end;
+    const std::span<const WallDashpot> mine(contacts.data() + begin, end - begin);
+    const double inertia = 1.0 / particles.inv_inertia[i];
+    const ForceTorque centred = drpack::centre_wall_dashpots(
+        mine, particles.mass[i], inertia, gravity, {particles.force[i], particles.torque[i]}, half_dt);
+    if (mine.size() == 1) {  // the one contact made the whole change
+      load[mine[0].wall].force -= centred.force - particles.force[i];
+    } else {
+      const Vec3 acceleration = centred.force * particles.inv_mass[i] + gravity;
+      const Vec3 angular_acceleration = centred.torque * particles.inv_inertia[i];
+      for (const WallDashpot& k : mine)
+        load[k.wall].force -= centred_force_change(k, acceleration, angular_acceleration, half_dt);
+    }
+    particles.force[i] = centred.force;
+    particles.torque[i] = centred.torque;
   }
 }
 

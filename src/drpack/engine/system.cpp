@@ -18,29 +18,38 @@ void System::set_skin(double skin) {
   lists_valid_ = false;
 }
 
-double System::critical_time_step() const {
+double System::single_contact_limit(DashpotTiming wall_dashpot) const {
   TimeStepInputs in;
   in.min_mass =
       particles.mass.empty() ? 0.0 : *std::min_element(particles.mass.begin(), particles.mass.end());
   in.min_radius = particles.radius.empty() ? 0.0 : particles.min_radius();
   in.particle_particle = particle_law_.params();
-  in.has_walls = !walls.empty();
+  in.has_walls = false;  // each wall has its own law
   double dt = drpack::critical_time_step(in);
-  for (const Wall& w : walls)
-    dt = std::min(dt, contact_critical_time_step(w.law.params(), in.min_mass, in.min_radius));
+  for (const Wall& w : walls) {
+    ContactParams p = w.law.params();
+    if (wall_dashpot == DashpotTiming::centred) {  // a centred dashpot does not shorten the limit
+      p.normal_damping_ratio = p.shear_damping_ratio = 0.0;
+      p.restitution = 1.0;
+    }
+    dt = std::min(dt, contact_critical_time_step(p, in.min_mass, in.min_radius));
+  }
   return dt;
 }
+
+double System::critical_time_step() const { return single_contact_limit(DashpotTiming::lagged); }
 
 void System::set_time_step(double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw InputError("time_step", fmt::format("must be a positive number of seconds, got {}", dt));
   if (particles.size() > 0) {
-    const double limit = critical_time_step();
+    const double limit = single_contact_limit(wall_dashpot_);
     if (dt > limit)
-      throw InputError("time_step",
-                       fmt::format("{:.4g} s is above the stability limit {:.4g} s of the stiffest "
-                                   "and lightest contact; use at most {:.4g} s",
-                                   dt, limit, default_time_step_safety * limit));
+      throw InputError(
+          "time_step",
+          fmt::format("{:.4g} s is above the stability limit {:.4g} s of the stiffest "
+                      "and lightest contact; use at most {:.4g} s",
+                      dt, limit, default_time_step_safety(wall_dashpot_) * critical_time_step()));
   }
   dt_ = dt;
 }

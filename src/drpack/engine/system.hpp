@@ -13,8 +13,10 @@
 #include "drpack/core/periodic_cell.hpp"
 #include "drpack/engine/chunk_queue.hpp"
 #include "drpack/neighbor/verlet_list.hpp"
+#include "drpack/physics/centred_dashpot.hpp"
 #include "drpack/physics/contact_law.hpp"
 #include "drpack/physics/rolling_resistance.hpp"
+#include "drpack/physics/time_step.hpp"
 #include "drpack/physics/wall.hpp"
 
 namespace drpack {
@@ -68,9 +70,16 @@ class System {
   void set_skin(double skin);
   double skin() const { return skin_; }
 
-  // The stability limit for the current particles and laws (see physics/time_step.hpp).
+  // When the wall contacts' dashpots act: centred (the default, physics/centred_dashpot.hpp), or
+  // lagged as in velocity Verlet (what LAMMPS does, so a System that LAMMPS advances says so).
+  void set_wall_dashpot(DashpotTiming timing) { wall_dashpot_ = timing; }
+  DashpotTiming wall_dashpot() const { return wall_dashpot_; }
+
+  // The stability limit of one contact, dashpots lagged, for the current particles and laws (see
+  // physics/time_step.hpp): what the time step's safety factor is a fraction of.
   double critical_time_step() const;
-  // Sets dt; refuses (InputError "time_step") a step above the stability limit.
+  // Sets dt; refuses (InputError "time_step") a step above one contact's stability limit as this
+  // engine integrates it (centred wall dashpots do not shorten it).
   void set_time_step(double dt);
   // dt = safety x critical_time_step().
   void set_time_step_from_safety(double safety);
@@ -150,6 +159,7 @@ class System {
   struct RowChunk {
     std::size_t lo = 0, hi = 0, reach = 0;
   };
+  double single_contact_limit(DashpotTiming wall_dashpot) const;
   int threads_for_step() const;
   const std::vector<RowChunk>& row_chunks(int threads);
   std::size_t row_at_work_fraction(double fraction) const;
@@ -162,6 +172,7 @@ class System {
   void add_rolling_resistance(ContactBatch& batch);
   void wall_forces(int thread, int chunk);
   void reduce_and_kick(int chunk, double half_dt, bool& finite);
+  void centre_wall_dashpots(int chunk, double half_dt);
   bool half_kick(const RowChunk& rc, double half_dt);  // false: a velocity is not finite
   [[noreturn]] void throw_not_finite() const;
   [[noreturn]] void throw_too_deep() const;
@@ -172,6 +183,7 @@ class System {
   RollingResistance particle_rolling_{ContactParams{}};
   double skin_ = 3.0e-4;
   double dt_ = 1.0e-6;
+  DashpotTiming wall_dashpot_ = DashpotTiming::centred;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   std::size_t rebuilds_ = 0;
@@ -202,6 +214,8 @@ class System {
   template <class Law>
   WallLoad wall_contacts(const Law& law, std::size_t wall, int chunk, bool& too_deep);
   std::vector<std::vector<WallLoad>> chunk_wall_load_;
+  // Each chunk's wall contacts with a dashpot, centred in its reduction (physics/centred_dashpot.hpp).
+  std::vector<std::vector<WallDashpot>> chunk_wall_dashpots_;
   std::vector<char> thread_too_deep_;  // an overlap beyond limits.max_overlap_fraction
 };
 

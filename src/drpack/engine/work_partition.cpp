@@ -60,6 +60,7 @@ const std::vector<System::RowChunk>& System::row_chunks(int nt) {
   chunk_spill_force_.resize(nc);
   chunk_spill_torque_.resize(nc);
   chunk_wall_load_.resize(nc);
+  chunk_wall_dashpots_.resize(nc);
   chunks_valid_ = true;
   return chunks_;
 }

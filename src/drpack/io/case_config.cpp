@@ -528,9 +528,13 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
                  "and build again (CMake finds them)");
   c.engine.time_step = r.number("engine.time_step", d0.engine.time_step, non_negative(), seconds,
                                 "time step; 0 chooses it from the stability limit");
-  c.engine.time_step_safety =
-      r.number("engine.time_step_safety", d0.engine.time_step_safety, {0, 1, true, false}, none,
-               "automatic step = this x the stability limit of the stiffest, lightest contact");
+  c.engine.time_step_safety = r.number(
+      "engine.time_step_safety",
+      default_time_step_safety(c.engine.backend == EngineKind::lammps ? DashpotTiming::lagged
+                                                                      : DashpotTiming::centred),
+      {0, 1, true, false}, none,
+      "automatic step = this x the stability limit of the stiffest, lightest contact; the default is 0.5 "
+      "with engine.backend = \"lammps\", whose wall dashpots act half a step late");
   c.engine.skin_dmin =
       r.number("engine.skin_dmin", d0.engine.skin_dmin, positive(), none, "neighbour-list skin, x d_min");
   c.engine.max_overlap_fraction =

@@ -45,7 +45,10 @@ Deck deck_of_state(const System& state, const Container& box, double density, co
   d.specimen.box = box;
   d.particle = state.particle_contact();
   d.gravity = -state.gravity.z;
-  d.time_step = state.time_step();
+  // The peers evaluate every dashpot half a step late (velocity Verlet): their stable step is the
+  // lagged one, below the step drpack's centred wall dashpots allow.
+  d.time_step = std::min(state.time_step(),
+                         default_time_step_safety(DashpotTiming::lagged) * state.critical_time_step());
   d.source = source;
   for (const Wall& w : state.walls)
     if (w.name != platen_wall) d.wall = w.law.params();

@@ -18,6 +18,11 @@ struct ContactGeometry {
 struct ContactResult {
   Vec3 force;           // on body i
   double normal_force;  // signed: > 0 pushes apart, < 0 is dashpot tension
+  // The dashpots that acted on the relative velocity, N s/m: the force's damping part is
+  // -(normal_dashpot v_n + shear_dashpot v_t). Zero where the no-tension clamp or the Coulomb
+  // cap replaced the dashpot (the force then does not follow the velocity).
+  double normal_dashpot = 0.0;
+  double shear_dashpot = 0.0;
 };
 
 // Sphere-sphere from the centre offset d = xj - xi and |d|^2 (already known to a pair loop);

@@ -36,15 +36,18 @@ class HertzMindlin {
     const double s_n = 2.0 * params_.effective_youngs_modulus * a;
     const double s_t = 8.0 * params_.effective_shear_modulus * a;
     const double v_n = dot(v_rel, n);  // > 0 approaching
-    double f_n = 2.0 / 3.0 * s_n * g.overlap + damping_factor_ * std::sqrt(s_n) * sqrt_m_eff * v_n;
-    if (params_.no_tension && f_n < 0.0) f_n = 0.0;
+    const double eta_n = damping_factor_ * std::sqrt(s_n) * sqrt_m_eff;
+    double f_n = 2.0 / 3.0 * s_n * g.overlap + eta_n * v_n;
+    const bool clamped = params_.no_tension && f_n < 0.0;
+    if (clamped) f_n = 0.0;
     const Vec3 v_t = v_rel - n * v_n;
     turn_into_tangent_plane(spring, n);
     spring += v_t * dt;
     const double eta_t = damping_factor_ * std::sqrt(s_t) * sqrt_m_eff;
     Vec3 f_s = -(spring * s_t + v_t * eta_t);
-    if (s_t > 0.0) cap_by_friction(f_s, spring, v_t, eta_t, s_t, params_.friction * std::fabs(f_n));
-    return {f_s - n * f_n, f_n};
+    const bool slides =
+        s_t > 0.0 && cap_by_friction(f_s, spring, v_t, eta_t, s_t, params_.friction * std::fabs(f_n));
+    return {f_s - n * f_n, f_n, clamped ? 0.0 : eta_n, slides ? 0.0 : eta_t};
   }
 
   // The batch, contact by contact through the scalar law (no SIMD kernel: the option's speed is

@@ -33,16 +33,19 @@ class LinearSpringDashpot {
                          double dt) const {
     const Vec3& n = g.normal;
     const double v_n = dot(v_rel, n);  // > 0 approaching
-    double f_n = params_.normal_stiffness * g.overlap + normal_damping_factor_ * sqrt_m_eff * v_n;
-    if (params_.no_tension && f_n < 0.0) f_n = 0.0;
+    const double eta_n = normal_damping_factor_ * sqrt_m_eff;
+    double f_n = params_.normal_stiffness * g.overlap + eta_n * v_n;
+    const bool clamped = params_.no_tension && f_n < 0.0;
+    if (clamped) f_n = 0.0;
     const Vec3 v_t = v_rel - n * v_n;
 
     turn_into_tangent_plane(spring, n);
     spring += v_t * dt;
     const double eta_s = shear_damping_factor_ * sqrt_m_eff;
     Vec3 f_s = -(spring * params_.shear_stiffness + v_t * eta_s);
-    cap_by_friction(f_s, spring, v_t, eta_s, params_.shear_stiffness, params_.friction * std::fabs(f_n));
-    return {f_s - n * f_n, f_n};
+    const bool slides =
+        cap_by_friction(f_s, spring, v_t, eta_s, params_.shear_stiffness, params_.friction * std::fabs(f_n));
+    return {f_s - n * f_n, f_n, clamped ? 0.0 : eta_n, slides ? 0.0 : eta_s};
   }
 
   // The same law over a batch of touching sphere-sphere contacts, geometry included, with the

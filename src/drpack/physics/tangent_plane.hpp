@@ -25,12 +25,14 @@ inline void turn_into_tangent_plane(Vec3& v, const Vec3& n) {
 
 // Coulomb's cap on the tangential force f_s = -(k_s spring + eta_s v_t): beyond mu |F_n| the
 // contact slides; the force is capped and the spring reset to match so it does not keep growing.
-inline void cap_by_friction(Vec3& f_s, Vec3& spring, const Vec3& v_t, double eta_s, double k_s,
+// Returns whether it slides.
+inline bool cap_by_friction(Vec3& f_s, Vec3& spring, const Vec3& v_t, double eta_s, double k_s,
                             double limit) {
   const double f_s2 = norm2(f_s);
-  if (!(f_s2 > limit * limit)) return;
+  if (!(f_s2 > limit * limit)) return false;
   f_s *= (f_s2 > 0.0 ? limit / std::sqrt(f_s2) : 0.0);
   spring = -(f_s + v_t * eta_s) * (1.0 / k_s);
+  return true;
 }
 
 }  // namespace drpack

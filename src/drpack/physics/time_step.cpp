@@ -37,4 +37,8 @@ double critical_time_step(const TimeStepInputs& in) {
   return dt;
 }
 
+double default_time_step_safety(DashpotTiming wall_dashpot) {
+  return wall_dashpot == DashpotTiming::centred ? 0.8 : 0.5;
+}
+
 }  // namespace drpack

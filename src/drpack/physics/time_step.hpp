@@ -2,6 +2,8 @@
 // The automatic time step: the stability limit of central differences over the stiffest and
 // lightest contact (normal, and tangential with the rotational inertia of both spheres),
 // damping included, times a stated safety factor.
+#include <cstdint>
+
 #include "drpack/physics/contact_params.hpp"
 
 namespace drpack {
@@ -27,10 +29,19 @@ double contact_critical_time_step(const ContactParams& p, double effective_mass,
 // The smallest of the above over both contact kinds for the lightest particle.
 double critical_time_step(const TimeStepInputs& in);
 
-// 0.5, not closer to 1: a light sphere wedged between several stiff contacts has a higher
-// frequency than any single contact, and at 0.6-0.7 of the single-contact limit the smallest
-// U153 spheres were seen ringing at the Nyquist frequency in a settled bed (net force 14-27 x
-// their weight with zero velocity), which keeps a rest criterion from ever holding.
-inline constexpr double default_time_step_safety = 0.5;
+// When the wall contacts' dashpots act: at the half-step velocity, as velocity Verlet (and LAMMPS)
+// evaluates every dashpot, or at the full-step one, as drpack's engine does
+// (physics/centred_dashpot.hpp).
+enum class DashpotTiming : std::uint8_t { lagged, centred };
+
+// The automatic step as a fraction of the single-contact limit above (the limit with lagged
+// dashpots, the peers' limit). A settled bed is less stable than one contact: a light sphere held
+// by several stiff contacts has a higher frequency than any one of them (docs/verification.md).
+// - Lagged: 0.5. A sphere in a corner of two walls and the floor is stable below 0.536, and at
+//   0.6-0.7 the smallest U153 spheres rang at the Nyquist frequency in a settled bed (net force
+//   14-27 x their weight at zero velocity), which keeps a rest criterion from ever holding.
+// - Centred wall dashpots: 0.8. The corner is then stable below 1.5; what limits the bed is the
+//   pair contacts' modes, and in the settled U153 bed a small sphere rang from 1.0 on, not at 0.8.
+double default_time_step_safety(DashpotTiming wall_dashpot);
 
 }  // namespace drpack

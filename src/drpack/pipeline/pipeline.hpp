@@ -30,7 +30,7 @@ struct StageResult {
 
 // Bumped whenever a change of the engine or a protocol changes any stage's state: part of every
 // stage's input hash, so a rerun after such a change recomputes instead of reusing.
-inline constexpr int physics_version = 5;
+inline constexpr int physics_version = 6;
 // Bumped whenever result.json's analysis changes: a stage whose state is current but whose
 // analysis is older (or was made with other measurement settings) is analysed again from its
 // state, without rerunning it.

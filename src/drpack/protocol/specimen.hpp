@@ -16,9 +16,9 @@ struct Material {
 
 struct EngineSettings {
   EngineKind backend = EngineKind::drpack;
-  double time_step = 0.0;                              // s; 0: automatic
-  double time_step_safety = default_time_step_safety;  // x the stability limit, when automatic
-  double skin_dmin = 0.1;                              // neighbour skin, x d_min
+  double time_step = 0.0;                                                      // s; 0: automatic
+  double time_step_safety = default_time_step_safety(DashpotTiming::centred);  // x the limit, when automatic
+  double skin_dmin = 0.1;                                                      // neighbour skin, x d_min
   double max_overlap_fraction = 0.25;
 };
 
