@@ -142,6 +142,38 @@ double sliced_volume(const Vec3& lo, const Vec3& hi, double r, int axis) {
   return v;
 }
 
+// The part of the ball in the quadrant x >= a, y >= b (both axes across the ball, the third not
+// cut), in closed form for a, b >= 0: V = int_a^c [pi/2 (r^2 - x^2) - b sqrt(c^2 - x^2)
+// - (r^2 - x^2) asin(b / sqrt(r^2 - x^2))] dx, c^2 = r^2 - b^2. The last term, by parts, leaves
+// b int [(x^2 - 2 r^2)/3 + 2 r^4 / (3 (r^2 - x^2))] / sqrt(c^2 - x^2) dx, whose pieces are
+// elementary. A negative bound reflects to a positive one, as disk_beyond_corner does.
+double ball_beyond_corner(double a, double b, double r) {
+  if (a < 0.0) return ball_below(-b, r) - ball_beyond_corner(-a, b, r);  // ball_below(-b): y >= b
+  if (b < 0.0) return ball_below(-a, r) - ball_beyond_corner(a, -b, r);
+  if (a * a + b * b >= r * r) return 0.0;
+  const double r2 = r * r, c2 = (r - b) * (r + b), c = std::sqrt(c2);
+  const double s = std::sqrt(std::max(0.0, (c - a) * (c + a)));  // sqrt(c^2 - a^2)
+  const double asin_a = std::atan2(a, s);                        // asin(a / c)
+  const double v_c = r2 * c - c * c2 / 3.0, v_a = r2 * a - a * a * a / 3.0;
+  const double slab = 0.5 * units::pi * (v_c - v_a);
+  const double sqrt_part = -0.5 * b * (c2 * (0.5 * units::pi - asin_a) - a * s);
+  const double u_a = std::atan2(b, s);  // asin(b / sqrt(r^2 - a^2)): sqrt(r^2 - a^2 - b^2) = s
+  const double ends = -(v_c * 0.5 * units::pi - v_a * u_a);
+  // b x the antiderivative's change from a to c; the atan term's b / (r b) is written out.
+  const double x2_part = 0.5 * (c2 * (0.5 * units::pi - asin_a) + a * s);
+  const double one_part = 0.5 * units::pi - asin_a;
+  const double atan_part = 0.5 * units::pi - std::atan2(a * b, r * s);
+  const double parts = b * (x2_part - 2.0 * r2 * one_part) / 3.0 + 2.0 * r2 * r / 3.0 * atan_part;
+  return slab + sqrt_part + ends + parts;
+}
+
+// A ball cut along two axes only (an edge of the box): the rectangle's four quadrants, added and
+// taken away.
+double ball_in_rectangle(const Rect& q, double r) {
+  return ball_beyond_corner(q.x0, q.y0, r) - ball_beyond_corner(q.x1, q.y0, r) -
+         ball_beyond_corner(q.x0, q.y1, r) + ball_beyond_corner(q.x1, q.y1, r);
+}
+
 // Area of the disk (radius a) whose centre is d from the centre of a circle of radius c, inside it.
 double disk_in_circle_area(double a, double d, double c) {
   if (a <= 0.0 || d >= a + c) return 0.0;
@@ -193,18 +225,25 @@ double sphere_box_volume(const Vec3& centre, double radius, const Box3& box) {
   if (!(r > 0.0)) return 0.0;
   const Vec3 lo = box.lo - centre, hi = box.hi - centre;
   double gap2 = 0.0;  // squared distance from the centre to the box
-  int cut_axes = 0, cut_axis = 0;
+  int cut_axes = 0, cut_axis = 0, uncut_axis = 0;
   for (int axis = 0; axis < 3; ++axis) {
     const double gap = std::max({lo[axis], -hi[axis], 0.0});
     gap2 += gap * gap;
     if (lo[axis] > -r || hi[axis] < r) {
       ++cut_axes;
       cut_axis = axis;
+    } else {
+      uncut_axis = axis;
     }
   }
   if (gap2 >= r * r) return 0.0;
   if (cut_axes == 0) return ball_volume(r);
   if (cut_axes == 1) return ball_slab(lo[cut_axis], hi[cut_axis], r);
+  if (cut_axes == 2) {
+    const int p = (uncut_axis + 1) % 3, q = (uncut_axis + 2) % 3;
+    const auto clamp = [r](double u) { return std::clamp(u, -r, r); };
+    return ball_in_rectangle({clamp(lo[p]), clamp(hi[p]), clamp(lo[q]), clamp(hi[q])}, r);
+  }
   return sliced_volume(lo, hi, r, cut_axis);
 }
 

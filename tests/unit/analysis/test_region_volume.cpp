@@ -129,6 +129,27 @@ TEST(SphereBoxVolume, TilingBoxesSumToTheSphere) {
   EXPECT_NEAR(sum, ball(r), 1e-13 * ball(r));
 }
 
+// A box that cuts the ball along two axes has a closed form; split through the centre along the
+// third, each half is cut along three and integrated. The two must agree, on boxes across the
+// ball, beside it, at its poles and through its centre (the rectangle's corners inside and out).
+TEST(SphereBoxVolume, TheClosedFormOfAnEdgeIsTheIntegralOfItsHalves) {
+  const std::vector<std::pair<Vec3, Vec3>> rectangles{
+      {{0.3, 0.2, -2}, {2, 2, 2}},          {{-0.35, 0.41, -2}, {0.6, 0.8, 2}},
+      {{-0.9, -0.95, -2}, {0.05, 0.97, 2}}, {{0.69, 0.7, -2}, {2, 2, 2}},
+      {{-2, -0.999, -2}, {0.0, -0.2, 2}},   {{0.0, 0.0, -2}, {1e-9, 0.5, 2}},
+      {{-0.5, 0.0, -2}, {0.5, 1e-7, 2}},    {{0.9, 0.1, -2}, {2, 0.35, 2}}};
+  for (const auto& [lo, hi] : rectangles)
+    for (int s = 0; s < 3; ++s) {  // the uncut axis each of the three
+      const auto on = [s](const Vec3& v) { return Vec3{v[(3 - s) % 3], v[(4 - s) % 3], v[(5 - s) % 3]}; };
+      Vec3 mid_lo = lo, mid_hi = hi;
+      mid_lo.z = mid_hi.z = 0.0;
+      const double whole = sphere_box_volume(c, r, around(on(lo), on(hi)));
+      const double halves = sphere_box_volume(c, r, around(on(lo), on(mid_hi))) +
+                            sphere_box_volume(c, r, around(on(mid_lo), on(hi)));
+      EXPECT_NEAR(whole, halves, 1e-13 * ball(r)) << lo.x << " " << lo.y << " axis " << s;
+    }
+}
+
 // The integration runs across one axis; swapping the axes changes the integrand but not the volume.
 TEST(SphereBoxVolume, DoesNotDependOnTheAxisOrder) {
   const Vec3 lo{-0.83, 0.12, -0.31}, hi{0.41, 0.95, 0.66};
