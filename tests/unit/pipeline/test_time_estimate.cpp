@@ -29,24 +29,24 @@ TEST(TimeEstimate, DepositionIsTheFallOntoTheBedThenTheSettling) {
 
 TEST(TimeEstimate, RangesHoldTheStopsMeasuredOnTheReferenceCases) {
   // Deposition stops (docs/RESULTS.md): the reduced box 0.212 and 0.239 s, the 6 cm periodic cell
-  // 0.212-0.226 s, the full box 0.286 s.
+  // 0.212-0.229 s, the full box 0.286 s.
   for (double t : {0.212, 0.239}) {
     EXPECT_GE(t, deposition_of(shipped("reduced_box.toml")).low);
     EXPECT_LE(t, deposition_of(shipped("reduced_box.toml")).high);
   }
-  for (double t : {0.212, 0.226}) {
+  for (double t : {0.212, 0.226, 0.229}) {
     EXPECT_GE(t, deposition_of(shipped("quick.toml")).low);
     EXPECT_LE(t, deposition_of(shipped("quick.toml")).high);
   }
   EXPECT_GE(0.286, deposition_of(shipped("paper.toml")).low);
   EXPECT_LE(0.286, deposition_of(shipped("paper.toml")).high);
-  // Compactions: with friction 0.09-0.21 s; frictionless 0.281 (reduced box), 0.388-0.664
-  // (periodic cell), 0.794 s (full box).
-  for (double t : {0.09, 0.13, 0.21}) {
+  // Compactions: with friction 0.09-0.221 s; frictionless 0.281 (reduced box), 0.388-0.664
+  // (periodic cell), 0.673-0.794 s (full box).
+  for (double t : {0.09, 0.13, 0.21, 0.221}) {
     EXPECT_GE(t, compaction_time(0.2).low);
     EXPECT_LE(t, compaction_time(0.2).high);
   }
-  for (double t : {0.281, 0.388, 0.505, 0.664, 0.794}) {
+  for (double t : {0.281, 0.388, 0.417, 0.505, 0.664, 0.673, 0.794}) {
     EXPECT_GE(t, compaction_time(0.0).low);
     EXPECT_LE(t, compaction_time(0.0).high);
   }
