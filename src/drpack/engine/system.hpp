@@ -73,7 +73,6 @@ class System {
   // When the wall contacts' dashpots act: centred (the default, physics/centred_dashpot.hpp), or
   // lagged as in velocity Verlet (what LAMMPS does, so a System that LAMMPS advances says so).
   void set_wall_dashpot(DashpotTiming timing) { wall_dashpot_ = timing; }
-  DashpotTiming wall_dashpot() const { return wall_dashpot_; }
 
   // The stability limit of one contact, dashpots lagged, for the current particles and laws (see
   // physics/time_step.hpp): what the time step's safety factor is a fraction of.
