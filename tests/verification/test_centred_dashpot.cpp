@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
+
+#include <fmt/format.h>
 
 #include "drpack/physics/contact_params.hpp"
 #include "support/builders.hpp"
@@ -33,10 +36,13 @@ double restitution(DashpotTiming timing, double steps_per_contact) {
 
 TEST(CentredDashpot, ANormalImpactKeepsItsRestitutionAtCoarseSteps) {
   const double e = restitution_from_damping_ratio(b);
-  for (double steps : {10.0, 20.0, 40.0}) {
-    const double centred = std::fabs(restitution(DashpotTiming::centred, steps) - e);
-    const double lagged = std::fabs(restitution(DashpotTiming::lagged, steps) - e);
-    EXPECT_LT(centred, 0.5 * lagged) << steps << " steps per contact";
+  for (double steps : {10.0, 20.0, 40.0, 80.0}) {
+    const double centred = restitution(DashpotTiming::centred, steps);
+    const double lagged = restitution(DashpotTiming::lagged, steps);
+    // The table in docs/verification.md.
+    std::cout << fmt::format("{} steps per contact: e {:.5f}, centred {:.5f}, lagged {:.5f}\n", steps, e,
+                             centred, lagged);
+    EXPECT_LT(std::fabs(centred - e), 0.5 * std::fabs(lagged - e)) << steps << " steps per contact";
   }
   // Second order: twice the steps, about a quarter of the error (the contact's start and end fall
   // between steps, so the ratio scatters; 3 is a clear margin over first order's 2).

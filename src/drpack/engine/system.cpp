@@ -19,21 +19,13 @@ void System::set_skin(double skin) {
 }
 
 double System::single_contact_limit(DashpotTiming wall_dashpot) const {
-  TimeStepInputs in;
-  in.min_mass =
+  // The lightest sphere against another as light, and against each wall.
+  const double m =
       particles.mass.empty() ? 0.0 : *std::min_element(particles.mass.begin(), particles.mass.end());
-  in.min_radius = particles.radius.empty() ? 0.0 : particles.min_radius();
-  in.particle_particle = particle_law_.params();
-  in.has_walls = false;  // each wall has its own law
-  double dt = drpack::critical_time_step(in);
-  for (const Wall& w : walls) {
-    ContactParams p = w.law.params();
-    if (wall_dashpot == DashpotTiming::centred) {  // a centred dashpot does not shorten the limit
-      p.normal_damping_ratio = p.shear_damping_ratio = 0.0;
-      p.restitution = 1.0;
-    }
-    dt = std::min(dt, contact_critical_time_step(p, in.min_mass, in.min_radius));
-  }
+  const double r = particles.radius.empty() ? 0.0 : particles.min_radius();
+  double dt = contact_critical_time_step(particle_law_.params(), 0.5 * m, 0.5 * r);
+  for (const Wall& w : walls)
+    dt = std::min(dt, contact_critical_time_step(w.law.params(), m, r, wall_dashpot));
   return dt;
 }
 

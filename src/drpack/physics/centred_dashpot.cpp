@@ -10,6 +10,10 @@ namespace {
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 
+struct Accelerations {
+  Vec3 linear, angular;
+};
+
 Eigen::Matrix3d skew(const Vec3& n) {
   Eigen::Matrix3d s;
   s << 0.0, -n.z, n.y, n.z, 0.0, -n.x, -n.y, n.x, 0.0;
@@ -34,8 +38,8 @@ void add_contact(Matrix6& c, const WallDashpot& k) {
 // twist about the normal is undamped. In the tangent plane the contact point's acceleration
 // u = a_t - arm n x alpha obeys m a_t = b_t - k u and I alpha_t = tau_t - k arm n x u (k = dt/2
 // eta_s), so u (1 + k/m + k arm^2/I) = b_t/m - arm n x tau/I, and a_t and alpha_t follow.
-ForceTorque one_contact(const WallDashpot& c, double mass, double inertia, const Vec3& b_force,
-                        const Vec3& b_torque, double half_dt) {
+Accelerations one_contact(const WallDashpot& c, double mass, double inertia, const Vec3& b_force,
+                          const Vec3& b_torque, double half_dt) {
   const Vec3& n = c.normal;
   const double k = half_dt * c.shear_eta;
   const double b_n = dot(b_force, n), tau_n = dot(b_torque, n);
@@ -48,8 +52,8 @@ ForceTorque one_contact(const WallDashpot& c, double mass, double inertia, const
 }
 
 // Several contacts (an edge, a corner): the 6 x 6 system.
-ForceTorque several_contacts(std::span<const WallDashpot> contacts, double mass, double inertia,
-                             const Vec3& b_force, const Vec3& b_torque, double half_dt) {
+Accelerations several_contacts(std::span<const WallDashpot> contacts, double mass, double inertia,
+                               const Vec3& b_force, const Vec3& b_torque, double half_dt) {
   Matrix6 c = Matrix6::Zero();
   for (const WallDashpot& k : contacts) add_contact(c, k);
   Matrix6 a = half_dt * c;
@@ -65,10 +69,10 @@ ForceTorque several_contacts(std::span<const WallDashpot> contacts, double mass,
 ForceTorque centre_wall_dashpots(std::span<const WallDashpot> contacts, double mass, double inertia,
                                  const Vec3& gravity, const ForceTorque& evaluated, double half_dt) {
   const Vec3 b_force = evaluated.force + gravity * mass;
-  const ForceTorque acc = contacts.size() == 1
-                              ? one_contact(contacts[0], mass, inertia, b_force, evaluated.torque, half_dt)
-                              : several_contacts(contacts, mass, inertia, b_force, evaluated.torque, half_dt);
-  return {acc.force * mass - gravity * mass, acc.torque * inertia};
+  const Accelerations acc =
+      contacts.size() == 1 ? one_contact(contacts[0], mass, inertia, b_force, evaluated.torque, half_dt)
+                           : several_contacts(contacts, mass, inertia, b_force, evaluated.torque, half_dt);
+  return {acc.linear * mass - gravity * mass, acc.angular * inertia};
 }
 
 Vec3 centred_force_change(const WallDashpot& c, const Vec3& acceleration, const Vec3& angular_acceleration,

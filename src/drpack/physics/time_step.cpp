@@ -21,20 +21,15 @@ ContactParams linearised(const ContactParams& p, double r_eff) {
 
 }  // namespace
 
-double contact_critical_time_step(const ContactParams& params, double effective_mass, double r_eff) {
-  const ContactParams p = linearised(params, r_eff);
+double contact_critical_time_step(const ContactParams& params, double effective_mass, double r_eff,
+                                  DashpotTiming timing) {
+  ContactParams p = linearised(params, r_eff);
+  if (timing == DashpotTiming::centred) p.normal_damping_ratio = p.shear_damping_ratio = 0.0;
   const double normal = critical_time_step(p.normal_stiffness, effective_mass, p.normal_damping_ratio);
   const double tangential_mass = 2.0 / 7.0 * effective_mass;
   const double b_t = p.shear_damping_ratio * std::sqrt(effective_mass / tangential_mass);
   const double tangential = critical_time_step(p.shear_stiffness, tangential_mass, b_t);
   return std::min(normal, tangential);
-}
-
-double critical_time_step(const TimeStepInputs& in) {
-  double dt = contact_critical_time_step(in.particle_particle, 0.5 * in.min_mass, 0.5 * in.min_radius);
-  if (in.has_walls)
-    dt = std::min(dt, contact_critical_time_step(in.particle_wall, in.min_mass, in.min_radius));
-  return dt;
 }
 
 double default_time_step_safety(DashpotTiming wall_dashpot) {

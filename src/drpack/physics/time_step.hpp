@@ -8,31 +8,22 @@
 
 namespace drpack {
 
-struct TimeStepInputs {
-  double min_mass = 0.0;    // lightest particle, kg
-  double min_radius = 0.0;  // its radius, m (Hertz-Mindlin's stiffness grows with it)
-  ContactParams particle_particle;
-  ContactParams particle_wall;
-  bool has_walls = true;
-};
+// When a contact's dashpot acts: at the half-step velocity, as velocity Verlet (and LAMMPS)
+// evaluates every dashpot, or at the full-step one, as drpack's engine does for wall contacts
+// (physics/centred_dashpot.hpp).
+enum class DashpotTiming : std::uint8_t { lagged, centred };
 
 // The largest stable step for one contact of the given kind. For the tangential mode of a
 // solid sphere (I = 2/5 m r^2) the effective mass is 2/7 of the translational one, so the
-// same dashpot acts as a larger damping ratio on it.
+// same dashpot acts as a larger damping ratio on it. A lagged dashpot shortens the limit (omega
+// dt <= 2 (sqrt(1 + zeta^2) - zeta)); a centred one does not (omega dt <= 2).
 // Hertz-Mindlin's stiffness grows with the overlap; its limit is taken at the stiffness of an
 // overlap of hertz_reference_overlap x R* (DEM practice keeps Hertzian overlaps below about 1 %;
 // deeper ones shorten the stable step as delta^(-1/4)). Its dashpot acts as a damping ratio of
 // sqrt(5/6) beta. r_eff: R* of the contact.
 inline constexpr double hertz_reference_overlap = 0.01;
-double contact_critical_time_step(const ContactParams& p, double effective_mass, double r_eff);
-
-// The smallest of the above over both contact kinds for the lightest particle.
-double critical_time_step(const TimeStepInputs& in);
-
-// When the wall contacts' dashpots act: at the half-step velocity, as velocity Verlet (and LAMMPS)
-// evaluates every dashpot, or at the full-step one, as drpack's engine does
-// (physics/centred_dashpot.hpp).
-enum class DashpotTiming : std::uint8_t { lagged, centred };
+double contact_critical_time_step(const ContactParams& p, double effective_mass, double r_eff,
+                                  DashpotTiming timing = DashpotTiming::lagged);
 
 // The automatic step as a fraction of the single-contact limit above (the limit with lagged
 // dashpots, the peers' limit). A settled bed is less stable than one contact: a light sphere held
