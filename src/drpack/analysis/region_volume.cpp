@@ -36,34 +36,9 @@ double ball_slab(double lo, double hi, double r) {
   return ball_below(hi, r) - ball_below(lo, r);
 }
 
-// Area of the disk (radius rho) on the side x >= c of a line.
-double disk_beyond_line(double c, double rho) {
-  if (c >= rho) return 0.0;
-  if (c <= -rho) return units::pi * rho * rho;
-  const double s = std::sqrt((rho - c) * (rho + c));
-  return rho * rho * std::atan2(s, c) - c * s;
-}
-
-// Area of the disk (radius rho) in the quadrant x >= a, y >= b; a negative bound reflects to a positive one.
-double disk_beyond_corner(double a, double b, double rho) {
-  if (a < 0.0) return disk_beyond_line(b, rho) - disk_beyond_corner(-a, b, rho);
-  if (b < 0.0) return disk_beyond_line(a, rho) - disk_beyond_corner(a, -b, rho);
-  if (a * a + b * b >= rho * rho) return 0.0;
-  const double xm = std::sqrt((rho - b) * (rho + b));  // where the arc meets y = b
-  const double ym = std::sqrt((rho - a) * (rho + a));  // where the arc meets x = a
-  const double angle = std::atan2(xm, b) - std::atan2(a, ym);
-  return 0.5 * rho * rho * angle - 0.5 * (xm * b + a * ym) + a * b;
-}
-
 struct Rect {
   double x0, x1, y0, y1;
 };
-
-double disk_rect_area(const Rect& q, double rho) {
-  if (rho <= 0.0) return 0.0;
-  return disk_beyond_corner(q.x0, q.y0, rho) - disk_beyond_corner(q.x1, q.y0, rho) -
-         disk_beyond_corner(q.x0, q.y1, rho) + disk_beyond_corner(q.x1, q.y1, rho);
-}
 
 // Tanh-sinh nodes on [-1, 1] at the finest step 1/64, kept as distances from the end so that nodes near
 // it keep their digits. t <= 3.5 reaches weights below 1e-20.
@@ -109,44 +84,11 @@ double integrate(const F& f, double a, double b, double tol) {
   return estimate;
 }
 
-// Heights u where the slice's disk reaches one of the rectangle's edge lines or corners: A(u) has a
-// sqrt-type kink there and is smooth between them.
-std::vector<double> breakpoints(const Rect& q, double r, double u_lo, double u_hi) {
-  std::vector<double> u{u_lo, u_hi};
-  const auto add = [&](double d2) {
-    if (d2 >= r * r) return;
-    const double s = std::sqrt(r * r - d2);
-    for (double v : {-s, s})
-      if (v > u_lo && v < u_hi) u.push_back(v);
-  };
-  for (double e : {q.x0, q.x1, q.y0, q.y1}) add(e * e);
-  for (double x : {q.x0, q.x1})
-    for (double y : {q.y0, q.y1}) add(x * x + y * y);
-  std::sort(u.begin(), u.end());
-  u.erase(std::unique(u.begin(), u.end()), u.end());
-  return u;
-}
-
-// The general case: slices across `axis`, each the exact area of a disk inside the other two axes' rectangle.
-double sliced_volume(const Vec3& lo, const Vec3& hi, double r, int axis) {
-  const int p = (axis + 1) % 3, q = (axis + 2) % 3;
-  const Rect rect{lo[p], hi[p], lo[q], hi[q]};
-  const double u_lo = std::max(lo[axis], -r), u_hi = std::min(hi[axis], r);
-  const auto area = [&](double u) {
-    return disk_rect_area(rect, std::sqrt(std::max(0.0, (r - u) * (r + u))));
-  };
-  const std::vector<double> u = breakpoints(rect, r, u_lo, u_hi);
-  const double tol = 1e-15 * ball_volume(r);
-  double v = 0.0;
-  for (std::size_t i = 0; i + 1 < u.size(); ++i) v += integrate(area, u[i], u[i + 1], tol);
-  return v;
-}
-
 // The part of the ball in the quadrant x >= a, y >= b (both axes across the ball, the third not
 // cut), in closed form for a, b >= 0: V = int_a^c [pi/2 (r^2 - x^2) - b sqrt(c^2 - x^2)
 // - (r^2 - x^2) asin(b / sqrt(r^2 - x^2))] dx, c^2 = r^2 - b^2. The last term, by parts, leaves
 // b int [(x^2 - 2 r^2)/3 + 2 r^4 / (3 (r^2 - x^2))] / sqrt(c^2 - x^2) dx, whose pieces are
-// elementary. A negative bound reflects to a positive one, as disk_beyond_corner does.
+// elementary. A negative bound reflects to a positive one: the half-space less the quadrant beyond.
 double ball_beyond_corner(double a, double b, double r) {
   if (a < 0.0) return ball_below(-b, r) - ball_beyond_corner(-a, b, r);  // ball_below(-b): y >= b
   if (b < 0.0) return ball_below(-a, r) - ball_beyond_corner(a, -b, r);
@@ -172,6 +114,57 @@ double ball_beyond_corner(double a, double b, double r) {
 double ball_in_rectangle(const Rect& q, double r) {
   return ball_beyond_corner(q.x0, q.y0, r) - ball_beyond_corner(q.x1, q.y0, r) -
          ball_beyond_corner(q.x0, q.y1, r) + ball_beyond_corner(q.x1, q.y1, r);
+}
+
+// The integral of sqrt(C^2 - z^2) from 0 to z (|z| <= C), the asin written as an atan2 so that it
+// holds at z = C.
+double root_integral(double z, double c2) {
+  const double s = std::sqrt(std::max(0.0, c2 - z * z));
+  return 0.5 * (z * s + c2 * std::atan2(z, s));
+}
+
+// An antiderivative of (r^2 - z^2) asin(b / sqrt(r^2 - z^2)) for b >= 0, 0 <= z <= sqrt(r^2 - b^2),
+// by parts as in ball_beyond_corner: (r^2 z - z^3/3) asin(.) - b int [(z^2 - 2 r^2)/3
+// + 2 r^4 / (3 (r^2 - z^2))] / sqrt(c^2 - z^2) dz with c^2 = r^2 - b^2.
+double asin_weight_integral(double z, double b, double r) {
+  const double r2 = r * r, c2 = (r - b) * (r + b);
+  const double s = std::sqrt(std::max(0.0, c2 - z * z));
+  const double v = r2 * z - z * z * z / 3.0;
+  const double asin_z = std::atan2(z, s);  // asin(z / c)
+  const double z2_part = 0.5 * (c2 * asin_z - z * s);
+  return v * std::atan2(b, s) - b * (z2_part - 2.0 * r2 * asin_z) / 3.0 -
+         2.0 * r2 * r / 3.0 * std::atan2(z * b, r * s);
+}
+
+// The part of the ball in the octant x >= a, y >= b, z >= c: the quadrant x >= a, y >= b of each
+// slice's disk, 1/2 rho^2 (pi/2 - asin(b/rho) - asin(a/rho)) - 1/2 (b sqrt(rho^2 - b^2)
+// + a sqrt(rho^2 - a^2)) + a b, integrated in closed form from c to where the disk leaves the
+// vertex (a, b). A negative bound reflects to a positive one, as in ball_beyond_corner.
+double ball_beyond_vertex(double a, double b, double c, double r) {
+  if (a < 0.0) return ball_beyond_corner(b, c, r) - ball_beyond_vertex(-a, b, c, r);
+  if (b < 0.0) return ball_beyond_corner(a, c, r) - ball_beyond_vertex(a, -b, c, r);
+  if (c < 0.0) return ball_beyond_corner(a, b, r) - ball_beyond_vertex(a, b, -c, r);
+  if (a * a + b * b + c * c >= r * r) return 0.0;
+  const double r2 = r * r, top = std::sqrt(std::max(0.0, r2 - a * a - b * b));
+  const auto between = [&](const auto& f) { return f(top) - f(c); };
+  const double rect = a * b * (top - c);
+  const double walls = 0.5 * b * between([&](double z) { return root_integral(z, (r - b) * (r + b)); }) +
+                       0.5 * a * between([&](double z) { return root_integral(z, (r - a) * (r + a)); });
+  const double sector = 0.25 * units::pi * between([&](double z) { return r2 * z - z * z * z / 3.0; }) -
+                        0.5 * between([&](double z) { return asin_weight_integral(z, b, r); }) -
+                        0.5 * between([&](double z) { return asin_weight_integral(z, a, r); });
+  return rect - walls + sector;
+}
+
+// A ball cut along all three axes: the box's eight vertices, added and taken away.
+double ball_in_box(const Vec3& lo, const Vec3& hi, double r) {
+  double v = 0.0;
+  for (int k = 0; k < 8; ++k) {
+    const double x = k & 1 ? hi.x : lo.x, y = k & 2 ? hi.y : lo.y, z = k & 4 ? hi.z : lo.z;
+    const bool odd = ((k & 1) + ((k >> 1) & 1) + ((k >> 2) & 1)) % 2 == 1;
+    v += odd ? -ball_beyond_vertex(x, y, z, r) : ball_beyond_vertex(x, y, z, r);
+  }
+  return v;
 }
 
 // Area of the disk (radius a) whose centre is d from the centre of a circle of radius c, inside it.
@@ -239,12 +232,15 @@ double sphere_box_volume(const Vec3& centre, double radius, const Box3& box) {
   if (gap2 >= r * r) return 0.0;
   if (cut_axes == 0) return ball_volume(r);
   if (cut_axes == 1) return ball_slab(lo[cut_axis], hi[cut_axis], r);
+  const auto clamp = [r](const Vec3& u) {
+    return Vec3{std::clamp(u.x, -r, r), std::clamp(u.y, -r, r), std::clamp(u.z, -r, r)};
+  };
+  const Vec3 l = clamp(lo), h = clamp(hi);
   if (cut_axes == 2) {
     const int p = (uncut_axis + 1) % 3, q = (uncut_axis + 2) % 3;
-    const auto clamp = [r](double u) { return std::clamp(u, -r, r); };
-    return ball_in_rectangle({clamp(lo[p]), clamp(hi[p]), clamp(lo[q]), clamp(hi[q])}, r);
+    return ball_in_rectangle({l[p], h[p], l[q], h[q]}, r);
   }
-  return sliced_volume(lo, hi, r, cut_axis);
+  return ball_in_box(l, h, r);
 }
 
 double solid_volume_in_box(std::span<const Vec3> positions, std::span<const double> radii, const Box3& box) {

@@ -129,9 +129,10 @@ TEST(SphereBoxVolume, TilingBoxesSumToTheSphere) {
   EXPECT_NEAR(sum, ball(r), 1e-13 * ball(r));
 }
 
-// A box that cuts the ball along two axes has a closed form; split through the centre along the
-// third, each half is cut along three and integrated. The two must agree, on boxes across the
-// ball, beside it, at its poles and through its centre (the rectangle's corners inside and out).
+// A box that cuts the ball along two axes takes the edge's closed form (four quadrants); split
+// through the centre along the third, each half is cut along three and takes the vertex's (eight
+// octants, a different integral). The two must agree, on boxes across the ball, beside it, at its
+// poles and through its centre (the rectangle's corners inside and out).
 TEST(SphereBoxVolume, TheClosedFormOfAnEdgeIsTheIntegralOfItsHalves) {
   const std::vector<std::pair<Vec3, Vec3>> rectangles{
       {{0.3, 0.2, -2}, {2, 2, 2}},          {{-0.35, 0.41, -2}, {0.6, 0.8, 2}},
@@ -150,7 +151,8 @@ TEST(SphereBoxVolume, TheClosedFormOfAnEdgeIsTheIntegralOfItsHalves) {
     }
 }
 
-// The integration runs across one axis; swapping the axes changes the integrand but not the volume.
+// The vertex's closed form integrates across one axis; swapping the axes changes every term but
+// not the volume.
 TEST(SphereBoxVolume, DoesNotDependOnTheAxisOrder) {
   const Vec3 lo{-0.83, 0.12, -0.31}, hi{0.41, 0.95, 0.66};
   const auto permuted = [](const Vec3& v, int s) { return Vec3{v[s % 3], v[(s + 1) % 3], v[(s + 2) % 3]}; };
