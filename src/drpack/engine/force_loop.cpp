@@ -16,6 +16,7 @@ void System::forces(bool then_kick) {
   const auto& chunks = row_chunks(nt);
   const int nc = static_cast<int>(chunks.size());
   thread_too_deep_.assign(nt, 0);  // capacity kept: no allocation after the first
+  if (wall_contact_count_.size() != particles.size()) wall_contact_count_.assign(particles.size(), 0);
   pair_queue_.reset(nc, nt);
   reduce_queue_.reset(nc, nt);
   const double half_dt = then_kick ? 0.5 * dt_ : 0.0;
@@ -244,31 +245,58 @@ void System::reduce_and_kick(int chunk, double half_dt, bool& finite) {
 // The chunk's spheres on walls get the forces and torques of their wall dashpots evaluated at the
 // full-step velocity (physics/centred_dashpot.hpp), and each wall the opposite change.
 void System::centre_wall_dashpots(int chunk, double half_dt) {
-  auto& contacts = chunk_wall_dashpots_[chunk];
+  const auto& contacts = chunk_wall_dashpots_[chunk];
   if (contacts.empty()) return;
-  // Wall by wall, each run sorted by particle: grouped by particle, walls in order (deterministic).
-  std::sort(contacts.begin(), contacts.end(), [](const WallDashpot& a, const WallDashpot& b) {
-    return a.particle != b.particle ? a.particle < b.particle : a.wall < b.wall;
+  // A sphere on one wall (nearly all of them) is centred where its contact stands. The few on
+  // several walls (edges, corners) are grouped by a sort of their contacts alone: particle, then
+  // wall. A sort of all the contacts cost 2 % of a step of the walled box.
+  std::uint8_t* count = wall_contact_count_.data();  // zero outside this function
+  for (const WallDashpot& k : contacts) ++count[k.particle];
+  auto& change = chunk_dashpot_change_[chunk];
+  change.resize(contacts.size());
+  auto& shared = chunk_shared_dashpots_[chunk];
+  shared.clear();
+  for (std::uint32_t e = 0; e < contacts.size(); ++e)
+    if (count[contacts[e].particle] == 1)
+      centre_sphere_dashpots({&contacts[e], 1}, {&e, 1}, change, half_dt);
+    else
+      shared.push_back(e);
+  for (const WallDashpot& k : contacts) count[k.particle] = 0;
+  std::sort(shared.begin(), shared.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const WallDashpot &ka = contacts[a], &kb = contacts[b];
+    return ka.particle != kb.particle ? ka.particle < kb.particle : ka.wall < kb.wall;
   });
-  std::vector<WallLoad>& load = chunk_wall_load_[chunk];
-  for (std::size_t begin = 0, end = 0; begin < contacts.size(); begin = end) {
-    const std::uint32_t i = contacts[begin].particle;
-    while (end < contacts.size() && contacts[end].particle == i) ++end;
-    const std::span<const WallDashpot> mine(contacts.data() + begin, end - begin);
-    const double inertia = 1.0 / particles.inv_inertia[i];
-    const ForceTorque centred = drpack::centre_wall_dashpots(
-        mine, particles.mass[i], inertia, gravity, {particles.force[i], particles.torque[i]}, half_dt);
-    if (mine.size() == 1) {  // the one contact made the whole change
-      load[mine[0].wall].force -= centred.force - particles.force[i];
-    } else {
-      const Vec3 acceleration = centred.force * particles.inv_mass[i] + gravity;
-      const Vec3 angular_acceleration = centred.torque * particles.inv_inertia[i];
-      for (const WallDashpot& k : mine)
-        load[k.wall].force -= centred_force_change(k, acceleration, angular_acceleration, half_dt);
-    }
-    particles.force[i] = centred.force;
-    particles.torque[i] = centred.torque;
+  auto& group = chunk_dashpot_group_[chunk];
+  for (std::size_t begin = 0, end = 0; begin < shared.size(); begin = end) {
+    group.clear();
+    while (end < shared.size() && contacts[shared[end]].particle == contacts[shared[begin]].particle)
+      group.push_back(contacts[shared[end++]]);
+    centre_sphere_dashpots(group, {shared.data() + begin, end - begin}, change, half_dt);
   }
+  // Each wall takes its contacts' changes in the order they were found (by particle): the same
+  // sums, bit for bit, whichever of its spheres touch other walls too.
+  std::vector<WallLoad>& load = chunk_wall_load_[chunk];
+  for (std::size_t e = 0; e < contacts.size(); ++e) load[contacts[e].wall].force -= change[e];
+}
+
+// One sphere's wall contacts (all of them, walls in order); each one's change of force goes to
+// change[entry], entries[k] being the chunk's index of mine[k].
+void System::centre_sphere_dashpots(std::span<const WallDashpot> mine, std::span<const std::uint32_t> entries,
+                                    std::vector<Vec3>& change, double half_dt) {
+  const std::uint32_t i = mine[0].particle;
+  const double inertia = 1.0 / particles.inv_inertia[i];
+  const ForceTorque centred = drpack::centre_wall_dashpots(
+      mine, particles.mass[i], inertia, gravity, {particles.force[i], particles.torque[i]}, half_dt);
+  if (mine.size() == 1) {  // the one contact made the whole change
+    change[entries[0]] = centred.force - particles.force[i];
+  } else {
+    const Vec3 acceleration = centred.force * particles.inv_mass[i] + gravity;
+    const Vec3 angular_acceleration = centred.torque * particles.inv_inertia[i];
+    for (std::size_t k = 0; k < mine.size(); ++k)
+      change[entries[k]] = centred_force_change(mine[k], acceleration, angular_acceleration, half_dt);
+  }
+  particles.force[i] = centred.force;
+  particles.torque[i] = centred.torque;
 }
 
 }  // namespace drpack

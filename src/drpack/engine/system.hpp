@@ -213,9 +213,17 @@ class System {
   template <class Law>
   WallLoad wall_contacts(const Law& law, std::size_t wall, int chunk, bool& too_deep);
   std::vector<std::vector<WallLoad>> chunk_wall_load_;
+  void centre_sphere_dashpots(std::span<const WallDashpot> mine, std::span<const std::uint32_t> entries,
+                              std::vector<Vec3>& change, double half_dt);
   // Each chunk's wall contacts with a dashpot, centred in its reduction (physics/centred_dashpot.hpp).
   std::vector<std::vector<WallDashpot>> chunk_wall_dashpots_;
-  std::vector<char> thread_too_deep_;  // an overlap beyond limits.max_overlap_fraction
+  // How centring them changes each contact's force; the contacts of spheres on several walls, and
+  // one such sphere's (work space, kept between steps); how many walls each particle touches.
+  std::vector<std::vector<Vec3>> chunk_dashpot_change_;
+  std::vector<std::vector<std::uint32_t>> chunk_shared_dashpots_;
+  std::vector<std::vector<WallDashpot>> chunk_dashpot_group_;
+  std::vector<std::uint8_t> wall_contact_count_;  // zero between uses
+  std::vector<char> thread_too_deep_;             // an overlap beyond limits.max_overlap_fraction
 };
 
 }  // namespace drpack

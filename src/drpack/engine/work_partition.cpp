@@ -61,6 +61,9 @@ const std::vector<System::RowChunk>& System::row_chunks(int nt) {
   chunk_spill_torque_.resize(nc);
   chunk_wall_load_.resize(nc);
   chunk_wall_dashpots_.resize(nc);
+  chunk_shared_dashpots_.resize(nc);
+  chunk_dashpot_change_.resize(nc);
+  chunk_dashpot_group_.resize(nc);
   chunks_valid_ = true;
   return chunks_;
 }
