@@ -8,7 +8,7 @@ if [ $# -gt 0 ]; then
   ctest --test-dir build --output-on-failure -j2 -L "$1"
 else
   # Two tests at a time, each on one thread unless tests/CMakeLists.txt gives it both cores; the
-  # `long` label (the shipped quick case, 2-4 minutes) is left out: scripts/test.sh long.
+  # `long` label (the shipped quick case, about 2 minutes) is left out: scripts/test.sh long.
   ctest --test-dir build --output-on-failure -j2 -LE long
 fi
 # The Python module's tests, where the build made the module: with the Python it was built for

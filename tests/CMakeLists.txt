@@ -46,7 +46,7 @@ endfunction()
 drpack_test_tier(unit)
 drpack_test_tier(verification)
 # The pipelines run the sweep's compactions side by side, one per thread; LAMMPS's case runs on 2
-# MPI ranks. The shipped quick case takes 2-4 minutes: it is labelled `long` as well as
+# MPI ranks. The shipped quick case takes about 2 minutes: it is labelled `long` as well as
 # regression, and CI's run leaves it out (scripts/test.sh long runs it). The tiny cases of
 # support/tiny_compaction.hpp share their folders (the peer decks reuse what the mould and
 # periodic cell tests compacted), so those tests run one at a time.

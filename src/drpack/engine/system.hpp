@@ -172,6 +172,8 @@ class System {
   void wall_forces(int thread, int chunk);
   void reduce_and_kick(int chunk, double half_dt, bool& finite);
   void centre_wall_dashpots(int chunk, double half_dt);
+  void centre_sphere_dashpots(std::span<const WallDashpot> mine, std::span<const std::uint32_t> entries,
+                              std::vector<Vec3>& change, double half_dt);
   bool half_kick(const RowChunk& rc, double half_dt);  // false: a velocity is not finite
   [[noreturn]] void throw_not_finite() const;
   [[noreturn]] void throw_too_deep() const;
@@ -213,8 +215,6 @@ class System {
   template <class Law>
   WallLoad wall_contacts(const Law& law, std::size_t wall, int chunk, bool& too_deep);
   std::vector<std::vector<WallLoad>> chunk_wall_load_;
-  void centre_sphere_dashpots(std::span<const WallDashpot> mine, std::span<const std::uint32_t> entries,
-                              std::vector<Vec3>& change, double half_dt);
   // Each chunk's wall contacts with a dashpot, centred in its reduction (physics/centred_dashpot.hpp).
   std::vector<std::vector<WallDashpot>> chunk_wall_dashpots_;
   // How centring them changes each contact's force; the contacts of spheres on several walls, and

@@ -529,9 +529,7 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
   c.engine.time_step = r.number("engine.time_step", d0.engine.time_step, non_negative(), seconds,
                                 "time step; 0 chooses it from the stability limit");
   c.engine.time_step_safety = r.number(
-      "engine.time_step_safety",
-      default_time_step_safety(c.engine.backend == EngineKind::lammps ? DashpotTiming::lagged
-                                                                      : DashpotTiming::centred),
+      "engine.time_step_safety", default_time_step_safety(wall_dashpot_timing(c.engine.backend)),
       {0, 1, true, false}, none,
       "automatic step = this x the stability limit of the stiffest, lightest contact; the default is 0.5 "
       "with engine.backend = \"lammps\", whose wall dashpots act half a step late");

@@ -34,8 +34,8 @@ struct ForceTorque {
 };
 
 // The force and torque that give one sphere the accelerations of its centred wall dashpots:
-// `contacts` are its wall contacts, `force` and `torque` its totals as evaluated, `half_dt` the
-// kick's half step. The sphere is solid (inertia 2/5 m r^2, given as `inertia`).
+// `contacts` are its wall contacts, `evaluated` its total force and torque as evaluated, `half_dt`
+// the kick's half step. The sphere is solid (inertia 2/5 m r^2, given as `inertia`).
 ForceTorque centre_wall_dashpots(std::span<const WallDashpot> contacts, double mass, double inertia,
                                  const Vec3& gravity, const ForceTorque& evaluated, double half_dt);
 

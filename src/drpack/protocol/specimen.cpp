@@ -22,9 +22,7 @@ Wall plane(const char* name, Vec3 normal, double offset, const ContactParams& p,
 void apply_engine_settings(System& system, const EngineSettings& engine) {
   system.limits.max_overlap_fraction = engine.max_overlap_fraction;
   system.set_skin(engine.skin_dmin * 2.0 * system.particles.min_radius());
-  // LAMMPS integrates the walls' dashpots at the half-step velocity: its limit is the lagged one.
-  system.set_wall_dashpot(engine.backend == EngineKind::lammps ? DashpotTiming::lagged
-                                                               : DashpotTiming::centred);
+  system.set_wall_dashpot(wall_dashpot_timing(engine.backend));
   if (engine.time_step > 0.0)
     system.set_time_step(engine.time_step);
   else
