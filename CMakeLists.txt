@@ -12,8 +12,11 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(DRPACK_BUILD_TESTS "Build the test suite" ON)
 option(DRPACK_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 option(DRPACK_NATIVE "Tune for the build machine (-march=native)" OFF)
-# The Python module (python/): on by default where pybind11 (Debian pybind11-dev) and a Python
-# with its headers are found, off otherwise, so that a build without them still configures.
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+
+# The optional parts are on by default where what they need is found, and off otherwise: configure
+# says which part it leaves out and why, and never stops on one.
+# The Python module (python/): needs pybind11 (Debian pybind11-dev) and a Python with its headers.
 # Another Python: -DPython3_EXECUTABLE=/usr/bin/python3.
 find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
 if(Python3_FOUND)
@@ -21,11 +24,22 @@ if(Python3_FOUND)
   find_package(pybind11 CONFIG QUIET)
 endif()
 option(DRPACK_PYTHON "Build the Python module drpack (pybind11)" ${pybind11_FOUND})
-
-# The LAMMPS engine (`engine.backend = "lammps"`): on where liblammps is found (Debian liblammps-dev
-# with mpi-default-dev), off otherwise, so that a build without them still configures.
-find_package(LAMMPS CONFIG QUIET)
-option(DRPACK_LAMMPS "Build the LAMMPS engine (liblammps)" ${LAMMPS_FOUND})
+# The LAMMPS engine (`engine.backend = "lammps"`): needs liblammps and MPI (Debian liblammps-dev,
+# mpi-default-dev), found without LAMMPS's own package (cmake/FindLAMMPSLibrary.cmake says why).
+find_package(LAMMPSLibrary)
+option(DRPACK_LAMMPS "Build the LAMMPS engine (liblammps)" ${LAMMPSLibrary_FOUND})
+if(DRPACK_LAMMPS AND NOT LAMMPSLibrary_FOUND)
+  message(FATAL_ERROR "DRPACK_LAMMPS=ON, but liblammps, its headers or MPI's C++ library were not "
+                      "found (Debian: liblammps-dev mpi-default-dev)")
+endif()
+if(NOT DRPACK_PYTHON AND NOT pybind11_FOUND)
+  message(WARNING "drpack is built without its Python module: pybind11 or Python's headers were "
+                  "not found (Debian: pybind11-dev python3-dev; scripts/deps.sh installs them)")
+endif()
+if(NOT DRPACK_LAMMPS AND NOT LAMMPSLibrary_FOUND)
+  message(WARNING "drpack is built without its LAMMPS engine: liblammps or MPI was not found "
+                  "(Debian: liblammps-dev mpi-default-dev; scripts/deps.sh installs them)")
+endif()
 
 find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
@@ -36,6 +50,15 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 
 file(GLOB_RECURSE DRPACK_SOURCES CONFIGURE_DEPENDS src/drpack/*.cpp)
+# The commit the build is made from (drpack::build_commit, core/version.hpp), looked up at every
+# build and rewritten only when it changes.
+set(DRPACK_COMMIT_SOURCE ${PROJECT_BINARY_DIR}/generated/build_commit.cpp)
+add_custom_target(drpack_commit BYPRODUCTS ${DRPACK_COMMIT_SOURCE}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${DRPACK_COMMIT_SOURCE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/WriteCommit.cmake
+  COMMENT "drpack: the build's commit" VERBATIM)
+set_source_files_properties(${DRPACK_COMMIT_SOURCE} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+list(APPEND DRPACK_SOURCES ${DRPACK_COMMIT_SOURCE})
 if(NOT DRPACK_LAMMPS)
   list(FILTER DRPACK_SOURCES EXCLUDE REGEX "engine/lammps_(engine|link)\\.cpp$")
 endif()
@@ -43,11 +66,13 @@ endif()
 # position independent (python/CMakeLists.txt): -fPIC costs the engine about 10 %.
 function(drpack_add_library name)
   add_library(${name} STATIC ${DRPACK_SOURCES})
+  add_dependencies(${name} drpack_commit)
   # Compiled in batches of 8 files (a unity build): 53 s instead of 81 s on 2 cores, the engine's
   # speed unchanged (bench, 3 alternating runs each: median 1.82e7 particle-steps/s, range
   # 1.77-1.84e7, against 1.77e7, range 1.44-1.86e7).
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
-  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
   # Floating point that vectorises but rounds exactly as written (no fast-math):
   #  -fno-math-errno: sqrt is one instruction, not a compare and a possible library call;
@@ -67,7 +92,10 @@ function(drpack_add_library name)
     target_link_libraries(${name} PUBLIC LAMMPS::lammps)
   endif()
 endfunction()
+include(GNUInstallDirs)
 drpack_add_library(drpack_lib)
+# Installed as libdrpack.a, imported by find_package(drpack) as drpack::drpack.
+set_target_properties(drpack_lib PROPERTIES OUTPUT_NAME drpack EXPORT_NAME drpack)
 add_library(drpack::drpack ALIAS drpack_lib)
 
 file(GLOB DRPACK_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
@@ -83,6 +111,7 @@ if(DRPACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+include(cmake/Install.cmake)
 if(DRPACK_BUILD_BENCH)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)

@@ -1,6 +1,7 @@
 // drpack: the command line. Parses, calls the library, maps errors to exit codes:
 // 0 done, 2 bad input (names the field), 3 the simulation could not go on, 130 stopped by SIGINT or
 // SIGTERM after a checkpoint, 1 anything else.
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
@@ -15,6 +16,7 @@
 
 #include "commands.hpp"
 #include "drpack/core/error.hpp"
+#include "drpack/core/version.hpp"
 #include "drpack/protocol/stage.hpp"
 #ifdef DRPACK_HAVE_LAMMPS
 #include "drpack/engine/lammps_link.hpp"
@@ -54,7 +56,7 @@ int main(int argc, char** argv) {
 #endif
   CLI::App app{"drpack: granular specimens at any relative density (Huang et al. 2015, QVC)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", DRPACK_VERSION);
+  app.set_version_flag("--version", fmt::format("drpack {} (commit {})", DRPACK_VERSION, drpack::build_commit()));
   drpack::cli::register_commands(app);
   try {
     app.parse(argc, argv);

@@ -4,6 +4,7 @@
 
 #include "bindings.hpp"
 #include "drpack/core/error.hpp"
+#include "drpack/core/version.hpp"
 
 namespace py = pybind11;
 
@@ -46,6 +47,7 @@ void register_errors(py::module_& m) {
 PYBIND11_MODULE(drpack, m) {
   m.doc() = "drpack: granular specimens at a requested relative density (DEM, QVC), from Python";
   m.attr("__version__") = DRPACK_VERSION;
+  m.attr("__commit__") = drpack::build_commit();
   drpack::python::register_errors(m);
   drpack::python::bind_case(m);
   drpack::python::bind_run(m);

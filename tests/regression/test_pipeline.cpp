@@ -19,8 +19,8 @@
 //   0.028; one run's error scatters with the specimen, so its band is 0.04. The tiny cell's is
 //   about 0.045, its band 0.1.
 // - the closed loop ends within max(tolerance, 2 standard errors of Dr) of the request. One
-//   compaction of the quick cell resolves Dr to about 0.025, above its 0.02 tolerance, so that
-//   stopping inside it is partly luck: the run must say so.
+//   compaction of the quick cell resolves Dr to about 0.025, so it asks for 0.03 (a tolerance it
+//   resolves, and a first run that logs no warning): the run must say that it resolves it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -153,9 +153,9 @@ TEST(QuickPipeline, ReachesTheRequestedRelativeDensity) {
                        .sweep_slack = 0.003,
                        .r2_min = 0.98,
                        .dr = 0.8,
-                       .tolerance = 0.02,
+                       .tolerance = 0.03,
                        .dr_error_max = 0.04,
-                       .tolerance_resolvable = false});
+                       .tolerance_resolvable = true});
 }
 
 }  // namespace

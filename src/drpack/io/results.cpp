@@ -444,6 +444,7 @@ double correlation_of(const json& j) { return number(j); }
 
 json summary_json(const RunSummary& s) {
   json j = {{"drpack_version", s.drpack_version},
+            {"drpack_commit", s.drpack_commit},
             {"physics_version", s.physics_version},
             {"case", s.case_name},
             {"case_file_hash", s.case_file_hash},
@@ -472,6 +473,7 @@ json summary_json(const RunSummary& s) {
 RunSummary summary_of_json(const json& j) {
   RunSummary s;
   s.drpack_version = j.at("drpack_version").get<std::string>();
+  s.drpack_commit = j.value("drpack_commit", "unknown");  // summaries before the commit was kept
   s.physics_version = j.at("physics_version").get<int>();
   s.case_name = j.at("case").get<std::string>();
   s.case_file_hash = j.at("case_file_hash").get<std::string>();

@@ -137,6 +137,7 @@ struct Repeatability {
 // summary.json: what a run needs to be reproduced (version, case hash, threads) and every result.
 struct RunSummary {
   std::string drpack_version;
+  std::string drpack_commit;  // the build's commit (core/version.hpp)
   int physics_version = 0;
   std::string case_name;
   std::string case_file_hash;

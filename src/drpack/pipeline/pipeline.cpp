@@ -21,6 +21,7 @@
 #include "drpack/analysis/relative_density.hpp"
 #include "drpack/core/error.hpp"
 #include "drpack/core/units.hpp"
+#include "drpack/core/version.hpp"
 #include "drpack/io/atomic_file.hpp"
 #include "drpack/io/deck.hpp"
 #include "drpack/io/exports.hpp"
@@ -538,6 +539,7 @@ RunSummary Pipeline::summary_header() const {
       config_.analysis.core_margin_dmax);
   RunSummary s;
   s.drpack_version = DRPACK_VERSION;
+  s.drpack_commit = build_commit();
   s.physics_version = physics_version;
   s.case_name = config_.name;
   s.case_file_hash = case_hash_;
