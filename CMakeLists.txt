@@ -11,6 +11,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 option(DRPACK_BUILD_TESTS "Build the test suite" ON)
 option(DRPACK_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(DRPACK_FUZZ "Build the readers' libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 option(DRPACK_NATIVE "Tune for the build machine (-march=native)" OFF)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 

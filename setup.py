@@ -36,9 +36,10 @@ class BuildWithCMake(build_ext):
         shutil.copyfile(built, target)
 
 
+Path("build/pip").mkdir(parents=True, exist_ok=True)  # setuptools wants its folders to exist
 setup(version=cmake_project_version(),
       ext_modules=[CMakeModule("drpack")],
       cmdclass={"build_ext": BuildWithCMake},
       # setuptools' own build folder apart from CMake's build/ of scripts/build.sh
-      options={"build": {"build_base": "build/pip"}},
+      options={"build": {"build_base": "build/pip"}, "egg_info": {"egg_base": "build/pip"}},
       zip_safe=False)

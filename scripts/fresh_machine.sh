@@ -24,6 +24,7 @@ mirror=$(sed -n 's/^URIs: *\([^ ]*\/debian\)$/\1/p' /etc/apt/sources.list.d/debi
 [ -n "$mirror" ] || { echo "fresh_machine.sh: no Debian mirror found in /etc/apt" >&2; exit 2; }
 
 root=$(mktemp -d /var/tmp/drpack-fresh.XXXXXX)
+chmod 755 "$root"  # a root file system, which apt's unprivileged _apt user must traverse
 unmount() {
   for m in dev/pts dev/shm dev proc sys; do umount -l "$root/$m" 2>/dev/null || true; done
 }
@@ -45,10 +46,13 @@ in_root() {  # runs a command line in the root's clone, with a new user's enviro
     bash -c "cd /root/drpack && $1"
 }
 
-timed "debootstrap --variant=minbase bookworm" \
-  debootstrap --variant=minbase bookworm "$root" "$mirror" >"$root.debootstrap.log" 2>&1 ||
-  { tail -n 30 "$root.debootstrap.log"; exit 1; }
-rm -f "$root.debootstrap.log"
+bootstrap() {  # quiet unless it fails
+  local log
+  log=$(mktemp)
+  debootstrap --variant=minbase bookworm "$root" "$mirror" >"$log" 2>&1 || { tail -n 30 "$log"; exit 1; }
+  rm -f "$log"
+}
+timed "debootstrap --variant=minbase bookworm" bootstrap
 # The suites a Debian 12 install has: updates and security beside the release, as on this host.
 if [ -f /etc/apt/sources.list.d/debian.sources ]; then
   cp /etc/apt/sources.list.d/debian.sources "$root/etc/apt/sources.list.d/" && : >"$root/etc/apt/sources.list"

@@ -59,15 +59,16 @@ drpack_test_tier(regression
   "Section35/*" "COST|60|ENVIRONMENT|OMP_NUM_THREADS=1"
   "PeerDecks.*:CylinderMould.*:PeriodicCellCase.*" "RESOURCE_LOCK|tiny_compactions|ENVIRONMENT|OMP_NUM_THREADS=1")
 
-# The readers' mutation fuzzer (tests/fuzz): a short smoke run of each reader per CTest run;
-# scripts/fuzz.sh runs each for as long as asked (10 minutes for the record in docs/).
-add_executable(drpack_fuzz ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_readers.cpp)
-target_link_libraries(drpack_fuzz PRIVATE drpack_lib)
-target_compile_options(drpack_fuzz PRIVATE -Wall -Wextra -Wpedantic)
-foreach(kind case csv lammps yade vtp drpk)
-  add_test(NAME fuzz_${kind} COMMAND drpack_fuzz ${kind} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${kind} 3)
-  set_tests_properties(fuzz_${kind} PROPERTIES LABELS fuzz TIMEOUT 60)
-endforeach()
+# The readers' libFuzzer targets (tests/fuzz), one per reader, in a clang build with the
+# library instrumented (-fsanitize=fuzzer-no-link): scripts/fuzz.sh configures and runs them.
+if(DRPACK_FUZZ)
+  foreach(reader case grading csv lammps yade vtp drpk)
+    add_executable(fuzz_${reader} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${reader}.cpp)
+    target_link_libraries(fuzz_${reader} PRIVATE drpack_lib)
+    target_compile_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()
 
 # The layout of every C++ file, where clang-format is installed (Debian clang-format).
 find_program(CLANG_FORMAT clang-format)

@@ -12,9 +12,9 @@
 #include <toml++/toml.h>
 
 #include "drpack/core/error.hpp"
-#include "drpack/core/rng.hpp"
 #include "drpack/core/units.hpp"
 #include "drpack/engine/lammps_law.hpp"
+#include "drpack/io/case_rules.hpp"
 #include "drpack/physics/time_step.hpp"
 
 namespace drpack {
@@ -397,14 +397,8 @@ void check_geometry(const CaseConfig& c) {
                      fmt::format("a periodic cell's period of {} mm is below {} x the largest diameter "
                                  "({} mm): a sphere would touch two images of another",
                                  l / units::mm, periodic_min_dmax, periodic_min_dmax * d_max / units::mm));
-  // The sphere count the placement will need, from the grading's mean sphere volume (sampled
-  // with a fixed seed), checked before memory grows with no message.
-  const Grading grading(c.grading_points, c.interpolation);
-  Rng rng(1);
-  double mean_d3 = 0.0;
-  for (int k = 0; k < 4096; ++k) mean_d3 += std::pow(grading.sample_diameter(rng), 3) / 4096.0;
-  const double spheres =
-      (1.0 - c.placement.initial_porosity) * c.box.cross_section() * c.box.lz / (units::pi / 6.0 * mean_d3);
+  // The sphere count the placement will need, checked before memory grows with no message.
+  const double spheres = expected_sphere_count(c);
   if (spheres > static_cast<double>(c.placement.max_spheres))
     Reader::fail(
         "placement.max_spheres",
@@ -624,12 +618,14 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
   v.limits.check_interval = 1.0 / v.frequency;    // the criterion averages over whole periods
   v.limits.sample_interval = 0.25 / v.frequency;  // the series sees every phase, not one
   const std::string platen =
-      r.text("vibration.platen", "riding_servo", {"riding_servo", "dead_load", "servo"},
-             "surcharge: the servo riding with the table, a free platen of mass stress x area / g, or the "
-             "plain servo");
-  v.platen = platen == "servo"       ? PlatenKind::servo
-             : platen == "dead_load" ? PlatenKind::dead_load
-                                     : PlatenKind::riding_servo;
+      r.text("vibration.platen", "riding_dead_load", {"riding_dead_load", "riding_servo", "dead_load", "servo"},
+             "surcharge: a free platen of mass stress x area / g riding with the table (its cycle-mean "
+             "stress is the set stress), the servo riding with the table, the same free platen not "
+             "riding, or the plain servo");
+  v.platen = platen == "servo"          ? PlatenKind::servo
+             : platen == "dead_load"    ? PlatenKind::dead_load
+             : platen == "riding_servo" ? PlatenKind::riding_servo
+                                        : PlatenKind::riding_dead_load;
   v.servo = cp.servo;
   // The platen must be able to follow the table: at least twice its peak speed 2 pi f A
   // (0.24 m/s for the paper's table), else the bed is squeezed against it every cycle.
@@ -685,7 +681,10 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
                "wall-clock time between the checkpoints of a running stage");
 
   r.reject_unknown();
-  if (!document) check_geometry(c);
+  if (!document) {
+    check_geometry(c);
+    check_case_rules(c);
+  }
   c.resolved = std::move(r.resolved);
   if (document) {
     std::string doc;

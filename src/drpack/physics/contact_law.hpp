@@ -1,6 +1,7 @@
 #pragma once
 // The contact law of one contact type, whichever model its parameters name: the paper's linear
 // spring-dashpot or Hertz-Mindlin. The engine and the walls hold this and never ask which.
+#include <cmath>
 #include <variant>
 
 #include "drpack/physics/hertz_mindlin.hpp"
@@ -36,6 +37,8 @@ class ContactLaw {
   double elastic_energy(double overlap, double r_eff) const;
   double normal_stiffness(double overlap, double r_eff) const;
   double normal_damping(double overlap, double sqrt_m_eff, double r_eff) const;
+  // The overlap at which the normal spring alone carries `force` (a contact at rest), m.
+  double static_overlap(double force, double r_eff) const;
 
  private:
   static std::variant<LinearSpringDashpot, HertzMindlin> make(const ContactParams& p) {
@@ -52,6 +55,12 @@ inline double ContactLaw::elastic_energy(double overlap, double r_eff) const {
 
 inline double ContactLaw::normal_stiffness(double overlap, double r_eff) const {
   return std::visit([&](const auto& l) { return l.normal_stiffness(overlap, r_eff); }, law_);
+}
+
+inline double ContactLaw::static_overlap(double force, double r_eff) const {
+  if (const auto* h = std::get_if<HertzMindlin>(&law_))  // F = 4/3 E* sqrt(R*) delta^(3/2)
+    return std::cbrt(std::pow(0.75 * force / (h->params().effective_youngs_modulus * std::sqrt(r_eff)), 2.0));
+  return force / params().normal_stiffness;
 }
 
 inline double ContactLaw::normal_damping(double overlap, double sqrt_m_eff, double r_eff) const {

@@ -23,6 +23,7 @@
 #include "drpack/core/units.hpp"
 #include "drpack/core/version.hpp"
 #include "drpack/io/atomic_file.hpp"
+#include "drpack/io/case_rules.hpp"
 #include "drpack/io/deck.hpp"
 #include "drpack/io/exports.hpp"
 #include "drpack/io/series_csv.hpp"
@@ -450,6 +451,7 @@ StageResult Pipeline::reequilibrate(const StageResult& tgt) {
 }
 
 StageResult Pipeline::vibrate() {
+  check_vibration_container(config_);
   const StageResult base = loose();
   const auto prepare = [&] {
     System s = base.state.system;

@@ -9,20 +9,30 @@
 
 namespace drpack {
 
+// The riding surcharge's own motion decays within one cycle of the table (e-folding 1 / (2 pi f),
+// 2.7 ms at 60 Hz), so a cycle's impacts are gone by the next one: undamped, the surcharge
+// bounced on the bed at subharmonics of the table and its cycle means swung from 0 to 45 kPa on
+// the small test box (regression/test_vibration_surcharge). The dashpot acts on the velocity
+// relative to the table, whose mean is the bed's slow settling: it shifts the cycle-mean stress
+// by (2 pi f) v_settle / g, about 0.4 % for 0.1 mm/s.
+double riding_damping_rate(double frequency) { return 2.0 * M_PI * frequency; }
+
 std::shared_ptr<const WallMotion> platen_motion(System& system, const Container& box, const Wall& floor,
                                                 const VibrationSettings& settings) {
   if (settings.platen == PlatenKind::servo) return make_servo(system, settings.servo);
   const Wall* platen = find_wall(system, platen_wall);
   if (!platen) throw SimulationError("no platen: place_platen() first");
-  if (settings.platen == PlatenKind::riding_servo) {
-    // The floor's velocity (A w cos(w t) along its normal) seen along the platen's normal.
-    const double omega = 2.0 * M_PI * settings.frequency;
-    const double a = dot(floor.normal, platen->normal) * settings.amplitude;
-    return make_servo(system, settings.servo, [=](double t) { return a * omega * std::cos(omega * t); });
-  }
+  // The floor's velocity (A w cos(w t) along its normal) seen along the platen's normal.
+  const double omega = 2.0 * M_PI * settings.frequency;
+  const double a = dot(floor.normal, platen->normal) * settings.amplitude;
+  const auto table_velocity = [=](double t) { return a * omega * std::cos(omega * t); };
+  if (settings.platen == PlatenKind::riding_servo) return make_servo(system, settings.servo, table_velocity);
   const double g_n = dot(system.gravity, platen->normal);
   if (!(g_n > 0.0)) throw SimulationError("a dead-load platen needs gravity pushing it onto the bed");
   const double mass = settings.servo.target_stress * box.cross_section() / g_n;
+  if (settings.platen == PlatenKind::riding_dead_load)
+    return std::make_shared<DeadLoadMotion>(mass, g_n, max_platen_speed(system), table_velocity,
+                                            riding_damping_rate(settings.frequency));
   return std::make_shared<DeadLoadMotion>(mass, g_n, max_platen_speed(system));
 }
 

@@ -5,21 +5,31 @@
 
 namespace drpack {
 
-enum class PlatenKind { riding_servo, dead_load, servo };
+enum class PlatenKind { riding_dead_load, riding_servo, dead_load, servo };
 
 struct VibrationSettings {
   double amplitude = 0.64e-3;  // m
   double frequency = 60.0;     // Hz
-  // The surcharge: the compaction's servo riding with the table (feed-forward of the table's
-  // velocity, the servo corrects the stress), a free platen of mass sigma A / g (the lab's dead
-  // weight: at the paper's 9.3 g the bed and platen are thrown every cycle), or the plain servo
-  // (cannot follow 60 Hz: the bed is squeezed every cycle, about 120 kPa on average).
-  PlatenKind platen = PlatenKind::riding_servo;
+  // The surcharge:
+  // - riding_dead_load (default): the lab's dead weight, mass sigma A / g, riding with the table
+  //   (physics/dead_load_platen.hpp): its cycle-mean stress is the set stress by momentum balance;
+  // - riding_servo: the compaction's servo riding with the table (feed-forward of the table's
+  //   velocity, the servo corrects the stress). Its gain falls as contacts are made, so the
+  //   squeezed half of each cycle counts less than the released half, and the cycle mean settles
+  //   above the target (20-24 kPa for 14 in the reduced box, docs/RESULTS.md);
+  // - dead_load: a free platen of mass sigma A / g (at the paper's 9.3 g the bed and platen are
+  //   thrown every cycle);
+  // - servo: the plain servo (cannot follow 60 Hz: the bed is squeezed every cycle, about 120 kPa
+  //   on average).
+  PlatenKind platen = PlatenKind::riding_dead_load;
   ServoSettings servo;  // target_stress sets the surcharge in both cases
   // Checks once per period so the averages cover whole cycles.
   StageLimits limits{5.0, 1.0 / 60.0, 0.25 / 60.0};
   SteadyStateSettings steady{1.0, 0.25, 0.05, INFINITY};
 };
+
+// The riding dead weight's damping rate on its velocity relative to the table, 1/s (vibrate.cpp).
+double riding_damping_rate(double frequency);
 
 // The surcharge's motion for settings.platen (the platen must be placed).
 std::shared_ptr<const WallMotion> platen_motion(System& system, const Container& box, const Wall& floor,

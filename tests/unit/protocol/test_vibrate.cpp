@@ -29,7 +29,8 @@ Table table_with_one_sphere() {
 
 TEST(VibrationPlaten, RidingServoMovesWithTheFloor) {
   Table t = table_with_one_sphere();
-  VibrationSettings v;  // riding servo by default
+  VibrationSettings v;
+  v.platen = PlatenKind::riding_servo;
   t.platen->contacts = 3;
   t.platen->velocity_response = 3 * 20.0;  // N s/m: any positive response
   t.platen->force = t.platen->normal * (-v.servo.target_stress * t.platen->area);  // at the target
@@ -53,6 +54,24 @@ TEST(VibrationPlaten, DeadLoadWeighsTheTargetStress) {
   t.platen->force = {};
   motion->advance(*t.platen, 0.0, 1e-6);
   EXPECT_NEAR(t.platen->velocity, 9.81e-6, 1e-12);
+}
+
+// The default: the dead weight riding with the table. Carried by exactly sigma A it moves with the
+// floor; with nothing below it falls at g relative to the floor, whatever the floor does.
+TEST(VibrationPlaten, RidingDeadLoadRidesWithTheFloorAndWeighsTheTargetStress) {
+  Table t = table_with_one_sphere();
+  const VibrationSettings v;
+  ASSERT_EQ(v.platen, PlatenKind::riding_dead_load);
+  const auto motion = platen_motion(t.system, t.box, *t.floor, v);
+  const double omega = 2.0 * M_PI * v.frequency, dt = 1e-6;
+  const auto table = [&](double time) { return -v.amplitude * omega * std::cos(omega * time); };  // along -z
+  t.platen->velocity = table(0.0);
+  t.platen->force = t.platen->normal * (-v.servo.target_stress * t.box.lx * t.box.ly);
+  for (int k = 1; k <= 1000; ++k) motion->advance(*t.platen, k * dt, dt);
+  EXPECT_NEAR(t.platen->velocity, table(1000 * dt), 1e-12);
+  t.platen->force = {};
+  motion->advance(*t.platen, 1001 * dt, dt);
+  EXPECT_NEAR(t.platen->velocity - table(1001 * dt), 9.81 * dt, 1e-12);
 }
 
 }  // namespace

@@ -1,0 +1,8 @@
+// The specimen reader of format vtp (io/exports.hpp).
+#include "drpack/io/exports.hpp"
+#include "fuzz_target.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return drpack::fuzz::run_reader("vtp", data, size,
+                                  [](const std::string& path) { drpack::read_specimen(path, drpack::ExportFormat::vtp); });
+}
