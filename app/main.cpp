@@ -56,7 +56,8 @@ int main(int argc, char** argv) {
 #endif
   CLI::App app{"drpack: granular specimens at any relative density (Huang et al. 2015, QVC)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", fmt::format("drpack {} (commit {})", DRPACK_VERSION, drpack::build_commit()));
+  app.set_version_flag("--version",
+                       fmt::format("drpack {} (commit {})", DRPACK_VERSION, drpack::build_commit()));
   drpack::cli::register_commands(app);
   try {
     app.parse(argc, argv);

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Each reader's libFuzzer target (tests/fuzz: case file, grading CSV, specimen CSV, LAMMPS data,
-# YADE text, VTP, .drpk) for SECONDS, two at a time, built with clang under ASan and UBSan into
+# YADE text, VTP, .drpk) for SECONDS, two at a time, built with clang 16 (clang 14 cannot compile libstdc++ 12's ranges) under ASan and UBSan into
 # build-fuzz. A finding (crash-*, timeout-*, leak-*, oom-*) is saved under build-fuzz/findings and
 # fails the run. The committed corpus (tests/fuzz/corpus) is only read, except with --merge: then
 # the inputs that reached new code are merged into it (for the record in docs/verification.md).
@@ -11,14 +11,14 @@ seconds=${1:-600} merge=${2:-}
 build=build-fuzz
 scripts/deps.sh >/dev/null
 missing=()
-for p in clang libclang-rt-14-dev libomp-14-dev; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
+for p in clang-16 libclang-rt-16-dev libomp-16-dev; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if [ ${#missing[@]} -gt 0 ]; then
   sudo_cmd=""
   [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-cmake -S . -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
+cmake -S . -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++-16 -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DDRPACK_FUZZ=ON -DDRPACK_LAMMPS=OFF -DDRPACK_PYTHON=OFF -DDRPACK_BUILD_BENCH=OFF >/dev/null
 readers=(case grading csv lammps yade vtp drpk)
@@ -32,10 +32,10 @@ run() {  # run READER: fuzzes it for the given seconds; prints its closing line
   if "$build/tests/fuzz_$reader" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -artifact_prefix="$build/findings/$reader-" -print_final_stats=1 "$fresh" "tests/fuzz/corpus/$reader" \
     >"$build/fuzz-$reader.log" 2>&1; then
-    local done_line execs
-    done_line=$(grep -E '^#[0-9]+ +DONE' "$build/fuzz-$reader.log" | tail -n1)
-    execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$build/fuzz-$reader.log")
-    echo "fuzz $reader: ${seconds} s, $execs inputs, no finding ($done_line)"
+    local log="$build/fuzz-$reader.log" coverage execs
+    coverage=$({ grep -o 'cov: [0-9]* ft: [0-9]*' "$log" || true; } | tail -n1)
+    execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
+    echo "fuzz $reader: ${seconds} s, $execs inputs, no finding (edges and features reached, $coverage)"
   else
     echo "fuzz $reader: FINDING (log: $build/fuzz-$reader.log)"
     grep -E "ERROR|SUMMARY|Test unit written" "$build/fuzz-$reader.log" | head -n 5

@@ -25,8 +25,8 @@ inline std::string input_file(const char* kind) {
 
 inline std::string write_input(const char* kind, const std::uint8_t* data, std::size_t size) {
   const std::string path = input_file(kind);
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
-                                                                 static_cast<std::streamsize>(size));
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;
 }
 

@@ -3,6 +3,7 @@
 #include "fuzz_target.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  return drpack::fuzz::run_reader("vtp", data, size,
-                                  [](const std::string& path) { drpack::read_specimen(path, drpack::ExportFormat::vtp); });
+  return drpack::fuzz::run_reader("vtp", data, size, [](const std::string& path) {
+    drpack::read_specimen(path, drpack::ExportFormat::vtp);
+  });
 }

@@ -617,11 +617,11 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
   v.steady = read_steady(r, "vibration", d0.vibration.steady, true);
   v.limits.check_interval = 1.0 / v.frequency;    // the criterion averages over whole periods
   v.limits.sample_interval = 0.25 / v.frequency;  // the series sees every phase, not one
-  const std::string platen =
-      r.text("vibration.platen", "riding_dead_load", {"riding_dead_load", "riding_servo", "dead_load", "servo"},
-             "surcharge: a free platen of mass stress x area / g riding with the table (its cycle-mean "
-             "stress is the set stress), the servo riding with the table, the same free platen not "
-             "riding, or the plain servo");
+  const std::string platen = r.text(
+      "vibration.platen", "riding_dead_load", {"riding_dead_load", "riding_servo", "dead_load", "servo"},
+      "surcharge: a free platen of mass stress x area / g riding with the table (its cycle-mean "
+      "stress is the set stress), the servo riding with the table, the same free platen not "
+      "riding, or the plain servo");
   v.platen = platen == "servo"          ? PlatenKind::servo
              : platen == "dead_load"    ? PlatenKind::dead_load
              : platen == "riding_servo" ? PlatenKind::riding_servo

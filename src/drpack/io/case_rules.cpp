@@ -22,7 +22,8 @@ double expected_sphere_count(const CaseConfig& c) {
   Rng rng(1);
   double mean_d3 = 0.0;
   for (int k = 0; k < 4096; ++k) mean_d3 += std::pow(grading.sample_diameter(rng), 3) / 4096.0;
-  return (1.0 - c.placement.initial_porosity) * c.box.cross_section() * c.box.lz / (units::pi / 6.0 * mean_d3);
+  return (1.0 - c.placement.initial_porosity) * c.box.cross_section() * c.box.lz /
+         (units::pi / 6.0 * mean_d3);
 }
 
 namespace {
@@ -44,17 +45,19 @@ void check_seeds(const CaseConfig& c) {
   std::set<std::uint64_t> seen{c.placement.seed};
   for (std::uint64_t s : c.repeat_seeds)
     if (!seen.insert(s).second)
-      throw InputError("placement.repeat_seeds, placement.seed",
-                       fmt::format("seed {} is used twice: each repeat of the loose state needs a seed of its "
-                                   "own, other than placement.seed ({})",
-                                   s, c.placement.seed));
+      throw InputError(
+          "placement.repeat_seeds, placement.seed",
+          fmt::format("seed {} is used twice: each repeat of the loose state needs a seed of its "
+                      "own, other than placement.seed ({})",
+                      s, c.placement.seed));
 }
 
 // An REV curve's diameters must differ, or its points stand on one another.
 void check_rev(const CaseConfig& c) {
   const auto& d = c.analysis.rev_diameters_dmax;
   if (std::set<double>(d.begin(), d.end()).size() != d.size())
-    throw InputError("measurement.rev_dmax", fmt::format("the REV diameters must differ, got {}", fmt::join(d, ", ")));
+    throw InputError("measurement.rev_dmax",
+                     fmt::format("the REV diameters must differ, got {}", fmt::join(d, ", ")));
 }
 
 // The overlap the load gives the largest spheres, at rest at the floor of the compacted bed,
@@ -67,7 +70,8 @@ constexpr double strongest_to_mean_force = 8.0;
 
 void check_overlap(const CaseConfig& c) {
   const double d = c.grading().max_size(), r = 0.5 * d;
-  const double weight = c.material.density * c.material.gravity * (1.0 - c.placement.initial_porosity) * c.box.lz;
+  const double weight =
+      c.material.density * c.material.gravity * (1.0 - c.placement.initial_porosity) * c.box.lz;
   const double sigma = c.compaction.servo.target_stress + weight;
   const double mean_force = units::pi * d * d * sigma / (6.0 * (1.0 - 0.35));
   const double limit = c.engine.max_overlap_fraction;
@@ -79,18 +83,20 @@ void check_overlap(const CaseConfig& c) {
   for (const Kind& k : {Kind{c.material.particle_particle, 0.5 * r, "material.particle"},
                         Kind{c.material.particle_wall, r, "material.wall"}}) {
     const double mean = ContactLaw(k.law).static_overlap(mean_force, k.r_eff) / r;
-    const double strongest = ContactLaw(k.law).static_overlap(strongest_to_mean_force * mean_force, k.r_eff) / r;
+    const double strongest =
+        ContactLaw(k.law).static_overlap(strongest_to_mean_force * mean_force, k.r_eff) / r;
     if (strongest > limit) {
       const bool hertz = k.law.model == ContactModel::hertz_mindlin;
       throw InputError(
           fmt::format("compaction.stress, {}.{}, engine.max_overlap_fraction", k.key,
                       hertz ? "youngs_modulus" : "kn"),
-          fmt::format("under {:.3g} kPa at the floor (the platen's {:.3g} kPa and the bed's weight) the largest "
-                      "spheres (d = {:.3g} mm) overlap about {:.3g} of their radius at a mean contact and {:.3g} "
-                      "at the strongest ({} x the mean force), beyond the limit of {:g} at which a run stops: "
-                      "stiffen the contacts or lower the stress",
-                      sigma / units::kPa, c.compaction.servo.target_stress / units::kPa, d / units::mm, mean,
-                      strongest, strongest_to_mean_force, limit));
+          fmt::format(
+              "under {:.3g} kPa at the floor (the platen's {:.3g} kPa and the bed's weight) the largest "
+              "spheres (d = {:.3g} mm) overlap about {:.3g} of their radius at a mean contact and {:.3g} "
+              "at the strongest ({} x the mean force), beyond the limit of {:g} at which a run stops: "
+              "stiffen the contacts or lower the stress",
+              sigma / units::kPa, c.compaction.servo.target_stress / units::kPa, d / units::mm, mean,
+              strongest, strongest_to_mean_force, limit));
     }
   }
 }
@@ -105,23 +111,26 @@ void check_memory(const CaseConfig& c) {
       std::min<int>(c.calibration.parallel_runs, static_cast<int>(c.calibration.frictions.size()));
   const double spheres = expected_sphere_count(c);
   const double needed = spheres * per_sphere * (1 + side_by_side);
-  const double memory = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+  const double memory =
+      static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
   if (memory > 0.0 && needed > memory)
-    throw InputError("container, grading, calibration.parallel_runs",
-                     fmt::format("about {:.3g} spheres, {} states at once ({} side by side in the sweep and the "
-                                 "loose state), need about {:.1f} GiB, more than this machine's {:.1f} GiB: use a "
-                                 "smaller container, a coarser grading or fewer calibration.parallel_runs",
-                                 spheres, 1 + side_by_side, side_by_side, needed / (1 << 30), memory / (1 << 30)));
+    throw InputError(
+        "container, grading, calibration.parallel_runs",
+        fmt::format("about {:.3g} spheres, {} states at once ({} side by side in the sweep and the "
+                    "loose state), need about {:.1f} GiB, more than this machine's {:.1f} GiB: use a "
+                    "smaller container, a coarser grading or fewer calibration.parallel_runs",
+                    spheres, 1 + side_by_side, side_by_side, needed / (1 << 30), memory / (1 << 30)));
 }
 
 }  // namespace
 
 void check_vibration_container(const CaseConfig& c) {
   if (c.box.is_periodic())
-    throw InputError("container.shape, vibration",
-                     "the vibration table needs fixed side walls (a box or a cylinder): in a laterally periodic "
-                     "cell the whole column moves with the floor and hardly densifies (0.402 to 0.391 in 1 s on "
-                     "the quick cell), so it is no vibration table");
+    throw InputError(
+        "container.shape, vibration",
+        "the vibration table needs fixed side walls (a box or a cylinder): in a laterally periodic "
+        "cell the whole column moves with the floor and hardly densifies (0.402 to 0.391 in 1 s on "
+        "the quick cell), so it is no vibration table");
 }
 
 void check_case_rules(const CaseConfig& c) {

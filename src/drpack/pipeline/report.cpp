@@ -262,7 +262,8 @@ void write_report(const std::string& out, const CaseConfig& config, const RunSum
   std::string md = fmt::format(
       "# drpack report: {}\n\ndrpack {} (commit {}) - case file hash {} - {} particles - engine {}\n\n"
       "Porosity used for Dr: {}.\n\n",
-      config.name, s.drpack_version, s.drpack_commit, s.case_file_hash, s.particles, s.engine, s.porosity_measure);
+      config.name, s.drpack_version, s.drpack_commit, s.case_file_hash, s.particles, s.engine,
+      s.porosity_measure);
   const auto pm = [](double v, const char* fmt_value) {
     return std::isfinite(v) ? fmt::format(fmt::runtime(fmt_value), v) : std::string("n/a");
   };

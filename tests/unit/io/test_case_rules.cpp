@@ -35,7 +35,8 @@ TEST(CaseRules, TheSweepNeedsThreeDistinctFrictionsWithTheDensestState) {
 }
 
 TEST(CaseRules, EachRepeatOfTheLooseStateHasASeedOfItsOwn) {
-  EXPECT_EQ(rule_field_of("[placement]\nseed = 3\nrepeat_seeds = [3]\n"), "placement.repeat_seeds, placement.seed");
+  EXPECT_EQ(rule_field_of("[placement]\nseed = 3\nrepeat_seeds = [3]\n"),
+            "placement.repeat_seeds, placement.seed");
   EXPECT_EQ(rule_field_of("[placement]\nrepeat_seeds = [2, 2]\n"), "placement.repeat_seeds, placement.seed");
   EXPECT_EQ(rule_field_of("[placement]\nrepeat_seeds = [2, 3]\n"), "(accepted)");
 }
@@ -56,20 +57,24 @@ TEST(CaseRules, ALoadThatOverlapsTheSpheresBeyondTheLimitIsRefused) {
   EXPECT_EQ(rule_field_of("[material]\nparticle = { kn = 1.0e5 }\n[engine]\nmax_overlap_fraction = 0.01\n"),
             "compaction.stress, material.particle.kn, engine.max_overlap_fraction");
   // Hertz-Mindlin: E = 1 MPa gives the strongest contact an overlap of about 0.3 R; 70 GPa of 1e-4.
-  EXPECT_EQ(rule_field_of("[material]\ncontact_model = \"hertz_mindlin\"\nparticle = { youngs_modulus = 1.0e6 }\n"),
-            "compaction.stress, material.particle.youngs_modulus, engine.max_overlap_fraction");
-  EXPECT_EQ(rule_field_of("[material]\ncontact_model = \"hertz_mindlin\"\nparticle = { youngs_modulus = 7.0e10 }\n"),
+  EXPECT_EQ(
+      rule_field_of("[material]\ncontact_model = \"hertz_mindlin\"\nparticle = { youngs_modulus = 1.0e6 }\n"),
+      "compaction.stress, material.particle.youngs_modulus, engine.max_overlap_fraction");
+  EXPECT_EQ(rule_field_of(
+                "[material]\ncontact_model = \"hertz_mindlin\"\nparticle = { youngs_modulus = 7.0e10 }\n"),
             "(accepted)");
 }
 
 // About 3e9 spheres (a 10 m cube of these sizes at porosity 0.8) need terabytes.
 TEST(CaseRules, ACaseLargerThanTheMachinesMemoryIsRefused) {
-  EXPECT_EQ(rule_field_of("[container]\nx = 10.0\ny = 10.0\nz = 10.0\n[placement]\nmax_spheres = 1000000000000\n"),
-            "container, grading, calibration.parallel_runs");
+  EXPECT_EQ(
+      rule_field_of("[container]\nx = 10.0\ny = 10.0\nz = 10.0\n[placement]\nmax_spheres = 1000000000000\n"),
+      "container, grading, calibration.parallel_runs");
 }
 
 TEST(CaseRules, TheVibrationTableNeedsFixedSideWalls) {
-  EXPECT_EQ(rule_field_of("[container]\nshape = \"periodic\"\n[vibration]\nenabled = true\n"), "container.shape, vibration");
+  EXPECT_EQ(rule_field_of("[container]\nshape = \"periodic\"\n[vibration]\nenabled = true\n"),
+            "container.shape, vibration");
   EXPECT_EQ(rule_field_of("[container]\nshape = \"periodic\"\n"), "(accepted)");  // no table asked for
   EXPECT_EQ(rule_field_of("[vibration]\nenabled = true\n"), "(accepted)");
 }
