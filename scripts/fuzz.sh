@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Each reader's libFuzzer target (tests/fuzz: case file, grading CSV, specimen CSV, LAMMPS data,
-# YADE text, VTP, .drpk) for SECONDS, two at a time, built with clang 16 (clang 14 cannot compile libstdc++ 12's ranges) under ASan and UBSan into
-# build-fuzz. A finding (crash-*, timeout-*, leak-*, oom-*) is saved under build-fuzz/findings and
-# fails the run. The committed corpus (tests/fuzz/corpus) is only read, except with --merge: then
-# the inputs that reached new code are merged into it (for the record in docs/verification.md).
+# YADE text, VTP, .drpk) for SECONDS, two at a time (one with FUZZ_JOBS=1), built into
+# build-fuzz with clang 16 (clang 14 cannot compile libstdc++ 12's ranges) under ASan and UBSan.
+# A finding (crash-*, timeout-*, leak-*, oom-*) is saved under build-fuzz/findings and fails the
+# run. The committed corpus (tests/fuzz/corpus) is only read, except with --merge: then the inputs
+# that reached new code are merged into it (for the record in docs/verification.md).
 #   scripts/fuzz.sh [SECONDS] [--merge]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -45,9 +46,13 @@ run() {  # run READER: fuzzes it for the given seconds; prints its closing line
     "$build/tests/fuzz_$reader" -merge=1 "tests/fuzz/corpus/$reader" "$fresh" >/dev/null 2>&1
   fi
 }
-for ((k = 0; k < ${#readers[@]}; k += 2)); do
-  run "${readers[k]}" & first=$!
-  if [ $((k + 1)) -lt ${#readers[@]} ]; then run "${readers[k + 1]}" || status=1; fi
-  wait "$first" || status=1
-done
+if [ "${FUZZ_JOBS:-2}" = 1 ]; then  # one core, leaving the other to other work
+  for reader in "${readers[@]}"; do run "$reader" || status=1; done
+else
+  for ((k = 0; k < ${#readers[@]}; k += 2)); do
+    run "${readers[k]}" & first=$!
+    if [ $((k + 1)) -lt ${#readers[@]} ]; then run "${readers[k + 1]}" || status=1; fi
+    wait "$first" || status=1
+  done
+fi
 exit $status

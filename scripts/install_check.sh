@@ -4,7 +4,9 @@
 #     whole pipeline of a tiny case (tests/install/tiny.toml) on the installed grading;
 #   - find_package(drpack) from a project outside the tree (tests/install/consumer);
 #   - `import drpack` with P's Python, then from a second environment made by `pip install .`
-#     (offline, Debian's setuptools: --no-build-isolation), neither with PYTHONPATH.
+#     (offline, Debian's setuptools: --no-build-isolation), neither with PYTHONPATH;
+#   - a configure that cannot find the optional parts (LAMMPS, pybind11) says which it leaves out
+#     and succeeds.
 #   scripts/install_check.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -41,4 +43,9 @@ check_module "$prefix/bin/python"
 /usr/bin/python3 -m venv --system-site-packages pip-env
 (cd "$src" && "$work/pip-env/bin/pip" install --quiet --no-build-isolation --no-index .)
 check_module "$work/pip-env/bin/python"
+cmake -S "$src" -B without-optional -G Ninja -DCMAKE_DISABLE_FIND_PACKAGE_LAMMPSLibrary=ON \
+  -DCMAKE_DISABLE_FIND_PACKAGE_pybind11=ON >configure.log 2>&1 || { cat configure.log; exit 1; }
+grep -q "without its LAMMPS engine" configure.log && grep -q "without its Python module" configure.log ||
+  { echo "configure did not say which optional parts it left out"; cat configure.log; exit 1; }
+echo "configure without LAMMPS and pybind11: succeeded, saying which parts it leaves out"
 echo "install check passed"

@@ -52,7 +52,8 @@ StageOutcome run_under_platen(const char* stage, System& system, const Container
                           "kinetic_energy",
                           "core_porosity",
                           "core_porosity_se",
-                          "translational_kinetic_energy"};
+                          "translational_kinetic_energy",
+                          "interval_platen_stress"};
   const auto sample = [&](const System& s) {
     const auto m = measure_primary(s.particles.position, s.particles.radius, analysis, box);
     double stress = 0.0, position = 0.0;
@@ -72,7 +73,8 @@ StageOutcome run_under_platen(const char* stage, System& system, const Container
                                s.kinetic_energy(),
                                core.porosity.value,
                                core.porosity.standard_error,
-                               s.translational_kinetic_energy()};
+                               s.translational_kinetic_energy(),
+                               criterion.last_interval_stress()};
   };
   return run_stage(stage, system, criterion, sample, limits, hooks, state);
 }

@@ -10,6 +10,7 @@
 //   does not fool the test.
 // - Motion: translational kinetic energy per unit mass below max_specific_kinetic_energy.
 // The evidence for the defaults (what the porosity does after the stop) is in docs/RESULTS.md.
+#include <cmath>
 #include <deque>
 #include <optional>
 
@@ -37,6 +38,9 @@ class SteadyStateCriterion final : public StopCriterion {
   std::vector<double> state() const override;
   void restore(std::span<const double> st) override;
   std::string describe() const override;
+  // The platen stress averaged over every step of the last check interval (on the vibration
+  // table one whole cycle), Pa; NaN before the first check.
+  double last_interval_stress() const { return history_.empty() ? NAN : history_.back().stress; }
 
  private:
   struct Point {
