@@ -25,7 +25,10 @@ struct VibrationSettings {
   ServoSettings servo;  // target_stress sets the surcharge in both cases
   // Checks once per period so the averages cover whole cycles.
   StageLimits limits{5.0, 1.0 / 60.0, 0.25 / 60.0};
-  SteadyStateSettings steady{1.0, 0.25, 0.05, INFINITY};
+  // The trend is fitted over 5 s: the table densifies for tens of seconds (the paper's took 25 s),
+  // and over a 1 s window the reduced box's core read as steady at 2.8 s while it still fell by
+  // 0.003 per half second (docs/RESULTS.md).
+  SteadyStateSettings steady{5.0, 0.25, 0.05, INFINITY};
 };
 
 // The riding dead weight's damping rate on its velocity relative to the table, 1/s (vibrate.cpp).
