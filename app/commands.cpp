@@ -108,6 +108,7 @@ void register_commands(CLI::App& app) {
       ->required()
       ->check(CLI::NonNegativeNumber);
   add_case(app.add_subcommand("vibrate", "vibration-table compaction of the loose state"));
+  add_case(app.add_subcommand("densest", "the densest state, n_min, as densest.method says"));
   add_case(app.add_subcommand("calibrate", "the mu_c sweep and the n(mu_c), CN(mu_c) fits"));
   auto* target = app.add_subcommand("target", "a specimen at a requested relative density (closed loop)");
   add_case(target);
@@ -160,6 +161,10 @@ void dispatch(const CLI::App& app) {
   }
   if (name == "vibrate") {
     p.vibrate();
+    return;
+  }
+  if (name == "densest") {
+    p.densest(p.compact(0.0));
     return;
   }
   if (name == "calibrate") {

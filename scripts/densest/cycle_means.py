@@ -107,6 +107,8 @@ def main(run, prefix):
     n_qvc, se_qvc = core["porosity"], core["standard_error"]
     tail = [(w["t_from"], w["core_porosity"]) for w in wins if w["t_from"] >= wins[-1]["t_from"] - 5.0]
     trend, trend_se = slope(tail) if len(tail) > 2 else (float("nan"), float("nan"))
+    smooth_file = run / "densest" / "qvc_smooth_walls" / "result.json"
+    smooth = json.loads(smooth_file.read_text())["analysis"]["core"] if smooth_file.exists() else None
     summary = {
         "run": str(run),
         "vibration": {"simulated_s": vib_result["simulated_time_s"], "wall_s": vib_result["wall_seconds"],
@@ -119,6 +121,8 @@ def main(run, prefix):
                       if len(wins) > 2 else None},
         "qvc_mu0": {"core_porosity": n_qvc, "core_porosity_se": se_qvc, "cn": core["cn"],
                     "simulated_s": qvc["simulated_time_s"], "wall_s": qvc["wall_seconds"]},
+        "qvc_mu0_smooth_walls": {"core_porosity": smooth["porosity"], "core_porosity_se": smooth["standard_error"],
+                                 "cn": smooth["cn"]} if smooth else None,
         "difference": {"n_vibration_minus_qvc": n_vib - n_qvc,
                        "combined_errors": (n_vib - n_qvc) / math.hypot(se_vib, se_qvc),
                        "cn_vibration_minus_qvc": cn_vib - core["cn"]},

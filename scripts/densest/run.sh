@@ -3,7 +3,7 @@
 # state, on the core. BOX is reduced (examples/reduced_box.toml, about 1 800 spheres) or full
 # (examples/paper.toml, 14 334). The table runs to MAX_TIME simulated seconds (the paper's 25) or
 # until its core porosity's trend is resolved (the vibration stop rule), then QVC mu_c = 0 runs
-# on the same loose state (the stage cache shares it). Every stage checkpoints each minute and a
+# on the same loose state (the stage cache shares it), with the walls' friction and without. Every stage checkpoints each minute and a
 # rerun resumes it, so the same command continues after any interruption; the data (cycle means
 # and windows) go to docs/data/densest/ through scripts/densest/cycle_means.py.
 #   scripts/densest/run.sh [reduced|full] [MAX_TIME] [THREADS] [OUT]
@@ -23,4 +23,7 @@ sed -e 's/^enabled = false/enabled = true/' -e "s/^max_time = [0-9.]*\$/max_time
 cmp -s "$out/case.toml.new" "$out/case.toml" 2>/dev/null && rm "$out/case.toml.new" || mv "$out/case.toml.new" "$out/case.toml"
 ./build/drpack vibrate "$out/case.toml" -o "$out" --threads "$threads"
 ./build/drpack compact "$out/case.toml" --mu 0 -o "$out" --threads "$threads"
+# A candidate for the densest state: QVC at mu_c = 0 with the walls frictionless too.
+{ cat "$out/case.toml"; printf '\n[densest]\nmethod = "qvc_smooth_walls"\n'; } >"$out/smooth_walls.toml"
+./build/drpack densest "$out/smooth_walls.toml" -o "$out" --threads "$threads"
 python3 scripts/densest/cycle_means.py "$out" "docs/data/densest/$box"

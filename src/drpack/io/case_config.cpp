@@ -668,6 +668,14 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
                        : dr_from == "sphere" ? PorosityMeasure::sphere
                                              : PorosityMeasure::bulk;
 
+  const std::string densest =
+      r.text("densest.method", "qvc", {"qvc", "qvc_smooth_walls", "vibration"},
+             "the densest state, n_min (Dr = 1): QVC at mu_c = 0 (the paper's), QVC at mu_c = 0 with the "
+             "walls frictionless too, or the vibration table ([vibration], run to its stop rule)");
+  c.densest = densest == "vibration"          ? DensestMethod::vibration
+              : densest == "qvc_smooth_walls" ? DensestMethod::qvc_smooth_walls
+                                              : DensestMethod::qvc;
+
   c.output.formats =
       r.texts("output.formats", c.output.formats,
               {"csv", "vtp", "lammps", "yade", "lammps-deck", "liggghts-deck", "yade-script", "pfc"},
@@ -695,6 +703,12 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
 }
 
 }  // namespace
+
+const char* densest_method_name(DensestMethod m) {
+  return m == DensestMethod::vibration          ? "vibration"
+         : m == DensestMethod::qvc_smooth_walls ? "qvc_smooth_walls"
+                                                : "qvc";
+}
 
 CaseConfig parse_case(const std::string& text, const std::string& source, const std::string& base_dir) {
   toml::table root;

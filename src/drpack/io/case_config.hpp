@@ -21,6 +21,12 @@ namespace drpack {
 // Where the porosity that Dr is computed from is measured.
 enum class PorosityMeasure { core, sphere, bulk };
 
+// The state every Dr is measured against (n_min, Dr = 1): QVC at mu_c = 0 (the paper's), the same
+// with frictionless walls too, or the vibration table itself (docs/RESULTS.md says which matches
+// the table, and why the default is what it is).
+enum class DensestMethod { qvc, qvc_smooth_walls, vibration };
+const char* densest_method_name(DensestMethod m);  // as the case file names it
+
 struct CalibrationSettings {
   std::vector<double> frictions{0.0, 0.02, 0.05, 0.1, 0.2, 0.4, 0.8};
   int parallel_runs = 2;  // compactions run side by side, one thread each
@@ -58,6 +64,7 @@ struct CaseConfig {
   VibrationSettings vibration;
   AnalysisSettings analysis;
   PorosityMeasure porosity_measure = PorosityMeasure::core;
+  DensestMethod densest = DensestMethod::qvc;
   OutputSettings output;
 
   nlohmann::json resolved;  // every option with the value used, SI, for the outputs and hashes

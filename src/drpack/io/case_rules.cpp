@@ -124,10 +124,10 @@ void check_memory(const CaseConfig& c) {
 
 }  // namespace
 
-void check_vibration_container(const CaseConfig& c) {
+void check_vibration_container(const CaseConfig& c, const char* asked_by) {
   if (c.box.is_periodic())
     throw InputError(
-        "container.shape, vibration",
+        fmt::format("container.shape, {}", asked_by),
         "the vibration table needs fixed side walls (a box or a cylinder): in a laterally periodic "
         "cell the whole column moves with the floor and hardly densifies (0.402 to 0.391 in 1 s on "
         "the quick cell), so it is no vibration table");
@@ -135,6 +135,7 @@ void check_vibration_container(const CaseConfig& c) {
 
 void check_case_rules(const CaseConfig& c) {
   if (c.vibration_enabled) check_vibration_container(c);
+  if (c.densest == DensestMethod::vibration) check_vibration_container(c, "densest.method");
   check_sweep(c);
   check_seeds(c);
   check_rev(c);

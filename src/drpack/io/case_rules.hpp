@@ -11,8 +11,9 @@ namespace drpack {
 double expected_sphere_count(const CaseConfig& c);
 
 // A vibrating floor means the lab's table only under fixed side walls: in a laterally periodic
-// cell the whole column moves with the floor. Throws InputError for a periodic container.
-void check_vibration_container(const CaseConfig& c);
+// cell the whole column moves with the floor. Throws InputError for a periodic container, naming
+// `asked_by`, the key that asks for the table.
+void check_vibration_container(const CaseConfig& c, const char* asked_by = "vibration");
 
 // Throws InputError for the first rule the case breaks.
 void check_case_rules(const CaseConfig& c);

@@ -451,6 +451,7 @@ json summary_json(const RunSummary& s) {
             {"threads", s.threads},
             {"engine", s.engine},
             {"porosity_measure", s.porosity_measure},
+            {"densest_method", s.densest_method},
             {"particles", s.particles},
             {"core_margin_mm", s.core_margin_mm},
             {"wall_seconds", s.wall_seconds}};
@@ -480,6 +481,7 @@ RunSummary summary_of_json(const json& j) {
   s.threads = j.at("threads").get<int>();
   s.engine = j.value("engine", "drpack");
   s.porosity_measure = j.at("porosity_measure").get<std::string>();
+  s.densest_method = j.value("densest_method", "qvc");  // summaries before the choice existed
   s.particles = j.at("particles").get<std::size_t>();
   s.core_margin_mm = num(j, "core_margin_mm");
   s.wall_seconds = j.at("wall_seconds").get<std::map<std::string, double>>();

@@ -144,6 +144,7 @@ struct RunSummary {
   int threads = 1;
   std::string engine = "drpack";  // as StageRecord::engine
   std::string porosity_measure;   // in words
+  std::string densest_method;     // the state n_min is measured on (densest.method)
   std::size_t particles = 0;
   double core_margin_mm = 0.0;
   std::optional<StateSummary> loose, dense, vibration;

@@ -14,5 +14,7 @@ inline constexpr const char* compactions = "compact";
 inline constexpr const char* target = "target";
 inline constexpr const char* reequilibrated = "target/reequilibrated";
 inline constexpr const char* vibration = "vibration";
+inline constexpr const char* densest_smooth_walls =
+    "densest/qvc_smooth_walls";  // QVC, walls frictionless too
 
 }  // namespace drpack::layout

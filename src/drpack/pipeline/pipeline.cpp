@@ -414,9 +414,11 @@ StageResult Pipeline::target(double dr) {
   const StageResult base = loose();
   const auto sweep_results = sweep();
   const CalibrationFits fits = calibrate(sweep_results);
-  const StageResult& dense = sweep_results.front();
+  const StageResult dense = densest(sweep_results.front());
   std::vector<MeasuredCompaction> swept;
-  for (std::size_t k = 1; k < sweep_results.size(); ++k)  // the densest is Dr = 1 by definition
+  // QVC's mu_c = 0 is Dr = 1 by definition when it is the densest state; another densest state
+  // leaves it a point below Dr = 1 like the rest.
+  for (std::size_t k = config_.densest == DensestMethod::qvc ? 1 : 0; k < sweep_results.size(); ++k)
     swept.push_back(measured(base, dense, sweep_results[k], config_.calibration.frictions[k]));
   const double resolution = target_resolution_ = dr_resolution(swept);
   if (config_.target.tolerance < resolution)
@@ -448,6 +450,25 @@ StageResult Pipeline::reequilibrate(const StageResult& tgt) {
   };
   return run_stage_cached("re-equilibrate", layout::reequilibrated, hash_of({tgt.hash, "reequilibrate"}),
                           prepare, run, omp_get_max_threads(), tgt.core().layout);
+}
+
+StageResult Pipeline::densest(const StageResult& qvc_at_zero) {
+  if (config_.densest == DensestMethod::vibration) return vibrate();
+  if (config_.densest == DensestMethod::qvc) return qvc_at_zero;
+  const StageResult base = loose();
+  const auto prepare = [&] {
+    System s = base.state.system;
+    place_platen(s, config_.box);
+    set_particle_friction(s, 0.0);
+    set_wall_friction(s, 0.0);
+    return s;
+  };
+  const auto run = [&](System& s, const StageHooks& h, StageState& st) {
+    return run_compaction(s, config_.box, config_.compaction, config_.analysis, h, st);
+  };
+  return run_stage_cached("densest (QVC, walls frictionless)", layout::densest_smooth_walls,
+                          hash_of({compact_hash(base.hash, config_.resolved, 0.0), "walls frictionless"}),
+                          prepare, run, omp_get_max_threads(), base.core().layout);
 }
 
 StageResult Pipeline::vibrate() {
@@ -554,26 +575,27 @@ RunSummary Pipeline::summary_header() const {
   return s;
 }
 
-CalibrationFits Pipeline::summarize_sweep(RunSummary& summary, const std::vector<StageResult>& results) {
+CalibrationFits Pipeline::summarize_sweep(RunSummary& summary, const std::vector<StageResult>& results,
+                                          const StageResult& dense) {
   const CalibrationFits fits = calibrate(results);
-  summary.dense = state_summary(results.front());
-  export_specimen(results.front(), "dense");
+  summary.dense = state_summary(dense);
+  summary.densest_method = densest_method_name(config_.densest);
+  export_specimen(dense, "dense");
   const StageResult lo = loose();
   double wall = 0.0;
   for (std::size_t k = 0; k < results.size(); ++k) {
     const StageRecord& r = results[k].record;
     const double mu = config_.calibration.frictions[k];
     summary.sweep.push_back({mu, results[k].porosity, results[k].cn, r.analysis.primary.porosity, r.converged,
-                             r.simulated_time, r.wall_seconds,
-                             measured(lo, results.front(), results[k], mu).dr});
+                             r.simulated_time, r.wall_seconds, measured(lo, dense, results[k], mu).dr});
     wall += r.wall_seconds;
   }
   summary.wall_seconds["sweep_cpu_wall_sum"] = wall;
   summary.fit =
       fit_summary("n = a - b exp(-c mu_c)", porosity_fit_in_paper_form(fits.porosity), fits.porosity);
   summary.cn_fit = fit_summary("CN = a + b exp(-c mu_c)", cn_fit_in_paper_form(fits.cn), fits.cn);
-  summary.loose_dense_correlation = covariance(lo, results.front()) /
-                                    (lo.porosity.standard_error * results.front().porosity.standard_error);
+  summary.loose_dense_correlation =
+      covariance(lo, dense) / (lo.porosity.standard_error * dense.porosity.standard_error);
   return fits;
 }
 
@@ -647,8 +669,9 @@ void Pipeline::run_all() {
   export_specimen(lo, "loose");
 
   const auto sweep_results = sweep();
-  const CalibrationFits fits = summarize_sweep(summary, sweep_results);
-  if (config_.target.dr) summarize_target(summary, lo, sweep_results.front(), fits);
+  const StageResult dense = densest(sweep_results.front());
+  const CalibrationFits fits = summarize_sweep(summary, sweep_results, dense);
+  if (config_.target.dr) summarize_target(summary, lo, dense, fits);
   write_summary(summary);  // partial summary and report while the longer stages run
   write_report(out_, config_, summary);
 
@@ -657,7 +680,7 @@ void Pipeline::run_all() {
   if (config_.vibration_enabled) {
     const StageResult v = vibrate();
     summary.vibration = state_summary(v);
-    summary.vibration->dr = measured(lo, sweep_results.front(), v, 0.0).dr;
+    summary.vibration->dr = measured(lo, dense, v, 0.0).dr;
     summary.wall_seconds["vibration"] = v.record.wall_seconds;
   }
   write_summary(summary);

@@ -61,6 +61,9 @@ class Pipeline {
   StageResult target(double dr);  // closed loop; writes target/
   const TargetOutcome& target_outcome() const { return target_outcome_; }
   StageResult vibrate();
+  // n_min's state, as densest.method says: QVC at mu_c = 0 (given: the sweep's first), the same
+  // with frictionless walls, or the vibration table.
+  StageResult densest(const StageResult& qvc_at_zero);
   void run_all();  // everything the case asks for, then summary + report
   // Replaces the progress line on stderr with `progress`, called every `every_wall_seconds` from
   // the thread running the stage (several at once in the sweep), so that an embedding such as the
@@ -93,7 +96,8 @@ class Pipeline {
   StateSummary state_summary(const StageResult& r) const;
   void write_summary(const RunSummary& summary) const;
   RunSummary summary_header() const;
-  CalibrationFits summarize_sweep(RunSummary& summary, const std::vector<StageResult>& sweep);
+  CalibrationFits summarize_sweep(RunSummary& summary, const std::vector<StageResult>& sweep,
+                                  const StageResult& dense);
   void summarize_target(RunSummary& summary, const StageResult& loose, const StageResult& dense,
                         const CalibrationFits& fits);
   void summarize_repeatability(RunSummary& summary);

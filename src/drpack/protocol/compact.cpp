@@ -27,6 +27,14 @@ void set_particle_friction(System& system, double friction) {
   system.set_particle_contact(p);
 }
 
+void set_wall_friction(System& system, double friction) {
+  for (Wall& w : system.walls) {
+    ContactParams p = w.law.params();
+    p.friction = friction;
+    w.law = ContactLaw(p);
+  }
+}
+
 std::shared_ptr<const WallMotion> make_servo(const System& system, const ServoSettings& servo,
                                              std::function<double(double)> feed_forward) {
   ServoSettings capped = servo;

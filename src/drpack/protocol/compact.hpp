@@ -24,6 +24,8 @@ void place_platen(System& system, const Container& box);
 double max_platen_speed(const System& system);
 // Sets the inter-particle friction (the walls keep theirs).
 void set_particle_friction(System& system, double friction);
+// Sets every wall's friction with the grains (the floor, the platen and the sides).
+void set_wall_friction(System& system, double friction);
 
 // The servo for this system: speed capped by the neighbour skin, typical particle mass for eta_n.
 std::shared_ptr<const WallMotion> make_servo(const System& system, const ServoSettings& servo,

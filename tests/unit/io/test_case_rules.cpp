@@ -79,6 +79,15 @@ TEST(CaseRules, TheVibrationTableNeedsFixedSideWalls) {
   EXPECT_EQ(rule_field_of("[vibration]\nenabled = true\n"), "(accepted)");
 }
 
+TEST(CaseRules, TheDensestStateByTheVibrationTableNeedsFixedSideWalls) {
+  EXPECT_EQ(rule_field_of("[container]\nshape = \"periodic\"\n[densest]\nmethod = \"vibration\"\n"),
+            "container.shape, densest.method");
+  EXPECT_EQ(rule_field_of("[densest]\nmethod = \"vibration\"\n"), "(accepted)");
+  EXPECT_EQ(rule_field_of("[container]\nshape = \"periodic\"\n[densest]\nmethod = \"qvc_smooth_walls\"\n"),
+            "(accepted)");
+  EXPECT_EQ(rule_field_of("[densest]\nmethod = \"tapping\"\n"), "densest.method");
+}
+
 // Through the CLI: exit code 2, the keys in its log, no output folder.
 TEST(CaseRules, TheCliRefusesEachRuleUpFrontWithExitCode2) {
   const std::filesystem::path dir = std::filesystem::path(test::scratch_path("case-rules", "cli"));
