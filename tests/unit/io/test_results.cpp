@@ -61,6 +61,8 @@ TEST(Results, AnAnalysisReadsBackAsItWasWritten) {
 TEST(Results, ASummaryReadsBackAndKeepsAnUnmeasuredErrorUnmeasured) {
   RunSummary s;
   s.drpack_version = "x";
+  s.drpack_commit = "abc123";
+  s.densest_method = "qvc_smooth_walls";
   s.case_name = "c";
   s.particles = 12;
   s.loose = StateSummary{};
@@ -86,6 +88,8 @@ TEST(Results, ASummaryReadsBackAndKeepsAnUnmeasuredErrorUnmeasured) {
   EXPECT_EQ(t.target->reequilibrated->dr->value, 0.79);
   EXPECT_FALSE(t.target->specimen.dr.has_value());
   EXPECT_EQ(t.wall_seconds.at("deposit"), 3.5);
+  EXPECT_EQ(t.drpack_commit, "abc123");
+  EXPECT_EQ(t.densest_method, "qvc_smooth_walls");
   EXPECT_EQ(summary_json(t).dump(), summary_json(s).dump());  // NaN is null in both
 }
 
