@@ -40,7 +40,7 @@ def cycle_means(rows, frequency):
             stresses.append(s)
             last = s
     out = []
-    for i, k in enumerate(sorted(cycles)[:-1]):  # the last cycle is not whole
+    for k in sorted(cycles)[:-1]:  # the last cycle is not whole
         c = cycles[k]
         out.append({"cycle": k, "time_mid": (k + 0.5) / frequency,
                     "core_porosity": statistics.fmean(r["core_porosity"] for r in c),

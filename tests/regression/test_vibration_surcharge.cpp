@@ -2,14 +2,16 @@
 // (about 160 spheres, a bed of 3 to 4 layers), the floor shaken at 0.64 mm and 60 Hz (9.3 g).
 // The default surcharge, the dead weight riding with the table, holds the mean platen stress
 // within 5 % of 14 kPa over every half second (30 cycles) from 0.5 s on. Single cycles scatter
-// far more on a bed this thin (a standard deviation of about 48 % of the mean, from the bed's
+// far more on a bed this thin (a standard deviation of about 47 % of the mean, from the bed's
 // impacts on the platen), so a 5 % band on one cycle would be tighter than the bed resolves; on
 // 30 cycles the momentum balance of the surcharge, not averaging alone, keeps the mean (the
-// naive error of a 30-cycle mean would be 9 %). The riding servo, the default before, averaged
-// about 27 kPa here: its gain falls as contacts are made.
+// naive error of a 30-cycle mean would be 9 %). The test prints both means and the cycles'
+// standard deviation. The riding servo, the default before, averaged about 27 kPa here (a one-off
+// run of this test with it, not kept): its gain falls as contacts are made.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <numeric>
 #include <vector>
@@ -63,6 +65,10 @@ TEST(VibrationSurcharge, TheMeanPlatenStressHolds14kPaOverEveryHalfSecond) {
   const VibrationSettings v;  // 0.64 mm, 60 Hz, 14 kPa, the riding dead weight
   ASSERT_EQ(v.platen, PlatenKind::riding_dead_load);
   const std::vector<double> means = cycle_mean_stresses(s, box, v, 1.5);
+  double var = 0.0;  // the single cycles' scatter from 1 s on, for the record
+  for (std::size_t c = 60; c < 90; ++c) var += std::pow(means[c] - mean_of(means, 60, 90), 2) / 29.0;
+  std::printf("half-second means %.0f and %.0f Pa; single cycles from 1 s: standard deviation %.0f Pa\n",
+              mean_of(means, 30, 60), mean_of(means, 60, 90), std::sqrt(var));
   EXPECT_NEAR(mean_of(means, 30, 60), 14e3, 0.05 * 14e3) << "0.5 to 1 s";
   EXPECT_NEAR(mean_of(means, 60, 90), 14e3, 0.05 * 14e3) << "1 to 1.5 s";
 }

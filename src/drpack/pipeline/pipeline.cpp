@@ -357,13 +357,16 @@ std::vector<CompactionPoint> points_of(const std::vector<double>& frictions,
 }
 }  // namespace
 
-StageResult Pipeline::compact(double mu) {
+StageResult Pipeline::compact(double mu) { return compact_loose(mu, false); }
+
+StageResult Pipeline::compact_loose(double mu, bool smooth_walls) {
   const StageResult base = loose();
   const int threads = omp_in_parallel() ? 1 : omp_get_max_threads();
   const auto prepare = [&] {
     System s = base.state.system;
     place_platen(s, config_.box);
     set_particle_friction(s, mu);
+    if (smooth_walls) set_wall_friction(s, 0.0);
     return s;
   };
   const auto run = [&](System& s, const StageHooks& h, StageState& st) {
@@ -374,9 +377,13 @@ StageResult Pipeline::compact(double mu) {
     cs.limits.expected_high = expected.high;
     return run_compaction(s, config_.box, cs, config_.analysis, h, st);
   };
-  return run_stage_cached(fmt::format("compact mu={:.4f}", mu), layout::compaction(mu),
-                          compact_hash(base.hash, config_.resolved, mu), prepare, run, threads,
-                          base.core().layout);
+  const std::string hash = compact_hash(base.hash, config_.resolved, mu);
+  if (smooth_walls)
+    return run_stage_cached(fmt::format("compact mu={:.4f}, walls frictionless", mu),
+                            layout::densest_smooth_walls, hash_of({hash, "walls frictionless"}), prepare, run,
+                            threads, base.core().layout);
+  return run_stage_cached(fmt::format("compact mu={:.4f}", mu), layout::compaction(mu), hash, prepare, run,
+                          threads, base.core().layout);
 }
 
 std::vector<StageResult> Pipeline::sweep() {
@@ -455,20 +462,7 @@ StageResult Pipeline::reequilibrate(const StageResult& tgt) {
 StageResult Pipeline::densest(const StageResult& qvc_at_zero) {
   if (config_.densest == DensestMethod::vibration) return vibrate();
   if (config_.densest == DensestMethod::qvc) return qvc_at_zero;
-  const StageResult base = loose();
-  const auto prepare = [&] {
-    System s = base.state.system;
-    place_platen(s, config_.box);
-    set_particle_friction(s, 0.0);
-    set_wall_friction(s, 0.0);
-    return s;
-  };
-  const auto run = [&](System& s, const StageHooks& h, StageState& st) {
-    return run_compaction(s, config_.box, config_.compaction, config_.analysis, h, st);
-  };
-  return run_stage_cached("densest (QVC, walls frictionless)", layout::densest_smooth_walls,
-                          hash_of({compact_hash(base.hash, config_.resolved, 0.0), "walls frictionless"}),
-                          prepare, run, omp_get_max_threads(), base.core().layout);
+  return compact_loose(0.0, true);
 }
 
 StageResult Pipeline::vibrate() {

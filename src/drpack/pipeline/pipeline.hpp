@@ -83,6 +83,8 @@ class Pipeline {
   std::optional<StageResult> reuse(const std::string& name, const std::string& dir_rel,
                                    const std::string& hash, std::optional<BlockLayout> layout) const;
   StageResult reequilibrate(const StageResult& target);
+  // QVC of the loose state at mu_c; smooth_walls: the walls frictionless too (densest.method).
+  StageResult compact_loose(double mu, bool smooth_walls);
   // Logs what the run will cost (time_estimate.hpp) from the spheres as placed; returns the
   // deposition's simulated time.
   TimeRange announce_estimate(const ParticleStore& placed, double time_step) const;

@@ -283,9 +283,7 @@ void write_report(const std::string& out, const CaseConfig& config, const RunSum
       "|---|---|---|---|---|---|---|\n";
   if (s.loose) md += row("loose (deposited)", *s.loose, "0.408", "5.35");
   if (s.dense)
-    md +=
-        row(fmt::format("densest (densest.method = {})", s.densest_method.empty() ? "qvc" : s.densest_method),
-            *s.dense, "0.338", "6.86");
+    md += row(fmt::format("densest (densest.method = {})", s.densest_method), *s.dense, "0.338", "6.86");
   if (s.target) {
     const TargetSummary& t = *s.target;
     md += row(fmt::format("target Dr = {:.2f} (mu_c = {:.4f}): Dr {} +- {}", t.dr_requested, t.mu_c,

@@ -31,9 +31,6 @@ struct VibrationSettings {
   SteadyStateSettings steady{5.0, 0.25, 0.05, INFINITY};
 };
 
-// The riding dead weight's damping rate on its velocity relative to the table, 1/s (vibrate.cpp).
-double riding_damping_rate(double frequency);
-
 // The surcharge's motion for settings.platen (the platen must be placed).
 std::shared_ptr<const WallMotion> platen_motion(System& system, const Container& box, const Wall& floor,
                                                 const VibrationSettings& settings);
