@@ -72,8 +72,8 @@ void run_bench(const BenchOptions& o) {
   EngineSettings engine;
   engine.time_step = o.time_step;
   System s = make_container_system(std::move(p), box, Material{}, engine);
-  const EngineKind kind = o.engine == "lammps" ? EngineKind::lammps : EngineKind::drpack;
-  const std::unique_ptr<Engine> runner =
+  const EngineKind kind = engine_kind(o.engine, "--engine");
+  const std::shared_ptr<Engine> runner =
       make_engine(kind, (std::filesystem::temp_directory_path() / "drpack-bench-lammps.log").string());
   // As a stage runs it: in blocks, the state read back between them.
   const auto run = [&](std::uint64_t steps) {

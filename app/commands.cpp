@@ -41,9 +41,7 @@ Pipeline make_pipeline() {
   CaseConfig c = read_case_file(opt.case_file);
   if (opt.threads > 0) c.threads = opt.threads;
   if (!opt.engine.empty()) {
-    if (opt.engine == "lammps" && !lammps_engine_available())
-      throw InputError("--engine", "this drpack was built without LAMMPS (see engine.backend)");
-    c.engine.backend = opt.engine == "lammps" ? EngineKind::lammps : EngineKind::drpack;
+    c.engine.backend = engine_kind(opt.engine, "--engine");
     c.resolved["engine"]["backend"] = opt.engine;  // the stages' hashes see it, as the case's own key
   }
   return Pipeline(std::move(c), read_case_text(opt.case_file), opt.out_dir);

@@ -30,7 +30,7 @@ class BothEngines : public ::testing::TestWithParam<EngineKind> {
     engine_ = make_engine(GetParam(), ::testing::TempDir() + "/drpack-verification-lammps.log");
   }
   void advance(System& s, std::uint64_t steps) { engine_->advance(s, steps); }
-  std::unique_ptr<Engine> engine_;
+  std::shared_ptr<Engine> engine_;
 };
 
 double closed_form_restitution(double beta) {

@@ -1,6 +1,9 @@
 #include "drpack/engine/engine.hpp"
 
+#include <fmt/format.h>
+
 #include "drpack/core/error.hpp"
+#include "drpack/engine/lammps_law.hpp"
 #ifdef DRPACK_HAVE_LAMMPS
 #include "drpack/engine/lammps_engine.hpp"
 #endif
@@ -15,15 +18,45 @@ bool lammps_engine_available() {
 #endif
 }
 
-std::unique_ptr<Engine> make_engine(EngineKind kind, const std::string& log_path) {
-  if (kind == EngineKind::drpack) return std::make_unique<OwnEngine>();
+EngineKind engine_kind(std::string_view name, const std::string& field) {
+  if (name == "drpack") return EngineKind::drpack;
+  if (name != "lammps")
+    throw InputError(field, fmt::format("\"{}\" is not an engine: \"drpack\" or \"lammps\"", name));
+  if (!lammps_engine_available())
+    throw InputError(field,
+                     "this drpack was built without LAMMPS: install liblammps-dev and mpi-default-dev "
+                     "(Debian) and build again (CMake finds them)");
+  return EngineKind::lammps;
+}
+
+const char* engine_name(EngineKind kind) { return kind == EngineKind::lammps ? "lammps" : "drpack"; }
+
+DashpotTiming wall_dashpot_timing(EngineKind kind) {
+  return kind == EngineKind::lammps ? DashpotTiming::lagged : DashpotTiming::centred;
+}
+
+void check_engine_runs(EngineKind kind, const ContactParams& law, const std::string& key) {
+  if (kind != EngineKind::lammps) return;
+  if (law.model != ContactModel::linear)
+    throw InputError(
+        "material.contact_model",
+        "the LAMMPS engine runs the linear law only (engine.backend = \"drpack\" runs Hertz-Mindlin)");
+  if (law.rolling_friction != 0.0)
+    throw InputError(key + ".rolling_friction",
+                     fmt::format("the LAMMPS engine has no rolling resistance, and this law has {} "
+                                 "(engine.backend = \"drpack\" has it)",
+                                 law.rolling_friction));
+  lammps_granular_law(law, (key + ".damping_normal").c_str());  // a damping Tsuji's cannot give
+}
+
+std::shared_ptr<Engine> make_engine(EngineKind kind, const std::string& log_path) {
+  if (kind == EngineKind::drpack) return std::make_shared<OwnEngine>();
 #ifdef DRPACK_HAVE_LAMMPS
-  return std::make_unique<LammpsEngine>(log_path);
+  return std::make_shared<LammpsEngine>(log_path);
 #else
   (void)log_path;
   throw InputError("engine.backend",
-                   "this drpack was built without LAMMPS: install liblammps-dev and mpi-default-dev "
-                   "(Debian) and build again (CMake finds them)");
+                   "this drpack was built without LAMMPS");  // engine_kind() refused it first
 #endif
 }
 

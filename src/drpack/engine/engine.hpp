@@ -5,12 +5,23 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "drpack/engine/system.hpp"
 
 namespace drpack {
 
 enum class EngineKind : std::uint8_t { drpack, lammps };
+
+// The one place a backend's name becomes its kind (engine.backend, --engine, the benchmark's
+// --engine): throws InputError(field) for an unknown name, and for "lammps" in a build without it.
+EngineKind engine_kind(std::string_view name, const std::string& field);
+const char* engine_name(EngineKind kind);
+
+// How an engine integrates the wall contacts' dashpots: LAMMPS at the half-step velocity (lagged),
+// drpack's own engine at the full-step one (physics/centred_dashpot.hpp). The automatic time
+// step's safety factor follows from it.
+DashpotTiming wall_dashpot_timing(EngineKind kind);
 
 class Engine {
  public:
@@ -38,9 +49,15 @@ class OwnEngine final : public Engine {
 // Whether this build has the LAMMPS engine (CMake found liblammps).
 bool lammps_engine_available();
 
+// Refuses, by the law's own keys (`key` is "material.particle" or "material.wall"), what the
+// kind's engine cannot run: the LAMMPS engine runs the linear law without rolling resistance, and
+// a damping that Tsuji's form gives (engine/lammps_law.hpp). The case file's reader and the
+// LAMMPS engine (for systems made in code) both ask here.
+void check_engine_runs(EngineKind kind, const ContactParams& law, const std::string& key);
+
 // A fresh engine of the given kind for one stage. `log_path`: where LAMMPS writes its log (its
-// errors end the process after writing there). Throws InputError("engine.backend") for LAMMPS in
-// a build without it.
-std::unique_ptr<Engine> make_engine(EngineKind kind, const std::string& log_path);
+// errors end the process after writing there). A kind is only made by engine_kind(), which
+// refuses LAMMPS in a build without it.
+std::shared_ptr<Engine> make_engine(EngineKind kind, const std::string& log_path);
 
 }  // namespace drpack

@@ -48,17 +48,6 @@ bool any_wall_moves(const System& s) {
   return std::any_of(s.walls.begin(), s.walls.end(), [](const Wall& w) { return w.motion != nullptr; });
 }
 
-void refuse_unmapped(const ContactParams& p, const std::string& what) {
-  if (p.model != ContactModel::linear)
-    throw InputError(field, fmt::format("the LAMMPS engine runs the linear law only; the {} law is "
-                                        "Hertz-Mindlin (use backend = \"drpack\")",
-                                        what));
-  if (p.rolling_friction != 0.0)
-    throw InputError(field, fmt::format("the LAMMPS engine has no rolling resistance; the {} law has "
-                                        "rolling_friction {} (use backend = \"drpack\")",
-                                        what, p.rolling_friction));
-}
-
 // The domain LAMMPS starts from: the periodic axes exactly, the others around every sphere and
 // wall.
 struct Extent {
@@ -161,8 +150,8 @@ void LammpsEngine::create_atoms(const System& s) {
 }
 
 void LammpsEngine::start(const System& s) {
-  refuse_unmapped(s.particle_contact(), "particle");
-  for (const Wall& w : s.walls) refuse_unmapped(w.law.params(), "wall");
+  check_engine_runs(EngineKind::lammps, s.particle_contact(), "material.particle");
+  for (const Wall& w : s.walls) check_engine_runs(EngineKind::lammps, w.law.params(), "material.wall");
   slot_ = slots_of(s.particles);
   lammps_ = std::make_unique<LammpsLink>(log_path_);
   const auto command = [&](const std::string& line) { lammps_->command(line); };

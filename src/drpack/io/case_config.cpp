@@ -13,7 +13,6 @@
 
 #include "drpack/core/error.hpp"
 #include "drpack/core/units.hpp"
-#include "drpack/engine/lammps_law.hpp"
 #include "drpack/io/case_rules.hpp"
 #include "drpack/physics/time_step.hpp"
 
@@ -511,15 +510,11 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
   c.material.particle_wall = read_contact(r, "material.wall", m0.particle_wall);
   read_contact_model(r, c.material);
 
-  c.engine.backend = r.text("engine.backend", "drpack", {"drpack", "lammps"},
-                            "who runs the stages: drpack's own engine, or LAMMPS through liblammps (the "
-                            "linear law; `mpirun -np N drpack ...` decomposes the domain)") == "lammps"
-                         ? EngineKind::lammps
-                         : EngineKind::drpack;
-  if (c.engine.backend == EngineKind::lammps && !lammps_engine_available())
-    Reader::fail("engine.backend",
-                 "this drpack was built without LAMMPS: install liblammps-dev and mpi-default-dev (Debian) "
-                 "and build again (CMake finds them)");
+  c.engine.backend = engine_kind(
+      r.text("engine.backend", "drpack", {"drpack", "lammps"},
+             "who runs the stages: drpack's own engine, or LAMMPS through liblammps (the linear law; "
+             "`mpirun -np N drpack ...` decomposes the domain)"),
+      "engine.backend");
   c.engine.time_step = r.number("engine.time_step", d0.engine.time_step, non_negative(), seconds,
                                 "time step; 0 chooses it from the stability limit");
   c.engine.time_step_safety = r.number(
@@ -534,17 +529,8 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
                "stop the run when an overlap exceeds this fraction of a radius");
   c.threads =
       static_cast<int>(r.integer("engine.threads", d0.threads, {0, 1024}, "OpenMP threads; 0: all cores"));
-  if (c.engine.backend == EngineKind::lammps) {
-    for (const auto& [key, law] : {std::pair{"material.particle", &c.material.particle_particle},
-                                   std::pair{"material.wall", &c.material.particle_wall}}) {
-      if (law->model != ContactModel::linear)
-        Reader::fail("material.contact_model", "the LAMMPS engine runs the linear law only (engine.backend)");
-      if (law->rolling_friction != 0.0)
-        Reader::fail(std::string(key) + ".rolling_friction", "the LAMMPS engine has no rolling resistance");
-      // A damping Tsuji's cannot give is refused here, by name.
-      lammps_granular_law(*law, (std::string(key) + ".damping_normal").c_str());
-    }
-  }
+  check_engine_runs(c.engine.backend, c.material.particle_particle, "material.particle");
+  check_engine_runs(c.engine.backend, c.material.particle_wall, "material.wall");
 
   c.placement.initial_porosity =
       r.number("placement.initial_porosity", d0.placement.initial_porosity, fraction_open(), none,

@@ -241,11 +241,8 @@ StageResult Pipeline::run_stage_cached(
     return prior_wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   StageHooks hooks;
-  const std::unique_ptr<Engine> engine = make_engine(config_.engine.backend, dir + "/lammps.log");
-  if (config_.engine.backend != EngineKind::drpack) {
-    fs::create_directories(dir);  // LAMMPS's log goes there
-    hooks.engine = engine.get();
-  }
+  if (config_.engine.backend == EngineKind::lammps) fs::create_directories(dir);  // LAMMPS's log goes there
+  hooks.engine = make_engine(config_.engine.backend, dir + "/lammps.log");
   hooks.progress = progress_ ? progress_ : progress_printer(name);
   hooks.progress_every_wall_seconds = progress_ ? progress_every_ : progress_interval_seconds();
   hooks.checkpoint = [&](const System& s, const StageState& st) {
@@ -279,7 +276,7 @@ StageResult Pipeline::run_stage_cached(
               system.particles.size(),
               analyse(system, layout, dir),
               {}};
-  r.record.engine = engine->name();
+  r.record.engine = hooks.engine->name();
   read_measures(r);
   spdlog::info("{}: {} after {:.3f} s simulated ({:.0f} s wall): n = {:.4f} +- {:.4f}, CN = {:.3f}", name,
                outcome.converged ? "converged" : "stopped at max_time", outcome.time, elapsed(),

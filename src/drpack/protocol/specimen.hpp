@@ -14,12 +14,6 @@ struct Material {
   double gravity = 9.81;    // m/s2
 };
 
-// How the engine integrates the wall contacts' dashpots: LAMMPS at the half-step velocity (lagged),
-// drpack's own engine at the full-step one (physics/centred_dashpot.hpp).
-inline DashpotTiming wall_dashpot_timing(EngineKind backend) {
-  return backend == EngineKind::lammps ? DashpotTiming::lagged : DashpotTiming::centred;
-}
-
 struct EngineSettings {
   EngineKind backend = EngineKind::drpack;
   double time_step = 0.0;                                                      // s; 0: automatic

@@ -47,10 +47,7 @@ StageOutcome run_stage(const char* name, System& system, StopCriterion& criterio
     return std::max<std::uint64_t>(1, std::min(n, static_cast<std::uint64_t>(std::ceil(left - 1e-9))));
   };
   while (system.time() < limits.max_time) {
-    if (hooks.engine)
-      hooks.engine->advance(system, next_event(system.steps()));
-    else
-      system.step();
+    hooks.engine->advance(system, next_event(system.steps()));
     criterion.on_step(system);
     const std::uint64_t k = system.steps();
     if (k % sample_every == 0) state.series.rows.push_back(sample(system));
@@ -85,7 +82,7 @@ StageOutcome run_stage(const char* name, System& system, StopCriterion& criterio
       hooks.checkpoint(system, state);
     }
   }
-  if (hooks.engine) hooks.engine->finish(system);
+  hooks.engine->finish(system);
   if (state.series.rows.empty() || system.steps() % sample_every != 0)
     state.series.rows.push_back(sample(system));
   state.criterion = criterion.state();

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -50,9 +51,9 @@ struct StageProgress {
 };
 
 struct StageHooks {
-  // Who advances the system: drpack's own engine when null. Another engine (LAMMPS) steps in
-  // blocks of up to its max_steps_per_advance(), and the criterion sees the state between blocks.
-  Engine* engine = nullptr;
+  // Who advances the system, in blocks of up to its max_steps_per_advance() (one step for
+  // drpack's own engine); the criterion sees the state between blocks.
+  std::shared_ptr<Engine> engine = std::make_shared<OwnEngine>();
   std::function<void(const System&, const StageState&)> checkpoint;
   double checkpoint_every_wall_seconds = 60.0;  // as output.checkpoint_interval's default
   std::function<void(const StageProgress&)> progress;
