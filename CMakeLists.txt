@@ -11,7 +11,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 option(DRPACK_BUILD_TESTS "Build the test suite" ON)
 option(DRPACK_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
-option(DRPACK_FUZZ "Build the readers' libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
+option(DRPACK_FUZZ "Build the readers' libFuzzer targets (clang; scripts/dev/fuzz.sh)" OFF)
 option(DRPACK_NATIVE "Tune for the build machine (-march=native)" OFF)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 
@@ -111,6 +111,7 @@ endif()
 if(DRPACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(scripts)  # the studies' and benchmarks' programs
 endif()
 include(cmake/Install.cmake)
 if(DRPACK_BUILD_BENCH)

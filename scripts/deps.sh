@@ -5,7 +5,7 @@ packages=(cmake ninja-build g++ libgtest-dev libbenchmark-dev libtomlplusplus-de
           libspdlog-dev libfmt-dev libeigen3-dev nlohmann-json3-dev gnuplot-nox povray clang-format
           pybind11-dev python3-dev python3-numpy python3-pytest
           python3-venv python3-setuptools python3-wheel  # `pip install .`
-          git)  # the build records its commit; scripts/format.sh lists the tracked files
+          git)  # the build records its commit; scripts/dev/format.sh lists the tracked files
 # The LAMMPS engine's (engine.backend = "lammps"): the library, MPI's headers and mpirun. Without
 # their recommends, which pull in LAMMPS's documentation.
 lammps_packages=(liblammps-dev mpi-default-dev mpi-default-bin)

@@ -60,7 +60,7 @@ drpack_test_tier(regression
   "PeerDecks.*:CylinderMould.*:PeriodicCellCase.*" "RESOURCE_LOCK|tiny_compactions|ENVIRONMENT|OMP_NUM_THREADS=1")
 
 # The readers' libFuzzer targets (tests/fuzz), one per reader, in a clang build with the
-# library instrumented (-fsanitize=fuzzer-no-link): scripts/fuzz.sh configures and runs them.
+# library instrumented (-fsanitize=fuzzer-no-link): scripts/dev/fuzz.sh configures and runs them.
 if(DRPACK_FUZZ)
   foreach(reader case grading csv lammps yade vtp drpk)
     add_executable(fuzz_${reader} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${reader}.cpp)
@@ -73,6 +73,6 @@ endif()
 # The layout of every C++ file, where clang-format is installed (Debian clang-format).
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
-  add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
+  add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/dev/format.sh --check)
   set_tests_properties(format PROPERTIES LABELS unit)
 endif()

@@ -2,7 +2,7 @@
 // The libFuzzer targets of the readers of user files (one per reader, tests/fuzz/*.cpp). A reader
 // may refuse an input only with drpack::Error, the named error the CLI prints; any other
 // exception escapes to libFuzzer as a crash, and so do a sanitizer's report, a hang beyond
-// -timeout and memory beyond -rss_limit_mb. Built with clang by scripts/fuzz.sh.
+// -timeout and memory beyond -rss_limit_mb. Built with clang by scripts/dev/fuzz.sh.
 #include <unistd.h>
 
 #include <cstddef>

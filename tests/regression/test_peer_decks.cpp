@@ -6,7 +6,7 @@
 // the platen's stress held (its mean over the last fifth of the hold within 2 %), the grains'
 // kinetic energy below 1e-4 J/kg. The peers start without drpack's tangential springs, so the
 // specimen first resettles by a micrometre or so; that is what the tolerances allow. A test skips
-// where its code is not installed. scripts/decks_hold.sh runs the same tests on another state
+// where its code is not installed. scripts/studies/decks_hold.sh runs the same tests on another state
 // (DRPACK_DECK_STATE) for longer (DRPACK_DECK_STEPS): docs/decks.md.
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -2,7 +2,7 @@
 // one contact. Their springs couple the sphere's spin and slide into modes stiffer than one
 // contact's. With the dashpots evaluated half a step late (velocity Verlet, the peers), the
 // dashpots, which scale with the springs, damp those modes more heavily, which shortens the
-// explicit limit further: scripts/time_step_modes.py runs that integrator on the linearised
+// explicit limit further: scripts/studies/time_step_modes.py runs that integrator on the linearised
 // contacts of one sphere, and the largest stable step is 0.536 of the single-contact limit in a
 // corner of two walls and the floor, 0.395 in a square tube of four walls. drpack centres the
 // wall dashpots (physics/centred_dashpot.hpp), and damping then no longer shortens the limit:

@@ -1,5 +1,5 @@
 # A program outside drpack's tree that uses the installed library through find_package(drpack)
-# (scripts/install_check.sh builds it against a fresh install).
+# (scripts/dev/install_check.sh builds it against a fresh install).
 cmake_minimum_required(VERSION 3.20)
 project(drpack_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)

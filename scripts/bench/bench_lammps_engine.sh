@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# drpack's own engine against its LAMMPS engine on the same bed of about 230 000 spheres: the
+# settled full bed tiled 4 x 4 (`drpack bench --tile 4`; the seams where the walls were settle
+# while it runs, a deposition's last stage). drpack's engine on 1 and 2 threads, the LAMMPS
+# engine on 1 and 2 MPI ranks (mpirun), each in its own process, dt 1e-6 s, 2 000 warm-up steps
+# then STEPS timed, the LAMMPS engine in the blocks a stage runs it in (the state read back every
+# 256 steps). One JSON line per run; docs/PERFORMANCE.md has the table. Memory: the peak resident
+# set of drpack's process (rank 0), and LAMMPS's own per-rank figure from its log.
+# Usage: scripts/bench/bench_lammps_engine.sh [STEPS]   (about 8 minutes on the 2-core machine)
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+steps=${1:-1000}
+bin=build/drpack
+bed=(--packing bench/data/u153_full_settled.csv --tile 4 --steps "$steps" --json)
+root=()
+[ "$(id -u)" -eq 0 ] && root=(--allow-run-as-root)
+log=${TMPDIR:-/tmp}/drpack-bench-lammps.log
+for threads in 1 2; do
+  OMP_NUM_THREADS=$threads "$bin" bench "${bed[@]}" --threads "$threads"
+done
+for ranks in 1 2; do
+  OMP_NUM_THREADS=1 mpirun "${root[@]}" --oversubscribe -np "$ranks" "$bin" bench "${bed[@]}" --engine lammps
+  grep -m1 "Per MPI rank memory" "$log" | sed "s/^/# $ranks ranks, LAMMPS: /"
+done
