@@ -64,13 +64,13 @@ if(NOT DRPACK_LAMMPS)
   list(FILTER DRPACK_SOURCES EXCLUDE REGEX "engine/lammps_(engine|link)\\.cpp$")
 endif()
 # The library, once for the CLI and the tests (drpack_lib) and, with the Python module, once more
-# position independent (python/CMakeLists.txt): -fPIC costs the engine about 10 %.
+# position independent (python/CMakeLists.txt): -fPIC slows the engine (measured:
+# docs/PERFORMANCE.md, "Scaling from 2k to 1M spheres").
 function(drpack_add_library name)
   add_library(${name} STATIC ${DRPACK_SOURCES})
   add_dependencies(${name} drpack_commit)
-  # Compiled in batches of 8 files (a unity build): 53 s instead of 81 s on 2 cores, the engine's
-  # speed unchanged (bench, 3 alternating runs each: median 1.82e7 particle-steps/s, range
-  # 1.77-1.84e7, against 1.77e7, range 1.44-1.86e7).
+  # Compiled in batches of 8 files (a unity build): it builds faster and leaves the engine's speed
+  # within the noise (measured: docs/PERFORMANCE.md, "The library as a unity build").
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -33,9 +33,9 @@ void on_stop_signal(int sig) {
   drpack::request_stop();
 }
 // OpenMP threads that spin while they wait at a barrier take the core their partner needs when
-// other work shares the machine: 2 threads ran 40 times slower than 1 beside two busy processes,
-// while a short spin (GOMP_SPINCOUNT=1000) cost 2.5-6 % (medians) on an idle machine, about the
-// run-to-run noise (docs/PERFORMANCE.md).
+// other work shares the machine: beside busy processes 2 threads ran far slower than 1, while a
+// short spin (GOMP_SPINCOUNT=1000) costs an idle machine about its run-to-run noise (measured:
+// docs/PERFORMANCE.md, "On a machine shared with other work: a short OpenMP spin by default").
 // libgomp reads its settings when it loads, before main, so drpack sets the short spin and starts
 // itself again, once; a user's own OMP_WAIT_POLICY or GOMP_SPINCOUNT is left as it is.
 void prefer_short_openmp_spin(char** argv) {

@@ -9,7 +9,8 @@ pybind11_add_module(drpack_python NO_EXTRAS module.cpp case.cpp run.cpp specimen
 set_target_properties(drpack_python PROPERTIES OUTPUT_NAME drpack UNITY_BUILD ON)
 target_compile_options(drpack_python PRIVATE -Wall -Wextra -Wpedantic)
 # The static library goes into a shared module, so it must be position independent. Its own copy:
-# the CLI's drpack_lib stays without -fPIC (about 10 % faster on the engine benchmark).
+# the CLI's drpack_lib stays without -fPIC, which slows the engine (measured: docs/PERFORMANCE.md,
+# "Scaling from 2k to 1M spheres").
 # -fno-semantic-interposition lets the calls inside it stay direct and inlinable.
 drpack_add_library(drpack_lib_pic)
 set_target_properties(drpack_lib_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)

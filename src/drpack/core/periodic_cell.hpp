@@ -28,7 +28,8 @@ struct PeriodicCell {
   // d - l nearbyint(d / l), bitwise. The contact loop's separations are within 1.5 periods (the
   // centres wrap into the cell at each list rebuild and move less than the skin between), where
   // that is one subtraction. nearbyint itself is a library call without SSE4.1 (the default
-  // x86-64 target): 3.5 % of a periodic cell's compaction (perf, examples/quick.toml).
+  // x86-64 target), a visible share of a periodic cell's compaction (measured: docs/PERFORMANCE.md,
+  // "The periodic cell's minimum image without a library call").
   static double image_axis(double d, double l) {
     const double q = d / l;
     if (std::fabs(q) <= 0.5) return d;  // nearbyint rounds +-0.5 to 0: ties to even

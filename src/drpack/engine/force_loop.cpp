@@ -53,7 +53,8 @@ void System::chunk_forces(int t, int c) {
   std::fill(particles.torque.begin() + rc.lo, particles.torque.begin() + rc.hi, Vec3{});
   chunk_spill_force_[c].assign(rc.reach - rc.hi, Vec3{});
   chunk_spill_torque_[c].assign(rc.reach - rc.hi, Vec3{});
-  // The minimum image as a template parameter: a branch in the hot loop cost the walled box 6 %.
+  // The minimum image as a template parameter: a branch in the hot loop slowed the walled box
+  // (measured: docs/PERFORMANCE.md, "The periodic cell's minimum image in the walled box's hot loop").
   if (periodic_.active())
     pair_forces<true>(t, c);
   else
@@ -74,7 +75,8 @@ void System::pair_forces(int t, int chunk) {
   Vec3* rolling = pair_rolling_.data();
   const bool rolls = particle_rolling_.active();
   // One batch per thread, in that thread's own memory: with the batches side by side in one
-  // array the second thread ran about 15 % slower on the same rows (docs/PERFORMANCE.md).
+  // array the second thread ran slower on the same rows (measured: docs/PERFORMANCE.md, "The
+  // 2-thread ratio: what was wrong and what changed").
   static thread_local ContactBatch b;
   b.worst_excess = 0.0;
   int n = 0;  // the batch's fill, kept in a register: b.size could alias the index stores
@@ -249,7 +251,8 @@ void System::centre_wall_dashpots(int chunk, double half_dt) {
   if (contacts.empty()) return;
   // A sphere on one wall (nearly all of them) is centred where its contact stands. The few on
   // several walls (edges, corners) are grouped by a sort of their contacts alone: particle, then
-  // wall. A sort of all the contacts cost 2 % of a step of the walled box.
+  // wall. A sort of all the contacts was a visible part of a walled box's step (measured:
+  // docs/PERFORMANCE.md, "The core measured in closed form; wall dashpots centred without a sort").
   std::uint8_t* count = wall_contact_count_.data();  // zero outside this function
   for (const WallDashpot& k : contacts) ++count[k.particle];
   auto& change = chunk_dashpot_change_[chunk];

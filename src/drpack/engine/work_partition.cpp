@@ -12,9 +12,10 @@ namespace drpack {
 
 std::size_t System::row_at_work_fraction(double fraction) const {
   // Work, not rows: a row costs its pairs plus the particle's own kicks, drift and gather,
-  // guessed at 0.7 of a pair from the one-thread profile (A/B runs could not tell it from pairs
-  // alone, docs/PERFORMANCE.md). Rows alone would give the chunks at the free surface (few
-  // partners above) far more particles. Depends only on the list: still deterministic.
+  // guessed at 0.7 of a pair from the one-thread profile; A/B runs could not tell it from pairs
+  // alone (docs/PERFORMANCE.md, "The 2-thread ratio: what was wrong and what changed"). Rows alone
+  // would give the chunks at the free surface (few partners above) far more particles. Depends
+  // only on the list: still deterministic.
   constexpr double particle_cost = 0.7;
   const auto& start = pairs_.start;
   const std::size_t rows = pairs_.rows();

@@ -9,11 +9,12 @@
 // (With Table 1, eta_n / (k_n dt) is about 2: a spring-only gain would overshoot every step.)
 // The dashpots go with the grains actually under the platen: on a wide grading (Cu 3.1) these
 // weigh up to 500 times the smallest, and a gain from the mean mass overshot every step, the
-// stress alternating between -14 and +60 kPa. The bed behind the contacts is softer than the
-// contacts, so the real response is slower and does not overshoot; on that wide grading it is
-// slow: the heavy grains' dashpots resist only until those grains follow the platen, and the
-// stress took 0.3 s to climb to 14 kPa (docs/RESULTS.md, section 3.5). The speed is capped (a
-// controller must not outrun the neighbour skin).
+// stress alternating in sign. The bed behind the contacts is softer than the contacts, so the
+// real response is slower and does not overshoot; on that wide grading it is slow: the heavy
+// grains' dashpots resist only until those grains follow the platen, and the stress climbs to
+// the target slowly (both measured: docs/RESULTS.md, "The paper's section 3.5: the method on
+// gradings A, B and C", its paragraph on C's servo). The speed is capped (a controller must not
+// outrun the neighbour skin).
 #include <functional>
 
 #include "drpack/physics/wall.hpp"

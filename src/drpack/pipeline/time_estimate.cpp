@@ -10,11 +10,11 @@ namespace drpack {
 
 namespace {
 
-// Settling after the fall: 0.13-0.16 s in the reduced box, the periodic cells and the full box.
+// The ranges hold the stops measured on the reference cases (the reduced box, the periodic
+// cells, the full box: docs/PERFORMANCE.md, "What a run will cost: the estimate before it
+// starts"; unit/pipeline/test_time_estimate checks them). Settling after the fall:
 constexpr TimeRange settling{0.12, 0.18};
-// Stops measured under the platen: 0.09-0.22 s with friction (the full box's 0.221 s at mu_c = 0.02,
-// physics version 6); 0.28-0.79 s at mu_c = 0 (the reduced box 0.28-0.32, the 6 cm periodic cell
-// 0.39-0.66, the full box 0.67-0.79).
+// Under the platen, with friction and at mu_c = 0 (which creeps for longest):
 constexpr TimeRange with_friction{0.09, 0.23}, frictionless{0.28, 0.80};
 constexpr TimeRange reequilibration{0.02, 0.05};
 constexpr double bulk_porosity_of_the_bed = 0.42;

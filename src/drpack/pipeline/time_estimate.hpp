@@ -47,9 +47,9 @@ RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_
 TimeRange wall_time(const RunEstimate& e, double rate_per_thread, int threads);
 
 // The reference machine's engine rate per thread with every thread busy, particle-steps/s, for
-// the estimate before a run: the 2-core VM's stages ran at 0.8-0.9e7 per thread on 2 600 spheres
-// and 1.2-1.25e7 on 14 334 (docs/PERFORMANCE.md), and its benchmark at 1.15-1.2e7 per thread on
-// 2 threads from 129k to 917k spheres.
+// the estimate before a run: the 2-core VM's, from its stages and its 2-thread benchmark up to
+// 917k spheres, a lower rate for small beds (measured: docs/PERFORMANCE.md, "What a run will
+// cost: the estimate before it starts").
 double reference_rate_per_thread(std::size_t spheres);
 
 // One log line: particle-steps of each part and the wall time at the reference rate.

@@ -11,8 +11,9 @@ struct DepositionSettings {
   double initial_speed = 0.8;  // m/s, downward
   StageLimits limits{3.0, 1.0e-3, 5.0e-3};
   // Settled: the core porosity resolved and the bed quiet (no platen, so no stress test). A
-  // specific kinetic energy of 1e-5 J/kg is an r.m.s. speed of 4.5 mm/s; docs/RESULTS.md shows
-  // that the loose core porosity moves by 0.06 of its error after such a stop.
+  // specific kinetic energy of 1e-5 J/kg is an r.m.s. speed of 4.5 mm/s; the loose core porosity
+  // hardly moves after such a stop (measured: docs/RESULTS.md, "Time to specimen: stop when the
+  // state is resolved").
   SteadyStateSettings settled{0.02, 0.25, 0.0, 1.0e-5};
 };
 

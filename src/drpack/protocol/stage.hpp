@@ -64,7 +64,9 @@ struct StageLimits {
   double max_time = 1.0;  // s of simulated time (stage clock)
   // s between criterion checks. 2 ms: the interval the stop rule's evidence was sampled at
   // (docs/RESULTS.md). Each check measures the core's exact solid volume: at 1 ms, before its
-  // closed forms, that was 17 % of a frictionless compaction of the quick case, now below 1 %.
+  // closed forms, that was the largest cost after the pairs, and the closed forms made it small
+  // (measured: docs/PERFORMANCE.md, "A step 1.6 times longer: the wall dashpots centred" and "The
+  // core measured in closed form").
   double check_interval = 2.0e-3;
   double sample_interval = 5.0e-3;  // s between time-series rows
   // Where the stop is expected, s simulated (a range, for the progress line's ETA; not a limit);

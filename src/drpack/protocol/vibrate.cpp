@@ -11,11 +11,11 @@ namespace drpack {
 
 // The riding surcharge's own motion decays within one cycle of the table (e-folding 1 / (2 pi f),
 // 2.7 ms at 60 Hz), so a cycle's impacts are gone by the next one: undamped, the surcharge
-// bounced on the bed at subharmonics of the table and its cycle means swung from 0 to 45 kPa on
-// the small test box (a one-off run of regression/test_vibration_surcharge without the dashpot,
-// not kept). The dashpot acts on the velocity
-// relative to the table, whose mean is the bed's slow settling: it shifts the cycle-mean stress
-// by (2 pi f) v_settle / g, about 0.4 % for 0.1 mm/s.
+// bounced on the bed at subharmonics of the table and its cycle means swung far from the set
+// stress on the small test box (measured: docs/RESULTS.md, "The densest state: the vibration
+// table at 14 kPa against QVC mu_c = 0", its paragraph on the surcharge model). The dashpot acts
+// on the velocity relative to the table, whose mean is the bed's slow settling: it shifts the
+// cycle-mean stress by (2 pi f) v_settle / g, about 0.4 % for 0.1 mm/s.
 namespace {
 double riding_damping_rate(double frequency) { return 2.0 * M_PI * frequency; }
 }  // namespace

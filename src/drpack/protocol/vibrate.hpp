@@ -16,18 +16,20 @@ struct VibrationSettings {
   // - riding_servo: the compaction's servo riding with the table (feed-forward of the table's
   //   velocity, the servo corrects the stress). Its gain falls as contacts are made, so the
   //   squeezed half of each cycle counts less than the released half, and the cycle mean settles
-  //   above the target (20-24 kPa for 14 in the reduced box, docs/RESULTS.md);
+  //   above the target (measured: docs/RESULTS.md, "The densest state: the vibration table at
+  //   14 kPa against QVC mu_c = 0");
   // - dead_load: a free platen of mass sigma A / g (at the paper's 9.3 g the bed and platen are
   //   thrown every cycle);
-  // - servo: the plain servo (cannot follow 60 Hz: the bed is squeezed every cycle, about 120 kPa
-  //   on average).
+  // - servo: the plain servo (cannot follow 60 Hz: the bed is squeezed every cycle, far above the
+  //   set stress; measured: docs/RESULTS.md, "Measured on earlier versions only").
   PlatenKind platen = PlatenKind::riding_dead_load;
   ServoSettings servo;  // target_stress sets the surcharge in both cases
   // Checks once per period so the averages cover whole cycles.
   StageLimits limits{5.0, 1.0 / 60.0, 0.25 / 60.0};
   // The trend is fitted over 5 s: the table densifies for tens of seconds (the paper's took 25 s),
-  // and over a 1 s window the reduced box's core read as steady at 2.8 s while it still fell by
-  // 0.003 per half second (docs/RESULTS.md).
+  // and a 1 s window read the reduced box's core as steady while it still fell (measured:
+  // docs/RESULTS.md, "The densest state: the vibration table at 14 kPa against QVC mu_c = 0",
+  // its paragraph on the stop rule's window).
   SteadyStateSettings steady{5.0, 0.25, 0.05, INFINITY};
 };
 
