@@ -55,7 +55,7 @@ ParticleStore load(const std::string& path, int tile, Container& box) {
     for (int b = 0; b < tile; ++b)
       for (std::size_t i = 0; i < x.size(); ++i) p.add(x[i] + Vec3{a * lx, b * ly, 0.0}, r[i], 2650.0);
   box = {tile * lx, tile * ly, 3.0 * lx};
-  if (cell.active()) box.shape = ContainerShape::periodic;
+  if (cell.active()) box.shape = &periodic_shape();
   return p;
 }
 
@@ -99,7 +99,7 @@ void run_bench(const BenchOptions& o) {
                       {"neighbor_pairs", s.neighbor_pairs()},
                       {"neighbor_rebuilds", s.neighbor_rebuilds() - rebuilds0},
                       {"box_m", {box.lx, box.ly, box.lz}},  // what a peer must use too
-                      {"periodic", box.is_periodic()}};
+                      {"periodic", box.periodic_cell().active()}};
   // That the bed stayed settled: its contacts held and it did not move.
   const auto cn = contact_counts(s.particles.position, s.particles.radius, 0.0, s.periodic_cell());
   j["coordination_number"] = coordination_stats(cn).mean;

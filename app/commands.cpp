@@ -38,12 +38,10 @@ struct Options {
 } opt;
 
 Pipeline make_pipeline() {
-  CaseConfig c = read_case_file(opt.case_file);
+  CaseOverrides overrides;
+  if (!opt.engine.empty()) overrides["engine.backend"] = opt.engine;
+  CaseConfig c = read_case_file(opt.case_file, overrides);
   if (opt.threads > 0) c.threads = opt.threads;
-  if (!opt.engine.empty()) {
-    c.engine.backend = engine_kind(opt.engine, "--engine");
-    c.resolved["engine"]["backend"] = opt.engine;  // the stages' hashes see it, as the case's own key
-  }
   return Pipeline(std::move(c), read_case_text(opt.case_file), opt.out_dir);
 }
 

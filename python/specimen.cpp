@@ -5,6 +5,7 @@
 #include <optional>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -57,14 +58,12 @@ Container container(const std::array<double, 3>& box, const std::string& shape) 
     if (!(std::isfinite(l) && l > 0.0))
       throw InputError("box", fmt::format("sides must be > 0 m, got {}", l));
   Container c{box[0], box[1], box[2]};
-  if (shape == "cylinder") {
-    if (box[0] != box[1]) throw InputError("box", "a cylinder's bounding box has lx = ly (its diameter)");
-    c.shape = ContainerShape::cylinder;
-  } else if (shape == "periodic") {
-    c.shape = ContainerShape::periodic;
-  } else if (shape != "box") {
-    throw InputError("shape", fmt::format("must be 'box', 'cylinder' or 'periodic', got '{}'", shape));
-  }
+  c.shape = find_container_shape(shape);
+  if (!c.shape)
+    throw InputError("shape", fmt::format("must be one of '{}', got '{}'", fmt::join(container_shape_names(), "', '"),
+                                          shape));
+  if (c.shape->round() && box[0] != box[1])
+    throw InputError("box", "a round container's bounding box has lx = ly (its diameter)");
   return c;
 }
 

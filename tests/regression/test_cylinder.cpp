@@ -36,7 +36,7 @@ TEST(CylinderMould, DepositsAndCompactsInsideItsWallUnderThePlaten) {
   const Checkpoint state = read_checkpoint(run.state());
   const System& s = state.system;
   Container mould;
-  mould.shape = ContainerShape::cylinder;
+  mould.shape = &cylinder_shape();
   mould.lx = mould.ly = 0.03;
   mould.lz = 0.075;
   double deepest = 0.0;

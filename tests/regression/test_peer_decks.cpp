@@ -210,7 +210,7 @@ TEST_F(PeerDecks, LammpsAndLiggghtsHoldAPeriodicCellUnderItsPlaten) {
   const std::string state = compacted("periodic_tiny", "drpack-periodic");
   hold_in_lammps_and_liggghts(state, "periodic");
   if (!IsSkipped()) {
-    EXPECT_TRUE(deck_.specimen.box.is_periodic());
+    EXPECT_TRUE(deck_.specimen.box.periodic_cell().active());
   }
 }
 
@@ -220,7 +220,7 @@ TEST_F(PeerDecks, LammpsAndLiggghtsHoldAMouldUnderItsPlaten) {
   const std::string state = compacted("cylinder_tiny", "drpack-cylinder");
   hold_in_lammps_and_liggghts(state, "mould");
   if (!IsSkipped()) {
-    EXPECT_TRUE(deck_.specimen.box.is_cylinder());
+    EXPECT_TRUE(deck_.specimen.box.shape->round());
   }
 }
 

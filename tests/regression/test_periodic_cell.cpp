@@ -62,7 +62,7 @@ TEST(PeriodicCellCase, DepositsAndCompactsAcrossItsFacesUnderThePlaten) {
   ASSERT_NE(platen, nullptr);
   EXPECT_NEAR(platen->area, period * period, 1e-15);
   Container cell;
-  cell.shape = ContainerShape::periodic;
+  cell.shape = &periodic_shape();
   cell.lx = cell.ly = period;
   cell.lz = 0.075;
   const SpecimenState st = measure_specimen_state(s, cell, -platen->offset);

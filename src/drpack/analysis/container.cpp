@@ -8,7 +8,9 @@ double ContainerShape::cross_section(const Container& c) const { return c.lx * c
 
 namespace {
 // Every shape drpack knows, by name: the list a new container joins.
-std::array<const ContainerShape*, 3> known_shapes() { return {&box_shape(), &cylinder_shape(), &periodic_shape()}; }
+std::array<const ContainerShape*, 3> known_shapes() {
+  return {&box_shape(), &cylinder_shape(), &periodic_shape()};
+}
 }  // namespace
 
 const ContainerShape* find_container_shape(std::string_view name) {

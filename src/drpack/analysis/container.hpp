@@ -1,13 +1,15 @@
 #pragma once
-// The container a specimen is prepared in: the paper's box, a cylindrical mould (a triaxial
-// specimen's), or a laterally periodic cell (no side walls: periodic in x and y, a specimen cut
-// from an unbounded layer). All stand on the floor z = 0 and are closed at z = lz by a lid, later
-// the platen. The cylinder's axis is vertical through (lx/2, ly/2), its diameter lx = ly: its
-// bounding box. The periodic cell's periods are lx and ly.
-#include <algorithm>
-#include <cmath>
-
-#include <limits>
+// The container a specimen is prepared in, as a value: its bounding box and its shape, a small
+// interface that answers what the rest of drpack asks of a container (where spheres may be
+// placed, its side walls, its core, its periodic images, the region near its walls). drpack has
+// the paper's box, a cylindrical mould (a triaxial specimen's) and a laterally periodic cell (no
+// side walls: a specimen cut from an unbounded layer), one file each under containers/; all stand
+// on the floor z = 0 and are closed at z = lz by a lid, later the platen. A new container is a new
+// file there and a line in container.cpp's list of shapes (docs/architecture.md).
+#include <memory>
+#include <span>
+#include <string_view>
+#include <vector>
 
 #include "drpack/analysis/region_volume.hpp"
 #include "drpack/core/periodic_cell.hpp"
@@ -15,38 +17,79 @@
 
 namespace drpack {
 
-enum class ContainerShape { box, cylinder, periodic };
+struct Container;
+
+// A side wall as geometry, for the specimen's walls and the peers' decks: the plane
+// normal . x = offset (normal into the container), or the vertical cylinder of `radius` about
+// `axis`, the container inside it.
+struct SideWall {
+  const char* name = "";
+  bool cylinder = false;
+  Vec3 normal{};
+  double offset = 0.0;
+  Vec3 axis{};
+  double radius = 0.0;
+  double area = 0.0;  // over the container's height, m2
+};
+
+// The volume of the region at least a distance d from the side walls, and the spheres' solid in it.
+struct InnerRegion {
+  double volume = 0.0, solid = 0.0;
+};
+
+class ContainerShape {
+ public:
+  virtual ~ContainerShape() = default;
+  virtual const char* name() const = 0;  // container.shape in the case file
+  // Sized by container.diameter (lx = ly) rather than container.x and container.y.
+  virtual bool round() const { return false; }
+  // The horizontal area inside the side walls, m2.
+  virtual double cross_section(const Container& c) const;
+  // Distance from a point to the nearest side wall (negative outside; infinite without walls).
+  virtual double side_gap(const Container& c, const Vec3& x) const = 0;
+  // How far sideways a sphere centred at x may reach and stay whole in the container: its walls,
+  // or a periodic cell's faces (its images reach one d_max beyond them).
+  virtual double sideways_room(const Container& c, const Vec3& x) const { return side_gap(c, x); }
+  // The largest box between heights z_lo and z_hi that keeps `margin` from the side walls (the
+  // core is a box, so that its volumes stay exact). Empty (hi < lo) when the margin leaves nothing.
+  virtual Box3 inset(const Container& c, double margin, double z_lo, double z_hi) const = 0;
+  virtual std::vector<SideWall> side_walls(const Container& c) const = 0;
+  virtual PeriodicCell periodic_cell(const Container&) const { return {}; }
+  // How near the bounding box's lateral faces a sphere of radius r may be placed (a periodic
+  // cell's spheres may sit across them: their part beyond is their image's).
+  virtual double placement_margin(double r) const { return r; }
+  // For the porosity against the distance from the side walls: the farthest distance, and the
+  // region at least d from them between z_lo and z_hi.
+  virtual double deepest_wall_distance(const Container& c) const = 0;
+  virtual InnerRegion inner_region(const Container& c, double d, double z_lo, double z_hi,
+                                   std::span<const Vec3> positions, std::span<const double> radii) const = 0;
+  virtual const char* core_words() const = 0;  // what the core is, for the summary
+};
+
+const ContainerShape& box_shape();
+const ContainerShape& cylinder_shape();
+const ContainerShape& periodic_shape();
+// The one place a shape's name is looked up; nullptr for an unknown name.
+const ContainerShape* find_container_shape(std::string_view name);
+// The names, as the case file's container.shape takes them.
+std::vector<std::string_view> container_shape_names();
 
 struct Container {
-  double lx = 0.1, ly = 0.1, lz = 0.3;  // m: the box's sides, or the cylinder's bounding box
-  ContainerShape shape = ContainerShape::box;
+  double lx = 0.1, ly = 0.1, lz = 0.3;  // m: the bounding box (a round container's lx = ly = diameter)
+  const ContainerShape* shape = &box_shape();
 
-  bool is_cylinder() const { return shape == ContainerShape::cylinder; }
-  bool is_periodic() const { return shape == ContainerShape::periodic; }
-  // The shape's name in the case file: "box", "cylinder" or "periodic".
-  const char* shape_name() const { return is_cylinder() ? "cylinder" : is_periodic() ? "periodic" : "box"; }
-  PeriodicCell periodic_cell() const { return is_periodic() ? PeriodicCell{lx, ly} : PeriodicCell{}; }
-  double radius() const { return 0.5 * lx; }  // the cylinder's
-  Vec3 axis() const { return {0.5 * lx, 0.5 * ly, 0.0}; }
-  // The horizontal area inside the side walls, m2.
-  double cross_section() const { return is_cylinder() ? units::pi * radius() * radius() : lx * ly; }
-  // Distance from a point to the nearest side wall (negative outside; infinite without walls).
-  double side_gap(const Vec3& x) const {
-    if (is_periodic()) return std::numeric_limits<double>::infinity();
-    if (is_cylinder()) return radius() - std::hypot(x.x - 0.5 * lx, x.y - 0.5 * ly);
-    return std::min({x.x, lx - x.x, x.y, ly - x.y});
-  }
-  // The largest box between heights z_lo and z_hi that keeps `margin` from the side walls: the box
-  // inset, or the square inscribed in the cylinder's inset circle (the core is a box, so that its
-  // volumes stay exact: docs/RESULTS.md). The periodic cell has no side walls to keep from: its
-  // whole period. Empty (hi < lo) when the margin leaves nothing.
+  const char* shape_name() const { return shape->name(); }
+  bool has_side_walls() const { return !side_walls().empty(); }
+  PeriodicCell periodic_cell() const { return shape->periodic_cell(*this); }
+  double radius() const { return 0.5 * lx; }               // a round container's
+  Vec3 axis() const { return {0.5 * lx, 0.5 * ly, 0.0}; }  // the vertical axis through the centre
+  double cross_section() const { return shape->cross_section(*this); }
+  double side_gap(const Vec3& x) const { return shape->side_gap(*this, x); }
+  double sideways_room(const Vec3& x) const { return shape->sideways_room(*this, x); }
   Box3 inset(double margin, double z_lo, double z_hi) const {
-    if (is_periodic()) return {{0.0, 0.0, z_lo}, {lx, ly, z_hi}};
-    if (!is_cylinder()) return {{margin, margin, z_lo}, {lx - margin, ly - margin, z_hi}};
-    const double half = (radius() - margin) / std::sqrt(2.0);
-    const Vec3 c = axis();
-    return {{c.x - half, c.y - half, z_lo}, {c.x + half, c.y + half, z_hi}};
+    return shape->inset(*this, margin, z_lo, z_hi);
   }
+  std::vector<SideWall> side_walls() const { return shape->side_walls(*this); }
 };
 
 }  // namespace drpack

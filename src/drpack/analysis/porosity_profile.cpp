@@ -23,27 +23,16 @@ std::vector<ProfileLayer> height_profile(std::span<const Vec3> positions, std::s
 std::vector<ProfileLayer> wall_distance_profile(std::span<const Vec3> positions,
                                                 std::span<const double> radii, const Container& box,
                                                 double z_lo, double z_hi, double thickness) {
-  if (box.is_periodic()) return {};  // no side walls
-  // The region at least d from the side walls: an inset box, or a coaxial cylinder R - d.
-  struct Inner {
-    double volume, solid;
-  };
-  const auto inner = [&](double d) -> Inner {
-    if (box.is_cylinder()) {
-      const Cylinder3 c{box.axis(), box.radius() - d, z_lo, z_hi};
-      return {c.volume(), solid_volume_in_cylinder(positions, radii, c)};
-    }
-    const Box3 b = box.inset(d, z_lo, z_hi);
-    return {b.volume(), solid_volume_in_box(positions, radii, b)};
-  };
-  const double half = box.is_cylinder() ? box.radius() : 0.5 * std::min(box.lx, box.ly);
+  if (!box.has_side_walls()) return {};
+  const auto inner = [&](double d) { return box.shape->inner_region(box, d, z_lo, z_hi, positions, radii); };
+  const double half = box.shape->deepest_wall_distance(box);
   std::vector<ProfileLayer> out;
-  Inner outer = inner(0.0);
+  InnerRegion outer = inner(0.0);
   const int shells = static_cast<int>(std::ceil(half / thickness - 1e-9));
   for (int k = 1; k <= shells; ++k) {
     const double d = k * thickness, to = std::min(d, half);
     // Whatever is left at the centre when the shells meet is empty: volume and solid 0.
-    const Inner in = to >= half ? Inner{0.0, 0.0} : inner(to);
+    const InnerRegion in = to >= half ? InnerRegion{} : inner(to);
     out.push_back({d - thickness, to, 1.0 - (outer.solid - in.solid) / (outer.volume - in.volume)});
     outer = in;
   }

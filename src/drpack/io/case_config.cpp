@@ -370,9 +370,7 @@ constexpr double periodic_min_dmax = 2.5;
 bool sphere_fits(const CaseConfig& c, double diameter_dmax) {
   const double r = 0.5 * diameter_dmax * Grading(c.grading_points, c.interpolation).max_size();
   const Vec3& o = c.analysis.sphere_centre;
-  // A periodic cell's images reach one d_max beyond its faces: its spheres stay inside the cell.
-  const double side =
-      c.box.is_periodic() ? std::min({o.x, o.y, c.box.lx - o.x, c.box.ly - o.y}) : c.box.side_gap(o);
+  const double side = c.box.sideways_room(o);
   return side >= r && o.z - r >= 0.0 && o.z + r <= c.box.lz;
 }
 
@@ -381,15 +379,15 @@ bool sphere_fits(const CaseConfig& c, double diameter_dmax) {
 // walls' outside as pores).
 void check_geometry(const CaseConfig& c) {
   const double d_max = Grading(c.grading_points, c.interpolation).max_size();
-  const char* width = c.box.is_cylinder() ? "container.diameter" : "container.x";
-  const char* depth = c.box.is_cylinder() ? "container.diameter" : "container.y";
+  const char* width = c.box.shape->round() ? "container.diameter" : "container.x";
+  const char* depth = c.box.shape->round() ? "container.diameter" : "container.y";
   for (auto [key, l] : {std::pair{width, c.box.lx}, {depth, c.box.ly}, {"container.z", c.box.lz}})
     if (l <= d_max)
       Reader::fail(key, fmt::format("{} mm is not larger than the largest diameter {} mm", l / units::mm,
                                     d_max / units::mm));
   // Only the nearest image of a sphere may touch another: each period above twice the longest
   // interaction, d_max plus the skin, with room to spare for the skin and the CN tolerance.
-  if (c.box.is_periodic())
+  if (c.box.periodic_cell().active())
     for (auto [key, l] : {std::pair{"container.x", c.box.lx}, {"container.y", c.box.ly}})
       if (l < periodic_min_dmax * d_max)
         Reader::fail(key,
@@ -414,8 +412,9 @@ void check_geometry(const CaseConfig& c) {
         "measurement.core_margin_dmax",
         fmt::format("{} x d_max = {:.2f} mm on each side leaves no core in a {:.1f} x {:.1f} mm box",
                     a.core_margin_dmax, margin / units::mm, c.box.lx / units::mm, c.box.ly / units::mm));
-  // The bed the deposition leaves: the placed solid at a loose porosity of at most 0.48 (looser
-  // than any deposited bed measured here), so the estimate errs shallow only for odd gradings.
+  // The bed the deposition leaves: the placed solid at a loose porosity of at most 0.48, so the
+  // estimate errs shallow only for a bed looser than that (the deposited beds measured:
+  // docs/RESULTS.md, "What holds at HEAD").
   const double bed = (1.0 - c.placement.initial_porosity) / (1.0 - 0.48) * c.box.lz;
   if (bed - d_max - 2.0 * margin <= 0.0)
     Reader::fail(
@@ -427,10 +426,11 @@ void check_geometry(const CaseConfig& c) {
             "taller or lower measurement.core_margin_dmax",
             bed / units::mm, a.core_margin_dmax, margin / units::mm));
   // The stop rules and Dr's error need the core's spread over enough sub-blocks, in the densest
-  // bed too (porosity 0.33 at the least, denser than any bed measured here). A spread of K blocks
-  // has K - 1 degrees of freedom: with 4, one stage in 20 reads an error below 0.35 of the true
-  // one, and a stop rule tested against it never passes (grading C's mu_c = 0.05 compaction,
-  // docs/RESULTS.md); with 8 that is one in 300.
+  // bed too (taken at porosity 0.33; the densest beds measured: docs/RESULTS.md, "What holds at
+  // HEAD"). A spread of K blocks has K - 1 degrees of freedom: with 4, one stage in 20 reads an
+  // error below 0.35 of the true one, and a stop rule tested against it never passes (grading C's
+  // mu_c = 0.05 compaction: docs/RESULTS.md, "The paper's section 3.5: the method on gradings A, B
+  // and C"); with 8 that is one in 300.
   const double dense_bed = (1.0 - c.placement.initial_porosity) / (1.0 - 0.33) * c.box.lz;
   const Box3 dense_core = c.box.inset(margin, margin, dense_bed - d_max - margin);
   constexpr int min_blocks = 8;
@@ -465,15 +465,17 @@ void check_geometry(const CaseConfig& c) {
 // The box or the periodic cell (x, y), or a cylinder (diameter): a case gives the keys of its
 // shape only.
 void read_container(Reader& r, Container& box, const Container& d0) {
-  const std::string shape =
-      r.text("container.shape", "box", {"box", "cylinder", "periodic"},
+  std::vector<std::string> names;
+  for (const std::string_view name : container_shape_names()) names.emplace_back(name);
+  box.shape = find_container_shape(
+      r.text("container.shape", d0.shape_name(), names,
              "the paper's box, a cylindrical mould (a triaxial specimen's, axis vertical), or a "
-             "laterally periodic cell (x and y its periods, no side walls)");
-  const bool cylinder = shape == "cylinder";
+             "laterally periodic cell (x and y its periods, no side walls)"));
+  const bool round = box.shape->round();
   const auto refuse = [&](const char* key, const char* why) {
     if (r.given(key, length)) Reader::fail(key, why);
   };
-  if (cylinder) {
+  if (round) {
     for (const char* key : {"container.x", "container.y"})
       refuse(key, "a cylinder takes container.diameter, not x and y");
   } else {
@@ -486,11 +488,7 @@ void read_container(Reader& r, Container& box, const Container& d0) {
   const double diameter = r.number("container.diameter", d0.lx, positive(), length,
                                    "cylinder's inner diameter (shape = \"cylinder\")");
   box.lz = r.number("container.z", d0.lz, positive(), length, "container height");
-  if (cylinder) {
-    box.shape = ContainerShape::cylinder;
-    box.lx = box.ly = diameter;
-  }
-  if (shape == "periodic") box.shape = ContainerShape::periodic;
+  if (round) box.lx = box.ly = diameter;
 }
 
 CaseConfig read(const toml::table& root, const std::string& base_dir, bool document) {
@@ -696,7 +694,22 @@ const char* densest_method_name(DensestMethod m) {
                                                 : "qvc";
 }
 
-CaseConfig parse_case(const std::string& text, const std::string& source, const std::string& base_dir) {
+namespace {
+void apply(toml::table& root, const CaseOverrides& overrides) {
+  for (const auto& [key, value] : overrides) {
+    toml::table* table = &root;
+    std::string_view rest = key;
+    for (std::size_t dot; (dot = rest.find('.')) != std::string_view::npos; rest.remove_prefix(dot + 1)) {
+      table = table->emplace(rest.substr(0, dot), toml::table{}).first->second.as_table();
+      if (!table) throw InputError(key, "is not a table in the case file");
+    }
+    table->insert_or_assign(rest, value);
+  }
+}
+}  // namespace
+
+CaseConfig parse_case(const std::string& text, const std::string& source, const std::string& base_dir,
+                      const CaseOverrides& overrides) {
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -704,6 +717,7 @@ CaseConfig parse_case(const std::string& text, const std::string& source, const 
     const auto& where = e.source().begin;
     throw InputError(fmt::format("{}:{}:{}", source, where.line, where.column), std::string(e.description()));
   }
+  apply(root, overrides);
   return read(root, base_dir, false);
 }
 
@@ -715,9 +729,9 @@ std::string read_case_text(const std::string& path) {
   return buf.str();
 }
 
-CaseConfig read_case_file(const std::string& path) {
+CaseConfig read_case_file(const std::string& path, const CaseOverrides& overrides) {
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_case(read_case_text(path), path, dir.empty() ? "." : dir);
+  return parse_case(read_case_text(path), path, dir.empty() ? "." : dir, overrides);
 }
 
 std::string case_config_reference() {

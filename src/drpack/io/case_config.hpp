@@ -2,6 +2,7 @@
 // A case file (TOML): everything a pipeline run needs, in typed structs, SI inside. Lengths may
 // be given in m (`x`) or mm (`x_mm`), stresses in Pa or kPa; unknown keys, wrong types and
 // impossible values are errors naming the key, the value and the reason, before any work starts.
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -73,10 +74,14 @@ struct CaseConfig {
 
 // The case file's text (hashed by the stage cache); throws InputError when it cannot be read.
 std::string read_case_text(const std::string& path);
+// Text values given on the command line in place of the case file's, by key ("engine.backend"):
+// set in the file's table before it is read, so that the checks, the resolved configuration and
+// the stages' hashes see them as the case's own.
+using CaseOverrides = std::map<std::string, std::string>;
 // Parses and validates; throws InputError naming the key.
-CaseConfig read_case_file(const std::string& path);
+CaseConfig read_case_file(const std::string& path, const CaseOverrides& overrides = {});
 CaseConfig parse_case(const std::string& toml_text, const std::string& source_name,
-                      const std::string& base_dir);
+                      const std::string& base_dir, const CaseOverrides& overrides = {});
 
 // The config reference (every key, unit, default, range, help), as Markdown.
 std::string case_config_reference();

@@ -101,31 +101,39 @@ void check_overlap(const CaseConfig& c) {
   }
 }
 
-// The spheres' state must fit in memory: each stage holds one state, the sweep one per
-// compaction side by side, the loose state beside them. A state costs about 400 bytes per
-// sphere on drpack's engine (325 measured at 917k spheres, docs/PERFORMANCE.md) and about
-// 1 800 on the LAMMPS engine's first rank (its mirror and LAMMPS's own atoms: 1 170 + 625).
+// The spheres' states must fit in memory. The run keeps every finished stage's state (the loose
+// states, the sweep, the target's iterations, the re-equilibrated, the vibrated and the other
+// densest state: Pipeline's finished_), and the stages running side by side in the sweep hold
+// one more each. A state costs about 400 bytes per sphere on drpack's engine; a running stage on
+// the LAMMPS engine about 1 800 on its first rank (its mirror and LAMMPS's own atoms). Both come
+// from peak resident sets measured (docs/PERFORMANCE.md, "Scaling from 2k to 1M spheres" and "The
+// LAMMPS engine against drpack's on 229 344 spheres").
 void check_memory(const CaseConfig& c) {
-  const double per_sphere = c.engine.backend == EngineKind::lammps ? 1800.0 : 400.0;
+  const double running = c.engine.backend == EngineKind::lammps ? 1800.0 : 400.0, kept = 400.0;
   const int side_by_side =
       std::min<int>(c.calibration.parallel_runs, static_cast<int>(c.calibration.frictions.size()));
+  const bool target = c.target.dr.has_value();
+  const int finished = 1 + static_cast<int>(c.repeat_seeds.size()) +
+                       static_cast<int>(c.calibration.frictions.size()) +
+                       (target ? c.target.max_iterations : 0) + (target && c.reequilibrate ? 1 : 0) +
+                       (c.vibration_enabled ? 1 : 0) + (c.densest == DensestMethod::qvc_smooth_walls ? 1 : 0);
   const double spheres = expected_sphere_count(c);
-  const double needed = spheres * per_sphere * (1 + side_by_side);
+  const double needed = spheres * (kept * finished + running * side_by_side);
   const double memory =
       static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
   if (memory > 0.0 && needed > memory)
     throw InputError(
         "container, grading, calibration.parallel_runs",
-        fmt::format("about {:.3g} spheres, {} states at once ({} side by side in the sweep and the "
-                    "loose state), need about {:.1f} GiB, more than this machine's {:.1f} GiB: use a "
-                    "smaller container, a coarser grading or fewer calibration.parallel_runs",
-                    spheres, 1 + side_by_side, side_by_side, needed / (1 << 30), memory / (1 << 30)));
+        fmt::format("about {:.3g} spheres, {} states kept and {} running side by side in the sweep, need "
+                    "about {:.1f} GiB, more than this machine's {:.1f} GiB: use a smaller container, a "
+                    "coarser grading or fewer calibration.parallel_runs",
+                    spheres, finished, side_by_side, needed / (1 << 30), memory / (1 << 30)));
 }
 
 }  // namespace
 
 void check_vibration_container(const CaseConfig& c, const char* asked_by) {
-  if (c.box.is_periodic())
+  if (!c.box.has_side_walls())
     throw InputError(
         fmt::format("container.shape, {}", asked_by),
         "the vibration table needs fixed side walls (a box or a cylinder): in a laterally periodic "

@@ -70,10 +70,10 @@ Deck deck_of_state(const System& state, const Container& box, double density, co
 
 std::string deck_unsupported(const Deck& deck, DeckFormat format) {
   const bool lammps_family = format == DeckFormat::lammps || format == DeckFormat::liggghts;
-  if (deck.specimen.box.is_cylinder() && !lammps_family)
+  if (deck.specimen.box.shape->round() && !lammps_family)
     return "the LAMMPS and LIGGGHTS decks rebuild a cylindrical mould, this one a box only (export the "
            "particles as csv or yade and add the mould in the code's own terms)";
-  if (deck.specimen.box.is_periodic() && !lammps_family)
+  if (deck.specimen.box.periodic_cell().active() && !lammps_family)
     return "the LAMMPS and LIGGGHTS decks rebuild a periodic cell, this one a walled box only (export the "
            "particles as csv or yade and set the code's periodic cell)";
   for (const ContactParams* p : {&deck.particle, &deck.wall}) {

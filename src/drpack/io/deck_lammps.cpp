@@ -23,7 +23,7 @@ std::string write_lammps(const std::string& dir, const Deck& d) {
       "yes\n"
       "read_data specimen.data{}\n"
       "group grains type 1\n",
-      b.is_periodic() ? "p p f" : "f f f", d.platen ? " extra/atom/types 1" : "");
+      b.periodic_cell().active() ? "p p f" : "f f f", d.platen ? " extra/atom/types 1" : "");
   if (d.platen) {
     // The driver atom (type 3, excluded from every pair): a piston as heavy as the specimen.
     const double dia = 0.1 * d_min(d);
@@ -40,18 +40,21 @@ std::string write_lammps(const std::string& dir, const Deck& d) {
       "timestep {:.9g}\n\n",
       0.1 * d_min(d), d.platen ? " exclude type 1 3" : "", lammps_pair_coeff(d.particle), d.time_step);
   s += "# the walls: the particle mass is the wall contact's effective mass, as in drpack\n";
-  if (b.is_periodic())
-    s += "# no side walls: the cell is periodic in x and y\n";
-  else if (b.is_cylinder())
-    s += fmt::format(
-        "region mould cylinder z {1:.17g} {2:.17g} {3:.17g} EDGE EDGE side in units box\n"
-        "fix mould grains wall/gran/region {0} region mould\n",
-        wall, b.axis().x, b.axis().y, b.radius());
-  else
-    s += fmt::format(
-        "fix side_x grains wall/gran {0} xplane 0.0 {1:.17g}\n"
-        "fix side_y grains wall/gran {0} yplane 0.0 {2:.17g}\n",
-        wall, b.lx, b.ly);
+  if (!b.has_side_walls()) s += "# no side walls: the cell is periodic in x and y\n";
+  for (const SideWall& w : b.side_walls()) {
+    if (w.cylinder) {
+      s += fmt::format(
+          "region {0} cylinder z {2:.17g} {3:.17g} {4:.17g} EDGE EDGE side in units box\n"
+          "fix {0} grains wall/gran/region {1} region {0}\n",
+          w.name, wall, w.axis.x, w.axis.y, w.radius);
+      continue;
+    }
+    // A plane bounds one side: the other of xplane's lo and hi is NULL.
+    const PlaneSide p = plane_side(w);
+    const std::string at = fmt::format("{:.17g}", p.position);
+    s += fmt::format("fix side_{0}{1} grains wall/gran {2} {0}plane {3} {4}\n", p.axis, p.upper, wall,
+                     p.upper ? "NULL" : at, p.upper ? at : "NULL");
+  }
   s += fmt::format("fix floor grains wall/gran {} zplane 0.0 NULL\n", wall);
   if (d.platen)
     s += fmt::format(

@@ -60,7 +60,7 @@ std::string write_liggghts(const std::string& dir, const Deck& d) {
       "\natom_style granular\natom_modify map array\nboundary {}\nnewton off\ncommunicate single vel yes\n"
       "units si\nread_data specimen.data\ngroup grains type 1\n"
       "neighbor {:.9g} bin\nneigh_modify delay 0\n\n",
-      m, b.is_periodic() ? "p p f" : "f f f", 0.1 * d_min(d));
+      m, b.periodic_cell().active() ? "p p f" : "f f f", 0.1 * d_min(d));
   const int types = d.platen ? 3 : 2;
   s += per_pair("kn", d.particle.normal_stiffness, d.wall.normal_stiffness, types);
   s += per_pair("kt", d.particle.shear_stiffness, d.wall.shear_stiffness, types);
@@ -73,18 +73,17 @@ std::string write_liggghts(const std::string& dir, const Deck& d) {
   const std::string law = "model hooke/stiffness tangential history";
   s += fmt::format("\npair_style gran {}{}\npair_coeff * *\ntimestep {:.9g}\n\n", law,
                    d.particle.no_tension ? " limitForce on" : "", d.time_step);
-  if (b.is_periodic())
-    s += "# no side walls: the cell is periodic in x and y\n";
-  else if (b.is_cylinder())
-    s += fmt::format("fix mould all wall/gran {} primitive type 2 zcylinder {:.17g} {:.17g} {:.17g}\n", law,
-                     b.radius(), b.axis().x, b.axis().y);
-  else
-    s += fmt::format(
-        "fix side_x0 all wall/gran {0} primitive type 2 xplane 0.0\n"
-        "fix side_x1 all wall/gran {0} primitive type 2 xplane {1:.17g}\n"
-        "fix side_y0 all wall/gran {0} primitive type 2 yplane 0.0\n"
-        "fix side_y1 all wall/gran {0} primitive type 2 yplane {2:.17g}\n",
-        law, b.lx, b.ly);
+  if (!b.has_side_walls()) s += "# no side walls: the cell is periodic in x and y\n";
+  for (const SideWall& w : b.side_walls()) {
+    if (w.cylinder) {
+      s += fmt::format("fix {} all wall/gran {} primitive type 2 zcylinder {:.17g} {:.17g} {:.17g}\n", w.name,
+                       law, w.radius, w.axis.x, w.axis.y);
+      continue;
+    }
+    const PlaneSide p = plane_side(w);
+    s += fmt::format("fix side_{0}{1} all wall/gran {2} primitive type 2 {0}plane {3:.17g}\n", p.axis,
+                     p.upper, law, p.position);
+  }
   s += fmt::format("fix floor all wall/gran {} primitive type 2 zplane 0.0\n", law);
   std::string platen_columns;
   if (d.platen) {

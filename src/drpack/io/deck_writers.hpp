@@ -34,6 +34,18 @@ inline double d_max(const Deck& d) {
   return 2.0 * *std::max_element(d.specimen.radius.begin(), d.specimen.radius.end());
 }
 
+// A vertical plane side wall in the peers' words: its axis ('x' or 'y'), whether it bounds the
+// upper side (1) or the lower (0), and its position along the axis, m.
+struct PlaneSide {
+  char axis = 'x';
+  int upper = 0;
+  double position = 0.0;
+};
+inline PlaneSide plane_side(const SideWall& w) {
+  const int a = std::abs(w.normal.x) > 0.5 ? 0 : 1;
+  return {"xy"[a], w.normal[a] < 0.0 ? 1 : 0, w.offset * w.normal[a]};
+}
+
 // The platen's dead load, N.
 inline double platen_load(const Deck& d) {
   return d.platen ? d.platen->stress * d.specimen.box.cross_section() : 0.0;

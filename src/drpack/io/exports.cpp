@@ -274,7 +274,7 @@ namespace {
 // A periodic cell's spheres as other codes expect them, inside the cell: between the engine's
 // wraps a sphere strays out through a face by up to half a skin.
 const SpecimenData& in_cell(const SpecimenData& s, SpecimenData& wrapped) {
-  if (!s.box.is_periodic()) return s;
+  if (!s.box.periodic_cell().active()) return s;
   wrapped = s;
   for (Vec3& x : wrapped.position) x = s.box.periodic_cell().wrap(x);
   return wrapped;

@@ -35,14 +35,14 @@ SpecimenFile read_specimen_file(const std::string& path) {
       if (w.name == "x+") s.data.box.lx = -w.offset;
       if (w.name == "y+") s.data.box.ly = -w.offset;
       if (w.shape == WallShape::cylinder) {
-        s.data.box.shape = ContainerShape::cylinder;
+        s.data.box.shape = &cylinder_shape();
         s.data.box.lx = s.data.box.ly = 2.0 * w.radius;
       }
       if (w.name == lid_wall || w.name == platen_wall) s.data.box.lz = -w.offset;
       if (w.name == platen_wall) s.platen = -w.offset;
     }
     if (const PeriodicCell cell = c.system.periodic_cell(); cell.active()) {
-      s.data.box.shape = ContainerShape::periodic;
+      s.data.box.shape = &periodic_shape();
       s.data.box.lx = cell.lx;
       s.data.box.ly = cell.ly;
     }

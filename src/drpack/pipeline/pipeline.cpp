@@ -199,18 +199,18 @@ std::optional<StageResult> Pipeline::reuse(const std::string& name, const std::s
   if (!done || !done->finished || done->inputs_hash != hash) return std::nullopt;
   std::optional<StageRecord> record = try_read_record(dir + "/result.json", hash);
   if (!record) return std::nullopt;
-  StageResult r{dir, hash, std::move(*done), std::move(*record), {}, 0.0};
+  StageResult r{dir, hash, std::make_shared<const Checkpoint>(std::move(*done)), std::move(*record), {}, 0.0};
   if (r.record.analysis_key != analysis_key()) {
     spdlog::info("{}: analysing {} again (the measurement settings or drpack's analysis changed)", name,
                  dir_rel);
-    r.record.analysis = analyse(r.state.system, layout, dir);
+    r.record.analysis = analyse(r.state->system, layout, dir);
     r.record.analysis_key = analysis_key();
     read_measures(r);
     write_stage_record(dir + "/result.json", r.record, analysis_context());
   } else {
     spdlog::info("{}: reusing {} (inputs unchanged)", name, dir_rel);
   }
-  if (!readable(dir + "/series.csv")) write_series_csv(dir + "/series.csv", r.state.stage_state.series);
+  if (!readable(dir + "/series.csv")) write_series_csv(dir + "/series.csv", r.state->stage_state.series);
   read_measures(r);
   return r;
 }
@@ -220,7 +220,22 @@ StageResult Pipeline::run_stage_cached(
     const std::function<System()>& prepare,
     const std::function<StageOutcome(System&, const StageHooks&, StageState&)>& run, int threads,
     std::optional<BlockLayout> layout) {
-  if (std::optional<StageResult> kept = reuse(name, dir_rel, hash, layout)) return std::move(*kept);
+  {
+    const std::lock_guard<std::mutex> hold(finished_mutex_);
+    if (const auto it = finished_.find(dir_rel); it != finished_.end() && it->second.hash == hash)
+      return it->second;
+  }
+  std::optional<StageResult> kept = reuse(name, dir_rel, hash, layout);
+  StageResult r = kept ? std::move(*kept) : compute_stage(name, dir_rel, hash, prepare, run, threads, layout);
+  const std::lock_guard<std::mutex> hold(finished_mutex_);
+  return finished_.insert_or_assign(dir_rel, std::move(r)).first->second;
+}
+
+StageResult Pipeline::compute_stage(
+    const std::string& name, const std::string& dir_rel, const std::string& hash,
+    const std::function<System()>& prepare,
+    const std::function<StageOutcome(System&, const StageHooks&, StageState&)>& run, int threads,
+    std::optional<BlockLayout> layout) {
   const std::string dir = out_ + "/" + dir_rel;
   const std::string state_path = dir + "/state.drpk", ckpt_path = dir + "/checkpoint.drpk";
   StageResult r{dir, hash, {}, {}, {}, 0.0};
@@ -282,9 +297,10 @@ StageResult Pipeline::run_stage_cached(
                outcome.converged ? "converged" : "stopped at max_time", outcome.time, elapsed(),
                r.porosity.value, r.porosity.standard_error, r.cn);
   write_series_csv(dir + "/series.csv", state.series);
-  r.state = {name, hash, true, elapsed(), std::move(system), std::move(state)};
+  r.state = std::make_shared<const Checkpoint>(
+      Checkpoint{name, hash, true, elapsed(), std::move(system), std::move(state)});
   // The state first: a result.json is only ever beside the state it describes.
-  write_checkpoint(state_path, r.state);
+  write_checkpoint(state_path, *r.state);
   write_stage_record(dir + "/result.json", r.record, analysis_context());
   fs::remove(ckpt_path);
   return r;
@@ -299,7 +315,6 @@ TimeRange Pipeline::announce_estimate(const ParticleStore& placed, double time_s
 }
 
 StageResult Pipeline::loose(std::uint64_t seed) {
-  if (const auto it = loose_cache_.find(seed); it != loose_cache_.end()) return it->second;
   const auto& c = config_;
   const json& cfg = c.resolved;
   json placement = cfg["placement"];
@@ -334,10 +349,8 @@ StageResult Pipeline::loose(std::uint64_t seed) {
     ds.limits.expected_high = expected->high;
     return run_deposition(s, c.box, ds, c.analysis, h, st);
   };
-  StageResult r = run_stage_cached(fmt::format("deposit seed {}", seed), dir, hash, prepare, run,
-                                   omp_get_max_threads(), std::nullopt);
-  if (!omp_in_parallel()) loose_cache_[seed] = r;
-  return r;
+  return run_stage_cached(fmt::format("deposit seed {}", seed), dir, hash, prepare, run,
+                          omp_get_max_threads(), std::nullopt);
 }
 
 namespace {
@@ -360,7 +373,7 @@ StageResult Pipeline::compact_loose(double mu, bool smooth_walls) {
   const StageResult base = loose();
   const int threads = omp_in_parallel() ? 1 : omp_get_max_threads();
   const auto prepare = [&] {
-    System s = base.state.system;
+    System s = base.state->system;
     place_platen(s, config_.box);
     set_particle_friction(s, mu);
     if (smooth_walls) set_wall_friction(s, 0.0);
@@ -368,7 +381,6 @@ StageResult Pipeline::compact_loose(double mu, bool smooth_walls) {
   };
   const auto run = [&](System& s, const StageHooks& h, StageState& st) {
     CompactionSettings cs = config_.compaction;
-    cs.friction = mu;
     const TimeRange expected = compaction_time(mu);
     cs.limits.expected_low = expected.low;
     cs.limits.expected_high = expected.high;
@@ -435,22 +447,18 @@ StageResult Pipeline::target(double dr) {
   const TargetRequest request{dr, config_.target.tolerance, config_.target.max_iterations};
   target_outcome_ = find_friction_for_dr(request, {base.porosity.value, dense.porosity.value}, fits,
                                          points_of(config_.calibration.frictions, sweep_results), compact_at);
-  // The best iteration's stage is on disk: reading it back keeps one system in memory, not one per
-  // iteration.
   return compact(target_outcome_.iterations[target_outcome_.best].friction);
 }
 
 StageResult Pipeline::reequilibrate(const StageResult& tgt) {
   const auto prepare = [&] {
-    System s = tgt.state.system;
+    System s = tgt.state->system;
     set_particle_friction(s, config_.material.particle_particle.friction);
     s.set_clock(0.0, 0);
     return s;
   };
   const auto run = [&](System& s, const StageHooks& h, StageState& st) {
-    CompactionSettings cs = config_.compaction;
-    cs.friction = config_.material.particle_particle.friction;
-    return run_compaction(s, config_.box, cs, config_.analysis, h, st);
+    return run_compaction(s, config_.box, config_.compaction, config_.analysis, h, st);
   };
   return run_stage_cached("re-equilibrate", layout::reequilibrated, hash_of({tgt.hash, "reequilibrate"}),
                           prepare, run, omp_get_max_threads(), tgt.core().layout);
@@ -466,7 +474,7 @@ StageResult Pipeline::vibrate() {
   check_vibration_container(config_);
   const StageResult base = loose();
   const auto prepare = [&] {
-    System s = base.state.system;
+    System s = base.state->system;
     place_platen(s, config_.box);
     return s;
   };
@@ -479,7 +487,7 @@ StageResult Pipeline::vibrate() {
 }
 
 void Pipeline::export_specimen(const StageResult& s, const std::string& basename) const {
-  const System& sys = s.state.system;
+  const System& sys = s.state->system;
   const double gap = config_.analysis.cn_tolerance_dmin * 2.0 * sys.particles.min_radius();
   const SpecimenData d{sys.particles.position,
                        sys.particles.radius,
@@ -535,7 +543,7 @@ StateSummary Pipeline::state_summary(const StageResult& r) const {
   s.sphere_dry_density_g_cm3 = dry_density(a.primary.porosity, rho) / units::g_per_cm3;
   s.converged = r.record.converged;
   s.simulated_time = r.record.simulated_time;
-  s.stresses = measure_specimen_state(r.state.system, config_.box, a.top);
+  s.stresses = measure_specimen_state(r.state->system, config_.box, a.top);
   return s;
 }
 
@@ -547,10 +555,7 @@ RunSummary Pipeline::summary_header() const {
   const auto core = fmt::format(
       "core: the {} inset by {} x d_max from the side walls, the floor and the top "
       "(platen, or free surface less one d_max), errors from its sub-blocks",
-      config_.box.is_cylinder()   ? "square prism inscribed in the cylinder"
-      : config_.box.is_periodic() ? "periodic cell's whole layer (no side walls)"
-                                  : "box",
-      config_.analysis.core_margin_dmax);
+      config_.box.shape->core_words(), config_.analysis.core_margin_dmax);
   RunSummary s;
   s.drpack_version = DRPACK_VERSION;
   s.drpack_commit = build_commit();
@@ -600,7 +605,7 @@ void Pipeline::summarize_target(RunSummary& summary, const StageResult& lo, cons
   for (std::size_t k = 0; k < outcome.iterations.size(); ++k) {
     const MeasuredCompaction& it = outcome.iterations[k];
     ts.iterations.push_back({static_cast<int>(k + 1), it.friction, it.porosity, it.cn, it.dr});
-    wall += read_stage_record(out_ + "/" + layout::compaction(it.friction) + "/result.json").wall_seconds;
+    wall += compact(it.friction).record.wall_seconds;  // the run's own result, kept in memory
   }
   const MeasuredCompaction& best = outcome.iterations[outcome.best];
   ts.dr_requested = dr;
@@ -619,7 +624,7 @@ void Pipeline::summarize_target(RunSummary& summary, const StageResult& lo, cons
   ts.specimen = state_summary(t);
   summary.wall_seconds["target_iterations"] = wall;
   export_specimen(t, "target");
-  write_checkpoint(out_ + "/" + layout::target + "/state.drpk", t.state);
+  write_checkpoint(out_ + "/" + layout::target + "/state.drpk", *t.state);
   if (config_.reequilibrate) {
     const StageResult re = reequilibrate(t);
     ts.reequilibrated = state_summary(re);
@@ -641,7 +646,8 @@ void Pipeline::summarize_repeatability(RunSummary& summary) {
     const double rho = dry_density(r.core().porosity.value, config_.material.density) / units::g_per_cm3;
     lo = std::min(lo, rho);
     hi = std::max(hi, rho);
-    rep.runs.push_back({seed, r.porosity, r.cn, rho, r.state.system.particles.size(), r.record.wall_seconds});
+    rep.runs.push_back(
+        {seed, r.porosity, r.cn, rho, r.state->system.particles.size(), r.record.wall_seconds});
   }
   rep.max_dry_density_difference_g_cm3 = hi - lo;
   rep.within_limit = hi - lo <= rep.limit_g_cm3;
@@ -652,7 +658,7 @@ void Pipeline::run_all() {
   estimate_whole_run_ = true;
   RunSummary summary = summary_header();
   const StageResult lo = loose();
-  summary.particles = lo.state.system.particles.size();
+  summary.particles = lo.state->system.particles.size();
   summary.engine = lo.record.engine;
   summary.loose = state_summary(lo);
   summary.core_margin_mm = lo.core().region.lo.x / units::mm;
@@ -663,8 +669,13 @@ void Pipeline::run_all() {
   const StageResult dense = densest(sweep_results.front());
   const CalibrationFits fits = summarize_sweep(summary, sweep_results, dense);
   if (config_.target.dr) summarize_target(summary, lo, dense, fits);
+  const auto relative = [&](const StageResult& r) {
+    return fs::path(r.dir).lexically_relative(out_).string();
+  };
+  const std::vector<ReportedState> reported{{"loose", relative(lo), lo.record},
+                                            {"densest", relative(dense), dense.record}};
   write_summary(summary);  // partial summary and report while the longer stages run
-  write_report(out_, config_, summary);
+  write_report(out_, config_, summary, reported);
 
   summarize_repeatability(summary);
   write_summary(summary);
@@ -675,7 +686,7 @@ void Pipeline::run_all() {
     summary.wall_seconds["vibration"] = v.record.wall_seconds;
   }
   write_summary(summary);
-  write_report(out_, config_, summary);
+  write_report(out_, config_, summary, reported);
   spdlog::info("summary: {}/summary.json, report: {}/report.md", out_, out_);
 }
 

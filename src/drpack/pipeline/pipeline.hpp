@@ -4,6 +4,8 @@
 // changed and resumes an interrupted one from its last checkpoint.
 #include <functional>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,9 +20,11 @@
 namespace drpack {
 
 struct StageResult {
-  std::string dir;            // where its files are
-  std::string hash;           // of its inputs
-  Checkpoint state;           // the finished state
+  std::string dir;   // where its files are
+  std::string hash;  // of its inputs
+  // The finished state, shared: the run keeps every stage's result in memory (Pipeline), and a
+  // copy of a result costs no copy of its spheres.
+  std::shared_ptr<const Checkpoint> state;
   StageRecord record;         // analysis + outcome, as in result.json
   PorosityEstimate porosity;  // on the measure Dr is taken from (measurement.dr_from)
   double cn = 0;              // on the same measure
@@ -80,6 +84,11 @@ class Pipeline {
       const std::function<System()>& prepare,
       const std::function<StageOutcome(System&, const StageHooks&, StageState&)>& run, int threads,
       std::optional<BlockLayout> layout);
+  // The stage run here and now (resumed from its checkpoint when there is one), its files written.
+  StageResult compute_stage(const std::string& name, const std::string& dir, const std::string& hash,
+                            const std::function<System()>& prepare,
+                            const std::function<StageOutcome(System&, const StageHooks&, StageState&)>& run,
+                            int threads, std::optional<BlockLayout> layout);
   std::optional<StageResult> reuse(const std::string& name, const std::string& dir_rel,
                                    const std::string& hash, std::optional<BlockLayout> layout) const;
   StageResult reequilibrate(const StageResult& target);
@@ -110,9 +119,11 @@ class Pipeline {
   OutputLock lock_;
   TargetOutcome target_outcome_;
   double target_resolution_ = 0.0;  // one compaction's Dr standard error, from the sweep
-  // Loose states by seed: compact() needs one per call, and the sweep calls it from several
-  // threads; loose() fills this before the parallel loop, so those threads only read it.
-  std::map<std::uint64_t, StageResult> loose_cache_;
+  // Every stage this run has finished or reused, by folder: a stage asked for again (the loose
+  // state by every compaction, the sweep by the target, the target's best iteration) comes from
+  // here, never read back from the disk it was written to. The sweep's threads share it.
+  std::map<std::string, StageResult> finished_;
+  std::mutex finished_mutex_;
   std::function<void(const StageProgress&)> progress_;  // empty: the progress line on stderr
   double progress_every_ = 1.0;
   bool estimate_whole_run_ = false;  // run_all(): the estimate before the deposition covers every stage

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -48,66 +49,56 @@ void plot(const std::string& dir, const std::string& name, const std::string& bo
   if (std::system(cmd.c_str()) != 0) spdlog::warn("figure {}: gnuplot failed", name);
 }
 
-std::string compaction_dirs(const std::string& out) {
-  std::vector<std::string> dirs;
-  const std::string compact = out + "/" + layout::compactions;
-  if (fs::exists(compact))
-    for (const auto& e : fs::directory_iterator(compact))
-      if (fs::exists(e.path() / "series.csv")) dirs.push_back(e.path().filename().string());
-  std::sort(dirs.begin(), dirs.end());
+// Every compaction the run made (the sweep's and the target's), in order of mu_c.
+std::string compaction_series(const RunSummary& summary) {
+  std::set<double> mus;
+  for (const SweepRow& row : summary.sweep) mus.insert(row.mu_c);
+  if (summary.target)
+    for (const TargetIterationRow& it : summary.target->iterations) mus.insert(it.mu_c);
   std::string plots;
-  for (const auto& d : dirs)
-    plots += fmt::format("{}'../{}/{}/series.csv' using 1:2 with lines title '{}'", plots.empty() ? "" : ", ",
-                         layout::compactions, d, d.substr(3));
+  for (const double mu : mus)
+    plots += fmt::format("{}'../{}/series.csv' using 1:2 with lines title 'mu_c {:.4g}'",
+                         plots.empty() ? "" : ", ", layout::compaction(mu), mu);
   return plots;
 }
 
-// fn(stage, its record) for the loose and the densest state, where they exist.
-template <class Fn>
-void for_each_reported_state(const std::string& out, Fn&& fn) {
-  for (const std::string& stage : {std::string(layout::loose), layout::densest()}) {
-    const std::string path = out + "/" + stage + "/result.json";
-    if (fs::exists(path)) fn(stage, read_stage_record(path));
-  }
-}
-
-void rev_data(const std::string& fig, const std::string& out, const std::vector<double>& rev_dmax) {
+void rev_data(const std::string& fig, const std::vector<ReportedState>& states,
+              const std::vector<double>& rev_dmax) {
   std::string text = "# diameter_dmax porosity cn (loose, then densest)\n";
-  for_each_reported_state(out, [&](const std::string& stage, const StageRecord& r) {
-    text += fmt::format("# {}\n", stage);
-    const auto& rev = r.analysis.rev;
+  for (const ReportedState& state : states) {
+    text += fmt::format("# {}\n", state.label);
+    const auto& rev = state.record.analysis.rev;
     for (std::size_t k = 0; k < rev.size() && k < rev_dmax.size(); ++k)
       text += fmt::format("{} {} {}\n", rev_dmax[k], rev[k].porosity, rev[k].coordination_number);
     text += "\n\n";
-  });
+  }
   write_text(fig + "/rev.dat", text);
 }
 
 // Returns drpack's own CN-size fit of the loose state for the figure's legend.
-CnSizeRelation histogram_and_size_data(const std::string& fig, const std::string& out) {
-  CnSizeRelation loose_fit;
+CnSizeRelation histogram_and_size_data(const std::string& fig, const std::vector<ReportedState>& states) {
   std::string hist, size;
-  for_each_reported_state(out, [&](const std::string& stage, const StageRecord& r) {
-    hist += fmt::format("# {}\n", stage);
-    const auto& h = r.analysis.coordination.histogram;
+  for (const ReportedState& state : states) {
+    hist += fmt::format("# {}\n", state.label);
+    const auto& h = state.record.analysis.coordination.histogram;
     long total = 0;
     for (long v : h) total += v;
     for (std::size_t k = 0; k < h.size(); ++k)
       hist += fmt::format("{} {}\n", k, 100.0 * h[k] / std::max(total, 1L));
     hist += "\n\n";
-    const CnSizeRelation& cs = r.analysis.cn_size;
-    if (stage == layout::loose) loose_fit = cs;
-    size += fmt::format("# {} a={} b={}\n", stage, cs.a, cs.b);
+    const CnSizeRelation& cs = state.record.analysis.cn_size;
+    size += fmt::format("# {} a={} b={}\n", state.label, cs.a, cs.b);
     for (const SizeBin& b : cs.bins)
       if (b.particles > 0) size += fmt::format("{} {} {}\n", b.d_ratio_mid, b.mean_cn, b.used_in_fit ? 1 : 0);
     size += "\n\n";
-  });
+  }
   write_text(fig + "/cn_histogram.dat", hist);
   write_text(fig + "/cn_size.dat", size);
-  return loose_fit;
+  return states.front().record.analysis.cn_size;
 }
 
-void make_figures(const std::string& out, const CaseConfig& config, const RunSummary& summary) {
+void make_figures(const std::string& out, const CaseConfig& config, const RunSummary& summary,
+                  const std::vector<ReportedState>& states) {
   const std::string fig = out + "/figures";
   fs::create_directories(fig);
   if (!have("gnuplot")) {
@@ -117,7 +108,7 @@ void make_figures(const std::string& out, const CaseConfig& config, const RunSum
   plot(fig, "porosity_vs_time",
        "set xlabel 'time (s)'\nset ylabel 'porosity (measurement sphere)'\nset key outside right\nset "
        "datafile separator ','\nplot " +
-           compaction_dirs(out));
+           compaction_series(summary));
   plot(fig, "deposition",
        fmt::format(
            "set xlabel 'time (s)'\nset ylabel 'porosity'\nset y2label 'kinetic energy (J)'\nset "
@@ -136,18 +127,17 @@ void make_figures(const std::string& out, const CaseConfig& config, const RunSum
              "plot '../{}/profile_{}.csv' using (($1+$2)/2):3 with linespoints title 'loose', "
              "'../{}/profile_{}.csv' using (($1+$2)/2):3 with linespoints title 'densest', "
              "{} with lines dt 3 title 'loose core'",
-             label, margin, margin, layout::loose, name, layout::densest(), name,
+             label, margin, margin, states.front().dir, name, states.back().dir, name,
              summary.loose ? summary.loose->porosity.value : NAN));
-  rev_data(fig, out, config.analysis.rev_diameters_dmax);
+  rev_data(fig, states, config.analysis.rev_diameters_dmax);
   plot(fig, "rev_porosity",
        "set xlabel 'measurement sphere diameter / d_max'\nset ylabel 'porosity'\n"
-       "plot 'rev.dat' index 0 with linespoints title 'loose', '' index 1 with linespoints title 'densest "
-       "(mu_c = 0)'");
+       "plot 'rev.dat' index 0 with linespoints title 'loose', '' index 1 with linespoints title 'densest'");
   plot(fig, "rev_cn",
        "set xlabel 'measurement sphere diameter / d_max'\nset ylabel 'mean CN'\n"
        "plot 'rev.dat' index 0 using 1:3 with linespoints title 'loose', '' index 1 using 1:3 with "
-       "linespoints title 'densest (mu_c = 0)'");
-  const CnSizeRelation cs = histogram_and_size_data(fig, out);
+       "linespoints title 'densest'");
+  const CnSizeRelation cs = histogram_and_size_data(fig, states);
   plot(fig, "cn_histogram",
        "set xlabel 'CN'\nset ylabel 'particles (%)'\nset style fill solid 0.5\nset boxwidth 0.4\n"
        "plot 'cn_histogram.dat' index 0 using ($1-0.2):2 with boxes title 'loose', '' index 1 using "
@@ -257,8 +247,9 @@ void render_specimen(const std::string& path, const SpecimenData& sp, const std:
   if (std::system(cmd.c_str()) != 0) spdlog::warn("render {}: povray failed", path);
 }
 
-void write_report(const std::string& out, const CaseConfig& config, const RunSummary& s) {
-  if (config.output.figures) make_figures(out, config, s);
+void write_report(const std::string& out, const CaseConfig& config, const RunSummary& s,
+                  const std::vector<ReportedState>& states) {
+  if (config.output.figures) make_figures(out, config, s, states);
   std::string md = fmt::format(
       "# drpack report: {}\n\ndrpack {} (commit {}) - case file hash {} - {} particles - engine {}\n\n"
       "Porosity used for Dr: {}.\n\n",

@@ -2,6 +2,7 @@
 // The run's report: the paper's figures (gnuplot, when installed), renders of the specimens
 // (POV-Ray, when installed) and report.md with the summary table beside the paper's numbers.
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -20,6 +21,17 @@ void write_grading_report(const std::string& json_path, const Grading& grading, 
 // when povray is installed (like the paper's Fig. 3). path: without extension.
 void render_specimen(const std::string& path, const SpecimenData& specimen, const std::string& title);
 
-void write_report(const std::string& out_dir, const CaseConfig& config, const RunSummary& summary);
+// A state the report's figures show (profiles, REV, CN histogram, CN against size): its label, its
+// folder under the run's, and its record as the run holds it (nothing is read back from disk).
+struct ReportedState {
+  std::string label;
+  std::string dir;
+  StageRecord record;
+};
+
+// `states`: the loose state first, then the densest. The compactions' time series are those of
+// the summary's sweep and target iterations.
+void write_report(const std::string& out_dir, const CaseConfig& config, const RunSummary& summary,
+                  const std::vector<ReportedState>& states);
 
 }  // namespace drpack

@@ -11,8 +11,8 @@
 
 namespace drpack {
 
+// mu_c is the system's own (set_particle_friction), not a setting of the stage.
 struct CompactionSettings {
-  double friction = 0.0;  // mu_c
   ServoSettings servo;
   StageLimits limits{2.0, 1.0e-3, 5.0e-3};
   SteadyStateSettings steady;

@@ -97,8 +97,7 @@ ParticleStore place_spheres(const Grading& grading, const Container& box, double
                          fmt::format("placement stalled after {} spheres ({} attempts for a {:.3f} "
                                      "mm sphere): porosity {} cannot be reached in this container",
                                      p.size(), attempt, d / units::mm, s.initial_porosity));
-      // Across a periodic cell's faces a sphere may sit anywhere: its part beyond is its image's.
-      const double side = box.is_periodic() ? 0.0 : r;
+      const double side = box.shape->placement_margin(r);
       const Vec3 x{rng.uniform(side, box.lx - side), rng.uniform(side, box.ly - side),
                    rng.uniform(r, box.lz - r)};
       if (box.side_gap(x) < r || grid.overlaps(p, x, r)) continue;  // a cylinder: inside its wall

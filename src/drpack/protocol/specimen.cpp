@@ -37,23 +37,21 @@ System make_container_system(ParticleStore particles, const Container& box, cons
   s.set_particle_contact(material.particle_particle);
   const ContactParams& pw = material.particle_wall;
   const double floor_area = box.cross_section();
-  if (box.is_cylinder()) {
-    Wall mould;
-    mould.name = mould_wall;
-    mould.shape = WallShape::cylinder;
-    mould.axis = box.axis();
-    mould.radius = box.radius();
-    mould.law = ContactLaw(pw);
-    mould.area = 2.0 * units::pi * box.radius() * box.lz;
-    s.walls.push_back(std::move(mould));
-  } else if (box.is_periodic()) {
-    s.set_periodic_cell(box.periodic_cell());  // no side walls: the layer continues
-  } else {
-    s.walls.push_back(plane("x-", {1, 0, 0}, 0.0, pw, box.ly * box.lz));
-    s.walls.push_back(plane("x+", {-1, 0, 0}, -box.lx, pw, box.ly * box.lz));
-    s.walls.push_back(plane("y-", {0, 1, 0}, 0.0, pw, box.lx * box.lz));
-    s.walls.push_back(plane("y+", {0, -1, 0}, -box.ly, pw, box.lx * box.lz));
+  for (const SideWall& side : box.side_walls()) {
+    if (!side.cylinder) {
+      s.walls.push_back(plane(side.name, side.normal, side.offset, pw, side.area));
+      continue;
+    }
+    Wall w;
+    w.name = side.name;
+    w.shape = WallShape::cylinder;
+    w.axis = side.axis;
+    w.radius = side.radius;
+    w.law = ContactLaw(pw);
+    w.area = side.area;
+    s.walls.push_back(std::move(w));
   }
+  s.set_periodic_cell(box.periodic_cell());  // a cell without side walls: the layer continues
   s.walls.push_back(plane(floor_wall, {0, 0, 1}, 0.0, pw, floor_area));
   s.walls.push_back(plane(lid_wall, {0, 0, -1}, -box.lz, pw, floor_area));
   apply_engine_settings(s, engine);

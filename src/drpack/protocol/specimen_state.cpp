@@ -57,7 +57,8 @@ SpecimenState measure_specimen_state(const System& system, const Container& box,
   st.vertical_wall_stress = vertical > 0.0 ? vertical : floor;
   st.lateral_wall_stress = side_area > 0.0 ? side_force / side_area : 0.0;
   st.k0 = st.vertical_wall_stress > 0.0 ? st.lateral_wall_stress / st.vertical_wall_stress : NAN;
-  if (box.is_periodic())  // no side walls: the mean horizontal stress over the vertical, in the specimen
+  if (!box.has_side_walls())  // a periodic cell: the mean horizontal stress over the vertical, in the
+                              // specimen
     st.k0 = st.stress.zz > 0.0 ? 0.5 * (st.stress.xx + st.stress.yy) / st.stress.zz : NAN;
   return st;
 }

@@ -3,13 +3,14 @@
 #include <cmath>
 
 #include "drpack/analysis/container.hpp"
+#include "drpack/core/units.hpp"
 
 namespace drpack {
 namespace {
 
 Container mould(double diameter, double height) {
   Container c;
-  c.shape = ContainerShape::cylinder;
+  c.shape = &cylinder_shape();
   c.lx = c.ly = diameter;
   c.lz = height;
   return c;
@@ -17,7 +18,7 @@ Container mould(double diameter, double height) {
 
 TEST(Container, ABoxIsItsSidesAndItsInsetBox) {
   const Container box{0.05, 0.04, 0.15};
-  EXPECT_FALSE(box.is_cylinder());
+  EXPECT_FALSE(box.shape->round());
   EXPECT_DOUBLE_EQ(box.cross_section(), 0.05 * 0.04);
   EXPECT_DOUBLE_EQ(box.side_gap({0.01, 0.03, 0.1}), 0.01);  // the y+ wall is 0.01 away, x- too
   EXPECT_DOUBLE_EQ(box.side_gap({0.02, 0.035, 0.1}), 0.005);

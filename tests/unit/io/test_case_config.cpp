@@ -51,6 +51,24 @@ TEST(CaseConfig, ShippedExamplesParse) {
   EXPECT_FALSE(paper.vibration_enabled);
 }
 
+// A command-line value (--engine) is the case file's key: checked as it is, in the resolved
+// configuration the stages hash, and creating its table where the file has none.
+TEST(CaseConfig, ACommandLineOverrideIsReadAsTheCasesOwnKey) {
+  const std::string text = grading + "[engine]\nbackend = \"lammps\"\n";
+  const CaseConfig own = parse_case(text, "test.toml", DRPACK_SOURCE_DIR, {{"engine.backend", "drpack"}});
+  EXPECT_EQ(own.engine.backend, EngineKind::drpack);
+  EXPECT_EQ(own.resolved["engine"]["backend"], "drpack");
+  const CaseConfig fresh = parse_case(grading, "test.toml", DRPACK_SOURCE_DIR, {{"case.name", "overridden"}});
+  EXPECT_EQ(fresh.name, "overridden");
+  EXPECT_THROW(parse_case(grading, "test.toml", DRPACK_SOURCE_DIR, {{"engine.backend", "pfc"}}), InputError);
+  try {
+    parse_case(grading, "test.toml", DRPACK_SOURCE_DIR, {{"grading.points.x", "1"}});
+    ADD_FAILURE() << "an override below a value was taken";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "grading.points.x");
+  }
+}
+
 TEST(CaseConfig, TheLammpsEngineTakesTheLinearLawOnly) {
   if (!lammps_engine_available()) {
     EXPECT_EQ(field_of(grading + "[engine]\nbackend = \"lammps\"\n"), "engine.backend");
@@ -89,7 +107,7 @@ TEST(CaseConfig, ACylinderTakesADiameterAndHoldsItsSpheresInside) {
   const CaseConfig c = parse(mould +
                              "[measurement]\ncentre_mm = [19.55, 19.55, 30]\ndiameter_dmax = 4.5\n"
                              "rev_dmax = [1.0]\nblock_dmax = 0.6\n");
-  EXPECT_TRUE(c.box.is_cylinder());
+  EXPECT_TRUE(c.box.shape->round());
   EXPECT_DOUBLE_EQ(c.box.lx, 39.1e-3);
   EXPECT_DOUBLE_EQ(c.box.ly, 39.1e-3);
   EXPECT_NEAR(c.box.cross_section(), units::pi * 0.25 * 39.1e-3 * 39.1e-3, 1e-18);
@@ -110,7 +128,7 @@ TEST(CaseConfig, APeriodicCellTakesItsPeriodsAndRefusesShortOnes) {
   const std::string sphere =
       "[measurement]\ncentre_mm = [15, 10, 30]\ndiameter_dmax = 2.0\nrev_dmax = [1.0]\n";
   const CaseConfig c = parse(cell + sphere);
-  EXPECT_TRUE(c.box.is_periodic());
+  EXPECT_TRUE(c.box.periodic_cell().active());
   EXPECT_EQ(c.box.periodic_cell(), (PeriodicCell{30e-3, 20e-3}));
   EXPECT_DOUBLE_EQ(c.box.cross_section(), 30e-3 * 20e-3);
   EXPECT_EQ(field_of(cell + "diameter_mm = 30\n"), "container.diameter");

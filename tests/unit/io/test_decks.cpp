@@ -89,7 +89,7 @@ TEST_F(DeckFiles, LammpsUsesTsujiDampingAndCarriesTheLoad) {
 // spheres wrapped into the cell; YADE and PFC (walled boxes only, so far) are refused by name.
 TEST_F(DeckFiles, APeriodicCellGetsPeriodicBoundariesOrARefusal) {
   Container cell = column_.box;
-  cell.shape = ContainerShape::periodic;
+  cell.shape = &periodic_shape();
   cell.lx = cell.ly = 10.0 * column_.r;
   System& s = column_.s;
   std::erase_if(s.walls, [](const Wall& w) { return w.normal.z == 0.0; });  // floor and platen only
@@ -115,7 +115,7 @@ TEST_F(DeckFiles, APeriodicCellGetsPeriodicBoundariesOrARefusal) {
 // LIGGGHTS's a zcylinder primitive; the platen's load is the stress on pi R^2. YADE and PFC refuse.
 TEST_F(DeckFiles, AMouldGetsItsCurvedWallOrARefusal) {
   Container mould = column_.box;
-  mould.shape = ContainerShape::cylinder;
+  mould.shape = &cylinder_shape();
   Deck d = deck_;
   d.specimen.box = mould;
   const std::string lammps = slurp(write_deck(dir_ + "/lammps", d, DeckFormat::lammps));

@@ -26,8 +26,8 @@ class ChannelShape final : public ContainerShape {
   }
   PeriodicCell periodic_cell(const Container& c) const override { return PeriodicCell{0.0, c.ly}; }
   double deepest_wall_distance(const Container& c) const override { return 0.5 * c.lx; }
-  InnerRegion inner_region(const Container& c, double d, double z_lo, double z_hi, std::span<const Vec3> positions,
-                           std::span<const double> radii) const override {
+  InnerRegion inner_region(const Container& c, double d, double z_lo, double z_hi,
+                           std::span<const Vec3> positions, std::span<const double> radii) const override {
     const Box3 b = inset(c, d, z_lo, z_hi);
     return {b.volume(), solid_volume_in_box(positions, radii, b)};
   }
@@ -38,8 +38,8 @@ TEST(ContainerShape, ANewShapeIsOneClass) {
   static const ChannelShape channel;
   Container box{0.02, 0.02, 0.06};
   box.shape = &channel;
-  const ParticleStore placed =
-      place_spheres(Grading({{1.5e-3, 0.0}, {2.5e-3, 100.0}}, GradingInterpolation::log_size), box, 2650.0, {});
+  const ParticleStore placed = place_spheres(
+      Grading({{1.5e-3, 0.0}, {2.5e-3, 100.0}}, GradingInterpolation::log_size), box, 2650.0, {});
   ASSERT_GT(placed.size(), 100u);
   System s = make_container_system(placed, box, Material{}, EngineSettings{});
   std::vector<std::string> walls;

@@ -28,8 +28,8 @@ class BoxShape final : public ContainerShape {
             plane("y-", {0, 1, 0}, 0.0, c.lx * c.lz), plane("y+", {0, -1, 0}, -c.ly, c.lx * c.lz)};
   }
   double deepest_wall_distance(const Container& c) const override { return 0.5 * std::min(c.lx, c.ly); }
-  InnerRegion inner_region(const Container& c, double d, double z_lo, double z_hi, std::span<const Vec3> positions,
-                           std::span<const double> radii) const override {
+  InnerRegion inner_region(const Container& c, double d, double z_lo, double z_hi,
+                           std::span<const Vec3> positions, std::span<const double> radii) const override {
     const Box3 b = inset(c, d, z_lo, z_hi);
     return {b.volume(), solid_volume_in_box(positions, radii, b)};
   }

@@ -33,8 +33,8 @@ class CylinderShape final : public ContainerShape {
   }
   double deepest_wall_distance(const Container& c) const override { return c.radius(); }
   // A coaxial cylinder of radius R - d.
-  InnerRegion inner_region(const Container& c, double d, double z_lo, double z_hi, std::span<const Vec3> positions,
-                           std::span<const double> radii) const override {
+  InnerRegion inner_region(const Container& c, double d, double z_lo, double z_hi,
+                           std::span<const Vec3> positions, std::span<const double> radii) const override {
     const Cylinder3 inner{c.axis(), c.radius() - d, z_lo, z_hi};
     return {inner.volume(), solid_volume_in_cylinder(positions, radii, inner)};
   }

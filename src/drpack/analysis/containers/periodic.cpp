@@ -11,7 +11,9 @@ namespace {
 class PeriodicShape final : public ContainerShape {
  public:
   const char* name() const override { return "periodic"; }
-  double side_gap(const Container&, const Vec3&) const override { return std::numeric_limits<double>::infinity(); }
+  double side_gap(const Container&, const Vec3&) const override {
+    return std::numeric_limits<double>::infinity();
+  }
   // A periodic cell's images reach one d_max beyond its faces: a sphere kept inside the cell.
   double sideways_room(const Container& c, const Vec3& x) const override {
     return std::min({x.x, x.y, c.lx - x.x, c.ly - x.y});
