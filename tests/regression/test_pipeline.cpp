@@ -27,7 +27,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <optional>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "drpack/io/results.hpp"
 
@@ -51,6 +55,19 @@ int run_case(const Bands& b, const std::string& out, const std::string& log) {
   const std::string cmd = std::string(DRPACK_BINARY) + " run " DRPACK_SOURCE_DIR "/" + b.case_file + " -o " +
                           out + " > " + log + " 2>&1";
   return std::system(cmd.c_str());
+}
+
+// The stage folders a run's log says it read back from disk ("NAME: reusing FOLDER (inputs
+// unchanged)", Pipeline::reuse), in order.
+std::vector<std::string> reused_folders(const std::string& log_path) {
+  std::ifstream in(log_path);
+  std::vector<std::string> folders;
+  for (std::string line; std::getline(in, line);)
+    if (const auto at = line.find(": reusing "); at != std::string::npos) {
+      const std::string rest = line.substr(at + 10);
+      folders.push_back(rest.substr(0, rest.find(' ')));
+    }
+  return folders;
 }
 
 void expect_within_bands(const Bands& b) {
@@ -113,8 +130,14 @@ void expect_within_bands(const Bands& b) {
   EXPECT_TRUE(std::filesystem::exists(out + "/exports/target_lammps-deck/in.lammps"));
   EXPECT_TRUE(std::filesystem::exists(out + "/report.md"));
 
-  // A rerun reuses every stage: it must give the same summary.
+  // A run keeps its stages in memory: a fresh one reads back none of them from its folder.
+  EXPECT_TRUE(reused_folders(out + ".log").empty()) << "see " << out << ".log";
+
+  // A rerun reuses every stage, each read once: it must give the same summary.
   ASSERT_EQ(run_case(b, out, out + ".rerun.log"), 0) << "see " << out << ".rerun.log";
+  const std::vector<std::string> reused = reused_folders(out + ".rerun.log");
+  EXPECT_FALSE(reused.empty());
+  EXPECT_EQ(std::set<std::string>(reused.begin(), reused.end()).size(), reused.size()) << "a stage read twice";
   const RunSummary s2 = read_summary(out + "/summary.json");
   EXPECT_EQ(s2.target->porosity.value, t.porosity.value);
   EXPECT_EQ(s2.loose->porosity.value, loose);
