@@ -137,7 +137,8 @@ void expect_within_bands(const Bands& b) {
   ASSERT_EQ(run_case(b, out, out + ".rerun.log"), 0) << "see " << out << ".rerun.log";
   const std::vector<std::string> reused = reused_folders(out + ".rerun.log");
   EXPECT_FALSE(reused.empty());
-  EXPECT_EQ(std::set<std::string>(reused.begin(), reused.end()).size(), reused.size()) << "a stage read twice";
+  EXPECT_EQ(std::set<std::string>(reused.begin(), reused.end()).size(), reused.size())
+      << "a stage read twice";
   const RunSummary s2 = read_summary(out + "/summary.json");
   EXPECT_EQ(s2.target->porosity.value, t.porosity.value);
   EXPECT_EQ(s2.loose->porosity.value, loose);
