@@ -28,6 +28,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <set>
 #include <string>
@@ -129,6 +130,12 @@ void expect_within_bands(const Bands& b) {
   EXPECT_TRUE(std::filesystem::exists(out + "/exports/target.data"));
   EXPECT_TRUE(std::filesystem::exists(out + "/exports/target_lammps-deck/in.lammps"));
   EXPECT_TRUE(std::filesystem::exists(out + "/report.md"));
+  {  // neither case is the paper's: its report says so rather than quote the paper's numbers
+    std::ifstream report(out + "/report.md");
+    const std::string text((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("No paper value applies"), std::string::npos);
+    EXPECT_EQ(text.find("0.408"), std::string::npos);
+  }
 
   // A run keeps its stages in memory: a fresh one reads back none of them from its folder.
   EXPECT_TRUE(reused_folders(out + ".log").empty()) << "see " << out << ".log";

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -13,6 +14,7 @@
 #include "drpack/core/units.hpp"
 #include "drpack/io/atomic_file.hpp"
 #include "drpack/pipeline/layout.hpp"
+#include "drpack/pipeline/paper_values.hpp"
 
 namespace drpack {
 
@@ -258,13 +260,27 @@ void write_report(const std::string& out, const CaseConfig& config, const RunSum
   const auto pm = [](double v, const char* fmt_value) {
     return std::isfinite(v) ? fmt::format(fmt::runtime(fmt_value), v) : std::string("n/a");
   };
-  const auto row = [&](const std::string& label, const StateSummary& st, const char* paper_n,
-                       const char* paper_cn) {
-    return fmt::format("| {} | {} +- {} | {:.3f} | {} +- {} | {:.3f} | {} | {} |\n", label,
+  const std::optional<PaperCase> paper = paper_case(config);
+  // The paper's porosity and CN of a state, where it reports them for this case.
+  const auto paper_columns = [&](const std::optional<PaperState>& state, std::optional<double> asked = {}) {
+    if (!paper) return std::string("- | -");
+    if (!state) return std::string("not reported | not reported");
+    return fmt::format("{:.3f}{} | {:.3f}", state->porosity,
+                       asked ? fmt::format(" (asked {:.3f})", *asked) : "", state->cn);
+  };
+  const auto row = [&](const std::string& label, const StateSummary& st, const std::string& paper_cells) {
+    return fmt::format("| {} | {} +- {} | {:.3f} | {} +- {} | {:.3f} | {} |\n", label,
                        pm(st.porosity.value, "{:.4f}"), pm(st.porosity.standard_error, "{:.4f}"), st.cn,
                        pm(st.sphere_porosity.value, "{:.4f}"),
-                       pm(st.sphere_porosity.standard_error, "{:.4f}"), st.sphere_cn, paper_n, paper_cn);
+                       pm(st.sphere_porosity.standard_error, "{:.4f}"), st.sphere_cn, paper_cells);
   };
+  md += paper ? fmt::format(
+                    "This is the paper's case with grading {} (its 10 x 10 x 30 cm box): the paper's values "
+                    "stand beside drpack's, read on its single measurement sphere, without errors; "
+                    "docs/paper.md compares them in units of the errors.\n\n",
+                    paper->grading)
+              : "No paper value applies: this case is not one of the paper's (grading U153, A, B or C in its "
+                "10 x 10 x 30 cm box).\n\n";
   md +=
       "Errors are one standard error measured on the specimen: for the core, the spread of its sub-blocks; "
       "for the "
@@ -272,25 +288,31 @@ void write_report(const std::string& out, const CaseConfig& config, const RunSum
       "| state | porosity (Dr measure) | CN | sphere porosity (paper's measure) | sphere CN | paper porosity "
       "| paper CN |\n"
       "|---|---|---|---|---|---|---|\n";
-  if (s.loose) md += row("loose (deposited)", *s.loose, "0.408", "5.35");
+  if (s.loose) md += row("loose (deposited)", *s.loose, paper_columns(paper ? paper->loose : std::nullopt));
   if (s.dense)
-    md += row(fmt::format("densest (densest.method = {})", s.densest_method), *s.dense, "0.338", "6.86");
+    md += row(fmt::format("densest (densest.method = {})", s.densest_method), *s.dense,
+              paper_columns(paper ? paper->densest : std::nullopt));
   if (s.target) {
     const TargetSummary& t = *s.target;
     md += row(fmt::format("target Dr = {:.2f} (mu_c = {:.4f}): Dr {} +- {}", t.dr_requested, t.mu_c,
                           pm(t.dr_achieved.value, "{:.3f}"), pm(t.dr_achieved.standard_error, "{:.3f}")),
-              t.reequilibrated ? *t.reequilibrated : t.specimen, "0.357 (asked 0.353)", "6.491");
+              t.reequilibrated ? *t.reequilibrated : t.specimen,
+              paper_columns(paper ? paper->target : std::nullopt,
+                            paper ? paper->target_porosity_asked : std::nullopt));
   }
-  if (s.vibration) md += row("vibration table", *s.vibration, "0.340", "6.69");
+  if (s.vibration)
+    md += row("vibration table", *s.vibration, paper_columns(paper ? paper->vibration : std::nullopt));
   if (s.target && s.target->reequilibrated)
     md += "\nThe target row shows the specimen after re-equilibration at the material friction.\n";
   if (s.fit) {
     const FitSummary& f = *s.fit;
     md += fmt::format(
-        "\nFit: n = {} (+- {}) - {} (+- {}) exp(-{} (+- {}) mu_c), R2 = {:.4f} (paper: 0.4016 - 0.0634 "
-        "exp(-6.008 mu_c), R2 0.997)\n\n",
-        pm(f.a, "{:.4f}"), pm(f.a_standard_error, "{:.4f}"), pm(f.b, "{:.4f}"),
-        pm(f.b_standard_error, "{:.4f}"), pm(f.c, "{:.3f}"), pm(f.c_standard_error, "{:.3f}"), f.r2);
+        "\nFit: n = {} (+- {}) - {} (+- {}) exp(-{} (+- {}) mu_c), R2 = {:.4f}{}\n\n", pm(f.a, "{:.4f}"),
+        pm(f.a_standard_error, "{:.4f}"), pm(f.b, "{:.4f}"), pm(f.b_standard_error, "{:.4f}"),
+        pm(f.c, "{:.3f}"), pm(f.c_standard_error, "{:.3f}"), f.r2,
+        paper ? fmt::format(" (paper: {} - {} exp(-{} mu_c), R2 {})", paper->porosity_fit.a,
+                            paper->porosity_fit.b, paper->porosity_fit.c, paper->porosity_fit.r2)
+              : "");
   }
   if (s.target) {
     const TargetSummary& t = *s.target;
