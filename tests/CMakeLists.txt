@@ -57,6 +57,7 @@ drpack_test_tier(regression
   "QuickPipeline.*" "PROCESSORS|2|LABELS|long"
   "LammpsEngineCase.*" "PROCESSORS|2|COST|30|ENVIRONMENT|OMP_NUM_THREADS=1"
   "Section35/*" "COST|60|ENVIRONMENT|OMP_NUM_THREADS=1"
+  "DensestByVibration.*" "COST|40|ENVIRONMENT|OMP_NUM_THREADS=1"
   "PeerDecks.*:CylinderMould.*:PeriodicCellCase.*" "RESOURCE_LOCK|tiny_compactions|ENVIRONMENT|OMP_NUM_THREADS=1")
 
 # The readers' libFuzzer targets (tests/fuzz), one per reader, in a clang build with the
