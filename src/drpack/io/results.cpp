@@ -6,6 +6,7 @@
 #include "drpack/core/error.hpp"
 #include "drpack/core/units.hpp"
 #include "drpack/io/atomic_file.hpp"
+#include "drpack/io/record_fields.hpp"
 
 namespace drpack {
 
@@ -14,15 +15,10 @@ using nlohmann::json;
 namespace {
 
 // A quantity that could not be measured (an error with too few blocks) is null in the files and
-// NaN in the structs.
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-double number(const json& j) { return j.is_number() ? j.get<double>() : NAN; }
+// NaN in the structs (record_fields.hpp).
+using record::number;
+using record::number_or_null;
 double num(const json& j, const char* key) { return number(j.at(key)); }
-template <class T>
-std::optional<T> optional_of(const json& j, const char* key, T (*of)(const json&)) {
-  return j.contains(key) && !j[key].is_null() ? std::optional<T>(of(j[key])) : std::nullopt;
-}
-
 json vec_json(const Vec3& v) { return {v.x, v.y, v.z}; }
 Vec3 vec_of(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
 
@@ -158,47 +154,58 @@ PackingAnalysis analysis_of_json(const json& j) {
   return a;
 }
 
+namespace {
+// result.json's fields; the analysis is written with the context it was made in (its settings,
+// the particle density), which the record does not hold.
+record::Fields<StageRecord> stage_record_fields(const AnalysisContext& context) {
+  using S = StageRecord;
+  return {record::value("stage", &S::stage),
+          record::value("inputs_hash", &S::inputs_hash),
+          record::value("converged", &S::converged),
+          record::value("simulated_time_s", &S::simulated_time),
+          record::value("steps", &S::steps),
+          record::value("time_step_s", &S::time_step),
+          record::value("wall_seconds", &S::wall_seconds),
+          record::value("threads", &S::threads),
+          {"engine", [](const S& r, json& j) { j["engine"] = r.engine; },
+           [](const json& j, S& r) {
+             r.engine = j.value("engine", "drpack");
+           }},  // older records were all drpack's
+          {"analysis",
+           [context](const S& r, json& j) {
+             json analysis = analysis_json(r.analysis, context, r.particles);
+             analysis["analysis_key"] = r.analysis_key;
+             j["analysis"] = analysis;
+           },
+           // An analysis of an older layout leaves the key empty: the stage is analysed again from
+           // its state instead of being rerun.
+           [](const json& j, S& r) {
+             const json& a = j.at("analysis");
+             try {
+               r.particles = a.at("particles").get<std::size_t>();
+               r.analysis = analysis_of_json(a);
+               r.analysis_key = a.at("analysis_key").get<std::string>();
+             } catch (const json::exception&) {
+               r.analysis_key.clear();
+             }
+           }},
+          {"porosity_for_dr",
+           [](const S& r, json& j) {
+             j.update(estimate_json(r.porosity_for_dr, "porosity_for_dr", "porosity_for_dr_standard_error"));
+           },
+           [](const json& j, S& r) {
+             r.porosity_for_dr = estimate_of(j, "porosity_for_dr", "porosity_for_dr_standard_error");
+           }}};
+}
+}  // namespace
+
 json stage_record_json(const StageRecord& r, const AnalysisContext& context) {
-  json analysis = analysis_json(r.analysis, context, r.particles);
-  analysis["analysis_key"] = r.analysis_key;
-  json j = {{"stage", r.stage},
-            {"inputs_hash", r.inputs_hash},
-            {"converged", r.converged},
-            {"simulated_time_s", r.simulated_time},
-            {"steps", r.steps},
-            {"time_step_s", r.time_step},
-            {"wall_seconds", r.wall_seconds},
-            {"threads", r.threads},
-            {"engine", r.engine},
-            {"analysis", analysis}};
-  j.update(estimate_json(r.porosity_for_dr, "porosity_for_dr", "porosity_for_dr_standard_error"));
-  return j;
+  return record::to_json(r, stage_record_fields(context));
 }
 
 namespace {
 StageRecord stage_record_of_json(const json& j) {
-  StageRecord r;
-  r.stage = j.at("stage").get<std::string>();
-  r.inputs_hash = j.at("inputs_hash").get<std::string>();
-  r.converged = j.at("converged").get<bool>();
-  r.simulated_time = num(j, "simulated_time_s");
-  r.steps = j.at("steps").get<std::uint64_t>();
-  r.time_step = num(j, "time_step_s");
-  r.wall_seconds = num(j, "wall_seconds");
-  r.threads = j.at("threads").get<int>();
-  r.engine = j.value("engine", "drpack");  // older records were all drpack's
-  // An analysis of an older layout leaves the key empty: the stage is analysed again from its
-  // state instead of being rerun.
-  const json& a = j.at("analysis");
-  try {
-    r.particles = a.at("particles").get<std::size_t>();
-    r.analysis = analysis_of_json(a);
-    r.analysis_key = a.at("analysis_key").get<std::string>();
-  } catch (const json::exception&) {
-    r.analysis_key.clear();
-  }
-  r.porosity_for_dr = estimate_of(j, "porosity_for_dr", "porosity_for_dr_standard_error");
-  return r;
+  return record::from_json<StageRecord>(j, stage_record_fields({}));
 }
 
 json read_json_file(const std::string& path) {
@@ -241,6 +248,39 @@ double FitSummary::operator()(double mu) const {
 
 namespace {
 
+using record::Field;
+using record::Fields;
+
+// value_key and error_key side by side at the record's level: a PorosityEstimate or a DrEstimate.
+template <class R, class E>
+Field<R> estimate(const char* value_key, const char* error_key, E R::*member) {
+  return {value_key,
+          [=](const R& r, json& j) {
+            j[value_key] = number_or_null((r.*member).value);
+            j[error_key] = number_or_null((r.*member).standard_error);
+          },
+          [=](const json& j, R& r) {
+            r.*member = {num(j, value_key), num(j, error_key)};
+          }};
+}
+// The same, present only after the limits are known (a state's Dr).
+template <class R>
+Field<R> optional_dr(std::optional<DrEstimate> R::*member) {
+  return {"dr",
+          [=](const R& r, json& j) {
+            if (r.*member) j.update(dr_json(*(r.*member)));
+          },
+          [=](const json& j, R& r) {
+            if (j.contains("dr")) r.*member = dr_of(j);
+          }};
+}
+// A text that older files lack: `fallback` then.
+template <class R>
+Field<R> text_or(const char* key, std::string R::*member, const char* fallback) {
+  return {key, [=](const R& r, json& j) { j[key] = r.*member; },
+          [=](const json& j, R& r) { r.*member = j.value(key, fallback); }};
+}
+
 json tensor_json(const SymmetricTensor& t, double scale) {
   return {{"xx", t.xx * scale}, {"yy", t.yy * scale}, {"zz", t.zz * scale},
           {"xy", t.xy * scale}, {"xz", t.xz * scale}, {"yz", t.yz * scale}};
@@ -249,254 +289,179 @@ SymmetricTensor tensor_of(const json& j, double scale) {
   return {num(j, "xx") * scale, num(j, "yy") * scale, num(j, "zz") * scale,
           num(j, "xy") * scale, num(j, "xz") * scale, num(j, "yz") * scale};
 }
-
-json specimen_state_json(const SpecimenState& st) {
-  return {{"stress_kPa", tensor_json(st.stress, 1.0 / units::kPa)},
-          {"fabric", tensor_json(st.fabric, 1.0)},
-          {"particle_contacts", st.particle_contacts},
-          {"vertical_wall_stress_kPa", st.vertical_wall_stress / units::kPa},
-          {"lateral_wall_stress_kPa", st.lateral_wall_stress / units::kPa},
-          {"k0", number_or_null(st.k0)}};
-}
-SpecimenState specimen_state_of(const json& j) {
-  SpecimenState st;
-  st.stress = tensor_of(j.at("stress_kPa"), units::kPa);
-  st.fabric = tensor_of(j.at("fabric"), 1.0);
-  st.particle_contacts = j.at("particle_contacts").get<std::size_t>();
-  st.vertical_wall_stress = num(j, "vertical_wall_stress_kPa") * units::kPa;
-  st.lateral_wall_stress = num(j, "lateral_wall_stress_kPa") * units::kPa;
-  st.k0 = num(j, "k0");
-  return st;
+template <class R>
+Field<R> tensor(const char* key, SymmetricTensor R::*member, double unit) {
+  return record::custom<R, SymmetricTensor>(
+      key, member, [=](const SymmetricTensor& t) { return tensor_json(t, 1.0 / unit); },
+      [=](const json& j) { return tensor_of(j, unit); });
 }
 
-json state_json(const StateSummary& s) {
-  json j = {{"cn", s.cn},
-            {"core_cn", s.core_cn},
-            {"core_particles", s.core_particles},
-            {"sphere_cn", s.sphere_cn},
-            {"bulk_porosity", s.bulk_porosity},
-            {"mechanical_cn", s.mechanical_cn},
-            {"dry_density_g_cm3", s.dry_density_g_cm3},
-            {"sphere_dry_density_g_cm3", s.sphere_dry_density_g_cm3},
-            {"converged", s.converged},
-            {"simulated_time_s", s.simulated_time}};
-  j.update(estimate_json(s.porosity, "porosity", "porosity_standard_error"));
-  j.update(estimate_json(s.core_porosity, "core_porosity", "core_porosity_standard_error"));
-  j.update(estimate_json(s.sphere_porosity, "sphere_porosity", "sphere_porosity_spread"));
-  if (s.dr) j.update(dr_json(*s.dr));
-  j["stresses"] = specimen_state_json(s.stresses);
-  return j;
-}
-StateSummary state_of(const json& j) {
-  StateSummary s;
-  s.porosity = estimate_of(j, "porosity", "porosity_standard_error");
-  s.cn = num(j, "cn");
-  s.core_porosity = estimate_of(j, "core_porosity", "core_porosity_standard_error");
-  s.core_cn = num(j, "core_cn");
-  s.core_particles = j.at("core_particles").get<std::size_t>();
-  s.sphere_porosity = estimate_of(j, "sphere_porosity", "sphere_porosity_spread");
-  s.sphere_cn = num(j, "sphere_cn");
-  s.bulk_porosity = num(j, "bulk_porosity");
-  s.mechanical_cn = num(j, "mechanical_cn");
-  s.dry_density_g_cm3 = num(j, "dry_density_g_cm3");
-  s.sphere_dry_density_g_cm3 = num(j, "sphere_dry_density_g_cm3");
-  s.converged = j.at("converged").get<bool>();
-  s.simulated_time = num(j, "simulated_time_s");
-  if (j.contains("dr")) s.dr = dr_of(j);
-  if (j.contains("stresses")) s.stresses = specimen_state_of(j.at("stresses"));
-  return s;
+const Fields<SpecimenState>& specimen_state_fields() {
+  using S = SpecimenState;
+  static const Fields<S> f{tensor("stress_kPa", &S::stress, units::kPa),
+                           tensor("fabric", &S::fabric, 1.0),
+                           record::value("particle_contacts", &S::particle_contacts),
+                           record::value("vertical_wall_stress_kPa", &S::vertical_wall_stress, units::kPa),
+                           record::value("lateral_wall_stress_kPa", &S::lateral_wall_stress, units::kPa),
+                           record::value("k0", &S::k0)};
+  return f;
 }
 
-json sweep_row_json(const SweepRow& r) {
-  json j = {{"mu_c", r.mu_c},
-            {"cn", r.cn},
-            {"sphere_porosity", r.sphere_porosity},
-            {"converged", r.converged},
-            {"simulated_time_s", r.simulated_time},
-            {"wall_seconds", r.wall_seconds}};
-  j.update(estimate_json(r.porosity, "porosity", "porosity_standard_error"));
-  j.update(dr_json(r.dr));
-  return j;
-}
-SweepRow sweep_row_of(const json& j) {
-  return {num(j, "mu_c"),
-          estimate_of(j, "porosity", "porosity_standard_error"),
-          num(j, "cn"),
-          num(j, "sphere_porosity"),
-          j.at("converged").get<bool>(),
-          num(j, "simulated_time_s"),
-          num(j, "wall_seconds"),
-          dr_of(j)};
-}
-
-json fit_json(const FitSummary& f) {
-  return {{"form", f.form},
-          {"a", f.a},
-          {"b", f.b},
-          {"c", f.c},
-          {"r2", f.r2},
-          {"a_standard_error", number_or_null(f.a_standard_error)},
-          {"b_standard_error", number_or_null(f.b_standard_error)},
-          {"c_standard_error", number_or_null(f.c_standard_error)},
-          {"chi2", f.chi2},
-          {"dof", f.dof}};
-}
-FitSummary fit_of(const json& j) {
-  return {j.at("form").get<std::string>(),
-          num(j, "a"),
-          num(j, "b"),
-          num(j, "c"),
-          num(j, "r2"),
-          number(j.at("a_standard_error")),
-          number(j.at("b_standard_error")),
-          number(j.at("c_standard_error")),
-          num(j, "chi2"),
-          j.at("dof").get<int>()};
+const Fields<StateSummary>& state_fields() {
+  using S = StateSummary;
+  static const Fields<S> f{
+      estimate("porosity", "porosity_standard_error", &S::porosity),
+      record::value("cn", &S::cn),
+      estimate("core_porosity", "core_porosity_standard_error", &S::core_porosity),
+      record::value("core_cn", &S::core_cn),
+      record::value("core_particles", &S::core_particles),
+      estimate("sphere_porosity", "sphere_porosity_spread", &S::sphere_porosity),
+      record::value("sphere_cn", &S::sphere_cn),
+      record::value("bulk_porosity", &S::bulk_porosity),
+      record::value("mechanical_cn", &S::mechanical_cn),
+      record::value("dry_density_g_cm3", &S::dry_density_g_cm3),
+      record::value("sphere_dry_density_g_cm3", &S::sphere_dry_density_g_cm3),
+      record::value("converged", &S::converged),
+      record::value("simulated_time_s", &S::simulated_time),
+      optional_dr(&S::dr),
+      // Older summaries lack the stresses: they read as zero.
+      {"stresses",
+       [](const S& r, json& j) { j["stresses"] = record::to_json(r.stresses, specimen_state_fields()); },
+       [](const json& j, S& r) {
+         if (j.contains("stresses"))
+           r.stresses = record::from_json<SpecimenState>(j["stresses"], specimen_state_fields());
+       }}};
+  return f;
 }
 
-json iteration_json(const TargetIterationRow& it) {
-  json j = {{"iteration", it.iteration}, {"mu_c", it.mu_c}, {"cn", it.cn}};
-  j.update(estimate_json(it.porosity, "porosity", "porosity_standard_error"));
-  j.update(dr_json(it.dr));
-  return j;
-}
-TargetIterationRow iteration_of(const json& j) {
-  return {j.at("iteration").get<int>(), num(j, "mu_c"), estimate_of(j, "porosity", "porosity_standard_error"),
-          num(j, "cn"), dr_of(j)};
-}
-
-json target_json(const TargetSummary& t) {
-  json its = json::array();
-  for (const auto& it : t.iterations) its.push_back(iteration_json(it));
-  json j = {{"dr_requested", t.dr_requested},
-            {"porosity_requested", t.porosity_requested},
-            {"dr_achieved", t.dr_achieved.value},
-            {"dr_standard_error", number_or_null(t.dr_achieved.standard_error)},
-            {"cn", t.cn},
-            {"cn_predicted_by_fit", t.cn_predicted_by_fit},
-            {"mu_c", t.mu_c},
-            {"mu_c_from_fit", t.mu_c_from_fit},
-            {"within_tolerance", t.within_tolerance},
-            {"tolerance", t.tolerance},
-            {"dr_resolution", number_or_null(t.dr_resolution)},
-            {"tolerance_resolvable", t.tolerance_resolvable},
-            {"stop_reason", t.stop_reason},
-            {"compactions_after_sweep", t.iterations.size()},
-            {"iterations", its},
-            {"specimen", state_json(t.specimen)}};
-  j.update(estimate_json(t.porosity, "porosity", "porosity_standard_error"));
-  if (t.reequilibrated) j["reequilibrated"] = state_json(*t.reequilibrated);
-  return j;
-}
-TargetSummary target_of(const json& j) {
-  TargetSummary t;
-  t.dr_requested = num(j, "dr_requested");
-  t.porosity_requested = num(j, "porosity_requested");
-  t.dr_achieved = {num(j, "dr_achieved"), num(j, "dr_standard_error")};
-  t.porosity = estimate_of(j, "porosity", "porosity_standard_error");
-  t.cn = num(j, "cn");
-  t.cn_predicted_by_fit = num(j, "cn_predicted_by_fit");
-  t.mu_c = num(j, "mu_c");
-  t.mu_c_from_fit = num(j, "mu_c_from_fit");
-  t.within_tolerance = j.at("within_tolerance").get<bool>();
-  t.tolerance = num(j, "tolerance");
-  t.dr_resolution = number(j.at("dr_resolution"));
-  t.tolerance_resolvable = j.at("tolerance_resolvable").get<bool>();
-  t.stop_reason = j.at("stop_reason").get<std::string>();
-  for (const auto& it : j.at("iterations")) t.iterations.push_back(iteration_of(it));
-  t.specimen = state_of(j.at("specimen"));
-  t.reequilibrated = optional_of(j, "reequilibrated", &state_of);
-  return t;
+const Fields<SweepRow>& sweep_row_fields() {
+  using S = SweepRow;
+  static const Fields<S> f{record::value("mu_c", &S::mu_c),
+                           estimate("porosity", "porosity_standard_error", &S::porosity),
+                           record::value("cn", &S::cn),
+                           record::value("sphere_porosity", &S::sphere_porosity),
+                           record::value("converged", &S::converged),
+                           record::value("simulated_time_s", &S::simulated_time),
+                           record::value("wall_seconds", &S::wall_seconds),
+                           estimate("dr", "dr_standard_error", &S::dr)};
+  return f;
 }
 
-json repeatability_json(const Repeatability& r) {
-  json runs = json::array();
-  for (const auto& run : r.runs) {
-    json row = {{"seed", run.seed},
-                {"cn", run.cn},
-                {"dry_density_g_cm3", run.dry_density_g_cm3},
-                {"particles", run.particles},
-                {"wall_seconds", run.wall_seconds}};
-    row.update(estimate_json(run.porosity, "porosity", "porosity_standard_error"));
-    runs.push_back(row);
-  }
-  return {{"runs", runs},
-          {"max_dry_density_difference_g_cm3", r.max_dry_density_difference_g_cm3},
-          {"limit_g_cm3", r.limit_g_cm3},
-          {"within_limit", r.within_limit}};
-}
-Repeatability repeatability_of(const json& j) {
-  Repeatability r;
-  for (const auto& row : j.at("runs"))
-    r.runs.push_back({row.at("seed").get<std::uint64_t>(),
-                      estimate_of(row, "porosity", "porosity_standard_error"), num(row, "cn"),
-                      num(row, "dry_density_g_cm3"), row.at("particles").get<std::size_t>(),
-                      num(row, "wall_seconds")});
-  r.max_dry_density_difference_g_cm3 = num(j, "max_dry_density_difference_g_cm3");
-  r.limit_g_cm3 = num(j, "limit_g_cm3");
-  r.within_limit = j.at("within_limit").get<bool>();
-  return r;
+const Fields<FitSummary>& fit_fields() {
+  using S = FitSummary;
+  static const Fields<S> f{record::value("form", &S::form),
+                           record::value("a", &S::a),
+                           record::value("b", &S::b),
+                           record::value("c", &S::c),
+                           record::value("r2", &S::r2),
+                           record::value("a_standard_error", &S::a_standard_error),
+                           record::value("b_standard_error", &S::b_standard_error),
+                           record::value("c_standard_error", &S::c_standard_error),
+                           record::value("chi2", &S::chi2),
+                           record::value("dof", &S::dof)};
+  return f;
 }
 
-double correlation_of(const json& j) { return number(j); }
+const Fields<TargetIterationRow>& iteration_fields() {
+  using S = TargetIterationRow;
+  static const Fields<S> f{record::value("iteration", &S::iteration), record::value("mu_c", &S::mu_c),
+                           estimate("porosity", "porosity_standard_error", &S::porosity),
+                           record::value("cn", &S::cn), estimate("dr", "dr_standard_error", &S::dr)};
+  return f;
+}
+
+const Fields<TargetSummary>& target_fields() {
+  using S = TargetSummary;
+  static const Fields<S> f{
+      record::value("dr_requested", &S::dr_requested),
+      record::value("porosity_requested", &S::porosity_requested),
+      estimate("dr_achieved", "dr_standard_error", &S::dr_achieved),
+      estimate("porosity", "porosity_standard_error", &S::porosity),
+      record::value("cn", &S::cn),
+      record::value("cn_predicted_by_fit", &S::cn_predicted_by_fit),
+      record::value("mu_c", &S::mu_c),
+      record::value("mu_c_from_fit", &S::mu_c_from_fit),
+      record::value("within_tolerance", &S::within_tolerance),
+      record::value("tolerance", &S::tolerance),
+      record::value("dr_resolution", &S::dr_resolution),
+      record::value("tolerance_resolvable", &S::tolerance_resolvable),
+      record::value("stop_reason", &S::stop_reason),
+      // For a reader of the file: how many compactions the loop took (the iterations' count).
+      {"compactions_after_sweep",
+       [](const S& r, json& j) { j["compactions_after_sweep"] = r.iterations.size(); },
+       [](const json&, S&) {}},
+      record::list("iterations", &S::iterations, iteration_fields()),
+      record::nested("specimen", &S::specimen, state_fields()),
+      record::optional_nested("reequilibrated", &S::reequilibrated, state_fields())};
+  return f;
+}
+
+const Fields<RepeatRun>& repeat_run_fields() {
+  using S = RepeatRun;
+  static const Fields<S> f{record::value("seed", &S::seed),
+                           estimate("porosity", "porosity_standard_error", &S::porosity),
+                           record::value("cn", &S::cn),
+                           record::value("dry_density_g_cm3", &S::dry_density_g_cm3),
+                           record::value("particles", &S::particles),
+                           record::value("wall_seconds", &S::wall_seconds)};
+  return f;
+}
+
+const Fields<Repeatability>& repeatability_fields() {
+  using S = Repeatability;
+  static const Fields<S> f{
+      record::list("runs", &S::runs, repeat_run_fields()),
+      record::value("max_dry_density_difference_g_cm3", &S::max_dry_density_difference_g_cm3),
+      record::value("limit_g_cm3", &S::limit_g_cm3), record::value("within_limit", &S::within_limit)};
+  return f;
+}
+
+const Fields<RunSummary>& summary_fields() {
+  using S = RunSummary;
+  static const Fields<S> f{
+      record::value("drpack_version", &S::drpack_version),
+      text_or("drpack_commit", &S::drpack_commit, "unknown"),  // summaries before the commit was kept
+      record::value("physics_version", &S::physics_version),
+      record::value("case", &S::case_name),
+      record::value("case_file_hash", &S::case_file_hash),
+      record::value("threads", &S::threads),
+      text_or("engine", &S::engine, "drpack"),
+      record::value("porosity_measure", &S::porosity_measure),
+      text_or("densest_method", &S::densest_method, "qvc"),  // summaries before the choice existed
+      record::value("particles", &S::particles),
+      record::value("core_margin_mm", &S::core_margin_mm),
+      record::value("wall_seconds", &S::wall_seconds),
+      record::optional_nested("loose", &S::loose, state_fields()),
+      record::optional_nested("dense", &S::dense, state_fields()),
+      {"sweep",
+       [](const S& r, json& j) {
+         if (!r.sweep.empty()) record::list("sweep", &S::sweep, sweep_row_fields()).write(r, j);
+       },
+       [](const json& j, S& r) {
+         if (j.contains("sweep")) record::list("sweep", &S::sweep, sweep_row_fields()).read(j, r);
+       }},
+      record::optional_nested("fit", &S::fit, fit_fields()),
+      record::optional_nested("cn_fit", &S::cn_fit, fit_fields()),
+      // Written with the fit; null where the errors were unmeasured.
+      {"loose_dense_correlation",
+       [](const S& r, json& j) {
+         if (r.fit) j["loose_dense_correlation"] = number_or_null(r.loose_dense_correlation.value_or(NAN));
+       },
+       [](const json& j, S& r) {
+         if (j.contains("loose_dense_correlation") && !j["loose_dense_correlation"].is_null())
+           r.loose_dense_correlation = number(j["loose_dense_correlation"]);
+       }},
+      record::optional_nested("target", &S::target, target_fields()),
+      record::optional_nested("repeatability", &S::repeatability, repeatability_fields()),
+      record::optional_nested("vibration", &S::vibration, state_fields())};
+  return f;
+}
 
 }  // namespace
 
-json summary_json(const RunSummary& s) {
-  json j = {{"drpack_version", s.drpack_version},
-            {"drpack_commit", s.drpack_commit},
-            {"physics_version", s.physics_version},
-            {"case", s.case_name},
-            {"case_file_hash", s.case_file_hash},
-            {"threads", s.threads},
-            {"engine", s.engine},
-            {"porosity_measure", s.porosity_measure},
-            {"densest_method", s.densest_method},
-            {"particles", s.particles},
-            {"core_margin_mm", s.core_margin_mm},
-            {"wall_seconds", s.wall_seconds}};
-  if (s.loose) j["loose"] = state_json(*s.loose);
-  if (s.dense) j["dense"] = state_json(*s.dense);
-  if (!s.sweep.empty()) {
-    json rows = json::array();
-    for (const auto& r : s.sweep) rows.push_back(sweep_row_json(r));
-    j["sweep"] = rows;
-  }
-  if (s.fit) j["fit"] = fit_json(*s.fit);
-  if (s.cn_fit) j["cn_fit"] = fit_json(*s.cn_fit);
-  if (s.fit) j["loose_dense_correlation"] = number_or_null(s.loose_dense_correlation.value_or(NAN));
-  if (s.target) j["target"] = target_json(*s.target);
-  if (s.repeatability) j["repeatability"] = repeatability_json(*s.repeatability);
-  if (s.vibration) j["vibration"] = state_json(*s.vibration);
-  return j;
-}
+json summary_json(const RunSummary& s) { return record::to_json(s, summary_fields()); }
 
-RunSummary summary_of_json(const json& j) {
-  RunSummary s;
-  s.drpack_version = j.at("drpack_version").get<std::string>();
-  s.drpack_commit = j.value("drpack_commit", "unknown");  // summaries before the commit was kept
-  s.physics_version = j.at("physics_version").get<int>();
-  s.case_name = j.at("case").get<std::string>();
-  s.case_file_hash = j.at("case_file_hash").get<std::string>();
-  s.threads = j.at("threads").get<int>();
-  s.engine = j.value("engine", "drpack");
-  s.porosity_measure = j.at("porosity_measure").get<std::string>();
-  s.densest_method = j.value("densest_method", "qvc");  // summaries before the choice existed
-  s.particles = j.at("particles").get<std::size_t>();
-  s.core_margin_mm = num(j, "core_margin_mm");
-  s.wall_seconds = j.at("wall_seconds").get<std::map<std::string, double>>();
-  s.loose = optional_of(j, "loose", &state_of);
-  s.dense = optional_of(j, "dense", &state_of);
-  if (j.contains("sweep"))
-    for (const auto& r : j.at("sweep")) s.sweep.push_back(sweep_row_of(r));
-  s.fit = optional_of(j, "fit", &fit_of);
-  s.cn_fit = optional_of(j, "cn_fit", &fit_of);
-  s.loose_dense_correlation = optional_of(j, "loose_dense_correlation", &correlation_of);
-  s.target = optional_of(j, "target", &target_of);
-  s.repeatability = optional_of(j, "repeatability", &repeatability_of);
-  s.vibration = optional_of(j, "vibration", &state_of);
-  return s;
-}
+RunSummary summary_of_json(const json& j) { return record::from_json<RunSummary>(j, summary_fields()); }
 
 RunSummary read_summary(const std::string& path) { return typed_from_file(path, &summary_of_json); }
 

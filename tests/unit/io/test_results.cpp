@@ -93,6 +93,41 @@ TEST(Results, ASummaryReadsBackAndKeepsAnUnmeasuredErrorUnmeasured) {
   EXPECT_EQ(summary_json(t).dump(), summary_json(s).dump());  // NaN is null in both
 }
 
+// Whether two JSON documents have the same keys, texts and flags, and numbers equal to rounding
+// (a field in kPa or mm is scaled on the way in and out); where they differ, `where` says.
+bool same_document(const nlohmann::json& a, const nlohmann::json& b, std::string& where,
+                   const std::string& at = "") {
+  if (a.is_number() && b.is_number()) {
+    const double x = a.get<double>(), y = b.get<double>();
+    if (std::fabs(x - y) <= 1e-14 * std::max(std::fabs(x), std::fabs(y))) return true;
+  } else if (a.type() == b.type() && (a.is_object() || a.is_array()) && a.size() == b.size()) {
+    for (auto it = a.begin(); it != a.end(); ++it) {
+      const std::string key = a.is_object() ? it.key() : std::to_string(std::distance(a.begin(), it));
+      const nlohmann::json& other =
+          a.is_object() ? (b.contains(it.key()) ? b[it.key()] : nlohmann::json()) : b[std::stoul(key)];
+      if (!same_document(*it, other, where, at + "/" + key)) return false;
+    }
+    return true;
+  } else if (a == b) {
+    return true;
+  }
+  where = at;
+  return false;
+}
+
+// A summary's fields are described once (io/record_fields.hpp) for both directions: a summary.json
+// of the quick case (written at 7c8d89d, before the description) reads and writes back with every
+// key and value it had.
+TEST(Results, AWholeSummaryWritesBackAsItWasRead) {
+  std::ifstream in(DRPACK_SOURCE_DIR "/tests/unit/io/data/summary_quick.json");
+  const nlohmann::json written = nlohmann::json::parse(in);
+  std::string where;
+  EXPECT_TRUE(same_document(summary_json(summary_of_json(written)), written, where))
+      << "differs at " << where;
+  EXPECT_TRUE(same_document(written, summary_json(summary_of_json(written)), where))
+      << "differs at " << where;
+}
+
 TEST(Results, ADamagedFileIsAnInputErrorNamingIt) {
   const fs::path dir = fs::temp_directory_path() / ("drpack_results_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
