@@ -13,6 +13,7 @@
 #include "drpack/io/case_config.hpp"
 #include "drpack/io/checkpoint.hpp"
 #include "drpack/io/results.hpp"
+#include "drpack/pipeline/output_lock.hpp"
 #include "drpack/pipeline/time_estimate.hpp"
 #include "drpack/protocol/calibrate.hpp"
 #include "drpack/protocol/target.hpp"
@@ -39,19 +40,6 @@ inline constexpr int physics_version = 6;
 // analysis is older (or was made with other measurement settings) is analysed again from its
 // state, without rerunning it.
 inline constexpr int analysis_version = 3;
-
-// Holds an exclusive lock on an output folder for the life of a run, so that two runs into one
-// folder do not both do (and overwrite) the same work. Throws InputError("-o") when it is held.
-class OutputLock {
- public:
-  explicit OutputLock(const std::string& dir);
-  ~OutputLock();
-  OutputLock(const OutputLock&) = delete;
-  OutputLock& operator=(const OutputLock&) = delete;
-
- private:
-  int fd_ = -1;
-};
 
 class Pipeline {
  public:
