@@ -178,6 +178,16 @@ class System {
   [[noreturn]] void throw_not_finite() const;
   [[noreturn]] void throw_too_deep() const;
   double max_overlap_ratio() const;  // the deepest overlap / smaller radius, for the message
+  // The one pair loop and the one wall loop of what the system reports about its contacts (their
+  // forces, hence the stress; the elastic energy; the deepest overlap), over the current lists:
+  // visit(i, j, k, d, geometry) for each touching listed pair, k its slot in the list and d the
+  // separation x_j - x_i (its minimum image), and
+  // visit(wall, c, i, geometry) for each touching candidate c of a wall. The force loop keeps
+  // its own, batched for SIMD (force_loop.cpp). Defined in diagnostics.cpp, their only user.
+  template <class Visit>
+  void for_each_pair_contact(Visit&& visit) const;
+  template <class Visit>
+  void for_each_wall_contact(Visit&& visit) const;
 
   ContactLaw particle_law_;
   PeriodicCell periodic_;
