@@ -43,6 +43,21 @@ std::shared_ptr<const WallMotion> make_servo(const System& system, const ServoSe
   return std::make_shared<ServoPlatenMotion>(capped, std::move(feed_forward));
 }
 
+const std::vector<std::string>& platen_series_columns() {
+  static const std::vector<std::string> columns{"time",
+                                                "porosity",
+                                                "cn",
+                                                "bulk_porosity",
+                                                "platen_stress",
+                                                "platen_position",
+                                                "kinetic_energy",
+                                                "core_porosity",
+                                                "core_porosity_se",
+                                                "translational_kinetic_energy",
+                                                "interval_platen_stress"};
+  return columns;
+}
+
 StageOutcome run_under_platen(const char* stage, System& system, const Container& box,
                               std::shared_ptr<const WallMotion> platen_motion, const StageLimits& limits,
                               SteadyStateCriterion& criterion, const AnalysisSettings& analysis,
@@ -51,17 +66,7 @@ StageOutcome run_under_platen(const char* stage, System& system, const Container
   if (!platen) throw SimulationError("no platen: place_platen() first");
   platen->motion = std::move(platen_motion);
   const double solid = system.particles.solid_volume();
-  state.series.columns = {"time",
-                          "porosity",
-                          "cn",
-                          "bulk_porosity",
-                          "platen_stress",
-                          "platen_position",
-                          "kinetic_energy",
-                          "core_porosity",
-                          "core_porosity_se",
-                          "translational_kinetic_energy",
-                          "interval_platen_stress"};
+  state.series.columns = platen_series_columns();
   const auto sample = [&](const System& s) {
     const auto m = measure_primary(s.particles.position, s.particles.radius, analysis, box);
     double stress = 0.0, position = 0.0;

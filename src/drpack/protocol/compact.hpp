@@ -36,6 +36,10 @@ std::shared_ptr<const WallMotion> make_servo(const System& system, const ServoSe
 // translational_kinetic_energy (what the stop criterion tests: at mu_c = 0 the spheres' spin is
 // never damped between particles). `stage` names the progress lines. Works for a
 // fresh or a restored system.
+// The columns of every stage under the platen's time series (series.csv), in the order its
+// samples give them; the report finds them here by name.
+const std::vector<std::string>& platen_series_columns();
+
 StageOutcome run_under_platen(const char* stage, System& system, const Container& box,
                               std::shared_ptr<const WallMotion> platen_motion, const StageLimits& limits,
                               SteadyStateCriterion& criterion, const AnalysisSettings& analysis,

@@ -12,18 +12,23 @@ void prepare_deposition(System& system, const DepositionSettings& settings) {
   system.set_clock(0.0, 0);
 }
 
+const std::vector<std::string>& deposition_series_columns() {
+  static const std::vector<std::string> columns{"time",
+                                                "kinetic_energy",
+                                                "porosity",
+                                                "cn",
+                                                "bed_height",
+                                                "unbalanced_force_ratio",
+                                                "core_porosity",
+                                                "core_porosity_se",
+                                                "translational_kinetic_energy"};
+  return columns;
+}
+
 StageOutcome run_deposition(System& system, const Container& box, const DepositionSettings& settings,
                             const AnalysisSettings& analysis, const StageHooks& hooks, StageState& state) {
   SteadyStateCriterion criterion(settings.settled, box, std::nullopt, system.particles, analysis);
-  state.series.columns = {"time",
-                          "kinetic_energy",
-                          "porosity",
-                          "cn",
-                          "bed_height",
-                          "unbalanced_force_ratio",
-                          "core_porosity",
-                          "core_porosity_se",
-                          "translational_kinetic_energy"};
+  state.series.columns = deposition_series_columns();
   const auto sample = [&](const System& s) {
     const auto m = measure_primary(s.particles.position, s.particles.radius, analysis, box);
     const auto core = measure_core_porosity(s.particles.position, s.particles.radius, analysis, {box, {}});

@@ -22,6 +22,9 @@ void prepare_deposition(System& system, const DepositionSettings& settings);
 
 // Columns: time, kinetic_energy, porosity, cn, bed_height, unbalanced_force_ratio, core_porosity,
 // core_porosity_se, translational_kinetic_energy.
+// The columns of the deposition's time series (series.csv), in the order its samples give them.
+const std::vector<std::string>& deposition_series_columns();
+
 StageOutcome run_deposition(System& system, const Container& box, const DepositionSettings& settings,
                             const AnalysisSettings& analysis, const StageHooks& hooks, StageState& state);
 
