@@ -427,10 +427,10 @@ void check_geometry(const CaseConfig& c) {
             bed / units::mm, a.core_margin_dmax, margin / units::mm));
   // The stop rules and Dr's error need the core's spread over enough sub-blocks, in the densest
   // bed too, taken at porosity 0.25: below every densest bed measured, the widest grading's
-  // included (docs/RESULTS.md, "What holds at HEAD"), so that the check errs tall. A spread of K blocks has K - 1 degrees of freedom: with 4, one stage in 20 reads an
-  // error below 0.35 of the true one, and a stop rule tested against it never passes (grading C's
-  // mu_c = 0.05 compaction: docs/RESULTS.md, "The paper's section 3.5: the method on gradings A, B
-  // and C"); with 8 that is one in 300.
+  // included (docs/RESULTS.md, "What holds at HEAD"), so that the check errs tall. A spread of K blocks has K
+  // - 1 degrees of freedom: with 4, one stage in 20 reads an error below 0.35 of the true one, and a stop
+  // rule tested against it never passes (grading C's mu_c = 0.05 compaction: docs/RESULTS.md, "The paper's
+  // section 3.5: the method on gradings A, B and C"); with 8 that is one in 300.
   const double dense_bed = (1.0 - c.placement.initial_porosity) / (1.0 - 0.25) * c.box.lz;
   const Box3 dense_core = c.box.inset(margin, margin, dense_bed - d_max - margin);
   constexpr int min_blocks = 8;
