@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <vector>
 
 #include "drpack/protocol/stage.hpp"
@@ -51,6 +52,41 @@ TEST(StageProgress, EtaToTheExpectedStopScalesWithTheTimeLeftToIt) {
     }
   }
   EXPECT_TRUE(before && after);
+}
+
+// docs/architecture.md's recipe "Add an engine", followed once: an engine of the test's own that
+// advances drpack's system in blocks of 7 steps and counts them. A stage hands every step to it,
+// in blocks no longer than it asks, and lets it finish once.
+class CountingEngine final : public Engine {
+ public:
+  void advance(System& system, std::uint64_t steps) override {
+    EXPECT_LE(steps, max_steps_per_advance(system));
+    system.run(steps);
+    advanced += steps;
+  }
+  std::uint64_t max_steps_per_advance(const System&) const override { return 7; }
+  std::string name() const override { return "counting"; }
+  void finish(System&) override { ++finished; }
+  std::uint64_t advanced = 0;
+  int finished = 0;
+};
+
+TEST(StageEngine, EveryStepOfAStageGoesThroughItsEngine) {
+  System s = test::table1_box(0.02, 0.02, 0.05, 0.5);
+  s.particles.add({0.01, 0.01, 0.025}, 0.002, test::density, {});
+  s.set_time_step(1e-6);
+  NeverConverges never;
+  StageHooks hooks;
+  const auto engine = std::make_shared<CountingEngine>();
+  hooks.engine = engine;
+  StageState state;
+  const StageOutcome out = run_stage(
+      "fall", s, never, [](const System& sys) { return std::vector<double>{sys.time()}; },
+      StageLimits{0.001, 1e-4, 1e-4}, hooks, state);
+  EXPECT_EQ(engine->advanced, out.steps);
+  EXPECT_EQ(s.steps(), out.steps);
+  EXPECT_GT(out.steps, 900u);
+  EXPECT_EQ(engine->finished, 1);
 }
 
 }  // namespace
