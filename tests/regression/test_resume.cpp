@@ -68,7 +68,9 @@ TEST(Resume, KillNineThenRerunContinuesFromTheCheckpointBitwise) {
 long start_in_background(const std::string& cmd, const std::string& dir, const std::string& ready) {
   const std::string job = "(" + cmd + " & echo $! > " + dir + "/pid; wait $!; echo $? > " + dir + "/rc) &";
   if (std::system(job.c_str()) != 0) return 0;
-  for (int k = 0; k < 600 && !fs::exists(ready); ++k)
+  // Up to 2 minutes: on a machine busy with other runs the stages before `ready` take several
+  // times their idle 10 s, and a signal sent before it tests nothing.
+  for (int k = 0; k < 2400 && !fs::exists(ready); ++k)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   long pid = 0;
   std::ifstream(dir + "/pid") >> pid;

@@ -55,6 +55,18 @@ class StateWriter {
     pod<std::uint64_t>(s.size());
     bytes(s.data(), s.size());
   }
+  // The same calls as StateReader's, so that a record's fields are listed once for both
+  // (params_fields, wall_fields).
+  static constexpr bool reading = false;
+  template <class T>
+  void field(const T& v) {
+    pod(v);
+  }
+  void flag(bool v) { pod<std::uint8_t>(v); }
+  template <class E>
+  void enumeration(E v, E, const char*) {
+    pod(static_cast<std::uint8_t>(v));
+  }
   void bytes(const void* p, std::size_t n) {
     const std::string_view b(static_cast<const char*>(p), n);
     hash_ = fnv1a(hash_, b);
@@ -93,6 +105,19 @@ class StateReader {
     if (n > 0) std::memcpy(v.data(), bytes, n * sizeof(T));  // an empty vector's data() may be null
     return v;
   }
+  static constexpr bool reading = true;
+  template <class T>
+  void field(T& v) {
+    v = pod<T>();
+  }
+  void flag(bool& v) { v = pod<std::uint8_t>() != 0; }
+  // An enum stored as a byte, refused beyond its last value `last`.
+  template <class E>
+  void enumeration(E& v, E last, const char* what) {
+    const auto b = pod<std::uint8_t>();
+    if (b > static_cast<std::uint8_t>(last)) fail(fmt::format("damaged file: unknown {}", what));
+    v = static_cast<E>(b);
+  }
   std::string str() {
     const auto n = pod<std::uint64_t>();
     if (n > left() || n > (1ULL << 20)) fail(fmt::format("damaged file: string length {} is implausible", n));
@@ -113,39 +138,51 @@ class StateReader {
   std::string path_;
 };
 
-void write_params(StateWriter& w, const ContactParams& p) {
-  w.pod(p.normal_stiffness);
-  w.pod(p.shear_stiffness);
-  w.pod(p.friction);
-  w.pod(p.normal_damping_ratio);
-  w.pod(p.shear_damping_ratio);
-  w.pod<std::uint8_t>(p.no_tension);
-  w.pod<std::uint8_t>(static_cast<std::uint8_t>(p.model));
-  w.pod(p.effective_youngs_modulus);
-  w.pod(p.effective_shear_modulus);
-  w.pod(p.restitution);
-  w.pod(p.rolling_friction);
-  w.pod(p.rolling_damping);
+// A contact law's parameters in the state file, in their order, for both directions: `io` is a
+// StateWriter (p const) or a StateReader.
+template <class Io, class Params>
+void params_fields(Io& io, Params& p) {
+  io.field(p.normal_stiffness);
+  io.field(p.shear_stiffness);
+  io.field(p.friction);
+  io.field(p.normal_damping_ratio);
+  io.field(p.shear_damping_ratio);
+  io.flag(p.no_tension);
+  io.enumeration(p.model, ContactModel::hertz_mindlin, "contact model");
+  io.field(p.effective_youngs_modulus);
+  io.field(p.effective_shear_modulus);
+  io.field(p.restitution);
+  io.field(p.rolling_friction);
+  io.field(p.rolling_damping);
 }
-
+void write_params(StateWriter& w, const ContactParams& p) { params_fields(w, p); }
 ContactParams read_params(StateReader& r) {
   ContactParams p;
-  p.normal_stiffness = r.pod<double>();
-  p.shear_stiffness = r.pod<double>();
-  p.friction = r.pod<double>();
-  p.normal_damping_ratio = r.pod<double>();
-  p.shear_damping_ratio = r.pod<double>();
-  p.no_tension = r.pod<std::uint8_t>() != 0;
-  const auto model = r.pod<std::uint8_t>();
-  if (model > static_cast<std::uint8_t>(ContactModel::hertz_mindlin))
-    r.fail("damaged file: unknown contact model");
-  p.model = static_cast<ContactModel>(model);
-  p.effective_youngs_modulus = r.pod<double>();
-  p.effective_shear_modulus = r.pod<double>();
-  p.restitution = r.pod<double>();
-  p.rolling_friction = r.pod<double>();
-  p.rolling_damping = r.pod<double>();
+  params_fields(r, p);
   return p;
+}
+
+// A wall's fields, the same way; its law through its parameters.
+template <class Io, class W>
+void wall_fields(Io& io, W& wall) {
+  if constexpr (Io::reading)
+    wall.name = io.str();
+  else
+    io.str(wall.name);
+  io.enumeration(wall.shape, WallShape::cylinder, "wall shape");
+  io.field(wall.normal);
+  io.field(wall.offset);
+  io.field(wall.axis);
+  io.field(wall.radius);
+  io.field(wall.velocity);
+  if constexpr (Io::reading)
+    wall.law = ContactLaw(read_params(io));
+  else
+    write_params(io, wall.law.params());
+  io.field(wall.force);
+  io.field(wall.contacts);
+  io.field(wall.velocity_response);
+  io.field(wall.area);
 }
 
 // The whole file, its magic and checksum checked; returns the payload between them.
@@ -177,20 +214,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
         const System& s = c.system;
         s.particles.for_each_field([&](const auto& field) { w.vec(field); });
         w.pod<std::uint64_t>(s.walls.size());
-        for (const Wall& wall : s.walls) {
-          w.str(wall.name);
-          w.pod(static_cast<std::uint8_t>(wall.shape));
-          w.pod(wall.normal);
-          w.pod(wall.offset);
-          w.pod(wall.axis);
-          w.pod(wall.radius);
-          w.pod(wall.velocity);
-          write_params(w, wall.law.params());
-          w.pod(wall.force);
-          w.pod(wall.contacts);
-          w.pod(wall.velocity_response);
-          w.pod(wall.area);
-        }
+        for (const Wall& wall : s.walls) wall_fields(w, wall);
         write_params(w, s.particle_contact());
         w.pod(s.gravity);
         w.pod(s.periodic_cell().lx);
@@ -237,20 +261,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   if (walls > 64) r.fail("damaged file: too many walls");
   for (std::uint64_t k = 0; k < walls; ++k) {
     Wall wall;
-    wall.name = r.str();
-    const auto shape = r.pod<std::uint8_t>();
-    if (shape > static_cast<std::uint8_t>(WallShape::cylinder)) r.fail("damaged file: unknown wall shape");
-    wall.shape = static_cast<WallShape>(shape);
-    wall.normal = r.pod<Vec3>();
-    wall.offset = r.pod<double>();
-    wall.axis = r.pod<Vec3>();
-    wall.radius = r.pod<double>();
-    wall.velocity = r.pod<double>();
-    wall.law = ContactLaw(read_params(r));
-    wall.force = r.pod<Vec3>();
-    wall.contacts = r.pod<int>();
-    wall.velocity_response = r.pod<double>();
-    wall.area = r.pod<double>();
+    wall_fields(r, wall);
     s.walls.push_back(std::move(wall));
   }
   s.set_particle_contact(read_params(r));
