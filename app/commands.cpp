@@ -142,7 +142,7 @@ void dispatch(const CLI::App& app) {
   }
   if (name == "bench")
     return run_bench({opt.packing, opt.bench_threads, opt.steps, opt.bench_time_step, opt.tile, opt.json,
-                      opt.engine.empty() ? "drpack" : opt.engine});
+                      opt.engine.empty() ? engine_name(EngineKind::drpack) : opt.engine});
   if (name == "target" && !(opt.dr >= 0.0 && opt.dr <= 1.0))
     throw InputError("--dr", fmt::format("must be in [0, 1], got {}", opt.dr));
   Pipeline p = make_pipeline();

@@ -43,7 +43,7 @@ class OwnEngine final : public Engine {
  public:
   void advance(System& system, std::uint64_t steps) override { system.run(steps); }
   std::uint64_t max_steps_per_advance(const System&) const override { return 1; }
-  std::string name() const override { return "drpack"; }
+  std::string name() const override { return engine_name(EngineKind::drpack); }
 };
 
 // Whether this build has the LAMMPS engine (CMake found liblammps).
