@@ -13,6 +13,7 @@
 
 #include "drpack/analysis/coordination.hpp"
 #include "drpack/core/error.hpp"
+#include "drpack/engine/own_engine.hpp"
 #include "drpack/io/checkpoint.hpp"
 #include "drpack/io/exports.hpp"
 #include "drpack/protocol/specimen.hpp"
@@ -38,9 +39,9 @@ ParticleStore load(const std::string& path, int tile, Container& box) {
   PeriodicCell cell;
   if (std::filesystem::path(path).extension() == ".drpk") {
     const Checkpoint c = read_checkpoint(path);
-    x = c.system.particles.position;
-    r = c.system.particles.radius;
-    cell = c.system.periodic_cell();
+    x = c.specimen.particles.position;
+    r = c.specimen.particles.radius;
+    cell = c.specimen.cell;
   } else {
     const SpecimenData d = read_specimen(path, ExportFormat::csv);
     x = d.position;
@@ -71,7 +72,7 @@ void run_bench(const BenchOptions& o) {
   ParticleStore p = load(o.packing, o.tile, box);
   EngineSettings engine;
   engine.time_step = o.time_step;
-  System s = make_container_system(std::move(p), box, Material{}, engine);
+  SpecimenState s = make_container_specimen(std::move(p), box, Material{}, engine);
   const EngineKind kind = engine_kind(o.engine, "--engine");
   const std::shared_ptr<Engine> runner =
       make_engine(kind, (std::filesystem::temp_directory_path() / "drpack-bench-lammps.log").string());
@@ -84,7 +85,9 @@ void run_bench(const BenchOptions& o) {
     }
   };
   run(2000);  // rebuild the contact history the file does not carry
-  const std::size_t rebuilds0 = s.neighbor_rebuilds();
+  // drpack's own engine reports its lists; another engine keeps its own.
+  const auto* own = dynamic_cast<const OwnEngine*>(runner.get());
+  const std::size_t rebuilds0 = own ? own->neighbor_rebuilds() : 0;
   const auto t0 = std::chrono::steady_clock::now();
   run(static_cast<std::uint64_t>(o.steps));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -95,20 +98,22 @@ void run_bench(const BenchOptions& o) {
                       {"engine", runner->name()},
                       {"wall_seconds", wall},
                       {"particle_steps_per_second", rate},
-                      {"time_step_s", s.time_step()},
-                      {"neighbor_pairs", s.neighbor_pairs()},
-                      {"neighbor_rebuilds", s.neighbor_rebuilds() - rebuilds0},
+                      {"time_step_s", s.time_step},
                       {"box_m", {box.lx, box.ly, box.lz}},  // what a peer must use too
                       {"periodic", box.periodic_cell().active()}};
+  if (own) {
+    j["neighbor_pairs"] = own->neighbor_pairs();
+    j["neighbor_rebuilds"] = own->neighbor_rebuilds() - rebuilds0;
+  }
   // That the bed stayed settled: its contacts held and it did not move.
-  const auto cn = contact_counts(s.particles.position, s.particles.radius, 0.0, s.periodic_cell());
+  const auto cn = contact_counts(s.particles.position, s.particles.radius, 0.0, s.cell);
   j["coordination_number"] = coordination_stats(cn).mean;
-  j["kinetic_energy_j"] = s.kinetic_energy();
+  j["kinetic_energy_j"] = kinetic_energy(s);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);  // peak resident set, in KiB on Linux
   j["peak_resident_bytes_per_sphere"] = 1024.0 * static_cast<double>(usage.ru_maxrss) / s.particles.size();
-  j["unbalanced_force_ratio"] = s.unbalanced_force_ratio();
-  j["critical_time_step_s"] = s.critical_time_step();
+  j["unbalanced_force_ratio"] = unbalanced_force_ratio(s);
+  j["critical_time_step_s"] = critical_time_step(s);
   if (o.json)
     std::cout << j.dump() << "\n";
   else

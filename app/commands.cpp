@@ -71,7 +71,7 @@ void export_deck(DeckFormat format) {
   const SpecimenFile f = read_specimen_file(opt.file);
   const Checkpoint c = read_checkpoint(opt.file);
   const Deck deck =
-      deck_of_state(c.system, f.data.box, f.data.density, fmt::format("{} ({})", opt.file, c.stage));
+      deck_of_state(c.specimen, f.data.box, f.data.density, fmt::format("{} ({})", opt.file, c.stage));
   const std::string dir =
       opt.output.empty()
           ? std::filesystem::path(opt.file).replace_extension("").string() + "_" + deck_format_name(format)

@@ -141,13 +141,13 @@ void bind_stage_result(py::module_& m) {
       .def_property_readonly(
           "positions",
           [](py::object self) {
-            return view(self.cast<const StageResult&>().state->system.particles.position, self);
+            return view(self.cast<const StageResult&>().state->specimen.particles.position, self);
           },
           "N x 3, m (a view on the state)")
       .def_property_readonly(
           "radii",
           [](py::object self) {
-            return view(self.cast<const StageResult&>().state->system.particles.radius, self);
+            return view(self.cast<const StageResult&>().state->specimen.particles.radius, self);
           },
           "N, m (a view on the state)")
       .def("__repr__", [](const StageResult& r) {

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   }
   const SpecimenFile f = read_specimen_file(argv[1]);
   const Checkpoint c = read_checkpoint(argv[1]);
-  const auto& p = c.system.particles;
+  const auto& p = c.specimen.particles;
   const AnalysisSettings settings;
   double best = 1e9, porosity = 0.0;
   for (int k = 0; k < 20; ++k) {

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <vector>
 
+#include "drpack/engine/own_engine.hpp"
 #include "drpack/io/checkpoint.hpp"
 
 using namespace drpack;
@@ -24,20 +25,21 @@ int main(int argc, char** argv) {
     return 2;
   }
   Checkpoint c = read_checkpoint(argv[1]);
-  System& s = c.system;
-  s.set_wall_dashpot(argc == 5 && std::strcmp(argv[4], "lagged") == 0 ? DashpotTiming::lagged
-                                                                      : DashpotTiming::centred);
-  const double limit = s.critical_time_step();
-  s.set_time_step(0.5 * limit);
-  s.run(std::strtoull(argv[3], nullptr, 10));
-  s.set_time_step(std::atof(argv[2]) * limit);
-  std::printf("limit %.4g s, dt %.4g s\n", limit, s.time_step());
+  SpecimenState& s = c.specimen;
+  const DashpotTiming timing =
+      argc == 5 && std::strcmp(argv[4], "lagged") == 0 ? DashpotTiming::lagged : DashpotTiming::centred;
+  OwnEngine engine(timing);
+  const double limit = critical_time_step(s);
+  set_time_step(s, 0.5 * limit, timing);
+  engine.advance(s, std::strtoull(argv[3], nullptr, 10));
+  set_time_step(s, std::atof(argv[2]) * limit, timing);
+  std::printf("limit %.4g s, dt %.4g s\n", limit, s.time_step);
   for (int block = 0; block < 10; ++block) {
-    s.run(4000);
+    engine.advance(s, 4000);
     std::vector<Vec3> before(s.particles.force.begin(), s.particles.force.end());
     std::vector<double> change(s.particles.size(), 0.0);
     for (int k = 0; k < 8; ++k) {
-      s.run(1);
+      engine.advance(s, 1);
       for (std::size_t i = 0; i < s.particles.size(); ++i) {
         const double weight = s.particles.mass[i] * norm(s.gravity);
         change[i] = std::max(change[i], norm(s.particles.force[i] - before[i]) / weight);
@@ -50,7 +52,7 @@ int main(int argc, char** argv) {
         "fraction %s t %.4f unbalanced/weight %.3g; step-to-step force change: worst sphere #%td (r %.3g mm) "
         "%.3g "
         "x its weight, spheres above 1 x: %td\n",
-        argv[2], s.time(), s.unbalanced_force_ratio(), worst, 1e3 * s.particles.radius[worst], change[worst],
+        argv[2], s.time, unbalanced_force_ratio(s), worst, 1e3 * s.particles.radius[worst], change[worst],
         ringing);
   }
 }

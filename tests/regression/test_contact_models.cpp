@@ -49,7 +49,7 @@ TEST(ContactModels, HertzMindlinWithRollingResistanceDepositsAndCompacts) {
   EXPECT_LT(nl.value, 0.50);
   EXPECT_GT(nl.value - nd.value, 2.0 * std::hypot(nl.standard_error, nd.standard_error));
   const ContactParams law =
-      read_checkpoint(dir + "/out/compact/mu_0.000000/state.drpk").system.particle_contact();
+      read_checkpoint(dir + "/out/compact/mu_0.000000/state.drpk").specimen.particle_law.params();
   EXPECT_EQ(law.model, ContactModel::hertz_mindlin);
   EXPECT_EQ(law.rolling_friction, 0.1);
   EXPECT_EQ(law.friction, 0.0);  // QVC's mu_c

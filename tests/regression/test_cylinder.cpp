@@ -34,7 +34,7 @@ TEST(CylinderMould, DepositsAndCompactsInsideItsWallUnderThePlaten) {
   EXPECT_TRUE(dense.converged);
 
   const Checkpoint state = read_checkpoint(run.state());
-  const System& s = state.system;
+  const SpecimenState& s = state.specimen;
   Container mould;
   mould.shape = &cylinder_shape();
   mould.lx = mould.ly = 0.03;

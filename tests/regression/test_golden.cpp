@@ -26,7 +26,7 @@ const char* golden_path = DRPACK_SOURCE_DIR "/tests/regression/data/golden.json"
 nlohmann::json run_small_case() {
   const test::OneThread one_thread;
   const Container& box = test::small_box;
-  System s = test::small_box_system();
+  SpecimenState s = test::small_box_specimen();
   DepositionSettings ds;
   ds.limits.max_time = 0.15;
   const AnalysisSettings as = test::small_box_analysis();
@@ -46,11 +46,11 @@ nlohmann::json run_small_case() {
   double sum_z = 0.0;
   for (const Vec3& p : s.particles.position) sum_z += p.z;
   return {{"particles", s.particles.size()},
-          {"steps", s.steps()},
+          {"steps", s.steps},
           {"loose_bed_height_m", loose_height},
           {"platen_height_m", -platen->offset},
           {"platen_stress_pa", platen->normal_stress()},
-          {"kinetic_energy_j", s.kinetic_energy()},
+          {"kinetic_energy_j", kinetic_energy(s)},
           {"mean_height_m", sum_z / s.particles.size()},
           {"core_porosity", a.core.porosity.value},
           {"core_porosity_standard_error", a.core.porosity.standard_error},

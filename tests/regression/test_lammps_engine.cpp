@@ -41,7 +41,7 @@ constexpr double instant_tolerance = 0.04;
 
 double platen_stress(const test::TinyCompaction& run) {
   const Checkpoint c = read_checkpoint(run.state());
-  for (const Wall& w : c.system.walls)
+  for (const Wall& w : c.specimen.walls)
     if (w.name == platen_wall) return w.normal_stress();
   ADD_FAILURE() << "no platen in " << run.state();
   return 0.0;

@@ -104,7 +104,7 @@ class PeerDecks : public ::testing::Test {
                         : "-" + fs::path(state).parent_path().parent_path().parent_path().filename().string();
     const std::string dir = root_ + "/" + deck_format_name(format) + label;
     const SpecimenFile f = read_specimen_file(state);
-    held_ = read_checkpoint(state).system;
+    held_ = read_checkpoint(state).specimen;
     resolution_ = 0.0;
     if (std::ifstream result(fs::path(state).parent_path() / "result.json"); result)
       resolution_ = nlohmann::json::parse(result).value("porosity_for_dr_standard_error", 0.0);
@@ -160,9 +160,10 @@ class PeerDecks : public ::testing::Test {
     // specimen resolves (its core porosity's error) where that is more. The periodic cell carries
     // its load through fewer, frictional contacts, and resettled there by 2e-4, a thirtieth of its
     // error of 0.006.
-    System own = held_;
-    own.set_time_step(deck_.time_step);
-    own.run(static_cast<std::uint64_t>(deck_.hold_steps));
+    SpecimenState own = held_;
+    set_time_step(own, deck_.time_step, DashpotTiming::centred);
+    OwnEngine engine;
+    engine.advance(own, static_cast<std::uint64_t>(deck_.hold_steps));
     const double own_drift = core_porosity(own.particles.position) - before;
     EXPECT_NEAR(now, before, std::max(1e-4, 0.05 * resolution_) + std::fabs(own_drift))
         << "drpack's own drift " << own_drift << ", the specimen's error " << resolution_;
@@ -184,7 +185,7 @@ class PeerDecks : public ::testing::Test {
   }
 
   static std::string root_, state_;
-  System held_;
+  SpecimenState held_;
   double resolution_ = 0.0;  // the held state's core porosity error, when its result.json is there
   Deck deck_;
 };

@@ -39,20 +39,20 @@ TEST(PeriodicCellCase, DepositsAndCompactsAcrossItsFacesUnderThePlaten) {
   EXPECT_TRUE(dense.converged);
 
   const Checkpoint state = read_checkpoint(run.state());
-  const System& s = state.system;
+  const SpecimenState& s = state.specimen;
   const double period = 0.025;
-  ASSERT_EQ(s.periodic_cell(), (PeriodicCell{period, period}));
+  ASSERT_EQ(s.cell, (PeriodicCell{period, period}));
   for (const Vec3& x : s.particles.position) {
-    EXPECT_GT(x.x, -s.skin());
-    EXPECT_LT(x.x, period + s.skin());
-    EXPECT_GT(x.y, -s.skin());
-    EXPECT_LT(x.y, period + s.skin());
+    EXPECT_GT(x.x, -s.skin);
+    EXPECT_LT(x.x, period + s.skin);
+    EXPECT_GT(x.y, -s.skin);
+    EXPECT_LT(x.y, period + s.skin);
     EXPECT_GT(x.z, 0.0);
   }
   for (const Wall& w : s.walls) EXPECT_NE(w.normal.z, 0.0) << w.name;  // floor and platen only
   const double gap = 0.02 * 2.0 * s.particles.min_radius();
   long across = 0, walled = 0;
-  for (int c : contact_counts(s.particles.position, s.particles.radius, gap, s.periodic_cell())) across += c;
+  for (int c : contact_counts(s.particles.position, s.particles.radius, gap, s.cell)) across += c;
   for (int c : contact_counts(s.particles.position, s.particles.radius, gap)) walled += c;
   EXPECT_GT(across, walled + 50);
 
@@ -99,14 +99,14 @@ TEST(PeriodicCellCase, BenchTilesTheCellAndItsBedHoldsItsContacts) {
   std::ifstream in(out);
   const nlohmann::json j = nlohmann::json::parse(in);
   const Checkpoint state = read_checkpoint(bed);
-  EXPECT_EQ(j["particles"].get<std::size_t>(), 4 * state.system.particles.size());
+  EXPECT_EQ(j["particles"].get<std::size_t>(), 4 * state.specimen.particles.size());
   EXPECT_TRUE(j["periodic"].get<bool>());
   EXPECT_NEAR(j["box_m"][0].get<double>(), 0.05, 1e-12);
   // The bed's mean contacts per sphere (gap 0, across the faces), which the copies keep under
   // gravity: within 15 % after 2 500 steps (its springs are rebuilt from none).
   const double cn_state =
-      coordination_stats(contact_counts(state.system.particles.position, state.system.particles.radius, 0.0,
-                                        state.system.periodic_cell()))
+      coordination_stats(contact_counts(state.specimen.particles.position, state.specimen.particles.radius,
+                                        0.0, state.specimen.cell))
           .mean;
   EXPECT_NEAR(j["coordination_number"].get<double>(), cn_state, 0.15 * cn_state);
 }

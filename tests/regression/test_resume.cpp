@@ -56,9 +56,9 @@ TEST(Resume, KillNineThenRerunContinuesFromTheCheckpointBitwise) {
 
   const Checkpoint a = read_checkpoint(base + "/straight/loose/state.drpk");
   const Checkpoint b = read_checkpoint(killed + "/loose/state.drpk");
-  ASSERT_EQ(a.system.particles.size(), b.system.particles.size());
-  EXPECT_EQ(a.system.steps(), b.system.steps());
-  EXPECT_EQ(a.system.particles.position, b.system.particles.position);
+  ASSERT_EQ(a.specimen.particles.size(), b.specimen.particles.size());
+  EXPECT_EQ(a.specimen.steps, b.specimen.steps);
+  EXPECT_EQ(a.specimen.particles.position, b.specimen.particles.position);
   EXPECT_FALSE(fs::exists(ckpt));  // a finished stage removes its checkpoint
   fs::remove_all(base);
 }

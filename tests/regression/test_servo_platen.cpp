@@ -17,7 +17,7 @@ TEST(ServoPlaten, HoldsTheTargetStressOnASmallSpecimen) {
   // about 15 ms before the servo restores 14 kPa), which this 1 % band would report.
   const test::OneThread one_thread;
   const Container& box = test::small_box;
-  System s = test::small_box_system();
+  SpecimenState s = test::small_box_specimen();
   ASSERT_GT(s.particles.size(), 150u);
   DepositionSettings ds;
   ds.settled.max_specific_kinetic_energy = 1e-4;
@@ -36,12 +36,13 @@ TEST(ServoPlaten, HoldsTheTargetStressOnASmallSpecimen) {
   ASSERT_TRUE(out.converged) << "no steady state within " << cs.limits.max_time << " s";
 
   const Wall* platen = find_wall(s, platen_wall);
-  const int steps_per_ms = static_cast<int>(std::lround(1e-3 / s.time_step()));
+  OwnEngine engine;  // goes on from the contact history the compaction handed back
+  const int steps_per_ms = static_cast<int>(std::lround(1e-3 / s.time_step));
   double lo = INFINITY, hi = -INFINITY;
   for (int ms = 0; ms < 50; ++ms) {
     double mean = 0.0;
     for (int k = 0; k < steps_per_ms; ++k) {
-      s.step();
+      engine.advance(s, 1);
       mean += platen->normal_stress() / steps_per_ms;
     }
     lo = std::min(lo, mean);

@@ -25,18 +25,19 @@ namespace drpack {
 namespace {
 
 // The platen stress averaged over each period, for `seconds` of vibration.
-std::vector<double> cycle_mean_stresses(System& s, const Container& box, const VibrationSettings& v,
+std::vector<double> cycle_mean_stresses(SpecimenState& s, const Container& box, const VibrationSettings& v,
                                         double seconds) {
+  OwnEngine engine;
   Wall* floor = find_wall(s, floor_wall);
   Wall* platen = find_wall(s, platen_wall);
-  floor->motion = std::make_shared<SinusoidalMotion>(0.0, v.amplitude, v.frequency, s.time());
+  floor->motion = std::make_shared<SinusoidalMotion>(0.0, v.amplitude, v.frequency, s.time);
   platen->motion = platen_motion(s, box, *floor, v);
-  const long per_cycle = std::lround(1.0 / (v.frequency * s.time_step()));
+  const long per_cycle = std::lround(1.0 / (v.frequency * s.time_step));
   std::vector<double> means;
   for (long cycle = 0; cycle < std::lround(seconds * v.frequency); ++cycle) {
     double sum = 0.0;
     for (long k = 0; k < per_cycle; ++k) {
-      s.step();
+      engine.advance(s, 1);
       sum += platen->normal_stress();
     }
     means.push_back(sum / static_cast<double>(per_cycle));
@@ -52,7 +53,7 @@ double mean_of(const std::vector<double>& x, std::size_t from, std::size_t to) {
 TEST(VibrationSurcharge, TheMeanPlatenStressHolds14kPaOverEveryHalfSecond) {
   const test::OneThread one_thread;
   const Container& box = test::small_box;
-  System s = test::small_box_system();
+  SpecimenState s = test::small_box_specimen();
   DepositionSettings ds;
   ds.settled.max_specific_kinetic_energy = 1e-4;
   ds.limits.max_time = 0.6;
@@ -60,7 +61,8 @@ TEST(VibrationSurcharge, TheMeanPlatenStressHolds14kPaOverEveryHalfSecond) {
   prepare_deposition(s, ds);
   run_deposition(s, box, ds, test::small_box_analysis(), {}, st);
   place_platen(s, box);
-  s.set_clock(0.0, 0);  // the table starts at its rest position
+  s.time = 0.0;  // the table starts at its rest position
+  s.steps = 0;
 
   const VibrationSettings v;  // 0.64 mm, 60 Hz, 14 kPa, the riding dead weight
   ASSERT_EQ(v.platen, PlatenKind::riding_dead_load);

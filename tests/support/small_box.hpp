@@ -31,13 +31,13 @@ inline AnalysisSettings small_box_analysis() {
   return a;
 }
 
-inline System small_box_system() {
+inline SpecimenState small_box_specimen() {
   const Grading g(read_grading_csv(DRPACK_SOURCE_DIR "/data/grading-U153.csv"),
                   GradingInterpolation::log_size);
   PlacementSettings ps;
   ps.initial_porosity = 0.75;
-  return make_container_system(place_spheres(g, small_box, 2650.0, ps), small_box, Material{},
-                               EngineSettings{});
+  return make_container_specimen(place_spheres(g, small_box, 2650.0, ps), small_box, Material{},
+                                 EngineSettings{});
 }
 
 }  // namespace drpack::test

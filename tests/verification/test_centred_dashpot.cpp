@@ -18,8 +18,8 @@ namespace {
 
 constexpr double r = 1.5e-3, kn = 1.0e7, b = 0.5, v0 = 1.0;
 
-System sphere_towards_floor() {
-  System s;
+SpecimenState sphere_towards_floor() {
+  SpecimenState s;
   s.gravity = {};
   s.walls.push_back(test::plane("floor", {0, 0, 1}, 0.0, test::contact(kn, 4.0e6, 0.0, b)));
   s.particles.add({0, 0, r + 1e-7}, r, test::density, {0, 0, -v0});
@@ -28,10 +28,10 @@ System sphere_towards_floor() {
 
 // The restitution of the impact at `steps_per_contact` steps in the closed-form contact duration.
 double restitution(DashpotTiming timing, double steps_per_contact) {
-  System s = sphere_towards_floor();
-  s.set_wall_dashpot(timing);
-  s.set_time_step(contact_duration(kn, s.particles.mass[0], b) / steps_per_contact);
-  return test::bounce_off_wall(s, 100000).restitution;
+  SpecimenState s = sphere_towards_floor();
+  OwnEngine engine(timing);
+  set_time_step(s, contact_duration(kn, s.particles.mass[0], b) / steps_per_contact, timing);
+  return test::bounce_off_wall(engine, s, 100000).restitution;
 }
 
 TEST(CentredDashpot, ANormalImpactKeepsItsRestitutionAtCoarseSteps) {
@@ -52,13 +52,14 @@ TEST(CentredDashpot, ANormalImpactKeepsItsRestitutionAtCoarseSteps) {
 }
 
 TEST(CentredDashpot, TheWallTakesTheImpulseTheSphereLoses) {
-  System s = sphere_towards_floor();
-  s.set_time_step(contact_duration(kn, s.particles.mass[0], b) / 30.0);
+  SpecimenState s = sphere_towards_floor();
+  OwnEngine engine;
+  set_time_step(s, contact_duration(kn, s.particles.mass[0], b) / 30.0, DashpotTiming::centred);
   const double p_in = s.particles.mass[0] * s.particles.velocity[0].z;
   double impulse_on_wall = 0.0;
   for (int k = 0; k < 1000; ++k) {
-    s.step();
-    impulse_on_wall += s.walls[0].force.z * s.time_step();
+    engine.advance(s, 1);
+    impulse_on_wall += s.walls[0].force.z * s.time_step;
   }
   const double p_out = s.particles.mass[0] * s.particles.velocity[0].z;
   EXPECT_NEAR(impulse_on_wall, p_in - p_out, 1e-12 * std::fabs(p_in));

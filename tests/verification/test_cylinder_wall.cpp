@@ -14,8 +14,8 @@ namespace {
 
 constexpr double radius = 0.02, r = 2.0e-3, kn = 1.0e7;
 
-System sphere_in_mould(double b, const Vec3& x, const Vec3& v) {
-  System s;
+SpecimenState sphere_in_mould(double b, const Vec3& x, const Vec3& v) {
+  SpecimenState s;
   s.gravity = {};
   Wall mould;
   mould.name = "mould";
@@ -34,10 +34,10 @@ TEST_P(CylinderWallImpact, RadialImpactMatchesTheClosedForm) {
   const double b = GetParam();
   // Along the diagonal, so that the radial direction is not an axis.
   const Vec3 out = Vec3{1.0, 1.0, 0.0} * (1.0 / std::sqrt(2.0));
-  System s = sphere_in_mould(b, out * (radius - r - 1e-6), out * 1.0);
+  SpecimenState s = sphere_in_mould(b, out * (radius - r - 1e-6), out * 1.0);
   const double m = s.particles.mass[0];
   const double tc = contact_duration(kn, m, b);
-  s.set_time_step(tc / 2000.0);
+  set_time_step(s, tc / 2000.0, DashpotTiming::centred);
   const test::WallImpact imp = test::bounce_off_wall(s, 200000, -out);
   const double e = restitution_from_damping_ratio(b);
   EXPECT_NEAR(imp.restitution, e, 0.01 * e);
@@ -51,10 +51,11 @@ INSTANTIATE_TEST_SUITE_P(DampingRatios, CylinderWallImpact, ::testing::Values(0.
 
 TEST(CylinderWall, StaticOverlapCarriesARadialLoad) {
   // "Gravity" along +x pushes the sphere into the wall at x = radius; it comes to rest at F / k.
-  System s = sphere_in_mould(0.5, {radius - r, 0, 0}, {});
+  SpecimenState s = sphere_in_mould(0.5, {radius - r, 0, 0}, {});
+  OwnEngine engine;
   s.gravity = {9.81, 0, 0};
-  s.set_time_step(0.05 * s.critical_time_step());
-  s.run(200000);
+  set_time_step(s, 0.05 * critical_time_step(s), DashpotTiming::centred);
+  engine.advance(s, 200000);
   const double overlap = s.particles.mass[0] * 9.81 / kn;
   EXPECT_NEAR(s.particles.position[0].x - (radius - r), overlap, 1e-6 * overlap);
   EXPECT_NEAR(s.particles.position[0].y, 0.0, 1e-15);

@@ -33,13 +33,14 @@ const ContactParams& wall_law() {
 // returns |spin| at the end over its start. Stable, the spin decays to round-off (1e-15 rad/s and
 // below); unstable, it grows until the contacts slide (or the overlap runs away: that counts as
 // growth too).
-double spin_growth(System s, double fraction, int steps, DashpotTiming timing = DashpotTiming::lagged) {
+double spin_growth(SpecimenState s, double fraction, int steps,
+                   DashpotTiming timing = DashpotTiming::lagged) {
   const double single = contact_critical_time_step(wall_law(), s.particles.mass[0], s.particles.radius[0]);
-  s.set_wall_dashpot(timing);
-  s.set_time_step(fraction * single);
+  OwnEngine engine(timing);
+  set_time_step(s, fraction * single, timing);
   const double start = norm(s.particles.angular_velocity[0]);
   try {
-    s.run(static_cast<std::uint64_t>(steps));
+    engine.advance(s, static_cast<std::uint64_t>(steps));
   } catch (const SimulationError&) {
     return std::numeric_limits<double>::infinity();
   }
@@ -48,8 +49,8 @@ double spin_growth(System s, double fraction, int steps, DashpotTiming timing = 
 
 // A sphere at rest in the corner of two side walls and the floor under a diagonal body force strong
 // enough (1e5 m/s2) that a spin of 1e-3 rad/s stays far below sliding.
-System corner() {
-  System s;
+SpecimenState corner() {
+  SpecimenState s;
   s.walls.push_back(test::plane("x-", {1, 0, 0}, 0.0, wall_law()));
   s.walls.push_back(test::plane("y-", {0, 1, 0}, 0.0, wall_law()));
   s.walls.push_back(test::plane("z-", {0, 0, 1}, 0.0, wall_law()));
@@ -63,8 +64,8 @@ System corner() {
 }
 
 // A sphere squeezed by 1 um in a square tube of four walls (10 N on each), no gravity.
-System tube() {
-  System s;
+SpecimenState tube() {
+  SpecimenState s;
   const double width = 2.0 * r - 2.0e-6;
   s.walls.push_back(test::plane("x-", {1, 0, 0}, 0.0, wall_law()));
   s.walls.push_back(test::plane("x+", {-1, 0, 0}, -width, wall_law()));

@@ -9,9 +9,10 @@ namespace drpack {
 namespace {
 
 TEST(EnergyConservation, ElasticFrictionlessGasInClosedBox) {
-  System s;
+  SpecimenState s;
+  OwnEngine engine;
   const ContactParams elastic = test::contact(1.0e6, 4.0e5, 0.0, 0.0);
-  s.set_particle_contact(elastic);
+  s.particle_law = ContactLaw(elastic);
   const double lx = 0.04, ly = 0.04, lz = 0.04, spacing = 4.0e-3;
   test::add_box(s, lx, ly, lz, test::contact(1.0e7, 4.0e6, 0.0, 0.0));
   Rng rng(7);
@@ -22,17 +23,17 @@ TEST(EnergyConservation, ElasticFrictionlessGasInClosedBox) {
         const Vec3 v{rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5)};
         s.particles.add(x, rng.uniform(1.2e-3, 1.8e-3), test::density, v);
       }
-  s.set_time_step(0.1 * s.critical_time_step());
-  s.compute_forces();
-  const double e0 = s.kinetic_energy() + s.potential_energy() + s.elastic_energy();
+  set_time_step(s, 0.1 * critical_time_step(s), DashpotTiming::centred);
+  engine.compute_forces(s);
+  const double e0 = kinetic_energy(s) + potential_energy(s) + engine.elastic_energy(s);
   double worst = 0.0;
   for (int block = 0; block < 100; ++block) {
-    s.run(1000);
-    const double e = s.kinetic_energy() + s.potential_energy() + s.elastic_energy();
+    engine.advance(s, 1000);
+    const double e = kinetic_energy(s) + potential_energy(s) + engine.elastic_energy(s);
     worst = std::max(worst, std::fabs(e - e0) / std::fabs(e0));
   }
   EXPECT_LT(worst, 1e-3);
-  EXPECT_GT(s.neighbor_rebuilds(), 10u);  // the gas really moved and the lists were rebuilt
+  EXPECT_GT(engine.neighbor_rebuilds(), 10u);  // the gas really moved and the lists were rebuilt
 }
 
 }  // namespace

@@ -39,8 +39,8 @@ ContactParams on_rigid_floor(double restitution, double friction = mu) {
                restitution, friction);
 }
 
-System sphere_above_floor(const ContactParams& p, double z, double vz) {
-  System s;
+SpecimenState sphere_above_floor(const ContactParams& p, double z, double vz) {
+  SpecimenState s;
   s.walls.push_back(test::plane("floor", {0, 0, 1}, 0.0, p));
   s.particles.add({0, 0, z}, r, test::density, {0, 0, vz});
   return s;
@@ -55,22 +55,23 @@ double hertz_duration(double k, double m, double v0) {
 }
 
 test::WallImpact impact_on_floor(const ContactParams& p, double v0) {
-  System s = sphere_above_floor(p, r + 1e-7, -v0);
+  SpecimenState s = sphere_above_floor(p, r + 1e-7, -v0);
   s.gravity = {};
   const double m = s.particles.mass[0];
   const double k = 4.0 / 3.0 * p.effective_youngs_modulus * std::sqrt(r);
-  s.set_time_step(hertz_duration(k, m, v0) / 4000.0);
+  set_time_step(s, hertz_duration(k, m, v0) / 4000.0, DashpotTiming::centred);
   return test::bounce_off_wall(s, 400000);
 }
 
 TEST(HertzMindlin, StaticOverlapCarriesTheWeight) {
   const ContactParams p = on_rigid_floor(0.3);
-  System s = sphere_above_floor(p, r, 0.0);
+  SpecimenState s = sphere_above_floor(p, r, 0.0);
+  OwnEngine engine;
   const double m = s.particles.mass[0], g = 9.81;
   const double delta = std::pow(3.0 * m * g / (4.0 * p.effective_youngs_modulus * std::sqrt(r)), 2.0 / 3.0);
   s.particles.position[0].z = r - 0.8 * delta;  // released a little short of it
-  s.set_time_step(0.1 * s.critical_time_step());
-  s.run(200000);
+  set_time_step(s, 0.1 * critical_time_step(s), DashpotTiming::centred);
+  engine.advance(s, 200000);
   EXPECT_NEAR(r - s.particles.position[0].z, delta, 1e-6 * delta);
   EXPECT_NEAR(HertzMindlin(p).elastic_force(delta, r), m * g, 1e-12 * m * g);
 }
@@ -79,7 +80,7 @@ TEST(HertzMindlin, UndampedImpactLastsHertzsTimeAndRebounds) {
   const ContactParams p = on_rigid_floor(1.0);
   for (double v0 : {0.1, 1.0}) {
     const test::WallImpact i = impact_on_floor(p, v0);
-    System s = sphere_above_floor(p, r, 0.0);
+    SpecimenState s = sphere_above_floor(p, r, 0.0);
     const double k = 4.0 / 3.0 * p.effective_youngs_modulus * std::sqrt(r);
     const double tc = hertz_duration(k, s.particles.mass[0], v0);
     EXPECT_NEAR(i.duration, tc, 1e-3 * tc) << v0;
@@ -98,20 +99,21 @@ TEST(HertzMindlin, RestitutionDoesNotDependOnImpactSpeed) {
 }
 
 TEST(HertzMindlin, TwoSpheresConserveMomentum) {
-  System s;
+  SpecimenState s;
+  OwnEngine engine;
   s.gravity = {};
   const double r1 = 2.0e-3, r2 = 3.0e-3;
-  s.set_particle_contact(hertz(young / (2.0 * (1 - nu * nu)), young / (4.0 * (2 - nu) * (1 + nu)), 0.4));
+  s.particle_law = ContactLaw(hertz(young / (2.0 * (1 - nu * nu)), young / (4.0 * (2 - nu) * (1 + nu)), 0.4));
   s.particles.add({0, 0, 0}, r1, test::density, {0.7, 0.1, 0});
   s.particles.add({r1 + r2 + 1e-7, 0, 0.5e-3}, r2, test::density, {-0.3, 0, 0});
   const auto momentum = [&] {
     return s.particles.velocity[0] * s.particles.mass[0] + s.particles.velocity[1] * s.particles.mass[1];
   };
   const Vec3 p0 = momentum();
-  s.set_time_step(1e-7);
+  set_time_step(s, 1e-7, DashpotTiming::centred);
   double worst = 0.0;
   for (int n = 0; n < 20000; ++n) {
-    s.step();
+    engine.advance(s, 1);
     worst = std::max(worst, norm(momentum() - p0));
   }
   EXPECT_LT(worst, 1e-12 * norm(p0));
@@ -132,19 +134,20 @@ TEST(HertzMindlin, TangentialDisplacementMeetsMindlinsStiffness) {
 
 TEST(HertzMindlin, SlidingSphereDeceleratesAtMuGAndRollsAtFiveSevenths) {
   const ContactParams p = on_rigid_floor(0.3);
-  System s = sphere_above_floor(p, r, 0.0);
+  SpecimenState s = sphere_above_floor(p, r, 0.0);
+  OwnEngine engine;
   const double m = s.particles.mass[0], g = 9.81, v0 = 0.5;
   s.particles.position[0].z =
       r - std::pow(3.0 * m * g / (4.0 * p.effective_youngs_modulus * std::sqrt(r)), 2.0 / 3.0);
-  s.set_time_step(0.2 * s.critical_time_step());
-  s.run(5000);
+  set_time_step(s, 0.2 * critical_time_step(s), DashpotTiming::centred);
+  engine.advance(s, 5000);
   s.particles.velocity[0] = {v0, 0, 0};
   s.particles.angular_velocity[0] = {};
-  const double t0 = s.time(), t_roll = 2.0 * v0 / (7.0 * mu * g);
+  const double t0 = s.time, t_roll = 2.0 * v0 / (7.0 * mu * g);
   double v_at_quarter = -1.0;
-  while (s.time() - t0 < 2.0 * t_roll) {
-    s.step();
-    if (v_at_quarter < 0 && s.time() - t0 >= 0.25 * t_roll) v_at_quarter = s.particles.velocity[0].x;
+  while (s.time - t0 < 2.0 * t_roll) {
+    engine.advance(s, 1);
+    if (v_at_quarter < 0 && s.time - t0 >= 0.25 * t_roll) v_at_quarter = s.particles.velocity[0].x;
   }
   EXPECT_NEAR((v0 - v_at_quarter) / (0.25 * t_roll), mu * g, 0.01 * mu * g);
   EXPECT_NEAR(s.particles.velocity[0].x, 5.0 / 7.0 * v0, 0.01 * 5.0 / 7.0 * v0);

@@ -29,7 +29,7 @@ class BothEngines : public ::testing::TestWithParam<EngineKind> {
       GTEST_SKIP() << "built without LAMMPS";
     engine_ = make_engine(GetParam(), ::testing::TempDir() + "/drpack-verification-lammps.log");
   }
-  void advance(System& s, std::uint64_t steps) { engine_->advance(s, steps); }
+  void advance(SpecimenState& s, std::uint64_t steps) { engine_->advance(s, steps); }
   std::shared_ptr<Engine> engine_;
 };
 
@@ -38,18 +38,18 @@ double closed_form_restitution(double beta) {
 }
 
 TEST_P(BothEngines, NormalImpactOnTheFloorHasTheDampedOscillatorsRestitutionAndDuration) {
-  System s;
+  SpecimenState s;
   const double r = 1.0e-3, kn = 1.0e7, beta = 0.5, v0 = 0.1;
   s.gravity = {};
   s.walls.push_back(test::plane("floor", {0, 0, 1}, 0.0, test::contact(kn, 4e6, 0.8, beta)));
   s.particles.add({0.0, 0.0, r + 1.0e-6}, r, test::density);
   s.particles.velocity[0] = {0, 0, -v0};
-  s.set_time_step(1.0e-8);
+  set_time_step(s, 1.0e-8, DashpotTiming::centred);
   double t_in = -1, t_out = -1;
   for (int n = 0; n < 20000 && t_out < 0; ++n) {
     advance(s, 1);
-    if (s.walls[0].contacts > 0 && t_in < 0) t_in = s.time() - 0.5 * s.time_step();
-    if (t_in >= 0 && s.walls[0].contacts == 0) t_out = s.time() - 0.5 * s.time_step();
+    if (s.walls[0].contacts > 0 && t_in < 0) t_in = s.time - 0.5 * s.time_step;
+    if (t_in >= 0 && s.walls[0].contacts == 0) t_out = s.time - 0.5 * s.time_step;
   }
   const double omega = std::sqrt(kn / s.particles.mass[0]);
   const double duration = units::pi / (omega * std::sqrt(1.0 - beta * beta));
@@ -58,15 +58,15 @@ TEST_P(BothEngines, NormalImpactOnTheFloorHasTheDampedOscillatorsRestitutionAndD
 }
 
 TEST_P(BothEngines, HeadOnPairKeepsMomentumAndHasThePairLawsRestitution) {
-  System s;
+  SpecimenState s;
   const double r = 1.0e-3, v0 = 0.1, beta = 0.5;
   s.gravity = {};
-  s.set_particle_contact(test::contact(1.0e6, 4.0e5, 0.8, beta));
+  s.particle_law = ContactLaw(test::contact(1.0e6, 4.0e5, 0.8, beta));
   s.particles.add({0.0, 0.0, 0.0}, r, test::density);
   s.particles.add({2.0 * r + 1.0e-6, 0.0, 0.0}, r, test::density);
   s.particles.velocity[0] = {v0 / 2, 0, 0};
   s.particles.velocity[1] = {-v0 / 2, 0, 0};
-  s.set_time_step(2.0e-8);
+  set_time_step(s, 2.0e-8, DashpotTiming::centred);
   advance(s, 4000);  // contact lasts pi / (omega sqrt(1 - beta^2)) = 0.78 ms / 39 = 20 us
   const double rel = s.particles.velocity[1].x - s.particles.velocity[0].x;
   EXPECT_NEAR(rel / v0, closed_form_restitution(beta), 2e-3);
@@ -74,19 +74,19 @@ TEST_P(BothEngines, HeadOnPairKeepsMomentumAndHasThePairLawsRestitution) {
 }
 
 TEST_P(BothEngines, SphereSlidingOnTheFloorRollsAtFiveSevenths) {
-  System s;
+  SpecimenState s;
   const double r = 2.0e-3, kn = 1.0e7, mu = 0.5, v0 = 0.5, g = 9.81;
   s.walls.push_back(test::plane("floor", {0, 0, 1}, 0.0, test::contact(kn, 4e6, mu, 0.5)));
   s.particles.add({0, 0, r}, r, test::density);
   s.particles.position[0].z = r - s.particles.mass[0] * g / kn;  // at the static overlap
   s.particles.velocity[0] = {v0, 0, 0};
-  s.set_time_step(2.0e-7);
+  set_time_step(s, 2.0e-7, DashpotTiming::centred);
   const double t_roll = 2.0 * v0 / (7.0 * mu * g);
   double t_stick = -1.0;
-  while (s.time() < 2.0 * t_roll) {
+  while (s.time < 2.0 * t_roll) {
     advance(s, 50);  // 1e-5 s: 0.03 % of t_roll
     const double slip = s.particles.velocity[0].x - s.particles.angular_velocity[0].y * r;
-    if (t_stick < 0 && slip < 1e-3 * v0) t_stick = s.time();
+    if (t_stick < 0 && slip < 1e-3 * v0) t_stick = s.time;
   }
   EXPECT_NEAR(t_stick, t_roll, 0.01 * t_roll);
   EXPECT_NEAR(s.particles.velocity[0].x, 5.0 / 7.0 * v0, 0.01 * 5.0 / 7.0 * v0);
@@ -94,13 +94,13 @@ TEST_P(BothEngines, SphereSlidingOnTheFloorRollsAtFiveSevenths) {
 
 TEST_P(BothEngines, EverySphereKeepsItsIdentityWhateverItsPlaceInTheStore) {
   // Three free spheres, stored out of their id order, each on its own straight line.
-  System s;
+  SpecimenState s;
   s.gravity = {};
   const Vec3 start[] = {{0.0, 0.0, 0.0}, {0.01, 0.0, 0.0}, {0.0, 0.01, 0.0}};
   const Vec3 speed[] = {{0.1, 0.0, 0.0}, {0.0, 0.2, 0.0}, {0.0, 0.0, -0.3}};
   for (int k = 0; k < 3; ++k) s.particles.add(start[k], 1.0e-3 * (k + 1), test::density, speed[k]);
   s.particles.id = {2, 0, 1};
-  s.set_time_step(1.0e-6);
+  set_time_step(s, 1.0e-6, DashpotTiming::centred);
   advance(s, 1000);
   for (std::size_t i = 0; i < 3; ++i) {
     // The sphere of radius r_k started at start[k] with speed[k] (its radius says which it is).

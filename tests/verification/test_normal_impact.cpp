@@ -13,7 +13,7 @@ using Impact = test::WallImpact;
 // Runs a sphere into a floor at 1 m/s, gravity off; steps are 1/2000 of the contact so the
 // discretisation error in e and t_c is well below the 1 % tolerance.
 Impact sphere_on_wall(double b, bool no_tension) {
-  System s;
+  SpecimenState s;
   s.gravity = {};
   const double r = 2.0e-3, kn = 1.0e7;
   const ContactParams p = test::contact(kn, 4.0e6, 0.0, b, no_tension);
@@ -21,29 +21,30 @@ Impact sphere_on_wall(double b, bool no_tension) {
   s.particles.add({0, 0, r + 1e-6}, r, test::density, {0, 0, -1.0});
   const double m = s.particles.mass[0];
   const double tc = contact_duration(kn, m, b);
-  s.set_time_step(tc / 2000.0);
+  set_time_step(s, tc / 2000.0, DashpotTiming::centred);
   return test::bounce_off_wall(s, 200000);
 }
 
 Impact sphere_on_sphere(double b, bool no_tension, double* momentum_error) {
-  System s;
+  SpecimenState s;
+  OwnEngine engine;
   s.gravity = {};
   const double r1 = 2.0e-3, r2 = 3.0e-3, kn = 1.0e6;
-  s.set_particle_contact(test::contact(kn, 4.0e5, 0.0, b, no_tension));
+  s.particle_law = ContactLaw(test::contact(kn, 4.0e5, 0.0, b, no_tension));
   s.particles.add({0, 0, 0}, r1, test::density, {0.7, 0, 0});
   s.particles.add({r1 + r2 + 1e-6, 0, 0}, r2, test::density, {-0.3, 0, 0});
   const double m1 = s.particles.mass[0], m2 = s.particles.mass[1];
   const double m_eff = m1 * m2 / (m1 + m2);
   const double tc = contact_duration(kn, m_eff, b);
-  s.set_time_step(tc / 2000.0);
+  set_time_step(s, tc / 2000.0, DashpotTiming::centred);
   const double p0 = m1 * 0.7 - m2 * 0.3;
   double max_dp = 0.0;
   double t_in = -1, t_out = -1;
   for (int k = 0; k < 200000 && t_out < 0; ++k) {
-    s.step();
+    engine.advance(s, 1);
     const bool touching = norm(s.particles.position[1] - s.particles.position[0]) < r1 + r2;
-    if (touching && t_in < 0) t_in = s.time() - 0.5 * s.time_step();
-    if (t_in >= 0 && !touching) t_out = s.time() - 0.5 * s.time_step();
+    if (touching && t_in < 0) t_in = s.time - 0.5 * s.time_step;
+    if (t_in >= 0 && !touching) t_out = s.time - 0.5 * s.time_step;
     const double p = m1 * s.particles.velocity[0].x + m2 * s.particles.velocity[1].x;
     max_dp = std::max(max_dp, std::fabs(p - p0));
   }

@@ -14,15 +14,16 @@ class ObliqueImpact : public ::testing::TestWithParam<double> {};
 TEST_P(ObliqueImpact, GrossSlidingClosedForm) {
   const double theta = GetParam() * M_PI / 180.0;
   const double r = 2.0e-3, kn = 1.0e7, mu = 0.1, speed = 1.0;
-  System s;
+  SpecimenState s;
+  OwnEngine engine;
   s.gravity = {};
   s.walls.push_back(test::plane("floor", {0, 0, 1}, 0.0, test::contact(kn, 4e6, mu, 0.3, true)));
   const double vn = speed * std::cos(theta), vt = speed * std::sin(theta);
   s.particles.add({0, 0, r + 1e-7}, r, test::density, {vt, 0, -vn});
-  s.set_time_step(contact_duration(kn, s.particles.mass[0], 0.3) / 2000.0);
+  set_time_step(s, contact_duration(kn, s.particles.mass[0], 0.3) / 2000.0, DashpotTiming::centred);
   bool touched = false;
   for (int k = 0; k < 100000; ++k) {
-    s.step();
+    engine.advance(s, 1);
     if (s.walls[0].contacts > 0) touched = true;
     if (touched && s.walls[0].contacts == 0) break;
   }

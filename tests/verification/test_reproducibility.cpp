@@ -10,8 +10,9 @@ namespace {
 
 std::vector<Vec3> falling_pile(int threads) {
   omp_set_num_threads(threads);
-  System s;
-  s.set_particle_contact(test::contact(1.0e6, 4.0e5, 0.8, 0.5));
+  SpecimenState s;
+  OwnEngine engine;
+  s.particle_law = ContactLaw(test::contact(1.0e6, 4.0e5, 0.8, 0.5));
   test::add_box(s, 0.02, 0.02, 0.2, test::contact(1.0e7, 4.0e6, 0.8, 0.5));
   Rng rng(11);
   for (int i = 0; i < 400; ++i) {
@@ -19,8 +20,8 @@ std::vector<Vec3> falling_pile(int threads) {
     s.particles.add(x + Vec3{rng.uniform(-4e-4, 4e-4), rng.uniform(-4e-4, 4e-4), 0}, 1.5e-3, test::density,
                     {0, 0, -0.8});
   }
-  s.set_time_step(1.0e-6);
-  s.run(20000);
+  set_time_step(s, 1.0e-6, DashpotTiming::centred);
+  engine.advance(s, 20000);
   return s.particles.position;
 }
 

@@ -28,20 +28,21 @@ ContactParams rolling_floor(double mu_r, double eta_r) {
 
 TEST(RollingResistance, RollingSphereDeceleratesAtFiveSeventhsMuRGAndStops) {
   const double mu_r = 0.1, v0 = 0.05;
-  System s;
+  SpecimenState s;
+  OwnEngine engine;
   s.walls.push_back(test::plane("floor", {0, 0, 1}, 0.0, rolling_floor(mu_r, 0.3)));
   s.particles.add({0, 0, r}, r, test::density);
   const double m = s.particles.mass[0];
   s.particles.position[0].z = r - m * g / kn;
-  s.set_time_step(4.0e-7);
-  s.run(2000);
+  set_time_step(s, 4.0e-7, DashpotTiming::centred);
+  engine.advance(s, 2000);
   s.particles.velocity[0] = {v0, 0, 0};
   s.particles.angular_velocity[0] = {0, v0 / r, 0};  // rolling without slip
-  const double a = 5.0 / 7.0 * mu_r * g, t_stop = v0 / a, t0 = s.time();
+  const double a = 5.0 / 7.0 * mu_r * g, t_stop = v0 / a, t0 = s.time;
   double v1 = -1, v2 = -1;
-  while (s.time() - t0 < 1.5 * t_stop) {
-    s.step();
-    const double t = s.time() - t0;
+  while (s.time - t0 < 1.5 * t_stop) {
+    engine.advance(s, 1);
+    const double t = s.time - t0;
     if (v1 < 0 && t >= 0.2 * t_stop) v1 = s.particles.velocity[0].x;
     if (v2 < 0 && t >= 0.6 * t_stop) v2 = s.particles.velocity[0].x;
   }
@@ -69,12 +70,13 @@ TEST(RollingResistance, BelowTheCapTheSpringActsAndAtItTheDashpotDoesNot) {
 }
 
 TEST(RollingResistance, BetweenTwoSpheresItIsACouple) {
-  System s;
+  SpecimenState s;
+  OwnEngine engine;
   s.gravity = {};
   ContactParams p = test::contact(1e6, 4e5, 0.0, 0.5);  // no sliding friction: rolling alone couples them
   p.rolling_friction = 0.2;
   p.rolling_damping = 0.3;
-  s.set_particle_contact(p);
+  s.particle_law = ContactLaw(p);
   const double r1 = 2e-3, r2 = 3e-3, overlap = 1e-6;
   s.particles.add({0, 0, 0}, r1, test::density);
   s.particles.add({r1 + r2 - overlap, 0, 0}, r2, test::density);
@@ -92,8 +94,8 @@ TEST(RollingResistance, BetweenTwoSpheresItIsACouple) {
   // Held together by the normal spring alone (no gravity, no walls), they separate slowly; the
   // relative spin must fall while the total angular momentum stays.
   const Vec3 l0 = spin();
-  s.set_time_step(1e-7);
-  s.run(2000);
+  set_time_step(s, 1e-7, DashpotTiming::centred);
+  engine.advance(s, 2000);
   EXPECT_LT(norm(spin() - l0), 1e-9 * norm(l0));
   EXPECT_LT(s.particles.angular_velocity[1].y - s.particles.angular_velocity[0].y, 20.0);
 }

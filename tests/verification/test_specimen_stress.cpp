@@ -15,9 +15,10 @@ namespace {
 TEST(SpecimenStress, AColumnBetweenFloorAndPlatenCarriesForceOverArea) {
   const double r = 1.0e-3, kn = 1.0e6, kw = 1.0e7, overlap = 2.0e-6;
   const double force = kn * overlap, wall_overlap = force / kw;
-  System s;
+  SpecimenState s;
+  OwnEngine engine;
   s.gravity = {};
-  s.set_particle_contact(test::contact(kn, 0.4 * kn, 0.5, 0.0));
+  s.particle_law = ContactLaw(test::contact(kn, 0.4 * kn, 0.5, 0.0));
   const int n = 5;
   double z = r - wall_overlap;
   for (int k = 0; k < n; ++k, z += 2 * r - overlap) s.particles.add({r, r, z}, r, test::density);
@@ -27,7 +28,7 @@ TEST(SpecimenStress, AColumnBetweenFloorAndPlatenCarriesForceOverArea) {
   test::add_box(s, box.lx, box.ly, box.lz, wall);
   for (Wall& w : s.walls)
     if (w.normal.z < 0) w.name = platen_wall;
-  s.compute_forces();
+  engine.compute_forces(s);
   const SpecimenStresses st = measure_specimen_stresses(s, box, top);
   const double area = box.lx * box.ly;
   EXPECT_NEAR(st.stress.zz, force / area, 1e-9 * force / area);
@@ -45,16 +46,17 @@ TEST(SpecimenStress, AColumnBetweenFloorAndPlatenCarriesForceOverArea) {
 TEST(SpecimenStress, ARowBetweenSideWallsCarriesItsForceSideways) {
   const double r = 1.0e-3, kn = 1.0e6, kw = 1.0e7, overlap = 2.0e-6;
   const double force = kn * overlap, wall_overlap = force / kw;
-  System s;
+  SpecimenState s;
+  OwnEngine engine;
   s.gravity = {};
-  s.set_particle_contact(test::contact(kn, 0.4 * kn, 0.5, 0.0));
+  s.particle_law = ContactLaw(test::contact(kn, 0.4 * kn, 0.5, 0.0));
   const int n = 4;
   double x = r - wall_overlap;
   for (int k = 0; k < n; ++k, x += 2 * r - overlap) s.particles.add({x, r, 2 * r}, r, test::density);
   const double lx = x - (2 * r - overlap) + r - wall_overlap;
   const Container box{lx, 2 * r, 4 * r};
   test::add_box(s, box.lx, box.ly, box.lz, test::contact(kw, 0.4 * kw, 0.5, 0.0));
-  s.compute_forces();
+  engine.compute_forces(s);
   const double top = box.lz;
   const SpecimenStresses st = measure_specimen_stresses(s, box, top);
   const double expected = force / (box.ly * top);

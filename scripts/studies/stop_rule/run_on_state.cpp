@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "drpack/engine/own_engine.hpp"
 #include "drpack/io/case_config.hpp"
 #include "drpack/io/checkpoint.hpp"
 #include "drpack/protocol/compact.hpp"
@@ -19,19 +20,20 @@ int main(int argc, char** argv) {
   }
   const CaseConfig c = read_case_file(argv[1]);
   Checkpoint ck = read_checkpoint(argv[2]);
-  System& s = ck.system;
+  SpecimenState& s = ck.specimen;
+  OwnEngine engine;
   set_particle_friction(s, std::atof(argv[3]));
   Wall* platen = find_wall(s, platen_wall);
   if (!platen) return std::fprintf(stderr, "%s has no platen\n", argv[2]), 2;
   platen->motion = make_servo(s, c.compaction.servo);
-  const double end = s.time() + std::atof(argv[4]);
+  const double end = s.time + std::atof(argv[4]);
   std::printf("time,core_porosity,core_porosity_se,platen_stress\n");
-  while (s.time() < end) {
+  while (s.time < end) {
     const auto core = measure_core_porosity(s.particles.position, s.particles.radius, c.analysis,
                                             {c.box, platen_height(s)});
-    std::printf("%.4f,%.6f,%.6f,%.1f\n", s.time(), core.porosity.value, core.porosity.standard_error,
+    std::printf("%.4f,%.6f,%.6f,%.1f\n", s.time, core.porosity.value, core.porosity.standard_error,
                 platen->normal_stress());
     std::fflush(stdout);
-    s.run(static_cast<std::uint64_t>(0.01 / s.time_step()));
+    engine.advance(s, static_cast<std::uint64_t>(0.01 / s.time_step));
   }
 }

@@ -12,7 +12,7 @@ namespace drpack {
 class ChunkQueue {
  public:
   ChunkQueue() = default;
-  // The queue is scratch, reset before every use: a copy (of a System) starts empty.
+  // The queue is scratch, reset before every use: a copy (of an engine) starts empty.
   ChunkQueue(const ChunkQueue&) {}
   ChunkQueue& operator=(const ChunkQueue&) { return *this; }
 

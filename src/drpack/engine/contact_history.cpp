@@ -1,6 +1,6 @@
 // Neighbour lists and the contact history they carry: when to rebuild, the spatial reordering,
 // and the tangential springs' records that survive rebuilds, reorderings and restarts.
-#include "drpack/engine/system.hpp"
+#include "drpack/engine/own_engine.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,39 +12,41 @@
 
 namespace drpack {
 
-bool System::needs_rebuild() const {
-  if (!lists_valid_ || pairs_.rows() != particles.size() || wall_contacts_.size() != walls.size())
+bool OwnEngine::needs_rebuild() const {
+  if (!lists_valid_ || s_->rearranged || s_->skin != skin_at_build_ ||
+      pairs_.rows() != s_->particles.size() || wall_contacts_.size() != s_->walls.size())
     return true;
   const double d = std::sqrt(max_displacement2_);
-  if (2.0 * d > skin_) return true;
-  for (std::size_t w = 0; w < walls.size(); ++w)
-    if (d + std::fabs(walls[w].offset - wall_contacts_[w].offset_at_build) > skin_) return true;
+  if (2.0 * d > s_->skin) return true;
+  for (std::size_t w = 0; w < s_->walls.size(); ++w)
+    if (d + std::fabs(s_->walls[w].offset - wall_contacts_[w].offset_at_build) > s_->skin) return true;
   return false;
 }
 
-void System::rebuild_neighbors() {
+void OwnEngine::rebuild() {
   // Records only make sense while the particles are the ones the lists were built for.
-  const bool same = pairs_.rows() == particles.size();
+  const bool same = pairs_.rows() == s_->particles.size();
   auto pairs = same ? pair_history() : std::vector<PairHistory>{};
   auto wall_records = same ? wall_history() : std::vector<WallHistory>{};
   // Back into the periodic cell: between rebuilds a particle strays from it by at most half the skin.
-  if (periodic_.active())
-    for (Vec3& x : particles.position) x = periodic_.wrap(x);
+  if (s_->cell.active())
+    for (Vec3& x : s_->particles.position) x = s_->cell.wrap(x);
   reorder_spatially(pairs, wall_records);
   std::vector<double> offsets;
-  for (const Wall& w : walls) offsets.push_back(w.offset);
-  build_lists(particles.position, offsets);
+  for (const Wall& w : s_->walls) offsets.push_back(w.offset);
+  build_lists(s_->particles.position, offsets);
   inject(pairs, wall_records);
-  position_at_build_ = particles.position;
+  position_at_build_ = s_->particles.position;
   max_displacement2_ = 0.0;
   lists_valid_ = true;
+  s_->rearranged = false;
   ++rebuilds_;
 }
 
-void System::reorder_spatially(std::vector<PairHistory>& pairs, std::vector<WallHistory>& wall_records) {
-  const std::size_t n = particles.size();
+void OwnEngine::reorder_spatially(std::vector<PairHistory>& pairs, std::vector<WallHistory>& wall_records) {
+  const std::size_t n = s_->particles.size();
   CellGrid grid;
-  grid.build(particles.position, 2.0 * particles.max_radius() + skin_, periodic_);
+  grid.build(s_->particles.position, 2.0 * s_->particles.max_radius() + s_->skin, s_->cell);
   const auto order = grid.cell_order();  // new index k holds old particle order[k]
   bool identity = true;
   for (std::size_t k = 0; k < n && identity; ++k) identity = order[k] == k;
@@ -55,7 +57,7 @@ void System::reorder_spatially(std::vector<PairHistory>& pairs, std::vector<Wall
     auto copy = field;
     for (std::size_t k = 0; k < n; ++k) field[k] = copy[order[k]];
   };
-  particles.for_each_field(permute);
+  s_->particles.for_each_field(permute);
   for (PairHistory& h : pairs) {
     h.i = new_index[h.i];
     h.j = new_index[h.j];
@@ -70,32 +72,33 @@ void System::reorder_spatially(std::vector<PairHistory>& pairs, std::vector<Wall
   for (WallHistory& h : wall_records) h.i = new_index[h.i];
 }
 
-void System::build_lists(std::span<const Vec3> positions, std::span<const double> wall_offsets) {
-  const std::size_t n = particles.size();
+void OwnEngine::build_lists(std::span<const Vec3> positions, std::span<const double> wall_offsets) {
+  const std::size_t n = s_->particles.size();
   check_periods();
-  build_half_list(positions, particles.radius, skin_, pairs_, periodic_);
+  skin_at_build_ = s_->skin;
+  build_half_list(positions, s_->particles.radius, s_->skin, pairs_, s_->cell);
   chunks_valid_ = false;
   pair_spring_.assign(pairs_.pairs(), Vec3{});
   pair_rolling_.assign(pairs_.pairs(), Vec3{});
   pair_sqrt_mass_.resize(pairs_.pairs());
-  const double* m = particles.mass.data();
+  const double* m = s_->particles.mass.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
       const std::uint32_t j = pairs_.index[k];
       pair_sqrt_mass_[k] = std::sqrt(m[i] * m[j] / (m[i] + m[j]));
     }
-  wall_contacts_.assign(walls.size(), WallContacts{});
-  for (std::size_t w = 0; w < walls.size(); ++w) {
+  wall_contacts_.assign(s_->walls.size(), WallContacts{});
+  for (std::size_t w = 0; w < s_->walls.size(); ++w) {
     WallContacts& wc = wall_contacts_[w];
     wc.offset_at_build = wall_offsets[w];
-    Wall at_build = walls[w];  // the wall's surface where it stood when the lists were built
+    Wall at_build = s_->walls[w];  // the wall's surface where it stood when the lists were built
     at_build.offset = wall_offsets[w];
     for (std::size_t i = 0; i < n; ++i) {
       const double gap = at_build.gap(positions[i]);
-      if (gap < particles.radius[i] + skin_) {
+      if (gap < s_->particles.radius[i] + s_->skin) {
         wc.candidates.push_back(static_cast<std::uint32_t>(i));
-        wc.sqrt_mass.push_back(std::sqrt(particles.mass[i]));
+        wc.sqrt_mass.push_back(std::sqrt(s_->particles.mass[i]));
       }
     }
     wc.spring.assign(wc.candidates.size(), Vec3{});
@@ -103,18 +106,18 @@ void System::build_lists(std::span<const Vec3> positions, std::span<const double
   }
 }
 
-void System::check_periods() const {
-  if (!periodic_.active() || particles.size() == 0) return;
-  const double reach = 2.0 * (2.0 * particles.max_radius() + skin_);
+void OwnEngine::check_periods() const {
+  if (!s_->cell.active() || s_->particles.size() == 0) return;
+  const double reach = 2.0 * (2.0 * s_->particles.max_radius() + s_->skin);
   for (int a = 0; a < 2; ++a)
-    if (periodic_.periodic(a) && !(periodic_.period(a) > reach))
+    if (s_->cell.periodic(a) && !(s_->cell.period(a) > reach))
       throw SimulationError(
           fmt::format("the periodic cell's {} period {:.4g} mm is not above twice the longest interaction "
                       "({:.4g} mm): a particle would touch two images of another",
-                      a == 0 ? "x" : "y", periodic_.period(a) * 1e3, reach * 1e3));
+                      a == 0 ? "x" : "y", s_->cell.period(a) * 1e3, reach * 1e3));
 }
 
-void System::inject(const std::vector<PairHistory>& pairs, const std::vector<WallHistory>& walls_history) {
+void OwnEngine::inject(const std::vector<PairHistory>& pairs, const std::vector<WallHistory>& walls_history) {
   for (const PairHistory& h : pairs) {
     const long k = h.i < pairs_.rows() ? pairs_.find(h.i, h.j) : -1;
     if (k < 0) throw SimulationError("contact history: a touching pair is missing from the neighbour list");
@@ -132,7 +135,7 @@ void System::inject(const std::vector<PairHistory>& pairs, const std::vector<Wal
   }
 }
 
-std::vector<System::PairHistory> System::pair_history() const {
+std::vector<OwnEngine::PairHistory> OwnEngine::pair_history() const {
   std::vector<PairHistory> out;
   for (std::size_t i = 0; i < pairs_.rows(); ++i)
     for (std::uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k)
@@ -141,7 +144,7 @@ std::vector<System::PairHistory> System::pair_history() const {
   return out;
 }
 
-std::vector<System::WallHistory> System::wall_history() const {
+std::vector<OwnEngine::WallHistory> OwnEngine::wall_history() const {
   std::vector<WallHistory> out;
   for (std::size_t w = 0; w < wall_contacts_.size(); ++w)
     for (std::size_t c = 0; c < wall_contacts_[w].candidates.size(); ++c)
@@ -151,22 +154,33 @@ std::vector<System::WallHistory> System::wall_history() const {
   return out;
 }
 
-System::NeighborState System::neighbor_state() const {
-  NeighborState st{pair_history(), wall_history(), position_at_build_, {}};
-  for (const WallContacts& wc : wall_contacts_) st.wall_offset_at_build.push_back(wc.offset_at_build);
-  return st;
+ContactHistory OwnEngine::history() const {
+  ContactHistory h{pair_history(), wall_history(), position_at_build_, {}, max_displacement2_};
+  for (const WallContacts& wc : wall_contacts_) h.wall_offset_at_build.push_back(wc.offset_at_build);
+  return h;
 }
 
-void System::restore_neighbor_state(const NeighborState& st) {
-  const std::size_t n = particles.size();
-  if (st.position_at_build.size() != n || st.wall_offset_at_build.size() != walls.size())
-    throw SimulationError("checkpoint: the neighbour state does not match the particles and walls");
-  build_lists(st.position_at_build, st.wall_offset_at_build);
-  inject(st.pairs, st.walls);
-  position_at_build_ = st.position_at_build;
+void OwnEngine::restore(const ContactHistory& h) {
+  pairs_ = NeighborList{};
+  wall_contacts_.clear();
+  position_at_build_.clear();
   max_displacement2_ = 0.0;
-  for (std::size_t i = 0; i < n; ++i)
-    max_displacement2_ = std::max(max_displacement2_, norm2(particles.position[i] - position_at_build_[i]));
+  lists_valid_ = chunks_valid_ = false;
+  const std::size_t n = s_->particles.size();
+  if (h.position_at_build.size() != n || h.wall_offset_at_build.size() != s_->walls.size()) {
+    if (h.position_at_build.empty()) return;  // no lists yet: the first step builds them
+    throw SimulationError("contact history: it does not match the specimen's particles and walls");
+  }
+  build_lists(h.position_at_build, h.wall_offset_at_build);
+  inject(h.pairs, h.walls);
+  position_at_build_ = h.position_at_build;
+  if (h.max_displacement2 >= 0.0) {
+    max_displacement2_ = h.max_displacement2;
+  } else {
+    for (std::size_t i = 0; i < n; ++i)
+      max_displacement2_ =
+          std::max(max_displacement2_, norm2(s_->particles.position[i] - position_at_build_[i]));
+  }
   lists_valid_ = true;
 }
 

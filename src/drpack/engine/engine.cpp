@@ -4,6 +4,7 @@
 
 #include "drpack/core/error.hpp"
 #include "drpack/engine/lammps_law.hpp"
+#include "drpack/engine/own_engine.hpp"
 #ifdef DRPACK_HAVE_LAMMPS
 #include "drpack/engine/lammps_engine.hpp"
 #endif

@@ -1,6 +1,6 @@
 // The force evaluation of a step: pair and wall contacts chunk by chunk, then each chunk adds the
 // spills that reach into it, in chunk order, and gives the second half kick.
-#include "drpack/engine/system.hpp"
+#include "drpack/engine/own_engine.hpp"
 
 #include <omp.h>
 
@@ -11,15 +11,15 @@
 
 namespace drpack {
 
-void System::forces(bool then_kick) {
+void OwnEngine::forces(bool then_kick) {
   const int nt = threads_for_step();
   const auto& chunks = row_chunks(nt);
   const int nc = static_cast<int>(chunks.size());
   thread_too_deep_.assign(nt, 0);  // capacity kept: no allocation after the first
-  if (wall_contact_count_.size() != particles.size()) wall_contact_count_.assign(particles.size(), 0);
+  if (wall_contact_count_.size() != s_->particles.size()) wall_contact_count_.assign(s_->particles.size(), 0);
   pair_queue_.reset(nc, nt);
   reduce_queue_.reset(nc, nt);
-  const double half_dt = then_kick ? 0.5 * dt_ : 0.0;
+  const double half_dt = then_kick ? 0.5 * s_->time_step : 0.0;
   bool finite = true;
   // One parallel region per force evaluation: the chunks' forces, the barrier, then each chunk
   // adds the spills that reach into its rows and (in a step) gives the second half kick.
@@ -31,8 +31,8 @@ void System::forces(bool then_kick) {
     reduce_queue_.run(t, [&](int c) { reduce_and_kick(c, half_dt, finite); });
   }
   if (!finite) throw_not_finite();
-  for (std::size_t w = 0; w < walls.size(); ++w) {  // in chunk order: deterministic
-    Wall& wall = walls[w];
+  for (std::size_t w = 0; w < s_->walls.size(); ++w) {  // in chunk order: deterministic
+    Wall& wall = s_->walls[w];
     wall.force = {};
     wall.contacts = 0;
     wall.velocity_response = 0.0;
@@ -47,15 +47,15 @@ void System::forces(bool then_kick) {
     if (thread_too_deep_[t]) throw_too_deep();
 }
 
-void System::chunk_forces(int t, int c) {
+void OwnEngine::chunk_forces(int t, int c) {
   const RowChunk& rc = chunks_[c];
-  std::fill(particles.force.begin() + rc.lo, particles.force.begin() + rc.hi, Vec3{});
-  std::fill(particles.torque.begin() + rc.lo, particles.torque.begin() + rc.hi, Vec3{});
+  std::fill(s_->particles.force.begin() + rc.lo, s_->particles.force.begin() + rc.hi, Vec3{});
+  std::fill(s_->particles.torque.begin() + rc.lo, s_->particles.torque.begin() + rc.hi, Vec3{});
   chunk_spill_force_[c].assign(rc.reach - rc.hi, Vec3{});
   chunk_spill_torque_[c].assign(rc.reach - rc.hi, Vec3{});
   // The minimum image as a template parameter: a branch in the hot loop slowed the walled box
   // (measured: docs/PERFORMANCE.md, "The periodic cell's minimum image in the walled box's hot loop").
-  if (periodic_.active())
+  if (s_->cell.active())
     pair_forces<true>(t, c);
   else
     pair_forces<false>(t, c);
@@ -63,12 +63,12 @@ void System::chunk_forces(int t, int c) {
 }
 
 template <bool periodic>
-void System::pair_forces(int t, int chunk) {
+void OwnEngine::pair_forces(int t, int chunk) {
   const RowChunk& rc = chunks_[chunk];
-  const Vec3* x = particles.position.data();
-  const Vec3* v = particles.velocity.data();
-  const Vec3* w = particles.angular_velocity.data();
-  const double* r = particles.radius.data();
+  const Vec3* x = s_->particles.position.data();
+  const Vec3* v = s_->particles.velocity.data();
+  const Vec3* w = s_->particles.angular_velocity.data();
+  const double* r = s_->particles.radius.data();
   const std::uint32_t* start = pairs_.start.data();
   const std::uint32_t* index = pairs_.index.data();
   Vec3* spring = pair_spring_.data();
@@ -82,7 +82,7 @@ void System::pair_forces(int t, int chunk) {
   int n = 0;  // the batch's fill, kept in a register: b.size could alias the index stores
   const auto flush = [&] {
     b.size = n;
-    particle_law_.evaluate(b, dt_, limits.max_overlap_fraction);
+    s_->particle_law.evaluate(b, s_->time_step, s_->limits.max_overlap_fraction);
     if (rolls) add_rolling_resistance(b);
     scatter(b, rc, chunk_spill_force_[chunk].data(), chunk_spill_torque_[chunk].data());
     n = 0;
@@ -96,7 +96,7 @@ void System::pair_forces(int t, int chunk) {
     for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
       const std::uint32_t j = index[k];
       Vec3 d = x[j] - xi;
-      if constexpr (periodic) d = periodic_.minimum_image(d);
+      if constexpr (periodic) d = s_->cell.minimum_image(d);
       const double d2 = norm2(d);
       const double touch = ri + r[j];
       const bool touching = !(d2 >= touch * touch);  // a NaN counts as touching: it must surface
@@ -120,9 +120,9 @@ void System::pair_forces(int t, int chunk) {
   thread_too_deep_[t] = thread_too_deep_[t] || b.worst_excess > 0.0;
 }
 
-void System::scatter(const ContactBatch& b, const RowChunk& rc, Vec3* spill_force, Vec3* spill_torque) {
-  Vec3* f = particles.force.data();
-  Vec3* tq = particles.torque.data();
+void OwnEngine::scatter(const ContactBatch& b, const RowChunk& rc, Vec3* spill_force, Vec3* spill_torque) {
+  Vec3* f = s_->particles.force.data();
+  Vec3* tq = s_->particles.torque.data();
   Vec3* spring = pair_spring_.data();
   for (int c = 0; c < b.size; ++c) {
     const std::uint32_t i = b.i[c], j = b.j[c];
@@ -140,8 +140,8 @@ void System::scatter(const ContactBatch& b, const RowChunk& rc, Vec3* spill_forc
 
 // The rolling moments of a batch's contacts, added to the torques the law gave (on i, and the
 // opposite on j); each contact's moment is kept in its own list slot.
-void System::add_rolling_resistance(ContactBatch& b) {
-  const double* m = particles.mass.data();
+void OwnEngine::add_rolling_resistance(ContactBatch& b) {
+  const double* m = s_->particles.mass.data();
   for (int c = 0; c < b.size; ++c) {
     const double dist = std::sqrt(b.d2[c]);
     const Vec3 n = Vec3{b.dx[c], b.dy[c], b.dz[c]} * (1.0 / dist);
@@ -152,33 +152,33 @@ void System::add_rolling_resistance(ContactBatch& b) {
     const RollingContact rc{n,
                             {b.wix[c] - b.wjx[c], b.wiy[c] - b.wjy[c], b.wiz[c] - b.wjz[c]},
                             -dot(Vec3{b.fx[c], b.fy[c], b.fz[c]}, n),
-                            particle_law_.normal_stiffness(overlap, r_eff),
+                            s_->particle_law.normal_stiffness(overlap, r_eff),
                             r_eff,
                             inertia};
-    const Vec3 moment = particle_rolling_.evaluate(rc, pair_rolling_[b.slot[c]], dt_);
+    const Vec3 moment = particle_rolling_.evaluate(rc, pair_rolling_[b.slot[c]], s_->time_step);
     b.tix[c] += moment.x, b.tiy[c] += moment.y, b.tiz[c] += moment.z;
     b.tjx[c] -= moment.x, b.tjy[c] -= moment.y, b.tjz[c] -= moment.z;
   }
 }
 
-void System::wall_forces(int t, int chunk) {
-  chunk_wall_load_[chunk].assign(walls.size(), WallLoad{});
+void OwnEngine::wall_forces(int t, int chunk) {
+  chunk_wall_load_[chunk].assign(s_->walls.size(), WallLoad{});
   chunk_wall_dashpots_[chunk].clear();
   bool too_deep = false;
-  for (std::size_t wi = 0; wi < walls.size(); ++wi)
+  for (std::size_t wi = 0; wi < s_->walls.size(); ++wi)
     chunk_wall_load_[chunk][wi] =
-        walls[wi].law.visit([&](const auto& law) { return wall_contacts(law, wi, chunk, too_deep); });
+        s_->walls[wi].law.visit([&](const auto& law) { return wall_contacts(law, wi, chunk, too_deep); });
   thread_too_deep_[t] = thread_too_deep_[t] || too_deep;
 }
 
 // One wall's contacts with one chunk's particles, under the wall's law `law` (ContactLaw::visit).
 template <class Law>
-System::WallLoad System::wall_contacts(const Law& law, std::size_t wi, int chunk, bool& too_deep) {
+OwnEngine::WallLoad OwnEngine::wall_contacts(const Law& law, std::size_t wi, int chunk, bool& too_deep) {
   const RowChunk& rc = chunks_[chunk];
-  Vec3* f = particles.force.data();
-  Vec3* tq = particles.torque.data();
-  const double limit = limits.max_overlap_fraction;
-  const Wall& wall = walls[wi];
+  Vec3* f = s_->particles.force.data();
+  Vec3* tq = s_->particles.torque.data();
+  const double limit = s_->limits.max_overlap_fraction;
+  const Wall& wall = s_->walls[wi];
   WallContacts& wc = wall_contacts_[wi];
   const Vec3 wall_velocity = wall.normal * wall.velocity;
   const RollingResistance rolling(wall.law.params());
@@ -189,16 +189,16 @@ System::WallLoad System::wall_contacts(const Law& law, std::size_t wi, int chunk
   const std::size_t last = std::lower_bound(cand.begin() + first, cand.end(), rc.hi) - cand.begin();
   for (std::size_t c = first; c < last; ++c) {
     const std::uint32_t i = wc.candidates[c];
-    const ContactGeometry g = wall.contact(particles.position[i], particles.radius[i]);
+    const ContactGeometry g = wall.contact(s_->particles.position[i], s_->particles.radius[i]);
     if (g.overlap <= 0.0) {
       wc.spring[c] = {};
       wc.rolling[c] = {};
       continue;
     }
-    const Vec3 v_rel =
-        contact_relative_velocity(g, particles.velocity[i], particles.angular_velocity[i], wall_velocity, {});
-    const double r = particles.radius[i];
-    const ContactResult res = law.evaluate(g, v_rel, wc.sqrt_mass[c], r, wc.spring[c], dt_);
+    const Vec3 v_rel = contact_relative_velocity(g, s_->particles.velocity[i],
+                                                 s_->particles.angular_velocity[i], wall_velocity, {});
+    const double r = s_->particles.radius[i];
+    const ContactResult res = law.evaluate(g, v_rel, wc.sqrt_mass[c], r, wc.spring[c], s_->time_step);
     if (wall_dashpot_ == DashpotTiming::centred && (res.normal_dashpot > 0.0 || res.shear_dashpot > 0.0))
       chunk_wall_dashpots_[chunk].push_back(
           {i, static_cast<std::uint32_t>(wi), g.normal, g.arm_i, res.normal_dashpot, res.shear_dashpot});
@@ -207,24 +207,24 @@ System::WallLoad System::wall_contacts(const Law& law, std::size_t wi, int chunk
     const double stiffness = law.normal_stiffness(g.overlap, r);
     if (rolling.active()) {
       const RollingContact contact{g.normal,
-                                   particles.angular_velocity[i],
+                                   s_->particles.angular_velocity[i],
                                    res.normal_force,
                                    stiffness,
                                    r,
-                                   rolling_inertia_about_contact(particles.mass[i], r)};
-      tq[i] += rolling.evaluate(contact, wc.rolling[c], dt_);
+                                   rolling_inertia_about_contact(s_->particles.mass[i], r)};
+      tq[i] += rolling.evaluate(contact, wc.rolling[c], s_->time_step);
     }
     load.force -= res.force;
     ++load.contacts;
-    load.velocity_response += stiffness * dt_ + law.normal_damping(g.overlap, wc.sqrt_mass[c], r);
-    too_deep |= g.overlap > limit * particles.radius[i];
+    load.velocity_response += stiffness * s_->time_step + law.normal_damping(g.overlap, wc.sqrt_mass[c], r);
+    too_deep |= g.overlap > limit * s_->particles.radius[i];
   }
   return load;
 }
 
-void System::reduce_and_kick(int chunk, double half_dt, bool& finite) {
-  auto& f = particles.force;
-  auto& tq = particles.torque;
+void OwnEngine::reduce_and_kick(int chunk, double half_dt, bool& finite) {
+  auto& f = s_->particles.force;
+  auto& tq = s_->particles.torque;
   const RowChunk& rc = chunks_[chunk];
   for (int from = 0; from < chunk; ++from) {  // in chunk order: deterministic
     const RowChunk& o = chunks_[from];
@@ -246,7 +246,7 @@ void System::reduce_and_kick(int chunk, double half_dt, bool& finite) {
 
 // The chunk's spheres on walls get the forces and torques of their wall dashpots evaluated at the
 // full-step velocity (physics/centred_dashpot.hpp), and each wall the opposite change.
-void System::centre_wall_dashpots(int chunk, double half_dt) {
+void OwnEngine::centre_wall_dashpots(int chunk, double half_dt) {
   const auto& contacts = chunk_wall_dashpots_[chunk];
   if (contacts.empty()) return;
   // A sphere on one wall (nearly all of them) is centred where its contact stands. The few on
@@ -284,22 +284,24 @@ void System::centre_wall_dashpots(int chunk, double half_dt) {
 
 // One sphere's wall contacts (all of them, walls in order); each one's change of force goes to
 // change[entry], entries[k] being the chunk's index of mine[k].
-void System::centre_sphere_dashpots(std::span<const WallDashpot> mine, std::span<const std::uint32_t> entries,
-                                    std::vector<Vec3>& change, double half_dt) {
+void OwnEngine::centre_sphere_dashpots(std::span<const WallDashpot> mine,
+                                       std::span<const std::uint32_t> entries, std::vector<Vec3>& change,
+                                       double half_dt) {
   const std::uint32_t i = mine[0].particle;
-  const double inertia = 1.0 / particles.inv_inertia[i];
-  const ForceTorque centred = drpack::centre_wall_dashpots(
-      mine, particles.mass[i], inertia, gravity, {particles.force[i], particles.torque[i]}, half_dt);
+  const double inertia = 1.0 / s_->particles.inv_inertia[i];
+  const ForceTorque centred =
+      drpack::centre_wall_dashpots(mine, s_->particles.mass[i], inertia, s_->gravity,
+                                   {s_->particles.force[i], s_->particles.torque[i]}, half_dt);
   if (mine.size() == 1) {  // the one contact made the whole change
-    change[entries[0]] = centred.force - particles.force[i];
+    change[entries[0]] = centred.force - s_->particles.force[i];
   } else {
-    const Vec3 acceleration = centred.force * particles.inv_mass[i] + gravity;
-    const Vec3 angular_acceleration = centred.torque * particles.inv_inertia[i];
+    const Vec3 acceleration = centred.force * s_->particles.inv_mass[i] + s_->gravity;
+    const Vec3 angular_acceleration = centred.torque * s_->particles.inv_inertia[i];
     for (std::size_t k = 0; k < mine.size(); ++k)
       change[entries[k]] = centred_force_change(mine[k], acceleration, angular_acceleration, half_dt);
   }
-  particles.force[i] = centred.force;
-  particles.torque[i] = centred.torque;
+  s_->particles.force[i] = centred.force;
+  s_->particles.torque[i] = centred.torque;
 }
 
 }  // namespace drpack

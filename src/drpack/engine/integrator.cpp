@@ -1,6 +1,6 @@
 // Velocity Verlet: the first half kick and the drift (the second half kick is fused into the
 // force loop's reduction, force_loop.cpp).
-#include "drpack/engine/system.hpp"
+#include "drpack/engine/own_engine.hpp"
 
 #include <omp.h>
 
@@ -8,17 +8,41 @@
 
 namespace drpack {
 
-void System::kick_and_drift() {
-  const std::size_t n = particles.size();
-  auto& x = particles.position;
-  auto& v = particles.velocity;
-  auto& w = particles.angular_velocity;
-  const auto& f = particles.force;
-  const auto& t = particles.torque;
-  const auto& inv_m = particles.inv_mass;
-  const auto& inv_i = particles.inv_inertia;
-  const Vec3 g = gravity;
-  const double half = 0.5 * dt_, dt = dt_;
+namespace {
+// Half a step's kick, v += dt/2 (F/m + g) and w += dt/2 T/I, for one particle; false when a
+// velocity is not finite. The arrays are taken once per loop.
+struct HalfKick {
+  Vec3* v;
+  Vec3* w;
+  const Vec3* f;
+  const Vec3* t;
+  const double* inv_m;
+  const double* inv_i;
+  Vec3 g;
+  double half_dt;
+  HalfKick(ParticleStore& p, Vec3 gravity, double half)
+      : v(p.velocity.data()),
+        w(p.angular_velocity.data()),
+        f(p.force.data()),
+        t(p.torque.data()),
+        inv_m(p.inv_mass.data()),
+        inv_i(p.inv_inertia.data()),
+        g(gravity),
+        half_dt(half) {}
+  bool operator()(std::size_t i) const {
+    v[i] += (f[i] * inv_m[i] + g) * half_dt;
+    w[i] += t[i] * (inv_i[i] * half_dt);
+    return is_finite(v[i]) && is_finite(w[i]);
+  }
+};
+}  // namespace
+
+void OwnEngine::kick_and_drift() {
+  const std::size_t n = s_->particles.size();
+  Vec3* x = s_->particles.position.data();
+  const Vec3* v = s_->particles.velocity.data();
+  const double dt = s_->time_step;
+  const HalfKick kick(s_->particles, s_->gravity, 0.5 * dt);
   const bool track = position_at_build_.size() == n;
   const Vec3* ref = position_at_build_.data();
   double max_d2 = max_displacement2_;
@@ -29,10 +53,9 @@ void System::kick_and_drift() {
 #pragma omp parallel num_threads(nt) reduction(max : max_d2) reduction(&& : finite)
   drift_queue_.run(omp_get_thread_num(), [&](int c) {
     for (std::size_t i = chunks[c].lo; i < chunks[c].hi; ++i) {
-      v[i] += (f[i] * inv_m[i] + g) * half;
-      w[i] += t[i] * (inv_i[i] * half);
+      const bool ok = kick(i);
       x[i] += v[i] * dt;
-      finite = finite && is_finite(v[i]) && is_finite(w[i]);
+      finite = finite && ok;
       if (track) max_d2 = std::max(max_d2, norm2(x[i] - ref[i]));
     }
   });
@@ -42,20 +65,10 @@ void System::kick_and_drift() {
 
 // The same kick as kick_and_drift's first half; there it stays fused with the drift so that a
 // chunk's particles are streamed once per half step (the large beds are memory-bound).
-bool System::half_kick(const RowChunk& rc, double half_dt) {
-  auto& v = particles.velocity;
-  auto& w = particles.angular_velocity;
-  const auto& f = particles.force;
-  const auto& tq = particles.torque;
-  const auto& inv_m = particles.inv_mass;
-  const auto& inv_i = particles.inv_inertia;
-  const Vec3 g = gravity;
+bool OwnEngine::half_kick(const RowChunk& rc, double half_dt) {
+  const HalfKick kick(s_->particles, s_->gravity, half_dt);
   bool ok = true;
-  for (std::size_t i = rc.lo; i < rc.hi; ++i) {
-    v[i] += (f[i] * inv_m[i] + g) * half_dt;
-    w[i] += tq[i] * (inv_i[i] * half_dt);
-    ok = ok && is_finite(v[i]) && is_finite(w[i]);
-  }
+  for (std::size_t i = rc.lo; i < rc.hi; ++i) ok = kick(i) && ok;
   return ok;
 }
 

@@ -10,6 +10,7 @@
 
 #include "drpack/core/error.hpp"
 #include "drpack/engine/lammps_law.hpp"
+#include "drpack/engine/own_engine.hpp"
 
 namespace drpack {
 
@@ -17,11 +18,11 @@ namespace {
 
 constexpr const char* field = "engine.backend";
 
-// The loads the particles put on each wall now, with the wall's own law, as System's force loop
+// The loads the particles put on each wall now, with the wall's own law, as drpack's force loop
 // measures them: the springs' history is not known here, so the tangential part is the dashpot's
 // alone; the normal force, which is what controllers and stresses read, is exact. The response is
 // that of a command held for `hold` steps: the springs over the whole hold, the dashpots once.
-void measure_wall_loads(System& s, std::uint64_t hold) {
+void measure_wall_loads(SpecimenState& s, std::uint64_t hold) {
   const ParticleStore& p = s.particles;
   for (Wall& wall : s.walls) {
     wall.force = {};
@@ -38,13 +39,13 @@ void measure_wall_loads(System& s, std::uint64_t hold) {
       wall.force -= wall.law.evaluate(g, v_rel, sqrt_m, r, spring, 0.0).force;
       ++wall.contacts;
       wall.velocity_response +=
-          wall.law.normal_stiffness(g.overlap, r) * s.time_step() * static_cast<double>(hold) +
+          wall.law.normal_stiffness(g.overlap, r) * s.time_step * static_cast<double>(hold) +
           wall.law.normal_damping(g.overlap, sqrt_m, r);
     }
   }
 }
 
-bool any_wall_moves(const System& s) {
+bool any_wall_moves(const SpecimenState& s) {
   return std::any_of(s.walls.begin(), s.walls.end(), [](const Wall& w) { return w.motion != nullptr; });
 }
 
@@ -55,7 +56,7 @@ struct Extent {
   void add(double v) { lo = std::min(lo, v), hi = std::max(hi, v); }
 };
 
-std::array<Extent, 3> domain_of(const System& s) {
+std::array<Extent, 3> domain_of(const SpecimenState& s) {
   std::array<Extent, 3> e;
   const ParticleStore& p = s.particles;
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -73,8 +74,8 @@ std::array<Extent, 3> domain_of(const System& s) {
       if (std::abs(w.normal[a]) > 0.999) e[a].add(w.offset * w.normal[a]);
   }
   for (int a = 0; a < 3; ++a) {
-    if (s.periodic_cell().periodic(a)) {
-      e[a] = {0.0, s.periodic_cell().period(a)};
+    if (s.cell.periodic(a)) {
+      e[a] = {0.0, s.cell.period(a)};
       continue;
     }
     // Room for walls that move (the platen rises a little, the vibration table's floor sinks).
@@ -109,8 +110,8 @@ std::string LammpsEngine::name() const {
   return fmt::format("lammps, {} MPI rank{}", lammps_->ranks(), lammps_->ranks() == 1 ? "" : "s");
 }
 
-std::uint64_t LammpsEngine::max_steps_per_advance(const System& system) const {
-  return any_wall_moves(system) ? 4 : 256;
+std::uint64_t LammpsEngine::max_steps_per_advance(const SpecimenState& specimen) const {
+  return any_wall_moves(specimen) ? 4 : 256;
 }
 
 // Particle i is atom id[i] + 1 in LAMMPS: drpack's engine reorders its particles, their ids stay.
@@ -125,7 +126,7 @@ std::vector<std::size_t> slots_of(const ParticleStore& p) {
   return slot;
 }
 
-void LammpsEngine::create_atoms(const System& s) {
+void LammpsEngine::create_atoms(const SpecimenState& s) {
   const ParticleStore& p = s.particles;
   const std::size_t n = p.size();
   std::vector<int> id(n), type(n, 1);
@@ -133,7 +134,7 @@ void LammpsEngine::create_atoms(const System& s) {
   for (std::size_t i = 0; i < n; ++i) {  // by id, as LAMMPS's scatter takes them
     const std::size_t k = slot_[i];
     id[k] = static_cast<int>(k + 1);
-    const Vec3 xi = s.periodic_cell().wrap(p.position[i]);
+    const Vec3 xi = s.cell.wrap(p.position[i]);
     for (int a = 0; a < 3; ++a) {
       x[3 * k + a] = xi[a];
       v[3 * k + a] = p.velocity[i][a];
@@ -149,14 +150,14 @@ void LammpsEngine::create_atoms(const System& s) {
   lammps_->scatter("omega", 3, w);
 }
 
-void LammpsEngine::start(const System& s) {
-  check_engine_runs(EngineKind::lammps, s.particle_contact(), "material.particle");
+void LammpsEngine::start(const SpecimenState& s) {
+  check_engine_runs(EngineKind::lammps, s.particle_law.params(), "material.particle");
   for (const Wall& w : s.walls) check_engine_runs(EngineKind::lammps, w.law.params(), "material.wall");
   slot_ = slots_of(s.particles);
   lammps_ = std::make_unique<LammpsLink>(log_path_);
   const auto command = [&](const std::string& line) { lammps_->command(line); };
   const auto domain = domain_of(s);
-  const PeriodicCell& cell = s.periodic_cell();
+  const PeriodicCell& cell = s.cell;
   command("units si");
   command("atom_style sphere");
   command("atom_modify map array");
@@ -169,11 +170,11 @@ void LammpsEngine::start(const System& s) {
                       domain[0].lo, domain[0].hi, domain[1].lo, domain[1].hi, domain[2].lo, domain[2].hi));
   command("create_box 1 domain");
   create_atoms(s);
-  command(fmt::format("neighbor {:.17g} bin", s.skin()));
+  command(fmt::format("neighbor {:.17g} bin", s.skin));
   command("neigh_modify delay 0");
   command("pair_style granular");
-  command("pair_coeff * * " + lammps_pair_coeff(s.particle_contact(), field));
-  command(fmt::format("timestep {:.17g}", s.time_step()));
+  command("pair_coeff * * " + lammps_pair_coeff(s.particle_law.params(), field));
+  command(fmt::format("timestep {:.17g}", s.time_step));
   start_offset_.clear();
   for (std::size_t k = 0; k < s.walls.size(); ++k) {
     const Wall& wall = s.walls[k];
@@ -197,14 +198,14 @@ void LammpsEngine::start(const System& s) {
   command("thermo 0");
 }
 
-std::vector<Wall> LammpsEngine::move_walls(const System& s, std::uint64_t steps) {
-  const double dt = s.time_step();
+std::vector<Wall> LammpsEngine::move_walls(const SpecimenState& s, std::uint64_t steps) {
+  const double dt = s.time_step;
   const double step0 = lammps_->step();
   std::vector<Wall> then = s.walls;
   for (std::size_t k = 0; k < s.walls.size(); ++k) {
     if (!then[k].motion) continue;
     for (std::uint64_t j = 1; j <= steps; ++j)
-      then[k].motion->advance(then[k], s.time() + static_cast<double>(j) * dt, dt);
+      then[k].motion->advance(then[k], s.time + static_cast<double>(j) * dt, dt);
     const double d0 = s.walls[k].offset - start_offset_[k], d1 = then[k].offset - start_offset_[k];
     lammps_->command(fmt::format("variable w{}_d equal {:.17g}+{:.17g}*(step-{:.17g})", k, d0,
                                  (d1 - d0) / static_cast<double>(steps), step0));
@@ -212,7 +213,7 @@ std::vector<Wall> LammpsEngine::move_walls(const System& s, std::uint64_t steps)
   return then;
 }
 
-void LammpsEngine::gather(System& s) {
+void LammpsEngine::gather(SpecimenState& s) {
   ParticleStore& p = s.particles;
   const auto read = [&](const char* name, std::vector<Vec3>& into) {
     lammps_->gather(name, 3, buffer_);  // by atom id
@@ -233,13 +234,13 @@ void LammpsEngine::gather(System& s) {
 // contact the next step, a block only at its end, so over a long block a platen approaching at
 // its top speed would drive into the first sphere it meets (a stress spike of several times the
 // target). The block is cut at the step that makes the first new contact.
-std::uint64_t LammpsEngine::steps_before_new_contact(const System& s, std::uint64_t steps) const {
-  const double dt = s.time_step();
+std::uint64_t LammpsEngine::steps_before_new_contact(const SpecimenState& s, std::uint64_t steps) const {
+  const double dt = s.time_step;
   std::uint64_t allowed = steps;
   for (const Wall& wall : s.walls) {
     if (!wall.motion || wall.shape != WallShape::plane) continue;
     Wall next = wall;
-    next.motion->advance(next, s.time() + dt, dt);
+    next.motion->advance(next, s.time + dt, dt);
     const double travel = std::abs(next.offset - wall.offset);  // per step
     if (travel == 0.0) continue;
     double gap = std::numeric_limits<double>::max();
@@ -252,7 +253,7 @@ std::uint64_t LammpsEngine::steps_before_new_contact(const System& s, std::uint6
   return std::max<std::uint64_t>(1, allowed);
 }
 
-void LammpsEngine::run_block(System& s, std::uint64_t steps) {
+void LammpsEngine::run_block(SpecimenState& s, std::uint64_t steps) {
   const bool moving = any_wall_moves(s);
   if (moving) measure_wall_loads(s, steps);
   const std::vector<Wall> then = move_walls(s, steps);
@@ -266,18 +267,25 @@ void LammpsEngine::run_block(System& s, std::uint64_t steps) {
     s.walls[k].offset = then[k].offset;
     s.walls[k].velocity = then[k].velocity;
   }
-  s.set_clock(s.time() + static_cast<double>(steps) * s.time_step(), s.steps() + steps);
+  s.time += static_cast<double>(steps) * s.time_step;
+  s.steps += steps;
   measure_wall_loads(s, moving ? steps : 1);
 }
 
-void LammpsEngine::finish(System& s) {
-  std::vector<double> offsets;
-  for (const Wall& w : s.walls) offsets.push_back(w.offset);
-  s.restore_neighbor_state({{}, {}, s.particles.position, offsets});
-  s.compute_forces();
+void LammpsEngine::store_history(SpecimenState& s) const {
+  s.contacts = {};
+  s.contacts.position_at_build = s.particles.position;
+  for (const Wall& w : s.walls) s.contacts.wall_offset_at_build.push_back(w.offset);
 }
 
-void LammpsEngine::advance(System& s, std::uint64_t steps) {
+void LammpsEngine::finish(SpecimenState& s) {
+  store_history(s);
+  OwnEngine drpack_engine(DashpotTiming::lagged);
+  drpack_engine.compute_forces(s);
+  drpack_engine.store_history(s);
+}
+
+void LammpsEngine::advance(SpecimenState& s, std::uint64_t steps) {
   if (!lammps_) start(s);
   const bool moving = any_wall_moves(s);
   while (steps > 0) {

@@ -1,6 +1,6 @@
 // How a step's rows are cut into chunks for the threads: by work, not rows, and finer than one
 // chunk per thread so that the threads can steal from each other.
-#include "drpack/engine/system.hpp"
+#include "drpack/engine/own_engine.hpp"
 
 #include <omp.h>
 
@@ -10,7 +10,7 @@
 
 namespace drpack {
 
-std::size_t System::row_at_work_fraction(double fraction) const {
+std::size_t OwnEngine::row_at_work_fraction(double fraction) const {
   // Work, not rows: a row costs its pairs plus the particle's own kicks, drift and gather,
   // guessed at 0.7 of a pair from the one-thread profile; A/B runs could not tell it from pairs
   // alone (docs/PERFORMANCE.md, "The 2-thread ratio: what was wrong and what changed"). Rows alone
@@ -28,9 +28,9 @@ std::size_t System::row_at_work_fraction(double fraction) const {
   return *std::ranges::partition_point(all, [&](std::size_t i) { return cost(i) < target; });
 }
 
-int System::threads_for_step() const { return omp_in_parallel() ? 1 : omp_get_max_threads(); }
+int OwnEngine::threads_for_step() const { return omp_in_parallel() ? 1 : omp_get_max_threads(); }
 
-const std::vector<System::RowChunk>& System::row_chunks(int nt) {
+const std::vector<OwnEngine::RowChunk>& OwnEngine::row_chunks(int nt) {
   // One chunk per thread would leave a thread idle whenever its core runs slower for a while.
   // Each thread's share is cut into a half, a quarter, an eighth and two sixteenths: the others
   // steal from its back, so what they take is small, while the few cuts keep the spill (about
@@ -38,20 +38,20 @@ const std::vector<System::RowChunk>& System::row_chunks(int nt) {
   constexpr std::array<double, 6> cuts{0.0, 0.5, 0.75, 0.875, 0.9375, 1.0};
   const int per_thread = nt == 1 ? 1 : static_cast<int>(cuts.size()) - 1;
   const int nc = per_thread * nt;
-  if (chunks_valid_ && static_cast<int>(chunks_.size()) == nc && chunks_.back().hi == particles.size())
+  if (chunks_valid_ && static_cast<int>(chunks_.size()) == nc && chunks_.back().hi == s_->particles.size())
     return chunks_;
-  const bool listed = pairs_.rows() == particles.size() && pairs_.pairs() > 0;
+  const bool listed = pairs_.rows() == s_->particles.size() && pairs_.pairs() > 0;
   const auto start_of = [&](int c) {
     const int t = c / per_thread, k = c % per_thread;
     const double fraction = (t + (per_thread == 1 ? 0.0 : cuts[k])) / nt;
     return listed ? row_at_work_fraction(fraction)
-                  : std::min(particles.size(), static_cast<std::size_t>(fraction * particles.size()));
+                  : std::min(s_->particles.size(), static_cast<std::size_t>(fraction * s_->particles.size()));
   };
   chunks_.assign(nc, RowChunk{});
   for (int c = 0; c < nc; ++c) {
     RowChunk& rc = chunks_[c];
     rc.lo = start_of(c);
-    rc.hi = c + 1 == nc ? particles.size() : start_of(c + 1);
+    rc.hi = c + 1 == nc ? s_->particles.size() : start_of(c + 1);
     rc.reach = rc.hi;
     if (listed)
       for (std::size_t i = rc.lo; i < rc.hi; ++i)

@@ -31,11 +31,12 @@ std::uint64_t fnv1a(std::uint64_t h, std::string_view bytes) {
 // Only types without padding are written as raw bytes, so that the same state always gives the
 // same file (padding bytes are uninitialised). Structs with padding are written field by field.
 template <class T>
-constexpr bool raw_ok = std::is_arithmetic_v<T> || std::is_same_v<T, Vec3> ||
-                        std::is_same_v<T, System::PairHistory> || std::is_same_v<T, System::WallHistory>;
+constexpr bool raw_ok =
+    std::is_arithmetic_v<T> || std::is_same_v<T, Vec3> || std::is_same_v<T, ContactHistory::Pair> ||
+    std::is_same_v<T, ContactHistory::WallContact>;
 static_assert(sizeof(Vec3) == 3 * sizeof(double));
-static_assert(sizeof(System::PairHistory) == 2 * sizeof(std::uint32_t) + 2 * sizeof(Vec3));
-static_assert(sizeof(System::WallHistory) == 2 * sizeof(std::uint32_t) + 2 * sizeof(Vec3));
+static_assert(sizeof(ContactHistory::Pair) == 2 * sizeof(std::uint32_t) + 2 * sizeof(Vec3));
+static_assert(sizeof(ContactHistory::WallContact) == 2 * sizeof(std::uint32_t) + 2 * sizeof(Vec3));
 
 class StateWriter {
  public:
@@ -211,20 +212,20 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
         w.str(c.inputs_hash);
         w.pod<std::uint8_t>(c.finished);
         w.pod(c.wall_seconds);
-        const System& s = c.system;
+        const SpecimenState& s = c.specimen;
         s.particles.for_each_field([&](const auto& field) { w.vec(field); });
         w.pod<std::uint64_t>(s.walls.size());
         for (const Wall& wall : s.walls) wall_fields(w, wall);
-        write_params(w, s.particle_contact());
+        write_params(w, s.particle_law.params());
         w.pod(s.gravity);
-        w.pod(s.periodic_cell().lx);
-        w.pod(s.periodic_cell().ly);
+        w.pod(s.cell.lx);
+        w.pod(s.cell.ly);
         w.pod(s.limits.max_overlap_fraction);
-        w.pod(s.skin());
-        w.pod(s.time_step());
-        w.pod(s.time());
-        w.pod(s.steps());
-        const System::NeighborState ns = s.neighbor_state();
+        w.pod(s.skin);
+        w.pod(s.time_step);
+        w.pod(s.time);
+        w.pod(s.steps);
+        const ContactHistory& ns = s.contacts;
         w.vec(ns.pairs);
         w.vec(ns.walls);
         w.vec(ns.position_at_build);
@@ -250,7 +251,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   c.inputs_hash = r.str();
   c.finished = r.pod<std::uint8_t>() != 0;
   c.wall_seconds = r.pod<double>();
-  System& s = c.system;
+  SpecimenState& s = c.specimen;
   ParticleStore& p = s.particles;
   p.for_each_field([&](auto& field) { field = r.vec<typename std::decay_t<decltype(field)>::value_type>(); });
   const std::size_t n = p.radius.size();
@@ -264,26 +265,30 @@ Checkpoint read_checkpoint(const std::string& path) {
     wall_fields(r, wall);
     s.walls.push_back(std::move(wall));
   }
-  s.set_particle_contact(read_params(r));
+  s.particle_law = ContactLaw(read_params(r));
   s.gravity = r.pod<Vec3>();
   PeriodicCell cell;
   cell.lx = r.pod<double>();
   cell.ly = r.pod<double>();
   if (!(cell.lx >= 0.0 && cell.ly >= 0.0)) r.fail("damaged file: a negative period");
-  s.set_periodic_cell(cell);
+  s.cell = cell;
   s.limits.max_overlap_fraction = r.pod<double>();
-  s.set_skin(r.pod<double>());
+  s.skin = r.pod<double>();
+  if (!(s.skin > 0.0)) r.fail("damaged file: a neighbour skin that is not positive");
   const double dt = r.pod<double>();
   const double time = r.pod<double>();
   const auto steps = r.pod<std::uint64_t>();
-  s.set_clock(time, steps);
-  if (n > 0) s.set_time_step(dt);
-  System::NeighborState ns;
-  ns.pairs = r.vec<System::PairHistory>();
-  ns.walls = r.vec<System::WallHistory>();
+  s.time = time;
+  s.steps = steps;
+  if (n > 0) set_time_step(s, dt, DashpotTiming::centred);
+  ContactHistory& ns = s.contacts;
+  ns.pairs = r.vec<ContactHistory::Pair>();
+  ns.walls = r.vec<ContactHistory::WallContact>();
   ns.position_at_build = r.vec<Vec3>();
   ns.wall_offset_at_build = r.vec<double>();
-  if (n > 0 && !ns.position_at_build.empty()) s.restore_neighbor_state(ns);
+  if (!ns.position_at_build.empty() &&
+      (ns.position_at_build.size() != n || ns.wall_offset_at_build.size() != s.walls.size()))
+    r.fail("damaged file: the contact history does not match the particles and walls");
   c.stage_state.criterion = r.vec<double>();
   const auto cols = r.pod<std::uint64_t>();
   if (cols > 1024) r.fail("damaged file: too many time-series columns");

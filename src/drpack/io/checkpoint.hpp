@@ -1,5 +1,5 @@
 #pragma once
-// drpack's own binary file: a whole system (particles, walls, laws, clock, contact history) plus
+// drpack's own binary file: a whole specimen (particles, walls, laws, clock, contact history) plus
 // the state of the stage that was running. It is both the checkpoint of a long stage and the
 // result of a finished one; loading it continues bitwise where it stopped. Wall motions are not
 // stored: the stage that resumes attaches them again.
@@ -8,7 +8,7 @@
 // gives the same bytes (no struct padding is written).
 #include <string>
 
-#include "drpack/engine/system.hpp"
+#include "drpack/engine/specimen_state.hpp"
 #include "drpack/protocol/stage.hpp"
 
 namespace drpack {
@@ -18,7 +18,7 @@ struct Checkpoint {
   std::string inputs_hash;    // of the inputs that produced it (reuse only when equal)
   bool finished = false;      // the stage ended; otherwise a mid-stage checkpoint
   double wall_seconds = 0.0;  // spent on the stage so far, over every session
-  System system;
+  SpecimenState specimen;     // its contact history as the stage's engine handed it back
   StageState stage_state;
 };
 

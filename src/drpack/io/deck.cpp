@@ -34,7 +34,8 @@ const char* deck_format_name(DeckFormat f) {
   return "";
 }
 
-Deck deck_of_state(const System& state, const Container& box, double density, const std::string& source) {
+Deck deck_of_state(const SpecimenState& state, const Container& box, double density,
+                   const std::string& source) {
   Deck d;
   const ParticleStore& p = state.particles;
   d.specimen.position = p.position;
@@ -43,12 +44,12 @@ Deck deck_of_state(const System& state, const Container& box, double density, co
   d.specimen.angular_velocity = p.angular_velocity;
   d.specimen.density = density;
   d.specimen.box = box;
-  d.particle = state.particle_contact();
+  d.particle = state.particle_law.params();
   d.gravity = -state.gravity.z;
   // The peers evaluate every dashpot half a step late (velocity Verlet): their stable step is the
   // lagged one, below the step drpack's centred wall dashpots allow.
-  d.time_step = std::min(state.time_step(),
-                         default_time_step_safety(DashpotTiming::lagged) * state.critical_time_step());
+  d.time_step =
+      std::min(state.time_step, default_time_step_safety(DashpotTiming::lagged) * critical_time_step(state));
   d.source = source;
   for (const Wall& w : state.walls)
     if (w.name != platen_wall) d.wall = w.law.params();
@@ -57,8 +58,8 @@ Deck deck_of_state(const System& state, const Container& box, double density, co
   const auto platen = std::find_if(state.walls.begin(), state.walls.end(),
                                    [](const Wall& w) { return w.name == platen_wall; });
   if (platen != state.walls.end()) {
-    System s = state;
-    s.compute_forces();
+    SpecimenState s = state;
+    OwnEngine().compute_forces(s);
     const Wall& w = s.walls[static_cast<std::size_t>(platen - state.walls.begin())];
     d.platen = DeckPlaten{-w.offset, -dot(w.force, w.normal) / box.cross_section()};
     // Room above the platen for it to move: codes with fixed box bounds lose what leaves them.

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "drpack/engine/system.hpp"
+#include "drpack/engine/own_engine.hpp"
 #include "drpack/io/exports.hpp"
 #include "drpack/physics/contact_params.hpp"
 
@@ -38,7 +38,8 @@ const char* deck_format_name(DeckFormat f);
 // The deck of a drpack state: the box, the platen (the wall
 // named "platen") at the stress its contacts carry now, the laws and the time step of the state. `source`
 // names it in the scripts.
-Deck deck_of_state(const System& state, const Container& box, double density, const std::string& source);
+Deck deck_of_state(const SpecimenState& state, const Container& box, double density,
+                   const std::string& source);
 
 // Why a deck of this format cannot be written for this state, or empty: the decks map the linear
 // law only, so far (Hertz-Mindlin and rolling resistance are drpack's own options), rebuild boxes,

@@ -18,7 +18,7 @@ SpecimenFile read_specimen_file(const std::string& path) {
   if (ext == ".drpk") {
     Checkpoint c = read_checkpoint(path);
     SpecimenFile s;
-    ParticleStore& p = c.system.particles;
+    ParticleStore& p = c.specimen.particles;
     // The particle density, from the first sphere's mass and size. Inverting the mass formula
     // gives the case's density to within an ulp or two; 12 significant digits give back the
     // number the case file stated.
@@ -31,7 +31,7 @@ SpecimenFile read_specimen_file(const std::string& path) {
     s.data.angular_velocity = std::move(p.angular_velocity);
     // The container from its walls: the box's, or the mould's (the platen or lid bounds it from
     // above); a periodic cell's from its periods.
-    for (const Wall& w : c.system.walls) {
+    for (const Wall& w : c.specimen.walls) {
       if (w.name == "x+") s.data.box.lx = -w.offset;
       if (w.name == "y+") s.data.box.ly = -w.offset;
       if (w.shape == WallShape::cylinder) {
@@ -41,7 +41,7 @@ SpecimenFile read_specimen_file(const std::string& path) {
       if (w.name == lid_wall || w.name == platen_wall) s.data.box.lz = -w.offset;
       if (w.name == platen_wall) s.platen = -w.offset;
     }
-    if (const PeriodicCell cell = c.system.periodic_cell(); cell.active()) {
+    if (const PeriodicCell cell = c.specimen.cell; cell.active()) {
       s.data.box.shape = &periodic_shape();
       s.data.box.lx = cell.lx;
       s.data.box.ly = cell.ly;

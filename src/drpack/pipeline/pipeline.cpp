@@ -104,7 +104,7 @@ void write_profile(const std::string& path, const char* column, const std::vecto
   });
 }
 
-SpecimenBounds bounds_of(const System& s, const Container& box) {
+SpecimenBounds bounds_of(const SpecimenState& s, const Container& box) {
   SpecimenBounds b{box, std::nullopt};
   for (const Wall& w : s.walls)
     if (w.name == platen_wall) b.platen = -w.offset;
@@ -131,7 +131,7 @@ std::string Pipeline::analysis_key() const {
   return hash_text(json::array({analysis_version, config_.resolved["measurement"]}).dump());
 }
 
-PackingAnalysis Pipeline::analyse(const System& s, std::optional<BlockLayout> layout,
+PackingAnalysis Pipeline::analyse(const SpecimenState& s, std::optional<BlockLayout> layout,
                                   const std::string& dir) const {
   const PackingAnalysis a = analyze_packing(s.particles.position, s.particles.radius, config_.analysis,
                                             bounds_of(s, config_.box), layout);
@@ -180,7 +180,7 @@ std::optional<StageResult> Pipeline::reuse(const std::string& name, const std::s
   if (r.record.analysis_key != analysis_key()) {
     spdlog::info("{}: analysing {} again (the measurement settings or drpack's analysis changed)", name,
                  dir_rel);
-    r.record.analysis = analyse(r.state->system, layout, dir);
+    r.record.analysis = analyse(r.state->specimen, layout, dir);
     r.record.analysis_key = analysis_key();
     read_measures(r);
     write_stage_record(dir + "/result.json", r.record, analysis_context());
@@ -210,18 +210,18 @@ StageResult Pipeline::compute_stage(const StageSpec& spec, const std::string& ha
   const std::string dir = out_ + "/" + spec.dir;
   const std::string state_path = dir + "/state.drpk", ckpt_path = dir + "/checkpoint.drpk";
   StageResult r{dir, hash, {}, {}, {}, 0.0};
-  System system;
+  SpecimenState specimen;
   StageState state;
   double prior_wall = 0.0;
   bool resumed = false;
   if (std::optional<Checkpoint> c = try_read(ckpt_path); c && !c->finished && c->inputs_hash == hash) {
-    spdlog::info("{}: resuming from the checkpoint at t = {:.4f} s", name, c->system.time());
-    system = std::move(c->system);
+    spdlog::info("{}: resuming from the checkpoint at t = {:.4f} s", name, c->specimen.time);
+    specimen = std::move(c->specimen);
     state = std::move(c->stage_state);
     prior_wall = c->wall_seconds;
     resumed = true;
   }
-  if (!resumed) system = spec.prepare();
+  if (!resumed) specimen = spec.prepare();
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] {
     return prior_wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -231,7 +231,7 @@ StageResult Pipeline::compute_stage(const StageSpec& spec, const std::string& ha
   hooks.engine = make_engine(config_.engine.backend, dir + "/lammps.log");
   hooks.progress = progress_ ? progress_ : progress_printer(name);
   hooks.progress_every_wall_seconds = progress_ ? progress_every_ : progress_interval_seconds();
-  hooks.checkpoint = [&](const System& s, const StageState& st) {
+  hooks.checkpoint = [&](const SpecimenState& s, const StageState& st) {
     write_checkpoint(ckpt_path, {name, hash, false, elapsed(), s, st});
   };
   hooks.checkpoint_every_wall_seconds = config_.output.checkpoint_interval;
@@ -240,11 +240,11 @@ StageResult Pipeline::compute_stage(const StageSpec& spec, const std::string& ha
     const int saved = omp_get_max_threads();
     omp_set_num_threads(spec.threads);
     try {
-      outcome = spec.run(system, hooks, state);
+      outcome = spec.run(specimen, hooks, state);
     } catch (const Interrupted&) {  // the message names the stage as the user knows it (mu_c too)
       omp_set_num_threads(saved);
       throw Interrupted(fmt::format("{} stopped at t = {:.4f} s on request; its checkpoint is written", name,
-                                    system.time()));
+                                    specimen.time));
     }
     omp_set_num_threads(saved);
   }
@@ -255,12 +255,12 @@ StageResult Pipeline::compute_stage(const StageSpec& spec, const std::string& ha
               analysis_key(),
               outcome.converged,
               outcome.time,
-              system.steps(),
-              system.time_step(),
+              specimen.steps,
+              specimen.time_step,
               elapsed(),
               spec.threads,
-              system.particles.size(),
-              analyse(system, spec.layout, dir),
+              specimen.particles.size(),
+              analyse(specimen, spec.layout, dir),
               {}};
   r.record.engine = hooks.engine->name();
   read_measures(r);
@@ -269,7 +269,7 @@ StageResult Pipeline::compute_stage(const StageSpec& spec, const std::string& ha
                r.porosity.value, r.porosity.standard_error, r.cn);
   write_series_csv(dir + "/series.csv", state.series);
   r.state = std::make_shared<const Checkpoint>(
-      Checkpoint{name, hash, true, elapsed(), std::move(system), std::move(state)});
+      Checkpoint{name, hash, true, elapsed(), std::move(specimen), std::move(state)});
   // The state first: a result.json is only ever beside the state it describes.
   write_checkpoint(state_path, *r.state);
   write_stage_record(dir + "/result.json", r.record, analysis_context());
@@ -304,15 +304,15 @@ StageResult Pipeline::loose(std::uint64_t seed) {
     write_grading_report(out_ + "/" + dir + "/grading.json", grading, placed);
     spdlog::info("generate: {} spheres at porosity {} (seed {})", placed.size(), c.placement.initial_porosity,
                  seed);
-    System s = make_container_system(std::move(placed), c.box, c.material, c.engine);
+    SpecimenState s = make_container_specimen(std::move(placed), c.box, c.material, c.engine);
     prepare_deposition(s, c.deposition);
-    expected = announce_estimate(s.particles, s.time_step());
+    expected = announce_estimate(s.particles, s.time_step);
     return s;
   };
-  const auto run = [&](System& s, const StageHooks& h, StageState& st) {
+  const auto run = [&](SpecimenState& s, const StageHooks& h, StageState& st) {
     // A resumed deposition was not placed in this process: the seed places it again, for the
     // estimate and the progress lines' expected stop.
-    if (!expected) expected = announce_estimate(place(c.grading()), s.time_step());
+    if (!expected) expected = announce_estimate(place(c.grading()), s.time_step);
     DepositionSettings ds = c.deposition;
     ds.limits.expected_low = expected->low;
     ds.limits.expected_high = expected->high;
@@ -348,13 +348,13 @@ StageResult Pipeline::compact_loose(double mu, bool smooth_walls) {
   const StageResult base = loose();
   const int threads = omp_in_parallel() ? 1 : omp_get_max_threads();
   const auto prepare = [&] {
-    System s = base.state->system;
+    SpecimenState s = base.state->specimen;
     place_platen(s, config_.box);
     set_particle_friction(s, mu);
     if (smooth_walls) set_wall_friction(s, 0.0);
     return s;
   };
-  const auto run = [&](System& s, const StageHooks& h, StageState& st) {
+  const auto run = [&](SpecimenState& s, const StageHooks& h, StageState& st) {
     CompactionSettings cs = config_.compaction;
     const TimeRange expected = compaction_time(mu);
     cs.limits.expected_low = expected.low;
@@ -431,12 +431,13 @@ StageResult Pipeline::target(double dr) {
 
 StageResult Pipeline::reequilibrate(const StageResult& tgt) {
   const auto prepare = [&] {
-    System s = tgt.state->system;
+    SpecimenState s = tgt.state->specimen;
     set_particle_friction(s, config_.material.particle_particle.friction);
-    s.set_clock(0.0, 0);
+    s.time = 0.0;
+    s.steps = 0;
     return s;
   };
-  const auto run = [&](System& s, const StageHooks& h, StageState& st) {
+  const auto run = [&](SpecimenState& s, const StageHooks& h, StageState& st) {
     return run_compaction(s, config_.box, config_.compaction, config_.analysis, h, st);
   };
   return stage({"re-equilibrate",
@@ -458,11 +459,11 @@ StageResult Pipeline::vibrate() {
   check_vibration_container(config_);
   const StageResult base = loose();
   const auto prepare = [&] {
-    System s = base.state->system;
+    SpecimenState s = base.state->specimen;
     place_platen(s, config_.box);
     return s;
   };
-  const auto run = [&](System& s, const StageHooks& h, StageState& st) {
+  const auto run = [&](SpecimenState& s, const StageHooks& h, StageState& st) {
     return run_vibration(s, config_.box, config_.vibration, config_.analysis, h, st);
   };
   return stage({"vibrate",
@@ -475,7 +476,7 @@ StageResult Pipeline::vibrate() {
 }
 
 void Pipeline::export_specimen(const StageResult& s, const std::string& basename) const {
-  const System& sys = s.state->system;
+  const SpecimenState& sys = s.state->specimen;
   const double gap = config_.analysis.cn_tolerance_dmin * 2.0 * sys.particles.min_radius();
   const SpecimenData d{sys.particles.position,
                        sys.particles.radius,

@@ -48,8 +48,8 @@ struct StageSpec {
   std::string name;  // in the log and the checkpoint ("compact mu=0.1000")
   std::string dir;   // its folder, relative to the output folder
   std::vector<nlohmann::json> inputs;
-  std::function<System()> prepare;  // the system a fresh run starts from
-  std::function<StageOutcome(System&, const StageHooks&, StageState&)> run;
+  std::function<SpecimenState()> prepare;  // the specimen a fresh run starts from
+  std::function<StageOutcome(SpecimenState&, const StageHooks&, StageState&)> run;
   int threads = 1;
   std::optional<BlockLayout> layout;  // the core's sub-blocks: the loose state's, so that states pair
 };
@@ -96,7 +96,8 @@ class Pipeline {
   // deposition's simulated time.
   TimeRange announce_estimate(const ParticleStore& placed, double time_step) const;
   void export_specimen(const StageResult& s, const std::string& basename) const;
-  PackingAnalysis analyse(const System& s, std::optional<BlockLayout> layout, const std::string& dir) const;
+  PackingAnalysis analyse(const SpecimenState& s, std::optional<BlockLayout> layout,
+                          const std::string& dir) const;
   void read_measures(StageResult& r) const;
   std::string analysis_key() const;  // analysis_version and the measurement settings
   MeasuredCompaction measured(const StageResult& loose, const StageResult& dense, const StageResult& r,

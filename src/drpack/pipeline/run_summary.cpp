@@ -45,7 +45,7 @@ StateSummary Pipeline::state_summary(const StageResult& r) const {
   s.sphere_dry_density_g_cm3 = dry_density(a.primary.porosity, rho) / units::g_per_cm3;
   s.converged = r.record.converged;
   s.simulated_time = r.record.simulated_time;
-  s.stresses = measure_specimen_stresses(r.state->system, config_.box, a.top);
+  s.stresses = measure_specimen_stresses(r.state->specimen, config_.box, a.top);
   return s;
 }
 
@@ -149,7 +149,7 @@ void Pipeline::summarize_repeatability(RunSummary& summary) {
     lo = std::min(lo, rho);
     hi = std::max(hi, rho);
     rep.runs.push_back(
-        {seed, r.porosity, r.cn, rho, r.state->system.particles.size(), r.record.wall_seconds});
+        {seed, r.porosity, r.cn, rho, r.state->specimen.particles.size(), r.record.wall_seconds});
   }
   rep.max_dry_density_difference_g_cm3 = hi - lo;
   rep.within_limit = hi - lo <= rep.limit_g_cm3;
@@ -160,7 +160,7 @@ void Pipeline::run_all() {
   estimate_whole_run_ = true;
   RunSummary summary = summary_header();
   const StageResult lo = loose();
-  summary.particles = lo.state->system.particles.size();
+  summary.particles = lo.state->specimen.particles.size();
   summary.engine = lo.record.engine;
   summary.loose = state_summary(lo);
   summary.core_margin_mm = lo.core().region.lo.x / units::mm;

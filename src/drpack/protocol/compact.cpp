@@ -7,39 +7,40 @@
 
 namespace drpack {
 
-void place_platen(System& system, const Container& box) {
-  Wall* lid = find_wall(system, lid_wall);
-  if (!lid) lid = find_wall(system, platen_wall);
+void place_platen(SpecimenState& specimen, const Container& box) {
+  Wall* lid = find_wall(specimen, lid_wall);
+  if (!lid) lid = find_wall(specimen, platen_wall);
   if (!lid) throw SimulationError("the box has no lid to turn into a platen");
   lid->name = platen_wall;
-  lid->offset = -bed_height(system.particles.position, system.particles.radius);
+  lid->offset = -bed_height(specimen.particles.position, specimen.particles.radius);
   lid->velocity = 0.0;
   lid->area = box.cross_section();
-  system.invalidate_neighbors();
-  system.set_clock(0.0, 0);
+  specimen.rearranged = true;
+  specimen.time = 0.0;
+  specimen.steps = 0;
 }
 
-double max_platen_speed(const System& system) { return 0.45 * system.skin() / system.time_step(); }
+double max_platen_speed(const SpecimenState& specimen) { return 0.45 * specimen.skin / specimen.time_step; }
 
-void set_particle_friction(System& system, double friction) {
-  ContactParams p = system.particle_contact();
+void set_particle_friction(SpecimenState& specimen, double friction) {
+  ContactParams p = specimen.particle_law.params();
   p.friction = friction;
-  system.set_particle_contact(p);
+  specimen.particle_law = ContactLaw(p);
 }
 
-void set_wall_friction(System& system, double friction) {
-  for (Wall& w : system.walls) {
+void set_wall_friction(SpecimenState& specimen, double friction) {
+  for (Wall& w : specimen.walls) {
     ContactParams p = w.law.params();
     p.friction = friction;
     w.law = ContactLaw(p);
   }
 }
 
-std::shared_ptr<const WallMotion> make_servo(const System& system, const ServoSettings& servo,
+std::shared_ptr<const WallMotion> make_servo(const SpecimenState& specimen, const ServoSettings& servo,
                                              std::function<double(double)> feed_forward) {
   ServoSettings capped = servo;
   // The controller must not outrun the neighbour skin (half of it per step at most).
-  capped.max_speed = std::min(servo.max_speed, max_platen_speed(system));
+  capped.max_speed = std::min(servo.max_speed, max_platen_speed(specimen));
   return std::make_shared<ServoPlatenMotion>(capped, std::move(feed_forward));
 }
 
@@ -64,16 +65,16 @@ const SeriesLayout<PlatenSample>& platen_series() {
   return layout;
 }
 
-StageOutcome run_under_platen(const char* stage, System& system, const Container& box,
+StageOutcome run_under_platen(const char* stage, SpecimenState& specimen, const Container& box,
                               std::shared_ptr<const WallMotion> platen_motion, const StageLimits& limits,
                               SteadyStateCriterion& criterion, const AnalysisSettings& analysis,
                               const StageHooks& hooks, StageState& state) {
-  Wall* platen = find_wall(system, platen_wall);
+  Wall* platen = find_wall(specimen, platen_wall);
   if (!platen) throw SimulationError("no platen: place_platen() first");
   platen->motion = std::move(platen_motion);
-  const double solid = system.particles.solid_volume();
+  const double solid = specimen.particles.solid_volume();
   state.series.columns = platen_series().names();
-  const auto sample = [&](const System& s) {
+  const auto sample = [&](const SpecimenState& s) {
     const auto m = measure_primary(s.particles.position, s.particles.radius, analysis, box);
     double stress = 0.0, position = 0.0;
     for (const Wall& w : s.walls)
@@ -83,26 +84,26 @@ StageOutcome run_under_platen(const char* stage, System& system, const Container
       }
     const auto core =
         measure_core_porosity(s.particles.position, s.particles.radius, analysis, {box, position});
-    return PlatenSample{.time = s.time(),
+    return PlatenSample{.time = s.time,
                         .porosity = m.porosity,
                         .cn = m.coordination_number,
                         .bulk_porosity = porosity_below_platen(s, box, solid),
                         .platen_stress = stress,
                         .platen_position = position,
-                        .kinetic_energy = s.kinetic_energy(),
+                        .kinetic_energy = kinetic_energy(s),
                         .core_porosity = core.porosity.value,
                         .core_porosity_se = core.porosity.standard_error,
-                        .translational_kinetic_energy = s.translational_kinetic_energy(),
+                        .translational_kinetic_energy = translational_kinetic_energy(s),
                         .interval_platen_stress = criterion.last_interval_stress()};
   };
-  return run_stage(stage, system, criterion, platen_series().sampler(sample), limits, hooks, state);
+  return run_stage(stage, specimen, criterion, platen_series().sampler(sample), limits, hooks, state);
 }
 
-StageOutcome run_compaction(System& system, const Container& box, const CompactionSettings& settings,
+StageOutcome run_compaction(SpecimenState& specimen, const Container& box, const CompactionSettings& settings,
                             const AnalysisSettings& analysis, const StageHooks& hooks, StageState& state) {
-  SteadyStateCriterion criterion(settings.steady, box, settings.servo.target_stress, system.particles,
+  SteadyStateCriterion criterion(settings.steady, box, settings.servo.target_stress, specimen.particles,
                                  analysis);
-  return run_under_platen("compact", system, box, make_servo(system, settings.servo), settings.limits,
+  return run_under_platen("compact", specimen, box, make_servo(specimen, settings.servo), settings.limits,
                           criterion, analysis, hooks, state);
 }
 

@@ -12,7 +12,7 @@
 
 namespace drpack {
 
-// mu_c is the system's own (set_particle_friction), not a setting of the stage.
+// mu_c is the specimen's own (set_particle_friction), not a setting of the stage.
 struct CompactionSettings {
   ServoSettings servo;
   StageLimits limits{2.0, 1.0e-3, 5.0e-3};
@@ -20,16 +20,16 @@ struct CompactionSettings {
 };
 
 // The lid becomes the platen, placed on the highest sphere; clock reset to zero.
-void place_platen(System& system, const Container& box);
+void place_platen(SpecimenState& specimen, const Container& box);
 // How fast a platen may move: half the neighbour skin per step, with a margin.
-double max_platen_speed(const System& system);
+double max_platen_speed(const SpecimenState& specimen);
 // Sets the inter-particle friction (the walls keep theirs).
-void set_particle_friction(System& system, double friction);
+void set_particle_friction(SpecimenState& specimen, double friction);
 // Sets every wall's friction with the grains (the floor, the platen and the sides).
-void set_wall_friction(System& system, double friction);
+void set_wall_friction(SpecimenState& specimen, double friction);
 
-// The servo for this system: speed capped by the neighbour skin, typical particle mass for eta_n.
-std::shared_ptr<const WallMotion> make_servo(const System& system, const ServoSettings& servo,
+// The servo for this specimen: speed capped by the neighbour skin, typical particle mass for eta_n.
+std::shared_ptr<const WallMotion> make_servo(const SpecimenState& specimen, const ServoSettings& servo,
                                              std::function<double(double)> feed_forward = {});
 
 // One row of the time series (series.csv) of every stage under the platen; its columns:
@@ -41,14 +41,14 @@ struct PlatenSample {
 const SeriesLayout<PlatenSample>& platen_series();
 
 // Runs with `platen_motion` on the platen; `stage` names the progress lines. Works for a fresh or
-// a restored system.
+// a restored specimen.
 
-StageOutcome run_under_platen(const char* stage, System& system, const Container& box,
+StageOutcome run_under_platen(const char* stage, SpecimenState& specimen, const Container& box,
                               std::shared_ptr<const WallMotion> platen_motion, const StageLimits& limits,
                               SteadyStateCriterion& criterion, const AnalysisSettings& analysis,
                               const StageHooks& hooks, StageState& state);
 
-StageOutcome run_compaction(System& system, const Container& box, const CompactionSettings& settings,
+StageOutcome run_compaction(SpecimenState& specimen, const Container& box, const CompactionSettings& settings,
                             const AnalysisSettings& analysis, const StageHooks& hooks, StageState& state);
 
 }  // namespace drpack

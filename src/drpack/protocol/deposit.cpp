@@ -6,10 +6,11 @@
 
 namespace drpack {
 
-void prepare_deposition(System& system, const DepositionSettings& settings) {
-  for (auto& v : system.particles.velocity) v = {0.0, 0.0, -settings.initial_speed};
-  for (auto& w : system.particles.angular_velocity) w = {};
-  system.set_clock(0.0, 0);
+void prepare_deposition(SpecimenState& specimen, const DepositionSettings& settings) {
+  for (auto& v : specimen.particles.velocity) v = {0.0, 0.0, -settings.initial_speed};
+  for (auto& w : specimen.particles.angular_velocity) w = {};
+  specimen.time = 0.0;
+  specimen.steps = 0;
 }
 
 const SeriesLayout<DepositionSample>& deposition_series() {
@@ -30,25 +31,25 @@ const SeriesLayout<DepositionSample>& deposition_series() {
   return layout;
 }
 
-StageOutcome run_deposition(System& system, const Container& box, const DepositionSettings& settings,
+StageOutcome run_deposition(SpecimenState& specimen, const Container& box, const DepositionSettings& settings,
                             const AnalysisSettings& analysis, const StageHooks& hooks, StageState& state) {
-  SteadyStateCriterion criterion(settings.settled, box, std::nullopt, system.particles, analysis);
+  SteadyStateCriterion criterion(settings.settled, box, std::nullopt, specimen.particles, analysis);
   state.series.columns = deposition_series().names();
-  const auto sample = [&](const System& s) {
+  const auto sample = [&](const SpecimenState& s) {
     const auto m = measure_primary(s.particles.position, s.particles.radius, analysis, box);
     const auto core = measure_core_porosity(s.particles.position, s.particles.radius, analysis, {box, {}});
-    return DepositionSample{.time = s.time(),
-                            .kinetic_energy = s.kinetic_energy(),
+    return DepositionSample{.time = s.time,
+                            .kinetic_energy = kinetic_energy(s),
                             .porosity = m.porosity,
                             .cn = m.coordination_number,
                             .bed_height = bed_height(s.particles.position, s.particles.radius),
-                            .unbalanced_force_ratio = s.unbalanced_force_ratio(),
+                            .unbalanced_force_ratio = unbalanced_force_ratio(s),
                             .core_porosity = core.porosity.value,
                             .core_porosity_se = core.porosity.standard_error,
-                            .translational_kinetic_energy = s.translational_kinetic_energy()};
+                            .translational_kinetic_energy = translational_kinetic_energy(s)};
   };
-  return run_stage("deposit", system, criterion, deposition_series().sampler(sample), settings.limits, hooks,
-                   state);
+  return run_stage("deposit", specimen, criterion, deposition_series().sampler(sample), settings.limits,
+                   hooks, state);
 }
 
 }  // namespace drpack

@@ -19,7 +19,7 @@ struct DepositionSettings {
 };
 
 // Fresh start: every sphere gets the initial velocity; the stage clock starts at zero.
-void prepare_deposition(System& system, const DepositionSettings& settings);
+void prepare_deposition(SpecimenState& specimen, const DepositionSettings& settings);
 
 // One row of the deposition's time series (series.csv); its columns: deposition_series().
 struct DepositionSample {
@@ -28,7 +28,7 @@ struct DepositionSample {
 };
 const SeriesLayout<DepositionSample>& deposition_series();
 
-StageOutcome run_deposition(System& system, const Container& box, const DepositionSettings& settings,
+StageOutcome run_deposition(SpecimenState& specimen, const Container& box, const DepositionSettings& settings,
                             const AnalysisSettings& analysis, const StageHooks& hooks, StageState& state);
 
 }  // namespace drpack

@@ -46,8 +46,9 @@ class SeriesLayout {
     throw std::logic_error("a time-series member without a column");
   }
   // run_stage's sampler from a typed one.
-  std::function<std::vector<double>(const System&)> sampler(std::function<Sample(const System&)> f) const {
-    return [this, f = std::move(f)](const System& s) { return row(f(s)); };
+  std::function<std::vector<double>(const SpecimenState&)> sampler(
+      std::function<Sample(const SpecimenState&)> f) const {
+    return [this, f = std::move(f)](const SpecimenState& s) { return row(f(s)); };
   }
 
  private:

@@ -1,6 +1,6 @@
 #pragma once
 // What the protocols share: the material (paper Table 1), the container, and the engine settings,
-// and the one way a box system is put together from them.
+// and the one way a box specimen is put together from them.
 #include "drpack/analysis/porosity.hpp"
 #include "drpack/engine/engine.hpp"
 #include "drpack/physics/time_step.hpp"
@@ -31,12 +31,12 @@ inline constexpr const char* mould_wall = "mould";  // a cylinder's curved wall
 // The closed container around the given particles: the box [0,lx] x [0,ly] of plane walls x-, x+,
 // y-, y+, the cylinder's mould wall, or no side walls in a periodic cell; the floor at z = 0 and
 // the lid at z = lz.
-System make_container_system(ParticleStore particles, const Container& box, const Material& material,
-                             const EngineSettings& engine);
+SpecimenState make_container_specimen(ParticleStore particles, const Container& box, const Material& material,
+                                      const EngineSettings& engine);
 
-// Applies the engine settings (skin, time step) to a system whose particles are set.
-void apply_engine_settings(System& system, const EngineSettings& engine);
+// Applies the engine settings (skin, time step) to a specimen whose particles are set.
+void apply_engine_settings(SpecimenState& specimen, const EngineSettings& engine);
 
-Wall* find_wall(System& system, const char* name);
+Wall* find_wall(SpecimenState& specimen, const char* name);
 
 }  // namespace drpack

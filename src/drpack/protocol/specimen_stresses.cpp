@@ -19,11 +19,11 @@ void add_outer(SymmetricTensor& t, const Vec3& a, const Vec3& b, double scale) {
 }
 }  // namespace
 
-SpecimenStresses measure_specimen_stresses(const System& system, const Container& box, double top) {
+SpecimenStresses measure_specimen_stresses(const SpecimenState& specimen, const Container& box, double top) {
   SpecimenStresses st;
   const double volume = box.cross_section() * top;
   double side_force = 0.0, side_area = 0.0, vertical = 0.0, floor = 0.0;
-  const std::vector<ContactForce> contacts = system.contact_forces();
+  const std::vector<ContactForce> contacts = contact_forces(specimen);
   for (const ContactForce& c : contacts) {
     add_outer(st.stress, c.branch, c.force, -1.0 / volume);
     if (c.wall < 0) {
@@ -39,11 +39,11 @@ SpecimenStresses measure_specimen_stresses(const System& system, const Container
   }
   // Wall stresses from the same contact forces (the particles push the walls by minus them), each
   // along its contact's normal into the wall: the branch's direction, also on a curved wall.
-  std::vector<double> push(system.walls.size());  // into the wall: > 0
+  std::vector<double> push(specimen.walls.size());  // into the wall: > 0
   for (const ContactForce& c : contacts)
     if (c.wall >= 0) push[c.wall] -= dot(c.force, c.branch) / norm(c.branch);
-  for (std::size_t w = 0; w < system.walls.size(); ++w) {
-    const Wall& wall = system.walls[w];
+  for (std::size_t w = 0; w < specimen.walls.size(); ++w) {
+    const Wall& wall = specimen.walls[w];
     if (wall.name == platen_wall) vertical = push[w] / box.cross_section();
     if (wall.name == floor_wall) floor = push[w] / box.cross_section();
     if (wall.shape == WallShape::cylinder) {

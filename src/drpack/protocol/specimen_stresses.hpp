@@ -3,7 +3,7 @@
 // the contacts (Love-Weber), the fabric of its contact normals, the stresses on its walls and
 // K0 = sigma_h / sigma_v. Compression is positive.
 #include "drpack/analysis/porosity.hpp"
-#include "drpack/engine/system.hpp"
+#include "drpack/engine/own_engine.hpp"
 
 namespace drpack {
 
@@ -24,6 +24,6 @@ struct SpecimenStresses {
 };
 
 // `top`: the platen, or the bed's surface; the side walls' loaded area is their width times it.
-SpecimenStresses measure_specimen_stresses(const System& system, const Container& box, double top);
+SpecimenStresses measure_specimen_stresses(const SpecimenState& specimen, const Container& box, double top);
 
 }  // namespace drpack

@@ -21,74 +21,76 @@ void request_stop() { stop_flag.store(true); }
 bool stop_requested() { return stop_flag.load(std::memory_order_relaxed); }
 void clear_stop() { stop_flag.store(false); }
 
-StageOutcome run_stage(const char* name, System& system, StopCriterion& criterion,
-                       const std::function<std::vector<double>(const System&)>& sample,
+StageOutcome run_stage(const char* name, SpecimenState& specimen, StopCriterion& criterion,
+                       const std::function<std::vector<double>(const SpecimenState&)>& sample,
                        const StageLimits& limits, const StageHooks& hooks, StageState& state) {
   if (!state.criterion.empty()) criterion.restore(state.criterion);
   const auto start = Clock::now();
   auto last_checkpoint = start, last_progress = start;
-  const double dt = system.time_step();
+  const double dt = specimen.time_step;
   const auto every = [dt](double interval) {
     return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt)));
   };
   const std::uint64_t check_every = every(limits.check_interval);
   const std::uint64_t sample_every = every(limits.sample_interval);
-  const std::uint64_t first_step = system.steps();
+  const std::uint64_t first_step = specimen.steps;
   const auto porosity_column =
       std::find(state.series.columns.begin(), state.series.columns.end(), "porosity");
 
   StageOutcome out;
-  if (state.series.rows.empty()) state.series.rows.push_back(sample(system));
+  if (state.series.rows.empty()) state.series.rows.push_back(sample(specimen));
   const auto next_event = [&](std::uint64_t k) {  // the next step that samples, checks or reads a clock
-    std::uint64_t n = hooks.engine->max_steps_per_advance(system);
+    std::uint64_t n = hooks.engine->max_steps_per_advance(specimen);
     for (const std::uint64_t period : {sample_every, check_every, std::uint64_t{256}})
       n = std::min(n, period - k % period);
-    const double left = (limits.max_time - system.time()) / dt;
+    const double left = (limits.max_time - specimen.time) / dt;
     return std::max<std::uint64_t>(1, std::min(n, static_cast<std::uint64_t>(std::ceil(left - 1e-9))));
   };
-  while (system.time() < limits.max_time) {
-    hooks.engine->advance(system, next_event(system.steps()));
-    criterion.on_step(system);
-    const std::uint64_t k = system.steps();
-    if (k % sample_every == 0) state.series.rows.push_back(sample(system));
-    if (k % check_every == 0 && criterion.check(system)) {
+  while (specimen.time < limits.max_time) {
+    hooks.engine->advance(specimen, next_event(specimen.steps));
+    criterion.on_step(specimen);
+    const std::uint64_t k = specimen.steps;
+    if (k % sample_every == 0) state.series.rows.push_back(sample(specimen));
+    if (k % check_every == 0 && criterion.check(specimen)) {
       out.converged = true;
       break;
     }
     if (k % 256 != 0) continue;  // clocks are read rarely, away from the hot loop
     if (stop_requested()) {
       state.criterion = criterion.state();
-      if (hooks.checkpoint) hooks.checkpoint(system, state);
-      throw Interrupted(fmt::format("{} stopped at t = {:.4f} s on request{}", name, system.time(),
+      hooks.engine->store_history(specimen);
+      if (hooks.checkpoint) hooks.checkpoint(specimen, state);
+      throw Interrupted(fmt::format("{} stopped at t = {:.4f} s on request{}", name, specimen.time,
                                     hooks.checkpoint ? "; its checkpoint is written" : ""));
     }
     if (hooks.progress && since(last_progress) >= hooks.progress_every_wall_seconds) {
       last_progress = Clock::now();
-      StageProgress p{name, system.time(), limits.max_time, system.kinetic_energy()};
+      StageProgress p{name, specimen.time, limits.max_time, kinetic_energy(specimen)};
       if (porosity_column != state.series.columns.end() && !state.series.rows.empty())
         p.porosity = state.series.rows.back()[porosity_column - state.series.columns.begin()];
       p.wall_seconds = since(start);
-      const double rate = (system.steps() - first_step) * dt / std::max(p.wall_seconds, 1e-9);
-      p.eta_seconds = (limits.max_time - system.time()) / std::max(rate, 1e-30);
+      const double rate = (specimen.steps - first_step) * dt / std::max(p.wall_seconds, 1e-9);
+      p.eta_seconds = (limits.max_time - specimen.time) / std::max(rate, 1e-30);
       p.expected_low = limits.expected_low;
       p.expected_high = limits.expected_high;
-      p.eta_low_seconds = std::max(0.0, limits.expected_low - system.time()) / std::max(rate, 1e-30);
-      p.eta_high_seconds = std::max(0.0, limits.expected_high - system.time()) / std::max(rate, 1e-30);
+      p.eta_low_seconds = std::max(0.0, limits.expected_low - specimen.time) / std::max(rate, 1e-30);
+      p.eta_high_seconds = std::max(0.0, limits.expected_high - specimen.time) / std::max(rate, 1e-30);
       hooks.progress(p);
     }
     if (hooks.checkpoint && since(last_checkpoint) >= hooks.checkpoint_every_wall_seconds) {
       last_checkpoint = Clock::now();
       state.criterion = criterion.state();
-      hooks.checkpoint(system, state);
+      hooks.engine->store_history(specimen);
+      hooks.checkpoint(specimen, state);
     }
   }
-  hooks.engine->finish(system);
-  if (state.series.rows.empty() || system.steps() % sample_every != 0)
-    state.series.rows.push_back(sample(system));
+  hooks.engine->finish(specimen);
+  if (state.series.rows.empty() || specimen.steps % sample_every != 0)
+    state.series.rows.push_back(sample(specimen));
   state.criterion = criterion.state();
-  out.time = system.time();
+  out.time = specimen.time;
   out.wall_seconds = since(start);
-  out.steps = system.steps() - first_step;
+  out.steps = specimen.steps - first_step;
   return out;
 }
 

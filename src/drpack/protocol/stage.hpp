@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "drpack/engine/engine.hpp"
+#include "drpack/engine/own_engine.hpp"
 
 namespace drpack {
 
@@ -22,9 +22,9 @@ struct TimeSeries {
 class StopCriterion {
  public:
   virtual ~StopCriterion() = default;
-  virtual void on_step(const System&) {}
+  virtual void on_step(const SpecimenState&) {}
   // Called every check interval; true when the stage has converged.
-  virtual bool check(const System& system) = 0;
+  virtual bool check(const SpecimenState& specimen) = 0;
   // The criterion's memory, for checkpoints.
   virtual std::vector<double> state() const = 0;
   virtual void restore(std::span<const double> state) = 0;
@@ -51,10 +51,10 @@ struct StageProgress {
 };
 
 struct StageHooks {
-  // Who advances the system, in blocks of up to its max_steps_per_advance() (one step for
+  // Who advances the specimen, in blocks of up to its max_steps_per_advance() (one step for
   // drpack's own engine); the criterion sees the state between blocks.
   std::shared_ptr<Engine> engine = std::make_shared<OwnEngine>();
-  std::function<void(const System&, const StageState&)> checkpoint;
+  std::function<void(const SpecimenState&, const StageState&)> checkpoint;
   double checkpoint_every_wall_seconds = 60.0;  // as output.checkpoint_interval's default
   std::function<void(const StageProgress&)> progress;
   double progress_every_wall_seconds = 1.0;
@@ -89,10 +89,10 @@ bool stop_requested();
 // interruption (the Python module) can start the next run.
 void clear_stop();
 
-// sample(system) returns one row of `state.series` (columns set by the caller); its column
-// "porosity", when present, is shown in progress lines. The stage clock is system.time().
-StageOutcome run_stage(const char* name, System& system, StopCriterion& criterion,
-                       const std::function<std::vector<double>(const System&)>& sample,
+// sample(specimen) returns one row of `state.series` (columns set by the caller); its column
+// "porosity", when present, is shown in progress lines. The stage clock is specimen.time.
+StageOutcome run_stage(const char* name, SpecimenState& specimen, StopCriterion& criterion,
+                       const std::function<std::vector<double>(const SpecimenState&)>& sample,
                        const StageLimits& limits, const StageHooks& hooks, StageState& state);
 
 }  // namespace drpack

@@ -8,17 +8,17 @@
 
 namespace drpack {
 
-double porosity_below_platen(const System& system, const Container& box, double solid_volume) {
+double porosity_below_platen(const SpecimenState& specimen, const Container& box, double solid_volume) {
   double top = box.lz, bottom = 0.0;
-  for (const Wall& w : system.walls) {
+  for (const Wall& w : specimen.walls) {
     if (w.name == platen_wall) top = -w.offset;
     if (w.name == floor_wall) bottom = w.offset;
   }
   return 1.0 - solid_volume / (box.cross_section() * (top - bottom));
 }
 
-std::optional<double> platen_height(const System& system) {
-  for (const Wall& w : system.walls)
+std::optional<double> platen_height(const SpecimenState& specimen) {
+  for (const Wall& w : specimen.walls)
     if (w.name == platen_wall) return -w.offset;
   return std::nullopt;
 }
@@ -32,9 +32,9 @@ SteadyStateCriterion::SteadyStateCriterion(const SteadyStateSettings& s, const C
       total_mass_(particles.total_mass()),
       analysis_(analysis) {}
 
-void SteadyStateCriterion::on_step(const System& system) {
+void SteadyStateCriterion::on_step(const SpecimenState& specimen) {
   if (!target_stress_) return;
-  for (const Wall& w : system.walls)
+  for (const Wall& w : specimen.walls)
     if (w.name == platen_wall) sum_stress_ += w.normal_stress();
   ++count_;
 }
@@ -56,11 +56,11 @@ bool SteadyStateCriterion::resolved() const {
   return std::fabs(sxp / sxx) * now.time < s_.resolved_fraction * now.standard_error;
 }
 
-bool SteadyStateCriterion::check(const System& system) {
-  const double t = system.time();
-  const auto& p = system.particles;
+bool SteadyStateCriterion::check(const SpecimenState& specimen) {
+  const double t = specimen.time;
+  const auto& p = specimen.particles;
   const CoreMeasurement core =
-      measure_core_porosity(p.position, p.radius, analysis_, {box_, platen_height(system)});
+      measure_core_porosity(p.position, p.radius, analysis_, {box_, platen_height(specimen)});
   const double stress = count_ > 0 ? sum_stress_ / count_ : 0.0;
   sum_stress_ = 0.0;
   count_ = 0;
@@ -73,7 +73,7 @@ bool SteadyStateCriterion::check(const System& system) {
     for (const Point& h : history_) mean_stress += h.stress / history_.size();
     stress_held = std::fabs(mean_stress - *target_stress_) <= s_.stress_tolerance * *target_stress_;
   }
-  const bool quiet = system.translational_kinetic_energy() / total_mass_ <= s_.max_specific_kinetic_energy;
+  const bool quiet = translational_kinetic_energy(specimen) / total_mass_ <= s_.max_specific_kinetic_energy;
   return stress_held && quiet && resolved();
 }
 

@@ -33,8 +33,8 @@ class SteadyStateCriterion final : public StopCriterion {
   SteadyStateCriterion(const SteadyStateSettings& s, const Container& box,
                        std::optional<double> target_stress, const ParticleStore& particles,
                        const AnalysisSettings& analysis);
-  void on_step(const System& system) override;
-  bool check(const System& system) override;
+  void on_step(const SpecimenState& specimen) override;
+  bool check(const SpecimenState& specimen) override;
   std::vector<double> state() const override;
   void restore(std::span<const double> st) override;
   std::string describe() const override;
@@ -57,10 +57,10 @@ class SteadyStateCriterion final : public StopCriterion {
   std::deque<Point> history_;
 };
 
-// Bulk porosity below the platen and above the floor of a box system.
-double porosity_below_platen(const System& system, const Container& box, double solid_volume);
+// Bulk porosity below the platen and above the floor of a box specimen.
+double porosity_below_platen(const SpecimenState& specimen, const Container& box, double solid_volume);
 
 // The platen's height, or none when the box has no platen.
-std::optional<double> platen_height(const System& system);
+std::optional<double> platen_height(const SpecimenState& specimen);
 
 }  // namespace drpack

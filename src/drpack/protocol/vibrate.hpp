@@ -34,10 +34,10 @@ struct VibrationSettings {
 };
 
 // The surcharge's motion for settings.platen (the platen must be placed).
-std::shared_ptr<const WallMotion> platen_motion(System& system, const Container& box, const Wall& floor,
-                                                const VibrationSettings& settings);
+std::shared_ptr<const WallMotion> platen_motion(SpecimenState& specimen, const Container& box,
+                                                const Wall& floor, const VibrationSettings& settings);
 
-StageOutcome run_vibration(System& system, const Container& box, const VibrationSettings& settings,
+StageOutcome run_vibration(SpecimenState& specimen, const Container& box, const VibrationSettings& settings,
                            const AnalysisSettings& analysis, const StageHooks& hooks, StageState& state);
 
 }  // namespace drpack

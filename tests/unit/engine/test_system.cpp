@@ -12,40 +12,42 @@
 namespace drpack {
 namespace {
 
-System two_touching() {
-  System s;
+SpecimenState two_touching() {
+  SpecimenState s;
   s.gravity = {};
-  s.set_particle_contact(test::contact(1e6, 4e5, 0.8, 0.5));
+  s.particle_law = ContactLaw(test::contact(1e6, 4e5, 0.8, 0.5));
   s.particles.add({0, 0, 0}, 1e-3, test::density);
   s.particles.add({1.999e-3, 0, 0}, 1e-3, test::density, {0, 0.01, 0});
-  s.set_time_step(1e-7);
+  set_time_step(s, 1e-7, DashpotTiming::centred);
   return s;
 }
 
-TEST(System, ContactHistorySurvivesNeighbourRebuilds) {
-  System s = two_touching();
-  s.run(10);
-  const auto before = s.pair_history();
+TEST(OwnEngine, ContactHistorySurvivesNeighbourRebuilds) {
+  SpecimenState s = two_touching();
+  OwnEngine engine;
+  engine.advance(s, 10);
+  const auto before = engine.history().pairs;
   ASSERT_EQ(before.size(), 1u);
-  s.rebuild_neighbors();
-  const auto after = s.pair_history();
+  engine.rebuild_neighbors(s);
+  const auto after = engine.history().pairs;
   ASSERT_EQ(after.size(), 1u);
   EXPECT_EQ(after[0].spring, before[0].spring);
 }
 
-TEST(System, ContactHistoryIsDroppedWhenTheContactOpens) {
-  System s = two_touching();
-  s.run(10);
-  ASSERT_EQ(s.pair_history().size(), 1u);
+TEST(OwnEngine, ContactHistoryIsDroppedWhenTheContactOpens) {
+  SpecimenState s = two_touching();
+  OwnEngine engine;
+  engine.advance(s, 10);
+  ASSERT_EQ(engine.history().pairs.size(), 1u);
   s.particles.position[1].x = 2.1e-3;  // apart, still within the skin
-  s.compute_forces();
-  EXPECT_TRUE(s.pair_history().empty());
+  engine.compute_forces(s);
+  EXPECT_TRUE(engine.history().pairs.empty());
 }
 
-TEST(System, RefusesAnUnstableTimeStepByHand) {
-  System s = two_touching();
+TEST(SpecimenState, RefusesAnUnstableTimeStepByHand) {
+  SpecimenState s = two_touching();
   try {
-    s.set_time_step(10.0 * s.critical_time_step());
+    set_time_step(s, 10.0 * critical_time_step(s), DashpotTiming::centred);
     FAIL() << "accepted an unstable step";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "time_step");
@@ -53,34 +55,38 @@ TEST(System, RefusesAnUnstableTimeStepByHand) {
   }
 }
 
-TEST(System, StopsOnAnOverlapBeyondTheLimit) {
-  System s = two_touching();
+TEST(OwnEngine, StopsOnAnOverlapBeyondTheLimit) {
+  SpecimenState s = two_touching();
+  OwnEngine engine;
   s.particles.position[1].x = 1.4e-3;  // overlap 0.6 of a radius
-  EXPECT_THROW(s.step(), SimulationError);
+  EXPECT_THROW(engine.advance(s, 1), SimulationError);
 }
 
-TEST(System, StopsOnANonFiniteVelocity) {
-  System s = two_touching();
+TEST(OwnEngine, StopsOnANonFiniteVelocity) {
+  SpecimenState s = two_touching();
+  OwnEngine engine;
   s.particles.velocity[0].x = NAN;
-  EXPECT_THROW(s.step(), SimulationError);
+  EXPECT_THROW(engine.advance(s, 1), SimulationError);
 }
 
-TEST(System, ChangingFrictionDuringARunTakesEffect) {
-  System s = two_touching();
-  ContactParams p = s.particle_contact();
+TEST(OwnEngine, ChangingFrictionDuringARunTakesEffect) {
+  SpecimenState s = two_touching();
+  OwnEngine engine;
+  ContactParams p = s.particle_law.params();
   p.friction = 0.0;
-  s.set_particle_contact(p);
-  s.run(5);
+  s.particle_law = ContactLaw(p);
+  engine.advance(s, 5);
   // No friction, no tangential force: nothing spins the spheres (n x F_n is round-off only).
   EXPECT_LT(norm(s.particles.angular_velocity[1]), 1e-15);
 }
 
-TEST(System, WallForceIsTheReactionOfTheParticles) {
-  System s;
+TEST(OwnEngine, WallForceIsTheReactionOfTheParticles) {
+  SpecimenState s;
+  OwnEngine engine;
   s.walls.push_back(test::plane("floor", {0, 0, 1}, 0.0, test::contact(1e7, 4e6, 0.8, 0.5)));
   s.particles.add({0, 0, 1e-3}, 1e-3, test::density);
-  s.set_time_step(1e-7);
-  s.run(30000);
+  set_time_step(s, 1e-7, DashpotTiming::centred);
+  engine.advance(s, 30000);
   EXPECT_NEAR(s.walls[0].force.z, -s.particles.mass[0] * 9.81, 1e-6 * s.particles.mass[0] * 9.81);
   EXPECT_EQ(s.walls[0].contacts, 1);
 }
@@ -89,8 +95,8 @@ TEST(System, WallForceIsTheReactionOfTheParticles) {
 // plainest possible sum: every pair and every wall through the scalar law, in O(N^2).
 class ForceSum : public ::testing::TestWithParam<int> {};
 
-System jittered_overlapping_block() {
-  System s = test::table1_box(0.01586, 0.01586, 0.03, 0.3);
+SpecimenState jittered_overlapping_block() {
+  SpecimenState s = test::table1_box(0.01586, 0.01586, 0.03, 0.3);
   Rng rng(7);
   for (int ix = 0; ix < 8; ++ix)
     for (int iy = 0; iy < 8; ++iy)
@@ -103,17 +109,17 @@ System jittered_overlapping_block() {
                             {rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)});
         s.particles.angular_velocity[i] = {rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(-50, 50)};
       }
-  s.set_time_step(3e-7);
+  set_time_step(s, 3e-7, DashpotTiming::centred);
   return s;
 }
 
 using Springs = std::map<std::pair<std::uint32_t, std::uint32_t>, Vec3>;  // (i, j) or (wall, i)
 
-void expect_brute_force_sum(const System& s, const Springs& springs, const Springs& wall_springs) {
+void expect_brute_force_sum(const SpecimenState& s, const Springs& springs, const Springs& wall_springs) {
   const ParticleStore& p = s.particles;
   const std::size_t n = p.size();
   std::vector<Vec3> f(n), t(n);
-  const LinearSpringDashpot law(s.particle_contact());
+  const LinearSpringDashpot law(s.particle_law.params());
   std::size_t contacts = 0;
   for (std::uint32_t i = 0; i < n; ++i)
     for (std::uint32_t j = i + 1; j < n; ++j) {
@@ -124,8 +130,8 @@ void expect_brute_force_sum(const System& s, const Springs& springs, const Sprin
       Vec3 spring = it == springs.end() ? Vec3{} : it->second;
       const Vec3 v = contact_relative_velocity(g, p.velocity[i], p.angular_velocity[i], p.velocity[j],
                                                p.angular_velocity[j]);
-      const ContactResult c = law.evaluate(g, v, std::sqrt(p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j])),
-                                           spring, s.time_step());
+      const ContactResult c =
+          law.evaluate(g, v, std::sqrt(p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j])), spring, s.time_step);
       f[i] += c.force, f[j] -= c.force;
       t[i] += cross(g.normal, c.force) * g.arm_i, t[j] += cross(g.normal, c.force) * g.arm_j;
     }
@@ -137,7 +143,7 @@ void expect_brute_force_sum(const System& s, const Springs& springs, const Sprin
       const auto it = wall_springs.find({wi, i});
       Vec3 spring = it == wall_springs.end() ? Vec3{} : it->second;
       const Vec3 v = contact_relative_velocity(g, p.velocity[i], p.angular_velocity[i], {}, {});
-      const ContactResult c = w.law.evaluate(g, v, std::sqrt(p.mass[i]), p.radius[i], spring, s.time_step());
+      const ContactResult c = w.law.evaluate(g, v, std::sqrt(p.mass[i]), p.radius[i], spring, s.time_step);
       f[i] += c.force;
       t[i] += cross(g.normal, c.force) * g.arm_i;
     }
@@ -153,17 +159,19 @@ void expect_brute_force_sum(const System& s, const Springs& springs, const Sprin
 
 TEST_P(ForceSum, PairLoopEqualsTheBruteForceSumOfTheScalarLaw) {
   omp_set_num_threads(GetParam());
-  System s = jittered_overlapping_block();
+  SpecimenState s = jittered_overlapping_block();
+  OwnEngine engine;
   s.gravity = {};
-  s.compute_forces();  // sorts the particles into cell order: the reference reads them after
+  engine.compute_forces(s);  // sorts the particles into cell order: the reference reads them after
   expect_brute_force_sum(s, {}, {});
   // Again with the springs the first evaluation left.
   Springs springs, wall_springs;
-  for (const auto& h : s.pair_history()) springs[{h.i, h.j}] = h.spring;
-  for (const auto& h : s.wall_history()) wall_springs[{h.wall, h.i}] = h.spring;
+  const ContactHistory history = engine.history();
+  for (const auto& h : history.pairs) springs[{h.i, h.j}] = h.spring;
+  for (const auto& h : history.walls) wall_springs[{h.wall, h.i}] = h.spring;
   ASSERT_GT(springs.size(), 500u);
   ASSERT_GT(wall_springs.size(), 10u);
-  s.compute_forces();
+  engine.compute_forces(s);
   expect_brute_force_sum(s, springs, wall_springs);
   omp_set_num_threads(1);
 }

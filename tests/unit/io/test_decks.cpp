@@ -28,11 +28,11 @@ std::string slurp(const std::string& path) {
 // A column of 3 spheres pressed between the floor and a platen by springs of known force.
 struct Column {
   double r = 1.0e-3, kw = 1.0e7, force = 2.0;
-  System s;
+  SpecimenState s;
   Container box;
   Column() {
     s.gravity = {};
-    s.set_particle_contact(test::contact(1.0e6, 4.0e5, 0.5, 0.5));
+    s.particle_law = ContactLaw(test::contact(1.0e6, 4.0e5, 0.5, 0.5));
     const double overlap = force / 1.0e6, wall_overlap = force / kw;
     double z = r - wall_overlap;
     for (int k = 0; k < 3; ++k, z += 2 * r - overlap) s.particles.add({r, r, z}, r, test::density);
@@ -91,9 +91,9 @@ TEST_F(DeckFiles, APeriodicCellGetsPeriodicBoundariesOrARefusal) {
   Container cell = column_.box;
   cell.shape = &periodic_shape();
   cell.lx = cell.ly = 10.0 * column_.r;
-  System& s = column_.s;
+  SpecimenState& s = column_.s;
   std::erase_if(s.walls, [](const Wall& w) { return w.normal.z == 0.0; });  // floor and platen only
-  s.set_periodic_cell(cell.periodic_cell());
+  s.cell = cell.periodic_cell();
   s.particles.position[0].x -= cell.lx;  // strayed out through a face since the last wrap
   const Deck d = deck_of_state(s, cell, test::density, "a periodic column");
   for (DeckFormat f : {DeckFormat::lammps, DeckFormat::liggghts}) {

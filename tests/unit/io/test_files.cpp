@@ -104,24 +104,26 @@ TEST(Exports, TextFilesStateUnitsDensityAndWhatCnCounts) {
 
 TEST(Exports, UnknownFormatIsRefused) { EXPECT_THROW(parse_export_format("pdf"), InputError); }
 
-System small_pile() {
-  System s = test::table1_box(0.02, 0.02, 0.1, 0.8);
+SpecimenState small_pile() {
+  SpecimenState s = test::table1_box(0.02, 0.02, 0.1, 0.8);
   Rng rng(4);
   for (int i = 0; i < 150; ++i)
     s.particles.add({0.003 + 0.0035 * (i % 4), 0.003 + 0.0035 * ((i / 4) % 4), 0.003 + 0.0035 * (i / 16)},
                     1.5e-3, test::density, {rng.uniform(-0.1, 0.1), 0, -0.5});
-  s.set_time_step(1e-6);
+  set_time_step(s, 1e-6, DashpotTiming::centred);
   return s;
 }
 
 TEST(Checkpoint, ResumedRunIsBitwiseTheUninterruptedOne) {
   omp_set_num_threads(2);
-  System a = small_pile();
-  a.run(30000);  // land and build contact history
+  SpecimenState a = small_pile();
+  OwnEngine engine;
+  engine.advance(a, 30000);  // land and build contact history
+  engine.store_history(a);
   const std::string path = temp_dir() + "/state.drpk";
   Checkpoint c{"test", "hash", false, 1.5, a, {{1.0, 2.0}, {{"t"}, {{0.5}}}}};
   write_checkpoint(path, c);
-  a.run(5000);
+  engine.advance(a, 5000);
   Checkpoint back = read_checkpoint(path);
   EXPECT_EQ(back.stage, "test");
   EXPECT_EQ(back.inputs_hash, "hash");
@@ -129,12 +131,13 @@ TEST(Checkpoint, ResumedRunIsBitwiseTheUninterruptedOne) {
   EXPECT_EQ(back.stage_state.criterion, (std::vector<double>{1.0, 2.0}));
   EXPECT_EQ(back.stage_state.series.rows.size(), 1u);
   // The pile is still landing (chaotic): ask for some history of both kinds, not a count.
-  EXPECT_GT(back.system.pair_history().size(), 0u);
-  EXPECT_GT(back.system.pair_history().size() + back.system.wall_history().size(), 5u);
-  back.system.run(5000);
+  EXPECT_GT(back.specimen.contacts.pairs.size(), 0u);
+  EXPECT_GT(back.specimen.contacts.pairs.size() + back.specimen.contacts.walls.size(), 5u);
+  OwnEngine resumed;
+  resumed.advance(back.specimen, 5000);
   for (std::size_t i = 0; i < a.particles.size(); ++i)
-    ASSERT_EQ(back.system.particles.position[i], a.particles.position[i]) << i;
-  EXPECT_EQ(back.system.time(), a.time());
+    ASSERT_EQ(back.specimen.particles.position[i], a.particles.position[i]) << i;
+  EXPECT_EQ(back.specimen.time, a.time);
 }
 
 TEST(Checkpoint, GarbageIsRefusedClearly) {

@@ -44,19 +44,21 @@ void dirty_padding(const ContactParams& p) {
 }
 
 void dirty_padding(Checkpoint& c) {
-  for (const Wall& w : c.system.walls) dirty_padding(w.law.params());
-  dirty_padding(c.system.particle_contact());
+  for (const Wall& w : c.specimen.walls) dirty_padding(w.law.params());
+  dirty_padding(c.specimen.particle_law.params());
 }
 
 // Two layers of spheres overlapping by 5 um, on the floor of a box, sliding past each other (y) for
-// a few steps: both kinds of contact history exist.
+// a few steps: both kinds of contact history exist, stored into the specimen the file holds.
 Checkpoint sample_state() {
-  System s = test::table1_box(0.02, 0.02, 0.05, 0.5);
+  SpecimenState s = test::table1_box(0.02, 0.02, 0.05, 0.5);
+  OwnEngine engine;
   for (int i = 0; i < 12; ++i)
     s.particles.add({0.0015 + 0.002995 * (i % 6), 0.01, 0.001495 + 0.002995 * (i / 6)}, 1.5e-3, test::density,
                     {0.0, 0.01 * i, 0.0});
-  s.set_time_step(1e-6);
-  s.run(5);
+  set_time_step(s, 1e-6, DashpotTiming::centred);
+  engine.advance(s, 5);
+  engine.store_history(s);
   return {"test", "hash", true, 2.5, s, {{1.0, 2.0}, {{"t", "n"}, {{0.5, 0.25}, {1.0, 0.5}}}}};
 }
 
@@ -92,16 +94,16 @@ TEST(StateFile, IntactFileReadsBackBitwise) {
   const Checkpoint back = read_checkpoint(path);
   EXPECT_EQ(back.stage, c.stage);
   EXPECT_TRUE(back.finished);
-  EXPECT_EQ(back.system.particles.position, c.system.particles.position);
-  EXPECT_EQ(back.system.particles.velocity, c.system.particles.velocity);
-  EXPECT_EQ(back.system.particles.radius, c.system.particles.radius);
-  EXPECT_EQ(back.system.time(), c.system.time());
+  EXPECT_EQ(back.specimen.particles.position, c.specimen.particles.position);
+  EXPECT_EQ(back.specimen.particles.velocity, c.specimen.particles.velocity);
+  EXPECT_EQ(back.specimen.particles.radius, c.specimen.particles.radius);
+  EXPECT_EQ(back.specimen.time, c.specimen.time);
   EXPECT_EQ(back.stage_state.series.rows, c.stage_state.series.rows);
-  ASSERT_GT(c.system.pair_history().size(), 0u);
-  ASSERT_GT(c.system.wall_history().size(), 0u);
-  ASSERT_EQ(back.system.pair_history().size(), c.system.pair_history().size());
-  EXPECT_EQ(back.system.pair_history()[0].spring, c.system.pair_history()[0].spring);
-  EXPECT_EQ(back.system.wall_history().size(), c.system.wall_history().size());
+  ASSERT_GT(c.specimen.contacts.pairs.size(), 0u);
+  ASSERT_GT(c.specimen.contacts.walls.size(), 0u);
+  ASSERT_EQ(back.specimen.contacts.pairs.size(), c.specimen.contacts.pairs.size());
+  EXPECT_EQ(back.specimen.contacts.pairs[0].spring, c.specimen.contacts.pairs[0].spring);
+  EXPECT_EQ(back.specimen.contacts.walls.size(), c.specimen.contacts.walls.size());
 }
 
 // Hertz-Mindlin with rolling resistance: the law and the rolling moments come back, and the run
@@ -109,28 +111,31 @@ TEST(StateFile, IntactFileReadsBackBitwise) {
 TEST(StateFile, RollingMomentsAndTheLawContinueBitwise) {
   omp_set_num_threads(1);
   Checkpoint c = sample_state();
-  ContactParams p = c.system.particle_contact();
+  OwnEngine engine;  // goes on from the history sample_state stored; `back` gets an engine of its own
+  ContactParams p = c.specimen.particle_law.params();
   p.model = ContactModel::hertz_mindlin;
   p.effective_youngs_modulus = 5e7;
   p.effective_shear_modulus = 2e7;
   p.restitution = 0.4;
   p.rolling_friction = 0.1;
   p.rolling_damping = 0.3;
-  c.system.set_particle_contact(p);
-  for (auto& v : c.system.particles.angular_velocity) v = {1.0, 2.0, 0.5};
-  c.system.run(20);
+  c.specimen.particle_law = ContactLaw(p);
+  for (auto& v : c.specimen.particles.angular_velocity) v = {1.0, 2.0, 0.5};
+  engine.advance(c.specimen, 20);
+  engine.store_history(c.specimen);
   const std::string path = test::scratch_path("state-test", "rolling.drpk");
   write_checkpoint(path, c);
   Checkpoint back = read_checkpoint(path);
-  EXPECT_EQ(back.system.particle_contact().model, ContactModel::hertz_mindlin);
-  EXPECT_EQ(back.system.particle_contact().rolling_friction, 0.1);
+  EXPECT_EQ(back.specimen.particle_law.params().model, ContactModel::hertz_mindlin);
+  EXPECT_EQ(back.specimen.particle_law.params().rolling_friction, 0.1);
   bool rolls = false;
-  for (const auto& h : c.system.pair_history()) rolls = rolls || h.rolling != Vec3{};
+  for (const auto& h : c.specimen.contacts.pairs) rolls = rolls || h.rolling != Vec3{};
   EXPECT_TRUE(rolls);
-  c.system.run(50);
-  back.system.run(50);
-  EXPECT_EQ(back.system.particles.position, c.system.particles.position);
-  EXPECT_EQ(back.system.particles.angular_velocity, c.system.particles.angular_velocity);
+  OwnEngine resumed;
+  engine.advance(c.specimen, 50);
+  resumed.advance(back.specimen, 50);
+  EXPECT_EQ(back.specimen.particles.position, c.specimen.particles.position);
+  EXPECT_EQ(back.specimen.particles.angular_velocity, c.specimen.particles.angular_velocity);
 }
 
 TEST(StateFile, AnyFlippedByteIsRefusedAsDamaged) {
@@ -190,7 +195,7 @@ TEST(StateFile, ArrayLengthBeyondTheFileIsAnErrorNotAnAllocation) {
   const std::size_t at = position_length_offset(c);
   std::uint64_t n;
   std::memcpy(&n, good.data() + at, 8);
-  ASSERT_EQ(n, c.system.particles.size());
+  ASSERT_EQ(n, c.specimen.particles.size());
   // Implausible (24 TB), large enough to be allocated and fail late (15 GB), and merely one element
   // more than the file holds.
   const std::uint64_t one_more = good.size() / sizeof(Vec3);

@@ -96,16 +96,16 @@ TEST_P(LawContract, TheBatchIsTheScalarLawAndObeysCoulomb) {
 // Two touching spheres of the law: the automatic step lies below its stability limit, and a step
 // beyond the limit is refused by name.
 TEST_P(LawContract, TheTimeStepRespectsItsStabilityLimit) {
-  System s;
-  s.set_particle_contact(params());
+  SpecimenState s;
+  s.particle_law = ContactLaw(params());
   s.particles.add({0, 0, 0}, 1.5e-3, test::density);
   s.particles.add({0, 0, 2.99e-3}, 1.5e-3, test::density);
-  const double limit = s.critical_time_step();
+  const double limit = critical_time_step(s);
   ASSERT_TRUE(std::isfinite(limit) && limit > 0.0);
-  s.set_time_step_from_safety(0.8);
-  EXPECT_NEAR(s.time_step(), 0.8 * limit, 1e-12 * limit);
+  set_time_step_from_safety(s, 0.8, DashpotTiming::centred);
+  EXPECT_NEAR(s.time_step, 0.8 * limit, 1e-12 * limit);
   try {
-    s.set_time_step(2.0 * limit);
+    set_time_step(s, 2.0 * limit, DashpotTiming::centred);
     ADD_FAILURE() << "a step of twice the limit was accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "time_step");
@@ -118,12 +118,12 @@ TEST_P(LawContract, TheStateFileKeepsEveryParameter) {
   ContactParams p = params();
   p.rolling_friction = 0.05;
   p.rolling_damping = 0.3;
-  c.system.set_particle_contact(p);
-  c.system.particles.add({0, 0, 0}, 1.5e-3, test::density);
+  c.specimen.particle_law = ContactLaw(p);
+  c.specimen.particles.add({0, 0, 0}, 1.5e-3, test::density);
   const auto path = std::filesystem::temp_directory_path() /
                     ("drpack_law_" + std::string(GetParam().name) + std::to_string(::getpid()) + ".drpk");
   write_checkpoint(path.string(), c);
-  const ContactParams q = read_checkpoint(path.string()).system.particle_contact();
+  const ContactParams q = read_checkpoint(path.string()).specimen.particle_law.params();
   std::filesystem::remove(path);
   EXPECT_TRUE(q == p) << "a parameter of " << GetParam().name << " was lost on the way";
   EXPECT_EQ(q.rolling_damping, 0.3);  // a field beyond the linear law's own

@@ -5,7 +5,7 @@
 #include <utility>
 
 #include "drpack/core/error.hpp"
-#include "drpack/engine/system.hpp"
+#include "drpack/engine/own_engine.hpp"
 #include "drpack/physics/dead_load_platen.hpp"
 #include "drpack/physics/servo_platen.hpp"
 #include "drpack/physics/wall.hpp"
@@ -31,13 +31,14 @@ class PressUntil final : public WallMotion {
 TEST(WallKind, AMotionOfItsOwnMovesTheWallAndReadsItsLoad) {
   const ContactParams law = test::contact(1e7, 4e6, 0.5, 0.5);
   const double r = 1.5e-3, limit = 0.05;
-  System s;
+  SpecimenState s;
+  OwnEngine engine;
   s.walls.push_back(test::plane("floor", {0, 0, 1}, 0.0, law));
   s.walls.push_back(test::plane("lid", {0, 0, -1}, -(2 * r + 1e-6), law));
   s.walls[1].motion = std::make_shared<PressUntil>(1e-3, limit);
   s.particles.add({0.0, 0.0, r}, r, test::density);
-  s.set_time_step(1e-6);
-  s.run(3000);  // 1 um at 1 mm/s take 1 000 steps
+  set_time_step(s, 1e-6, DashpotTiming::centred);
+  engine.advance(s, 3000);  // 1 um at 1 mm/s take 1 000 steps
   const Wall& lid = s.walls[1];
   EXPECT_EQ(lid.velocity, 0.0);  // it stopped
   EXPECT_EQ(lid.contacts, 1);
@@ -89,17 +90,18 @@ TEST(ServoPlaten, GainCountsEachGrainsDashpotSoOneStepDoesNotOvershoot) {
   // commanded velocity must change the force they put on it by `relaxation` of the stress error,
   // each contact's spring and dashpot counted (the dashpots differ 23-fold).
   const ContactParams wall_law = test::contact(1e7, 4e6, 0.8, 0.5);
-  System s;
+  SpecimenState s;
+  OwnEngine engine;
   s.gravity = {};
-  s.set_particle_contact(test::contact(1e6, 4e5, 0.5, 0.5));
+  s.particle_law = ContactLaw(test::contact(1e6, 4e5, 0.5, 0.5));
   const double top = 0.02, dt = 1e-7;
   for (const auto& [x, r] : {std::pair{0.0, 0.5e-3}, {0.01, 2e-3}, {0.03, 4e-3}})
     s.particles.add({x, 0, top - r + 1e-6}, r, test::density);
   s.walls.push_back(test::plane("platen", {0, 0, -1}, -top, wall_law));
   Wall& w = s.walls[0];
   w.area = 1e-4;
-  s.set_time_step(dt);
-  s.compute_forces();
+  set_time_step(s, dt, DashpotTiming::centred);
+  engine.compute_forces(s);
   ASSERT_EQ(w.contacts, 3);
   ServoSettings set;
   set.max_speed = 1e3;

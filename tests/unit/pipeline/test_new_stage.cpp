@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 class AfterTime final : public StopCriterion {
  public:
   explicit AfterTime(double until) : until_(until) {}
-  bool check(const System& s) override { return s.time() >= until_; }
+  bool check(const SpecimenState& s) override { return s.time >= until_; }
   std::vector<double> state() const override { return {}; }
   void restore(std::span<const double>) override {}
   std::string describe() const override { return "after " + std::to_string(until_) + " s"; }
@@ -33,7 +33,7 @@ class AfterTime final : public StopCriterion {
 };
 
 // Step 2: the run function: run_stage with the criterion and a sampler of its own columns.
-StageOutcome run_fall(System& s, const StageHooks& hooks, StageState& state) {
+StageOutcome run_fall(SpecimenState& s, const StageHooks& hooks, StageState& state) {
   AfterTime criterion(2.0e-3);
   if (state.series.columns.empty()) state.series.columns = {"time", "kinetic_energy"};
   StageLimits limits;
@@ -42,8 +42,8 @@ StageOutcome run_fall(System& s, const StageHooks& hooks, StageState& state) {
   limits.sample_interval = 5.0e-4;
   return run_stage(
       "fall", s, criterion,
-      [](const System& x) {
-        return std::vector<double>{x.time(), x.kinetic_energy()};
+      [](const SpecimenState& x) {
+        return std::vector<double>{x.time, kinetic_energy(x)};
       },
       limits, hooks, state);
 }
@@ -61,8 +61,8 @@ StageSpec fall_spec(const CaseConfig& c, int& prepared, double seed) {
             ++prepared;
             PlacementSettings ps = c.placement;
             ps.seed = static_cast<std::uint64_t>(seed);
-            return make_container_system(place_spheres(c.grading(), c.box, c.material.density, ps), c.box,
-                                         c.material, c.engine);
+            return make_container_specimen(place_spheres(c.grading(), c.box, c.material.density, ps), c.box,
+                                           c.material, c.engine);
           },
           run_fall,
           1,
@@ -98,7 +98,7 @@ TEST(NewStage, RunsThroughThePipelineAndIsKeptAndReused) {
     Pipeline p(c, case_text, out);  // a later run: from disk, not run again
     const StageResult again = p.stage(fall_spec(c, prepared, 1));
     EXPECT_EQ(prepared, 1);
-    EXPECT_EQ(again.state->system.particles.position, first_state->system.particles.position);
+    EXPECT_EQ(again.state->specimen.particles.position, first_state->specimen.particles.position);
     // Other inputs: run again, over the same folder.
     p.stage(fall_spec(c, prepared, 2));
     EXPECT_EQ(prepared, 2);

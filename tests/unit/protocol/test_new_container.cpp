@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "drpack/engine/own_engine.hpp"
 #include "drpack/protocol/generate.hpp"
 #include "drpack/protocol/specimen.hpp"
 
@@ -41,13 +42,15 @@ TEST(ContainerShape, ANewShapeIsOneClass) {
   const ParticleStore placed = place_spheres(
       Grading({{1.5e-3, 0.0}, {2.5e-3, 100.0}}, GradingInterpolation::log_size), box, 2650.0, {});
   ASSERT_GT(placed.size(), 100u);
-  System s = make_container_system(placed, box, Material{}, EngineSettings{});
+  SpecimenState s = make_container_specimen(placed, box, Material{}, EngineSettings{});
+  OwnEngine engine;
   std::vector<std::string> walls;
   for (const Wall& w : s.walls) walls.push_back(w.name);
   EXPECT_EQ(walls, (std::vector<std::string>{"x-", "x+", floor_wall, lid_wall}));
-  EXPECT_TRUE(s.periodic_cell().periodic(1));
-  EXPECT_FALSE(s.periodic_cell().periodic(0));
-  s.run(2000);  // falling under gravity: the walls hold the spheres in x, the cell wraps them in y
+  EXPECT_TRUE(s.cell.periodic(1));
+  EXPECT_FALSE(s.cell.periodic(0));
+  // Falling under gravity: the walls hold the spheres in x, the cell wraps them in y.
+  engine.advance(s, 2000);
   for (std::size_t i = 0; i < s.particles.size(); ++i) {
     const Vec3& x = s.particles.position[i];
     EXPECT_GT(x.x, 0.0) << i;

@@ -11,7 +11,7 @@ namespace {
 
 class NeverConverges final : public StopCriterion {
  public:
-  bool check(const System&) override { return false; }
+  bool check(const SpecimenState&) override { return false; }
   std::vector<double> state() const override { return {}; }
   void restore(std::span<const double>) override {}
   std::string describe() const override { return "never"; }
@@ -20,9 +20,9 @@ class NeverConverges final : public StopCriterion {
 // The progress line's ETA to the expected stop is the simulated time left to it at the rate the
 // stage has run so far, as the bound to max_time is; past the expected stop only the bound is left.
 TEST(StageProgress, EtaToTheExpectedStopScalesWithTheTimeLeftToIt) {
-  System s = test::table1_box(0.02, 0.02, 0.05, 0.5);
+  SpecimenState s = test::table1_box(0.02, 0.02, 0.05, 0.5);
   s.particles.add({0.01, 0.01, 0.025}, 0.002, test::density, {});  // falls freely for the whole stage
-  s.set_time_step(1e-6);
+  set_time_step(s, 1e-6, DashpotTiming::centred);
   NeverConverges never;
   StageLimits limits{0.02, 1e-3, 1e-3};
   limits.expected_low = 0.005;
@@ -33,7 +33,7 @@ TEST(StageProgress, EtaToTheExpectedStopScalesWithTheTimeLeftToIt) {
   hooks.progress_every_wall_seconds = 0.0;  // every 256 steps
   StageState state;
   run_stage(
-      "fall", s, never, [](const System& sys) { return std::vector<double>{sys.time()}; }, limits, hooks,
+      "fall", s, never, [](const SpecimenState& sys) { return std::vector<double>{sys.time}; }, limits, hooks,
       state);
   ASSERT_GT(seen.size(), 50u);
   bool before = false, after = false;
@@ -55,36 +55,38 @@ TEST(StageProgress, EtaToTheExpectedStopScalesWithTheTimeLeftToIt) {
 }
 
 // docs/architecture.md's recipe "Add an engine", followed once: an engine of the test's own that
-// advances drpack's system in blocks of 7 steps and counts them. A stage hands every step to it,
-// in blocks no longer than it asks, and lets it finish once.
+// advances the specimen with drpack's own engine in blocks of 7 steps and counts them. A stage
+// hands every step to it, in blocks no longer than it asks, and lets it finish once.
 class CountingEngine final : public Engine {
  public:
-  void advance(System& system, std::uint64_t steps) override {
-    EXPECT_LE(steps, max_steps_per_advance(system));
-    system.run(steps);
+  void advance(SpecimenState& specimen, std::uint64_t steps) override {
+    EXPECT_LE(steps, max_steps_per_advance(specimen));
+    own.advance(specimen, steps);
     advanced += steps;
   }
-  std::uint64_t max_steps_per_advance(const System&) const override { return 7; }
+  std::uint64_t max_steps_per_advance(const SpecimenState&) const override { return 7; }
   std::string name() const override { return "counting"; }
-  void finish(System&) override { ++finished; }
+  void store_history(SpecimenState& specimen) const override { own.store_history(specimen); }
+  void finish(SpecimenState&) override { ++finished; }
+  OwnEngine own;
   std::uint64_t advanced = 0;
   int finished = 0;
 };
 
 TEST(StageEngine, EveryStepOfAStageGoesThroughItsEngine) {
-  System s = test::table1_box(0.02, 0.02, 0.05, 0.5);
+  SpecimenState s = test::table1_box(0.02, 0.02, 0.05, 0.5);
   s.particles.add({0.01, 0.01, 0.025}, 0.002, test::density, {});
-  s.set_time_step(1e-6);
+  set_time_step(s, 1e-6, DashpotTiming::centred);
   NeverConverges never;
   StageHooks hooks;
   const auto engine = std::make_shared<CountingEngine>();
   hooks.engine = engine;
   StageState state;
   const StageOutcome out = run_stage(
-      "fall", s, never, [](const System& sys) { return std::vector<double>{sys.time()}; },
+      "fall", s, never, [](const SpecimenState& sys) { return std::vector<double>{sys.time}; },
       StageLimits{0.001, 1e-4, 1e-4}, hooks, state);
   EXPECT_EQ(engine->advanced, out.steps);
-  EXPECT_EQ(s.steps(), out.steps);
+  EXPECT_EQ(s.steps, out.steps);
   EXPECT_GT(out.steps, 900u);
   EXPECT_EQ(engine->finished, 1);
 }

@@ -11,24 +11,25 @@ namespace drpack {
 namespace {
 
 struct Bed {
-  System system = test::small_box_system();
+  SpecimenState specimen = test::small_box_specimen();
   AnalysisSettings analysis = test::small_box_analysis();
   SteadyStateSettings settings;
   Bed() { settings.window = 0.01; }
   SteadyStateCriterion criterion() const {
-    return {settings, test::small_box, std::nullopt, system.particles, analysis};
+    return {settings, test::small_box, std::nullopt, specimen.particles, analysis};
   }
   // Checks every millisecond from t0 for `span`; `squeeze` shortens the bed by that fraction per
   // second (so its porosity falls at a steady rate). True if any check held.
   bool held(SteadyStateCriterion& c, double t0, double span, double squeeze = 0.0) {
-    const std::vector<Vec3> start = system.particles.position;
+    const std::vector<Vec3> start = specimen.particles.position;
     bool any = false;
     for (double t = t0; t <= t0 + span + 1e-12; t += 1e-3) {
       for (std::size_t i = 0; i < start.size(); ++i)
-        system.particles.position[i].z = start[i].z * (1.0 - squeeze * (t - t0));
-      system.set_clock(t, 0);
-      c.on_step(system);
-      any = c.check(system) || any;
+        specimen.particles.position[i].z = start[i].z * (1.0 - squeeze * (t - t0));
+      specimen.time = t;
+      specimen.steps = 0;
+      c.on_step(specimen);
+      any = c.check(specimen) || any;
     }
     return any;
   }
@@ -47,7 +48,7 @@ TEST(SteadyState, ATrendLargerThanTheErrorKeepsTheStageGoing) {
   // Squeezing the bed by s per second moves its porosity by about (1 - n) s = 0.25 s per second
   // (placed at n = 0.75), so trend x t is about 0.04 s by t = 0.15 s.
   const CoreMeasurement core =
-      measure_core_porosity(bed.system.particles.position, bed.system.particles.radius, bed.analysis,
+      measure_core_porosity(bed.specimen.particles.position, bed.specimen.particles.radius, bed.analysis,
                             {test::small_box, std::nullopt});
   ASSERT_GT(core.porosity.standard_error, 0.0);
   const double squeeze = 40.0 * core.porosity.standard_error;  // trend x t about 1.5 errors
@@ -58,7 +59,7 @@ TEST(SteadyState, ATrendLargerThanTheErrorKeepsTheStageGoing) {
 
 TEST(SteadyState, MotionKeepsTheStageGoing) {
   Bed bed;
-  for (auto& v : bed.system.particles.velocity) v = {0.0, 0.0, 0.01};  // 5e-5 J/kg, above 1e-5
+  for (auto& v : bed.specimen.particles.velocity) v = {0.0, 0.0, 0.01};  // 5e-5 J/kg, above 1e-5
   SteadyStateCriterion c = bed.criterion();
   EXPECT_FALSE(bed.held(c, 0.1, 0.05));
 }
@@ -75,8 +76,8 @@ TEST(SteadyState, TheMeanPlatenStressMustBeWithinTheTolerance) {
     platen.area = test::small_box.cross_section();
     platen.force = {0.0, 0.0, 14e3 * (1.0 + off) * platen.area};
     EXPECT_NEAR(platen.normal_stress(), 14e3 * (1.0 + off), 1e-9);
-    bed.system.walls.push_back(platen);
-    SteadyStateCriterion c{bed.settings, test::small_box, 14e3, bed.system.particles, bed.analysis};
+    bed.specimen.walls.push_back(platen);
+    SteadyStateCriterion c{bed.settings, test::small_box, 14e3, bed.specimen.particles, bed.analysis};
     return bed.held(c, 0.1, 0.02);
   };
   EXPECT_FALSE(stops(-0.015, 0.01));

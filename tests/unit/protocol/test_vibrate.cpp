@@ -10,7 +10,7 @@ namespace drpack {
 namespace {
 
 struct Table {
-  System system;
+  SpecimenState specimen;
   Container box{0.05, 0.05, 0.15};
   Wall* floor = nullptr;
   Wall* platen = nullptr;
@@ -20,10 +20,10 @@ Table table_with_one_sphere() {
   Table t;
   ParticleStore p;
   p.add({0.025, 0.025, 0.002}, 2e-3, 2650.0);
-  t.system = make_container_system(std::move(p), t.box, Material{}, EngineSettings{});
-  place_platen(t.system, t.box);
-  t.floor = find_wall(t.system, floor_wall);
-  t.platen = find_wall(t.system, platen_wall);
+  t.specimen = make_container_specimen(std::move(p), t.box, Material{}, EngineSettings{});
+  place_platen(t.specimen, t.box);
+  t.floor = find_wall(t.specimen, floor_wall);
+  t.platen = find_wall(t.specimen, platen_wall);
   return t;
 }
 
@@ -34,8 +34,8 @@ TEST(VibrationPlaten, RidingServoMovesWithTheFloor) {
   t.platen->contacts = 3;
   t.platen->velocity_response = 3 * 20.0;  // N s/m: any positive response
   t.platen->force = t.platen->normal * (-v.servo.target_stress * t.platen->area);  // at the target
-  const auto motion = platen_motion(t.system, t.box, *t.floor, v);
-  const double dt = t.system.time_step();
+  const auto motion = platen_motion(t.specimen, t.box, *t.floor, v);
+  const double dt = t.specimen.time_step;
   motion->advance(*t.platen, 0.0, dt);
   // Both move up at the table's peak speed A w at t = 0 (velocities along each wall's normal).
   const double peak = v.amplitude * 2.0 * M_PI * v.frequency;
@@ -46,7 +46,7 @@ TEST(VibrationPlaten, DeadLoadWeighsTheTargetStress) {
   Table t = table_with_one_sphere();
   VibrationSettings v;
   v.platen = PlatenKind::dead_load;
-  const auto motion = platen_motion(t.system, t.box, *t.floor, v);
+  const auto motion = platen_motion(t.specimen, t.box, *t.floor, v);
   // Carried by exactly sigma A, it keeps its velocity; with nothing below, it falls at g.
   t.platen->force = t.platen->normal * (-v.servo.target_stress * t.box.lx * t.box.ly);
   motion->advance(*t.platen, 0.0, 1e-6);
@@ -62,7 +62,7 @@ TEST(VibrationPlaten, RidingDeadLoadRidesWithTheFloorAndWeighsTheTargetStress) {
   Table t = table_with_one_sphere();
   const VibrationSettings v;
   ASSERT_EQ(v.platen, PlatenKind::riding_dead_load);
-  const auto motion = platen_motion(t.system, t.box, *t.floor, v);
+  const auto motion = platen_motion(t.specimen, t.box, *t.floor, v);
   const double omega = 2.0 * M_PI * v.frequency, dt = 1e-6;
   const auto table = [&](double time) { return -v.amplitude * omega * std::cos(omega * time); };  // along -z
   t.platen->velocity = table(0.0);

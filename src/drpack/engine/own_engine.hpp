@@ -1,29 +1,24 @@
 #pragma once
-// The DEM system: particles + walls + contact laws + contact history, and the time loop's
-// single step. step() reads like the algorithm:
+// drpack's own engine: velocity Verlet over the specimen, one step per call. A step reads like the
+// algorithm:
 //   half-kick and drift -> walls move -> neighbour update if needed -> forces -> half-kick.
-// One concern per source file: system.cpp (set-up, the time step, step()), integrator.cpp,
+// It keeps what only it needs: the neighbour lists with the springs they carry, the threads' work
+// partition and their buffers. The specimen itself (specimen_state.hpp) is the caller's.
+// One concern per source file: own_engine.cpp (binding a specimen, step()), integrator.cpp,
 // contact_history.cpp (lists, reordering, the springs' records), force_loop.cpp,
-// work_partition.cpp (rows into chunks for the threads) and diagnostics.cpp (energies, errors).
+// work_partition.cpp (rows into chunks for the threads) and diagnostics.cpp (reports, errors).
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
-#include "drpack/core/particles.hpp"
-#include "drpack/core/periodic_cell.hpp"
 #include "drpack/engine/chunk_queue.hpp"
+#include "drpack/engine/engine.hpp"
 #include "drpack/neighbor/verlet_list.hpp"
 #include "drpack/physics/centred_dashpot.hpp"
-#include "drpack/physics/contact_law.hpp"
 #include "drpack/physics/rolling_resistance.hpp"
-#include "drpack/physics/time_step.hpp"
-#include "drpack/physics/wall.hpp"
 
 namespace drpack {
-
-struct SafetyLimits {
-  double max_overlap_fraction = 0.25;  // overlap / smaller radius beyond which a run is stopped
-};
 
 // Candidate particles for one wall (sorted indices), their tangential springs and rolling moments.
 struct WallContacts {
@@ -39,114 +34,56 @@ struct WallContacts {
 // walls sums to its height exactly).
 struct ContactForce {
   std::uint32_t i = 0;
-  int wall = -1;  // index into System::walls, or -1 for a particle pair
+  int wall = -1;  // index into SpecimenState::walls, or -1 for a particle pair
   Vec3 branch;    // m
   Vec3 force;     // N, on particle i
 };
 
-class System {
+// Every touching contact of `specimen` with its force now, its springs as its contact history
+// holds them (read, not advanced), and the elastic energy in its normal springs, J: reports on
+// a specimen as any engine left it, or as read from a file. The specimen is not changed.
+std::vector<ContactForce> contact_forces(const SpecimenState& specimen);
+double elastic_energy(const SpecimenState& specimen);
+
+class OwnEngine final : public Engine {
  public:
-  ParticleStore particles;
-  std::vector<Wall> walls;
-  Vec3 gravity{0.0, 0.0, -9.81};
-  SafetyLimits limits;
-
-  // Contact law between particles; may be changed while a run goes on (QVC sets mu_c).
-  void set_particle_contact(const ContactParams& p) {
-    particle_law_ = ContactLaw(p);
-    particle_rolling_ = RollingResistance(p);
-  }
-  const ContactParams& particle_contact() const { return particle_law_.params(); }
-
-  // Periodic in x and y (a laterally periodic cell), or not (the default). Each period must exceed
-  // twice the longest interaction, 2 (d_max + skin), so that only the minimum image can touch.
-  void set_periodic_cell(const PeriodicCell& cell) {
-    periodic_ = cell;
-    lists_valid_ = false;
-  }
-  const PeriodicCell& periodic_cell() const { return periodic_; }
-
-  // Neighbour skin (m). Changing it forces a rebuild.
-  void set_skin(double skin);
-  double skin() const { return skin_; }
-
   // When the wall contacts' dashpots act: centred (the default, physics/centred_dashpot.hpp), or
-  // lagged as in velocity Verlet (what LAMMPS does, so a System that LAMMPS advances says so).
-  void set_wall_dashpot(DashpotTiming timing) { wall_dashpot_ = timing; }
+  // lagged as in velocity Verlet (what LAMMPS does, so the engine that stands in for it says so).
+  explicit OwnEngine(DashpotTiming wall_dashpot = DashpotTiming::centred) : wall_dashpot_(wall_dashpot) {}
 
-  // The stability limit of one contact, dashpots lagged, for the current particles and laws (see
-  // physics/time_step.hpp): what the time step's safety factor is a fraction of.
-  double critical_time_step() const;
-  // Sets dt; refuses (InputError "time_step") a step above one contact's stability limit as this
-  // engine integrates it (centred wall dashpots do not shorten it).
-  void set_time_step(double dt);
-  // dt = safety x critical_time_step().
-  void set_time_step_from_safety(double safety);
-  double time_step() const { return dt_; }
+  void advance(SpecimenState& specimen, std::uint64_t steps) override;
+  std::uint64_t max_steps_per_advance(const SpecimenState&) const override { return 1; }
+  std::string name() const override { return engine_name(EngineKind::drpack); }
+  void store_history(SpecimenState& specimen) const override;
 
-  double time() const { return time_; }
-  std::uint64_t steps() const { return steps_; }
-  void set_clock(double time, std::uint64_t steps) {
-    time_ = time;
-    steps_ = steps;
-  }
+  // Forces and torques for the specimen now, without a step (tests, decks, the LAMMPS engine's end).
+  void compute_forces(SpecimenState& specimen);
+  // Lists for the specimen from its contact history, or on its positions now when it holds none,
+  // without moving or reordering a particle: what the reports below read.
+  void load(const SpecimenState& specimen);
+  // Sorts the particles into cell order and rebuilds every list (history kept).
+  void rebuild_neighbors(SpecimenState& specimen);
 
-  void step();
-  void run(std::uint64_t n) {
-    for (std::uint64_t k = 0; k < n; ++k) step();
-  }
-
-  // Translational plus rotational kinetic energy, J.
-  double kinetic_energy() const;
-  // Translational part only: without friction a sphere's spin can never change, so rest and
-  // steady-state criteria must not wait for it.
-  double translational_kinetic_energy() const;
-  // Gravitational potential energy relative to z = 0, J.
-  double potential_energy() const;
-  // Elastic energy stored in the normal springs of touching pairs and wall contacts, J.
-  double elastic_energy() const;
-  // Mean |unbalanced force| / mean |contact force| over particles (a standard rest criterion).
-  double unbalanced_force_ratio() const;
-  // Every touching contact with its force now, the springs read but not advanced.
-  std::vector<ContactForce> contact_forces() const;
+  // Reports on the specimen this engine last advanced, computed or loaded (SimulationError for
+  // another): its touching contacts as contact_forces() above, its elastic energy, and the history
+  // its lists carry now.
+  std::vector<ContactForce> contact_forces(const SpecimenState& specimen) const;
+  double elastic_energy(const SpecimenState& specimen) const;
+  ContactHistory history() const;
   std::size_t neighbor_rebuilds() const { return rebuilds_; }
   std::size_t neighbor_pairs() const { return pairs_.pairs(); }
 
-  // Contact history: the tangential springs and rolling moments of the touching contacts, by
-  // particle index. Rebuilds, spatial reordering and restarts all carry it through these records.
-  struct PairHistory {
-    std::uint32_t i, j;
-    Vec3 spring;
-    Vec3 rolling;
-  };
-  struct WallHistory {
-    std::uint32_t wall, i;
-    Vec3 spring;
-    Vec3 rolling;
-  };
+ private:
+  using PairHistory = ContactHistory::Pair;
+  using WallHistory = ContactHistory::WallContact;
+  // The specimen the lists are for; a new one is loaded from its contact history.
+  void bind(SpecimenState& specimen);
+  void require_bound(const SpecimenState& specimen) const;
+  void restore(const ContactHistory& history);
+  void step();
+  void rebuild();
   std::vector<PairHistory> pair_history() const;
   std::vector<WallHistory> wall_history() const;
-
-  // What a checkpoint needs to continue bitwise: the history and the state at the last list
-  // build (the lists are a function of it, and so is the time of the next rebuild).
-  struct NeighborState {
-    std::vector<PairHistory> pairs;
-    std::vector<WallHistory> walls;
-    std::vector<Vec3> position_at_build;
-    std::vector<double> wall_offset_at_build;
-  };
-  NeighborState neighbor_state() const;
-  void restore_neighbor_state(const NeighborState& state);
-
-  // Sorts the particles into cell order and rebuilds every list (history kept).
-  void rebuild_neighbors();
-  // Call after adding, removing or moving walls by hand: the next step rebuilds every list.
-  void invalidate_neighbors() { lists_valid_ = false; }
-
-  // Forces and torques for the current state (used by step(); public for tests and restarts).
-  void compute_forces();
-
- private:
   bool needs_rebuild() const;
   void reorder_spatially(std::vector<PairHistory>& pairs, std::vector<WallHistory>& walls);
   void build_lists(std::span<const Vec3> positions, std::span<const double> wall_offsets);
@@ -158,7 +95,6 @@ class System {
   struct RowChunk {
     std::size_t lo = 0, hi = 0, reach = 0;
   };
-  double single_contact_limit(DashpotTiming wall_dashpot) const;
   int threads_for_step() const;
   const std::vector<RowChunk>& row_chunks(int threads);
   std::size_t row_at_work_fraction(double fraction) const;
@@ -178,7 +114,7 @@ class System {
   [[noreturn]] void throw_not_finite() const;
   [[noreturn]] void throw_too_deep() const;
   double max_overlap_ratio() const;  // the deepest overlap / smaller radius, for the message
-  // The one pair loop and the one wall loop of what the system reports about its contacts (their
+  // The one pair loop and the one wall loop of what the engine reports about its contacts (their
   // forces, hence the stress; the elastic energy; the deepest overlap), over the current lists:
   // visit(i, j, k, d, geometry) for each touching listed pair, k its slot in the list and d the
   // separation x_j - x_i (its minimum image), and
@@ -189,16 +125,13 @@ class System {
   template <class Visit>
   void for_each_wall_contact(Visit&& visit) const;
 
-  ContactLaw particle_law_;
-  PeriodicCell periodic_;
-  RollingResistance particle_rolling_{ContactParams{}};
-  double skin_ = 3.0e-4;
-  double dt_ = 1.0e-6;
+  // Read by every kernel; the reports and load() only read through it.
+  SpecimenState* s_ = nullptr;
+  RollingResistance particle_rolling_{ContactParams{}};  // of s_'s particle law, at the last bind
   DashpotTiming wall_dashpot_ = DashpotTiming::centred;
-  double time_ = 0.0;
-  std::uint64_t steps_ = 0;
   std::size_t rebuilds_ = 0;
   bool lists_valid_ = false;
+  double skin_at_build_ = 0.0;
 
   NeighborList pairs_;
   std::vector<Vec3> pair_spring_;
