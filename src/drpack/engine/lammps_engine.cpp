@@ -17,12 +17,14 @@ namespace drpack {
 namespace {
 
 constexpr const char* field = "engine.backend";
+// A moving wall's block and the window of its mean force (lammps_engine.hpp).
+constexpr std::uint64_t servo_block = 64;
 
 // The loads the particles put on each wall now, with the wall's own law, as drpack's force loop
 // measures them: the springs' history is not known here, so the tangential part is the dashpot's
 // alone; the normal force, which is what controllers and stresses read, is exact. The response is
-// that of a command held for `hold` steps: the springs over the whole hold, the dashpots once.
-void measure_wall_loads(SpecimenState& s, std::uint64_t hold) {
+// that of one step, as in drpack's engine: the springs over a step and the dashpots.
+void measure_wall_loads(SpecimenState& s) {
   const ParticleStore& p = s.particles;
   for (Wall& wall : s.walls) {
     wall.force = {};
@@ -38,9 +40,8 @@ void measure_wall_loads(SpecimenState& s, std::uint64_t hold) {
       Vec3 spring{};
       wall.force -= wall.law.evaluate(g, v_rel, sqrt_m, r, spring, 0.0).force;
       ++wall.contacts;
-      wall.velocity_response +=
-          wall.law.normal_stiffness(g.overlap, r) * s.time_step * static_cast<double>(hold) +
-          wall.law.normal_damping(g.overlap, sqrt_m, r);
+      wall.velocity_response += wall.law.normal_stiffness(g.overlap, r) * s.time_step +
+                                wall.law.normal_damping(g.overlap, sqrt_m, r);
     }
   }
 }
@@ -111,7 +112,7 @@ std::string LammpsEngine::name() const {
 }
 
 std::uint64_t LammpsEngine::max_steps_per_advance(const SpecimenState& specimen) const {
-  return any_wall_moves(specimen) ? 4 : 256;
+  return any_wall_moves(specimen) ? servo_block : 256;
 }
 
 // Particle i is atom id[i] + 1 in LAMMPS: drpack's engine reorders its particles, their ids stay.
@@ -186,9 +187,16 @@ void LammpsEngine::start(const SpecimenState& s) {
           command(fmt::format("variable w{0}_d{1} equal {2:.17g}*v_w{0}_d", k, "xyz"[a], wall.normal[a]));
     }
     command(region_of(wall, static_cast<int>(k), domain));
-    command(fmt::format("fix w{0} all wall/gran/region {1} region w{0}", k,
-                        lammps_granular_law(wall.law.params(), field)));
+    command(fmt::format("fix w{0} all wall/gran/region {1} region w{0}{2}", k,
+                        lammps_granular_law(wall.law.params(), field), wall.motion ? " contacts" : ""));
+    if (!wall.motion) continue;
+    // Its contacts' force on the spheres (columns 2-4 of the fix's per-atom array), summed over
+    // every rank and averaged over each 64 steps.
+    command(fmt::format("compute w{0}_load all reduce sum f_w{0}[2] f_w{0}[3] f_w{0}[4]", k));
+    command(fmt::format("fix w{0}_mean all ave/time 1 {1} {1} c_w{0}_load[1] c_w{0}_load[2] c_w{0}_load[3]",
+                        k, servo_block));
   }
+  touching_steps_.assign(s.walls.size(), 0);
   const double g = norm(s.gravity);
   if (g > 0.0)
     command(fmt::format("fix weight all gravity {:.17g} vector {:.17g} {:.17g} {:.17g}", g, s.gravity.x / g,
@@ -253,15 +261,30 @@ std::uint64_t LammpsEngine::steps_before_new_contact(const SpecimenState& s, std
   return std::max<std::uint64_t>(1, allowed);
 }
 
+void LammpsEngine::controller_loads(SpecimenState& s) const {
+  measure_wall_loads(s);
+  read_mean_loads(s);
+}
+
+void LammpsEngine::read_mean_loads(SpecimenState& s) const {
+  for (std::size_t k = 0; k < s.walls.size(); ++k) {
+    if (!s.walls[k].motion || touching_steps_[k] < 2 * servo_block) continue;
+    const std::string fix = fmt::format("w{}_mean", k);
+    s.walls[k].force =
+        -Vec3{lammps_->fix_vector(fix, 0), lammps_->fix_vector(fix, 1), lammps_->fix_vector(fix, 2)};
+  }
+}
+
 void LammpsEngine::run_block(SpecimenState& s, std::uint64_t steps) {
   const bool moving = any_wall_moves(s);
-  if (moving) measure_wall_loads(s, steps);
+  if (moving) controller_loads(s);
   const std::vector<Wall> then = move_walls(s, steps);
   // Each run writes a few lines: after the set-up (kept in the log), the runs go to a second log
   // that starts afresh every 2 000 runs, so that it holds the last ones and any error, not 20 MB.
   if (runs_ % 2000 == 1) lammps_->command(fmt::format("log {}.runs", log_path_));
   lammps_->command(fmt::format("run {}{}", steps, runs_ == 0 ? " post no" : " pre no post no"));
   ++runs_;
+  step_ += steps;
   gather(s);
   for (std::size_t k = 0; k < s.walls.size(); ++k) {
     s.walls[k].offset = then[k].offset;
@@ -269,7 +292,10 @@ void LammpsEngine::run_block(SpecimenState& s, std::uint64_t steps) {
   }
   s.time += static_cast<double>(steps) * s.time_step;
   s.steps += steps;
-  measure_wall_loads(s, moving ? steps : 1);
+  measure_wall_loads(s);
+  for (std::size_t k = 0; k < s.walls.size(); ++k)
+    touching_steps_[k] = s.walls[k].contacts > 0 ? touching_steps_[k] + steps : 0;
+  if (moving) read_mean_loads(s);
 }
 
 void LammpsEngine::store_history(SpecimenState& s) const {
@@ -291,7 +317,8 @@ void LammpsEngine::advance(SpecimenState& s, std::uint64_t steps) {
   while (steps > 0) {
     std::uint64_t block = steps;
     if (moving) {
-      measure_wall_loads(s, block);
+      block = std::min(block, servo_block - step_ % servo_block);  // to the step its mean is taken on
+      controller_loads(s);
       block = steps_before_new_contact(s, block);
     }
     run_block(s, block);

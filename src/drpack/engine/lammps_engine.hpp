@@ -12,9 +12,14 @@
 // A wall with a motion (the servo platen, the vibration table's floor) moves as drpack's own
 // WallMotion says: before each block drpack advances a copy of the wall through the block's steps
 // on the loads it measured at the block's start, and LAMMPS moves the region linearly to where
-// the copy ends. A controller holds its command for the block, so the loads it divides by are
-// those of the block (springs over the block's steps, dashpots once): it removes its fraction of
-// the stress error per block, as it does per step in drpack's engine.
+// the copy ends. While a wall moves the blocks are 64 steps, ending on LAMMPS's multiples of 64,
+// and the force a moving wall reads is its mean over the last 64 steps, which LAMMPS sums over
+// its ranks (fix wall/gran/region's contacts, compute reduce, fix ave/time): a contact rings with
+// a period of a few steps, and an instant read once per block would catch it at a random phase.
+// Within 128 steps of a wall's first contact the mean still holds the steps before it, and the
+// wall reads its force now. A controller's gain is the one it has in drpack's engine (the
+// response of one step), and its command is held for the block (docs/lammps.md: a gain for the
+// whole block made the platen 3 times slower to reach its stress).
 // After each block drpack gathers positions, velocities, spins and forces, and measures each
 // wall's load with its own law on them (normal force, contacts, response), so stop criteria,
 // samples and analysis read the same SpecimenState either engine leaves.
@@ -39,7 +44,7 @@ class LammpsEngine final : public Engine {
   LammpsEngine& operator=(const LammpsEngine&) = delete;
 
   void advance(SpecimenState& specimen, std::uint64_t steps) override;
-  // 4 steps while a wall moves (its controller's update: docs/lammps.md says why), else 256.
+  // 64 steps while a wall moves (its controller's update: docs/lammps.md says why), else 256.
   std::uint64_t max_steps_per_advance(const SpecimenState& specimen) const override;
   // Builds drpack's lists afresh on the state LAMMPS left, without the history they held when the
   // stage began (it is not this state's), and computes its forces (springs at zero).
@@ -63,6 +68,12 @@ class LammpsEngine final : public Engine {
   std::unique_ptr<LammpsLink> lammps_;
   std::uint64_t runs_ = 0;            // LAMMPS run commands so far: the first sets up, the others continue
   std::vector<double> start_offset_;  // each wall's offset when its region was defined
+  std::uint64_t step_ = 0;            // LAMMPS's step count (it starts each stage at 0)
+  std::vector<std::uint64_t> touching_steps_;  // of each wall: steps since its contacts began
+  // Each moving wall's loads for its controller (the force as the class comment says), and
+  // that force alone.
+  void controller_loads(SpecimenState& s) const;
+  void read_mean_loads(SpecimenState& s) const;
   std::vector<double> buffer_;
 };
 

@@ -132,6 +132,15 @@ void LammpsLink::gather(const std::string& name, int count, std::vector<double>&
 
 double LammpsLink::step() const { return lammps_get_thermo(lmp_, const_cast<char*>("step")); }
 
+double LammpsLink::fix_vector(const std::string& fix, int i) const {
+  // A global vector's element comes back in memory LAMMPS allocated for it (its library API).
+  auto* value = static_cast<double*>(lammps_extract_fix(lmp_, fix.c_str(), 0, 1, i, 0));
+  if (!value) throw SimulationError(fmt::format("LAMMPS has no global vector from fix {}", fix));
+  const double v = *value;
+  lammps_free(value);
+  return v;
+}
+
 bool serve_lammps_ranks() {
   if (!mpi_running() && launched_by_mpirun()) {
     lammps_mpi_init();

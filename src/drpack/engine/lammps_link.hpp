@@ -29,6 +29,9 @@ class LammpsLink {
   void gather(const std::string& name, int count, std::vector<double>& data);
 
   double step() const;  // the current time step number
+  // Element i (from 0) of a fix's global vector, as LAMMPS last computed it. Read on this rank
+  // alone: the value is already summed over all ranks, so no other rank takes part.
+  double fix_vector(const std::string& fix, int i) const;
   int ranks() const { return ranks_; }
 
  private:

@@ -48,7 +48,8 @@ double contact_time_step_limit(const SpecimenState& s, DashpotTiming wall_dashpo
   const double m = p.mass.empty() ? 0.0 : *std::min_element(p.mass.begin(), p.mass.end());
   const double r = p.radius.empty() ? 0.0 : p.min_radius();
   double dt = contact_critical_time_step(s.particle_law.params(), 0.5 * m, 0.5 * r);
-  for (const Wall& w : s.walls) dt = std::min(dt, contact_critical_time_step(w.law.params(), m, r, wall_dashpot));
+  for (const Wall& w : s.walls)
+    dt = std::min(dt, contact_critical_time_step(w.law.params(), m, r, wall_dashpot));
   return dt;
 }
 
@@ -58,9 +59,11 @@ void set_time_step(SpecimenState& s, double dt, DashpotTiming wall_dashpot) {
   if (s.particles.size() > 0) {
     const double limit = contact_time_step_limit(s, wall_dashpot);
     if (dt > limit)
-      throw InputError("time_step", fmt::format("{:.4g} s is above the stability limit {:.4g} s of the stiffest "
-                                                "and lightest contact; use at most {:.4g} s",
-                                                dt, limit, default_time_step_safety(wall_dashpot) * critical_time_step(s)));
+      throw InputError(
+          "time_step",
+          fmt::format("{:.4g} s is above the stability limit {:.4g} s of the stiffest "
+                      "and lightest contact; use at most {:.4g} s",
+                      dt, limit, default_time_step_safety(wall_dashpot) * critical_time_step(s)));
   }
   s.time_step = dt;
 }

@@ -35,7 +35,7 @@ struct ContactHistory {
   };
   std::vector<Pair> pairs;
   std::vector<WallContact> walls;
-  std::vector<Vec3> position_at_build;      // empty: no lists were built for these particles
+  std::vector<Vec3> position_at_build;  // empty: no lists were built for these particles
   std::vector<double> wall_offset_at_build;
   // The largest squared displacement from position_at_build since the build, m2; negative when
   // not kept (a state file): it is then taken from the positions now.
