@@ -34,6 +34,9 @@ RUN_U153_OLD = ("`./build/drpack run examples/paper.toml -o runs/paper` with rep
                 f"version 4, the measurement sphere, the old stop rule), {VM}, shared, 2026-12-13/14")
 RUN_DENSEST = ("`scripts/studies/densest/run.sh reduced 25 1` (now scripts/studies/densest/run.sh), code 37848c4 (table and QVC) and 8787106 (frictionless walls), "
                f"one thread each, {VM}, the other core running the fuzzers")
+RUN_DENSEST_FULL = ("`DRPACK=BINARY scripts/studies/densest/run.sh full 25 1 /work/runs/densest-full`, the binary of "
+                    f"83220a6 (physics version 6), one thread, resumed over four sessions (2026-12-20/21), {VM}, "
+                    "the other core busy; the table's wall time in the summary")
 RUN_RUN_ON = ("`build/run_on_state examples/paper.toml runs/paper_v4/compact/mu_0.000000/state.drpk 0 0.4` "
               f"(scripts/studies/stop_rule/run_on_state.cpp, now scripts/studies/stop_rule/), code 9227cbc, physics version 4, 2 threads, {VM}")
 RUN_GRADINGS = ("U153, A, B: `scripts/studies/gradings/run.sh /work/runs/g10 1` (now scripts/studies/gradings/run.sh), binary of 9473c87; C: `drpack run "
@@ -352,7 +355,15 @@ def results_text():
 
 
 def densest_committed():
-    prefix = "docs/data/densest/reduced"  # written by scripts/studies/densest/run.sh
+    for box, title, run in (("reduced", "the reduced box (5 x 5 x 15 cm, U153)", RUN_DENSEST),
+                            ("full", "the full box (10 x 10 x 30 cm, U153)", RUN_DENSEST_FULL)):
+        prefix = f"docs/data/densest/{box}"  # written by scripts/studies/densest/run.sh
+        if box == "full" and not (REPO / (prefix + "_summary.json")).exists():
+            continue
+        densest_box(box, prefix, title, f"run: {run}")
+
+
+def densest_box(box, prefix, title, run):
     s = load(prefix + "_summary.json")
     v, q, w = s["vibration"], s["qvc_mu0"], s["qvc_mu0_smooth_walls"]
     rows = [("vibration_simulated_s", v["simulated_s"]), ("vibration_wall_s", v["wall_s"]),
@@ -369,15 +380,17 @@ def densest_committed():
             ("qvc0_smooth_walls_core_porosity", w["core_porosity"]), ("qvc0_smooth_walls_core_se", w["core_porosity_se"]),
             ("table_minus_qvc", s["difference"]["n_vibration_minus_qvc"]),
             ("table_minus_qvc_combined_errors", s["difference"]["combined_errors"])]
-    run = f"run: {RUN_DENSEST}"
-    write("densest_reduced.tsv", ["Figs. 8 and 9 in the reduced box (5 x 5 x 15 cm, U153): the vibration table at 14 kPa "
-                                  "and QVC mu_c = 0 from one loose state, core", source_line(prefix + "_summary.json"),
-                                  run, "columns: key, value"], kv(rows))
-    for part, name, title in (("vibration_windows", "densest_reduced_windows.dat", "the table's half-second windows"),
-                              ("vibration_cycles", "densest_reduced_cycles.dat", "the table's cycle means"),
-                              ("qvc_series", "densest_reduced_qvc.dat", "QVC mu_c = 0 against time")):
-        csv_copy(f"{prefix}_{part}.csv", name, [f"Figs. 8-9, reduced box: {title} (core; cn is the measurement "
+    write(f"densest_{box}.tsv", [f"Figs. 8 and 9 in {title}: the vibration table at 14 kPa "
+                                 "and QVC mu_c = 0 from one loose state, core", source_line(prefix + "_summary.json"),
+                                 run, "columns: key, value"], kv(rows))
+    for part, name, what in (("vibration_windows", f"densest_{box}_windows.dat", "the table's half-second windows"),
+                             ("vibration_cycles", f"densest_{box}_cycles.dat", "the table's cycle means"),
+                             ("qvc_series", f"densest_{box}_qvc.dat", "QVC mu_c = 0 against time")):
+        csv_copy(f"{prefix}_{part}.csv", name, [f"Figs. 8-9, {box} box: {what} (core; cn is the measurement "
                                                 f"sphere's; stress in Pa)", source_line(f"{prefix}_{part}.csv"), run])
+
+
+def mu0_run_on_committed():
     csv_copy("docs/data/paper_mu0_run_on.csv", "u153_full_mu0_run_on.dat",
              ["Fig. 9, full box: QVC mu_c = 0 run on for 0.4 s after its stop rule (core; stress in Pa)",
               source_line("docs/data/paper_mu0_run_on.csv"), f"run: {RUN_RUN_ON}"])
@@ -428,6 +441,7 @@ def committed():
     u153_repeat_committed()
     results_text()
     densest_committed()
+    mu0_run_on_committed()
     gradings_committed()
 
 
@@ -513,25 +527,6 @@ def from_runs(root):
             write("u153_cn_size_dense.dat", [f"Fig. 13: CN against d/d_min at mu_c = 0: CN = {a['a']:.6g} "
                                              f"exp({a['b']:.6g} d/d_min), R2 {a['r2']:.6g}", *src],
                   columns(["d_ratio_mid", "mean_cn", "particles", "used_in_fit"], bins))
-    d = REPO / "docs" / "data" / "densest"
-    if (d / "full_summary.json").exists():  # scripts/studies/densest/run.sh full writes it there
-        s = json.loads((d / "full_summary.json").read_text())
-        src = [source_line("docs/data/densest/full_summary.json"), run_line(root, "densest-full")]
-        v = s["vibration"]
-        rows = [("vibration_last_second_core_porosity", v["last_second"]["core_porosity"]),
-                ("vibration_last_second_core_se", v["last_second"]["core_porosity_se"]),
-                ("vibration_last_second_sphere_cn", v["last_second"]["cn"]),
-                ("vibration_simulated_s", v["simulated_s"]), ("vibration_wall_s", v["wall_s"]),
-                ("qvc0_core_porosity", s["qvc_mu0"]["core_porosity"]), ("qvc0_core_se", s["qvc_mu0"]["core_porosity_se"]),
-                ("qvc0_core_cn", s["qvc_mu0"]["cn"]), ("qvc0_simulated_s", s["qvc_mu0"]["simulated_s"]),
-                ("table_minus_qvc", s["difference"]["n_vibration_minus_qvc"]),
-                ("table_minus_qvc_combined_errors", s["difference"]["combined_errors"])]
-        write("densest_full.tsv", ["Figs. 8 and 9 in the full box: the table at 14 kPa and QVC mu_c = 0, core", *src,
-                                   "columns: key, value"], kv(rows))
-        csv_copy("docs/data/densest/full_vibration_windows.csv", "densest_full_windows.dat",
-                 ["Fig. 8, full box: the table's half-second windows (core; stress in Pa)", *src])
-        csv_copy("docs/data/densest/full_qvc_series.csv", "densest_full_qvc.dat",
-                 ["Fig. 9, full box: QVC mu_c = 0 against time (core; stress in Pa)", *src])
     for g in ("U153", "A", "B", "C"):
         f = root / "gradings-reduced" / g / "summary.json"
         s = complete(f)

@@ -319,7 +319,15 @@ def block_fig8():
                         g["vibration_last_second_core_porosity"], g["vibration_last_second_core_se"], U["dense_sphere_spread"]),
                 compare("table - QVC", "core, full box", P["vibration_porosity"] - P["qvc0_porosity"],
                         g["table_minus_qvc"], abs(g["table_minus_qvc"] / g["table_minus_qvc_combined_errors"]),
-                        math.sqrt(2) * U["dense_sphere_spread"])]
+                        math.sqrt(2) * U["dense_sphere_spread"]),
+                compare("vibration table: CN, last second", "measurement sphere, full box (no CN error measured)",
+                        P["vibration_cn"], g["vibration_last_second_sphere_cn"], digits=2),
+                f"| simulated time | full box: max_time (its stop rule had not held) | about {P['vibration_time_s']:g} s | "
+                f"{g['vibration_simulated_s']:.2f} s | | | | |",
+                f"| core porosity's trend over the last 5 s (per s) | full box, fit to the half-second means | | "
+                f"{g['vibration_trend_last_5s_per_s']:.2e} +- {g['vibration_trend_se_per_s']:.1e} | | | | |",
+                f"| platen stress, last second (kPa) | full box, cycle means | {P['surcharge_kPa']:g} | "
+                f"{g['vibration_last_second_platen_kPa']:.2f} | | | | |"]
         files = ["densest_reduced.tsv", "densest_full.tsv"]
     else:
         out += ["", "**The full box has no committed table run yet**: the rows above are the reduced box's."]
@@ -561,6 +569,7 @@ def gnuplot_numbers():
     v.update({"s_fit_a": SPHERE_FIT[0], "s_fit_b": SPHERE_FIT[1], "s_fit_c": SPHERE_FIT[2]})
     d = read_kv("densest_reduced.tsv")
     v["d_reduced_qvc0"] = d["qvc0_core_porosity"]
+    v["d_full_qvc0"] = read_kv("densest_full.tsv")["qvc0_core_porosity"] if exists("densest_full.tsv") else float("nan")
     for k, r in enumerate(read_dat("u153_cn_size_fits.dat"), 1):
         v[f"d_cnsize_A{k}"], v[f"d_cnsize_B{k}"] = r["A"], r["B"]
     for g in ("A", "B", "C"):

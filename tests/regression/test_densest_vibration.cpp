@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <string>
 
+#include "drpack/io/checkpoint.hpp"
 #include "drpack/io/results.hpp"
+#include "drpack/protocol/specimen.hpp"
 
 namespace drpack {
 namespace {
@@ -34,6 +36,31 @@ TEST(DensestByVibration, TheTablesStateIsNMinAndQvcAtZeroAPointOfTheSweep) {
   EXPECT_EQ(s.sweep.front().mu_c, 0.0);
   EXPECT_TRUE(std::isfinite(s.sweep.front().dr.value));
   EXPECT_NE(s.sweep.front().dr.value, 1.0);  // measured against the table's n_min
+}
+
+// densest.method = "qvc_then_vibration" through `drpack densest`: the table starts from QVC mu_c =
+// 0's end state, with the friction back at the material's 0.8 (QVC had it at 0), and runs to its
+// max_time (0.1 s here: the plumbing again).
+TEST(DensestByVibration, TheTableAfterQvcStartsFromQvcsStateWithTheMaterialsFriction) {
+  const std::string out = (std::filesystem::temp_directory_path() / "drpack-densest-shaken").string();
+  std::filesystem::remove_all(out);
+  const std::string cmd = std::string(DRPACK_BINARY) +
+                          " densest " DRPACK_SOURCE_DIR
+                          "/tests/regression/data/densest_shaken_tiny.toml -o " +
+                          out + " > " + out + ".log 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out << ".log";
+  const Checkpoint qvc = read_checkpoint(out + "/compact/mu_0.000000/state.drpk");
+  const Checkpoint shaken = read_checkpoint(out + "/densest/qvc_then_vibration/state.drpk");
+  EXPECT_EQ(qvc.specimen.particle_law.params().friction, 0.0);
+  EXPECT_EQ(shaken.specimen.particle_law.params().friction, Material{}.particle_particle.friction);
+  EXPECT_EQ(shaken.stage, "vibrate after QVC mu_c=0");
+  EXPECT_NEAR(read_stage_record(out + "/densest/qvc_then_vibration/result.json").simulated_time, 0.1, 0.01);
+  // From QVC's state, not the loose one: the bed's first sample is QVC's end, far below the loose.
+  const Checkpoint loose = read_checkpoint(out + "/loose/state.drpk");
+  const auto bed = [](const Checkpoint& c) {
+    return bed_height(c.specimen.particles.position, c.specimen.particles.radius);
+  };
+  EXPECT_LT(std::abs(bed(shaken) - bed(qvc)), 0.25 * std::abs(bed(loose) - bed(qvc)));
 }
 
 }  // namespace

@@ -657,13 +657,15 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
                        : dr_from == "sphere" ? PorosityMeasure::sphere
                                              : PorosityMeasure::bulk;
 
-  const std::string densest =
-      r.text("densest.method", "qvc", {"qvc", "qvc_smooth_walls", "vibration"},
-             "the densest state, n_min (Dr = 1): QVC at mu_c = 0 (the paper's), QVC at mu_c = 0 with the "
-             "walls frictionless too, or the vibration table ([vibration], run to its stop rule)");
-  c.densest = densest == "vibration"          ? DensestMethod::vibration
-              : densest == "qvc_smooth_walls" ? DensestMethod::qvc_smooth_walls
-                                              : DensestMethod::qvc;
+  const std::string densest = r.text(
+      "densest.method", "qvc", {"qvc", "qvc_smooth_walls", "vibration", "qvc_then_vibration"},
+      "the densest state, n_min (Dr = 1): QVC at mu_c = 0 (the paper's), QVC at mu_c = 0 with the "
+      "walls frictionless too, the vibration table from the loose state ([vibration], run to its stop "
+      "rule or max_time), or the table from QVC mu_c = 0's state, the friction back to the material's");
+  c.densest = densest == "vibration"            ? DensestMethod::vibration
+              : densest == "qvc_smooth_walls"   ? DensestMethod::qvc_smooth_walls
+              : densest == "qvc_then_vibration" ? DensestMethod::qvc_then_vibration
+                                                : DensestMethod::qvc;
 
   c.output.formats =
       r.texts("output.formats", c.output.formats,
@@ -694,9 +696,10 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
 }  // namespace
 
 const char* densest_method_name(DensestMethod m) {
-  return m == DensestMethod::vibration          ? "vibration"
-         : m == DensestMethod::qvc_smooth_walls ? "qvc_smooth_walls"
-                                                : "qvc";
+  return m == DensestMethod::vibration            ? "vibration"
+         : m == DensestMethod::qvc_smooth_walls   ? "qvc_smooth_walls"
+         : m == DensestMethod::qvc_then_vibration ? "qvc_then_vibration"
+                                                  : "qvc";
 }
 
 namespace {

@@ -25,7 +25,7 @@ enum class PorosityMeasure { core, sphere, bulk };
 // The state every Dr is measured against (n_min, Dr = 1): QVC at mu_c = 0 (the paper's), the same
 // with frictionless walls too, or the vibration table itself (docs/RESULTS.md says which matches
 // the table, and why the default is what it is).
-enum class DensestMethod { qvc, qvc_smooth_walls, vibration };
+enum class DensestMethod { qvc, qvc_smooth_walls, vibration, qvc_then_vibration };
 const char* densest_method_name(DensestMethod m);  // as the case file names it
 
 struct CalibrationSettings {

@@ -143,7 +143,8 @@ void check_vibration_container(const CaseConfig& c, const char* asked_by) {
 
 void check_case_rules(const CaseConfig& c) {
   if (c.vibration_enabled) check_vibration_container(c);
-  if (c.densest == DensestMethod::vibration) check_vibration_container(c, "densest.method");
+  if (c.densest == DensestMethod::vibration || c.densest == DensestMethod::qvc_then_vibration)
+    check_vibration_container(c, "densest.method");
   check_sweep(c);
   check_seeds(c);
   check_rev(c);

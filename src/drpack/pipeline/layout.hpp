@@ -15,6 +15,7 @@ inline constexpr const char* target = "target";
 inline constexpr const char* reequilibrated = "target/reequilibrated";
 inline constexpr const char* vibration = "vibration";
 inline constexpr const char* densest_smooth_walls =
-    "densest/qvc_smooth_walls";  // QVC, walls frictionless too
+    "densest/qvc_smooth_walls";                                              // QVC, walls frictionless too
+inline constexpr const char* densest_shaken = "densest/qvc_then_vibration";  // QVC's state on the table
 
 }  // namespace drpack::layout

@@ -450,24 +450,35 @@ StageResult Pipeline::reequilibrate(const StageResult& tgt) {
 }
 
 StageResult Pipeline::densest(const StageResult& qvc_at_zero) {
-  if (config_.densest == DensestMethod::vibration) return vibrate();
-  if (config_.densest == DensestMethod::qvc) return qvc_at_zero;
+  switch (config_.densest) {
+    case DensestMethod::qvc:
+      return qvc_at_zero;
+    case DensestMethod::vibration:
+      return vibrate();
+    case DensestMethod::qvc_then_vibration:
+      return vibrate_from(qvc_at_zero, "vibrate after QVC mu_c=0", layout::densest_shaken);
+    case DensestMethod::qvc_smooth_walls:
+      break;
+  }
   return compact_loose(0.0, true);
 }
 
-StageResult Pipeline::vibrate() {
+StageResult Pipeline::vibrate() { return vibrate_from(loose(), "vibrate", layout::vibration); }
+
+StageResult Pipeline::vibrate_from(const StageResult& base, const char* name, const char* dir) {
   check_vibration_container(config_);
-  const StageResult base = loose();
+  const double friction = config_.material.particle_particle.friction;
   const auto prepare = [&] {
     SpecimenState s = base.state->specimen;
     place_platen(s, config_.box);
+    set_particle_friction(s, friction);  // QVC's state left it at mu_c
     return s;
   };
   const auto run = [&](SpecimenState& s, const StageHooks& h, StageState& st) {
     return run_vibration(s, config_.box, config_.vibration, config_.analysis, h, st);
   };
-  return stage({"vibrate",
-                layout::vibration,
+  return stage({name,
+                dir,
                 {base.hash, config_.resolved["vibration"], config_.resolved["compaction"]},
                 prepare,
                 run,

@@ -67,7 +67,9 @@ class Pipeline {
   CalibrationFits calibrate(const std::vector<StageResult>& sweep);
   StageResult target(double dr);  // closed loop; writes target/
   const TargetOutcome& target_outcome() const { return target_outcome_; }
-  StageResult vibrate();
+  StageResult vibrate();  // the table from the loose state
+  // The table from `base`'s state, its friction the material's, as the stage `name` in `dir`.
+  StageResult vibrate_from(const StageResult& base, const char* name, const char* dir);
   // Any stage, by its spec: from memory when this run has it, else from disk when its inputs are
   // unchanged, else run (resumed from its checkpoint when there is one) and its files written.
   StageResult stage(const StageSpec& spec);
