@@ -666,6 +666,10 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
               : densest == "qvc_smooth_walls"   ? DensestMethod::qvc_smooth_walls
               : densest == "qvc_then_vibration" ? DensestMethod::qvc_then_vibration
                                                 : DensestMethod::qvc;
+  c.densest_shake_friction =
+      r.number("densest.shake_friction", c.material.particle_particle.friction, non_negative(), none,
+               "qvc_then_vibration: the particles' friction while QVC's state is on the table (default: "
+               "material.particle's)");
 
   c.output.formats =
       r.texts("output.formats", c.output.formats,

@@ -66,6 +66,8 @@ struct CaseConfig {
   AnalysisSettings analysis;
   PorosityMeasure porosity_measure = PorosityMeasure::core;
   DensestMethod densest = DensestMethod::qvc;
+  // qvc_then_vibration: the particles' friction on the table (the reader defaults it to the material's)
+  double densest_shake_friction = Material{}.particle_particle.friction;
   OutputSettings output;
 
   nlohmann::json resolved;  // every option with the value used, SI, for the outputs and hashes

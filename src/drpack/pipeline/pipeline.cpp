@@ -456,18 +456,24 @@ StageResult Pipeline::densest(const StageResult& qvc_at_zero) {
     case DensestMethod::vibration:
       return vibrate();
     case DensestMethod::qvc_then_vibration:
-      return vibrate_from(qvc_at_zero, "vibrate after QVC mu_c=0", layout::densest_shaken);
+      return vibrate_from(qvc_at_zero, "vibrate after QVC mu_c=0", layout::densest_shaken,
+                          config_.densest_shake_friction, {config_.densest_shake_friction});
     case DensestMethod::qvc_smooth_walls:
       break;
   }
   return compact_loose(0.0, true);
 }
 
-StageResult Pipeline::vibrate() { return vibrate_from(loose(), "vibrate", layout::vibration); }
+StageResult Pipeline::vibrate() {
+  return vibrate_from(loose(), "vibrate", layout::vibration, config_.material.particle_particle.friction, {});
+}
 
-StageResult Pipeline::vibrate_from(const StageResult& base, const char* name, const char* dir) {
+StageResult Pipeline::vibrate_from(const StageResult& base, const char* name, const char* dir,
+                                   double friction, const std::vector<nlohmann::json>& more_inputs) {
   check_vibration_container(config_);
-  const double friction = config_.material.particle_particle.friction;
+  std::vector<nlohmann::json> inputs{base.hash, config_.resolved["vibration"],
+                                     config_.resolved["compaction"]};
+  inputs.insert(inputs.end(), more_inputs.begin(), more_inputs.end());
   const auto prepare = [&] {
     SpecimenState s = base.state->specimen;
     place_platen(s, config_.box);
@@ -477,13 +483,7 @@ StageResult Pipeline::vibrate_from(const StageResult& base, const char* name, co
   const auto run = [&](SpecimenState& s, const StageHooks& h, StageState& st) {
     return run_vibration(s, config_.box, config_.vibration, config_.analysis, h, st);
   };
-  return stage({name,
-                dir,
-                {base.hash, config_.resolved["vibration"], config_.resolved["compaction"]},
-                prepare,
-                run,
-                omp_get_max_threads(),
-                base.core().layout});
+  return stage({name, dir, inputs, prepare, run, omp_get_max_threads(), base.core().layout});
 }
 
 void Pipeline::export_specimen(const StageResult& s, const std::string& basename) const {

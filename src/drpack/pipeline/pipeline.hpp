@@ -68,8 +68,10 @@ class Pipeline {
   StageResult target(double dr);  // closed loop; writes target/
   const TargetOutcome& target_outcome() const { return target_outcome_; }
   StageResult vibrate();  // the table from the loose state
-  // The table from `base`'s state, its friction the material's, as the stage `name` in `dir`.
-  StageResult vibrate_from(const StageResult& base, const char* name, const char* dir);
+  // The table from `base`'s state with the particles' friction `friction`, as the stage `name`
+  // in `dir`; `more_inputs` join the stage's hashed inputs.
+  StageResult vibrate_from(const StageResult& base, const char* name, const char* dir, double friction,
+                           const std::vector<nlohmann::json>& more_inputs);
   // Any stage, by its spec: from memory when this run has it, else from disk when its inputs are
   // unchanged, else run (resumed from its checkpoint when there is one) and its files written.
   StageResult stage(const StageSpec& spec);

@@ -215,6 +215,15 @@ TEST(CaseConfig, VibrationPlatenCanFollowTheTable) {
   EXPECT_DOUBLE_EQ(c.vibration.limits.check_interval, 1.0 / 60.0);  // averages over whole periods
 }
 
+// QVC's state on the table shakes with the material's friction unless the case says otherwise.
+TEST(CaseConfig, TheShakeAfterQvcTakesTheMaterialsFrictionUnlessGiven) {
+  const std::string shaken = "[densest]\nmethod = \"qvc_then_vibration\"\n";
+  const std::string rough = "[material]\nparticle = { friction = 0.3 }\n";
+  EXPECT_EQ(parse(grading + rough + shaken).densest_shake_friction, 0.3);
+  EXPECT_EQ(parse(grading + rough + shaken + "shake_friction = 0.0\n").densest_shake_friction, 0.0);
+  EXPECT_EQ(field_of(grading + shaken + "shake_friction = -0.1\n"), "densest.shake_friction");
+}
+
 TEST(CaseConfig, DensestFrictionIsAlwaysSwept) {
   const CaseConfig c = parse(grading + "[calibration]\nfrictions = [0.4, 0.1, 0.1]\n");
   EXPECT_EQ(c.calibration.frictions, (std::vector<double>{0.0, 0.1, 0.4}));
