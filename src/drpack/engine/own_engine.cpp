@@ -18,7 +18,7 @@ void OwnEngine::load(const SpecimenState& specimen) {
   s_ = const_cast<SpecimenState*>(&specimen);
   particle_rolling_ = RollingResistance(specimen.particle_law.params());
   ContactHistory history = specimen.contacts;
-  if (history.position_at_build.empty() && specimen.particles.size() > 0) {  // lists where they stand
+  if (history.position_at_build.empty()) {  // no lists yet: built where the particles stand
     history = {};
     history.position_at_build = specimen.particles.position;
     for (const Wall& w : specimen.walls) history.wall_offset_at_build.push_back(w.offset);

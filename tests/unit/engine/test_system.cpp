@@ -8,6 +8,7 @@
 #include "drpack/core/rng.hpp"
 #include "drpack/physics/contact_geometry.hpp"
 #include "support/builders.hpp"
+#include "support/small_box.hpp"
 
 namespace drpack {
 namespace {
@@ -155,6 +156,44 @@ void expect_brute_force_sum(const SpecimenState& s, const Springs& springs, cons
     ASSERT_LT(norm(p.force[i] - f[i]), 1e-12 * scale_f) << i;
     ASSERT_LT(norm(p.torque[i] - t[i]), 1e-12 * scale_t) << i;
   }
+}
+
+// The seam between the specimen and its engine: a specimen handed back (store_history) and
+// advanced by a fresh engine goes on bitwise as the one that kept its engine, through several
+// list rebuilds. Without the springs of its history it would not (checked by breaking it once).
+TEST(OwnEngine, AFreshEngineGoesOnFromTheStoredHistoryBitwise) {
+  const test::OneThread one_thread;
+  SpecimenState kept = jittered_overlapping_block();
+  kept.skin = 2e-5;  // lists rebuilt every few hundred steps, so the rebuilds' timing is tested
+  OwnEngine engine;
+  engine.advance(kept, 300);
+  engine.store_history(kept);
+  ASSERT_FALSE(kept.contacts.pairs.empty());
+  SpecimenState handed = kept;
+  OwnEngine fresh;
+  engine.advance(kept, 700);
+  fresh.advance(handed, 700);
+  EXPECT_EQ(kept.particles.position, handed.particles.position);
+  EXPECT_EQ(kept.particles.angular_velocity, handed.particles.angular_velocity);
+  EXPECT_EQ(handed.steps, kept.steps);
+  EXPECT_GT(fresh.neighbor_rebuilds(), 1u);
+}
+
+// The contact reports read a specimen as it is: with no history (no engine ever ran it) the
+// springs are zero and the lists are built where the particles stand, none moved; with no
+// particles there is nothing to report.
+TEST(ContactReports, ReadASpecimenWithoutHistoryOrParticlesAndLeaveItAsItIs) {
+  const SpecimenState s = two_touching();
+  const std::vector<Vec3> before = s.particles.position;
+  const std::vector<ContactForce> forces = contact_forces(s);
+  ASSERT_EQ(forces.size(), 1u);
+  EXPECT_LT(forces[0].force.x, 0.0);  // on the first sphere, pushed away from the second
+  EXPECT_GT(elastic_energy(s), 0.0);
+  EXPECT_EQ(s.particles.position, before);
+  SpecimenState empty;
+  empty.walls.push_back(test::plane("floor", {0, 0, 1}, 0.0, test::contact(1e7, 4e6, 0.8, 0.5)));
+  EXPECT_TRUE(contact_forces(empty).empty());
+  EXPECT_EQ(elastic_energy(empty), 0.0);
 }
 
 TEST_P(ForceSum, PairLoopEqualsTheBruteForceSumOfTheScalarLaw) {
