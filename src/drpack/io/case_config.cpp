@@ -1,5 +1,6 @@
 #include "drpack/io/case_config.hpp"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,16 @@
 #include "drpack/physics/time_step.hpp"
 
 namespace drpack {
+
+namespace {
+// densest.method's names, as the case file and summary.json spell them: the one list both ways.
+constexpr std::array<std::pair<const char*, DensestMethod>, 4> densest_methods{{
+    {"qvc", DensestMethod::qvc},
+    {"qvc_smooth_walls", DensestMethod::qvc_smooth_walls},
+    {"vibration", DensestMethod::vibration},
+    {"qvc_then_vibration", DensestMethod::qvc_then_vibration},
+}};
+}  // namespace
 
 namespace {
 
@@ -657,15 +668,15 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
                        : dr_from == "sphere" ? PorosityMeasure::sphere
                                              : PorosityMeasure::bulk;
 
+  std::vector<std::string> densest_names;
+  for (const auto& [name, method] : densest_methods) densest_names.emplace_back(name);
   const std::string densest = r.text(
-      "densest.method", "qvc", {"qvc", "qvc_smooth_walls", "vibration", "qvc_then_vibration"},
+      "densest.method", "qvc", densest_names,
       "the densest state, n_min (Dr = 1): QVC at mu_c = 0 (the paper's), QVC at mu_c = 0 with the "
       "walls frictionless too, the vibration table from the loose state ([vibration], run to its stop "
       "rule or max_time), or the table from QVC mu_c = 0's state, the friction back to the material's");
-  c.densest = densest == "vibration"            ? DensestMethod::vibration
-              : densest == "qvc_smooth_walls"   ? DensestMethod::qvc_smooth_walls
-              : densest == "qvc_then_vibration" ? DensestMethod::qvc_then_vibration
-                                                : DensestMethod::qvc;
+  for (const auto& [name, method] : densest_methods)
+    if (densest == name) c.densest = method;
   c.densest_shake_friction =
       r.number("densest.shake_friction", c.material.particle_particle.friction, non_negative(), none,
                "qvc_then_vibration: the particles' friction while QVC's state is on the table (default: "
@@ -700,10 +711,9 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
 }  // namespace
 
 const char* densest_method_name(DensestMethod m) {
-  return m == DensestMethod::vibration            ? "vibration"
-         : m == DensestMethod::qvc_smooth_walls   ? "qvc_smooth_walls"
-         : m == DensestMethod::qvc_then_vibration ? "qvc_then_vibration"
-                                                  : "qvc";
+  for (const auto& [name, method] : densest_methods)
+    if (method == m) return name;
+  return "qvc";
 }
 
 namespace {
