@@ -277,7 +277,6 @@ void LammpsEngine::read_mean_loads(SpecimenState& s) const {
 
 void LammpsEngine::run_block(SpecimenState& s, std::uint64_t steps) {
   const bool moving = any_wall_moves(s);
-  if (moving) controller_loads(s);
   const std::vector<Wall> then = move_walls(s, steps);
   // Each run writes a few lines: after the set-up (kept in the log), the runs go to a second log
   // that starts afresh every 2 000 runs, so that it holds the last ones and any error, not 20 MB.
@@ -314,11 +313,13 @@ void LammpsEngine::finish(SpecimenState& s) {
 void LammpsEngine::advance(SpecimenState& s, std::uint64_t steps) {
   if (!lammps_) start(s);
   const bool moving = any_wall_moves(s);
+  // Each block ends by measuring the loads its successor's controllers read (run_block), and
+  // nothing changes the specimen between blocks but the engine: the first block measures them.
+  if (moving && runs_ == 0) controller_loads(s);
   while (steps > 0) {
     std::uint64_t block = steps;
     if (moving) {
       block = std::min(block, servo_block - step_ % servo_block);  // to the step its mean is taken on
-      controller_loads(s);
       block = steps_before_new_contact(s, block);
     }
     run_block(s, block);
