@@ -16,7 +16,11 @@
 #include "drpack/engine/own_engine.hpp"
 #include "drpack/io/checkpoint.hpp"
 #include "drpack/io/exports.hpp"
+#include "drpack/protocol/compact.hpp"
 #include "drpack/protocol/specimen.hpp"
+#ifdef DRPACK_HAVE_LAMMPS
+#include "drpack/engine/lammps_engine.hpp"
+#endif
 
 namespace drpack::cli {
 
@@ -67,12 +71,20 @@ void run_bench(const BenchOptions& o) {
   if (o.steps < 1) throw InputError("--steps", "must be at least 1");
   if (!(o.time_step > 0.0 && o.time_step < 1.0)) throw InputError("--time-step", "must be in (0, 1) s");
   if (o.tile < 1 || o.tile > 64) throw InputError("--tile", "must be in [1, 64]");
+  if (!(o.platen_stress >= 0.0 && o.platen_stress < 1e9))
+    throw InputError("--platen-kpa", "must be at least 0 (0: no platen) and below 10^6 kPa");
   omp_set_num_threads(o.threads);
   Container box;
   ParticleStore p = load(o.packing, o.tile, box);
   EngineSettings engine;
   engine.time_step = o.time_step;
   SpecimenState s = make_container_specimen(std::move(p), box, Material{}, engine);
+  if (o.platen_stress > 0.0) {
+    place_platen(s, box);
+    ServoSettings servo;
+    servo.target_stress = o.platen_stress;
+    find_wall(s, platen_wall)->motion = make_servo(s, servo);
+  }
   const EngineKind kind = engine_kind(o.engine, "--engine");
   const std::shared_ptr<Engine> runner =
       make_engine(kind, (std::filesystem::temp_directory_path() / "drpack-bench-lammps.log").string());
@@ -88,6 +100,11 @@ void run_bench(const BenchOptions& o) {
   // drpack's own engine reports its lists; another engine keeps its own.
   const auto* own = dynamic_cast<const OwnEngine*>(runner.get());
   const std::size_t rebuilds0 = own ? own->neighbor_rebuilds() : 0;
+#ifdef DRPACK_HAVE_LAMMPS
+  const auto* lammps = dynamic_cast<const LammpsEngine*>(runner.get());
+  const double advance0 = lammps ? lammps->advance_seconds() : 0.0,
+               run0 = lammps ? lammps->lammps_run_seconds() : 0.0;
+#endif
   const auto t0 = std::chrono::steady_clock::now();
   run(static_cast<std::uint64_t>(o.steps));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -101,6 +118,18 @@ void run_bench(const BenchOptions& o) {
                       {"time_step_s", s.time_step},
                       {"box_m", {box.lx, box.ly, box.lz}},  // what a peer must use too
                       {"periodic", box.periodic_cell().active()}};
+#ifdef DRPACK_HAVE_LAMMPS
+  if (lammps) {
+    const double advance = lammps->advance_seconds() - advance0,
+                 in_runs = lammps->lammps_run_seconds() - run0;
+    j["drpack_share_of_advance"] = (advance - in_runs) / advance;  // drpack's work between LAMMPS's runs
+  }
+#endif
+  if (const Wall* platen = o.platen_stress > 0.0 ? find_wall(s, platen_wall) : nullptr) {
+    j["platen_stress_pa"] = platen->normal_stress();
+    j["platen_height_m"] = -platen->offset;
+    j["bed_height_m"] = bed_height(s.particles.position, s.particles.radius);
+  }
   if (own) {
     j["neighbor_pairs"] = own->neighbor_pairs();
     j["neighbor_rebuilds"] = own->neighbor_rebuilds() - rebuilds0;

@@ -14,6 +14,7 @@
 #include "bench.hpp"
 #include "drpack/analysis/packing.hpp"
 #include "drpack/core/error.hpp"
+#include "drpack/core/units.hpp"
 #include "drpack/io/case_config.hpp"
 #include "drpack/io/checkpoint.hpp"
 #include "drpack/io/deck.hpp"
@@ -31,7 +32,7 @@ struct Options {
   std::string case_file, out_dir = "drpack-out", file, format, output, grading_csv, engine;
   double mu = 0.0, dr = -1.0;
   int threads = 0, bench_threads = 1, steps = 20000;
-  double bench_time_step = 1.0e-6;
+  double bench_time_step = 1.0e-6, bench_platen_kpa = 0.0;
   int tile = 1;
   bool json = false;
   std::string packing;
@@ -127,6 +128,8 @@ void register_commands(CLI::App& app) {
   bench->add_option("--time-step", opt.bench_time_step, "time step, s (default: the peers' 1e-6)");
   bench->add_option("--tile", opt.tile, "lay N x N copies of the packing side by side (default 1)");
   bench->add_flag("--json", opt.json, "print one JSON object");
+  bench->add_option("--platen-kpa", opt.bench_platen_kpa,
+                    "a servo platen on the bed at this stress, as QVC's (default 0: none)");
   bench->add_option("--engine", opt.engine, "drpack (default) or lammps (under mpirun: its ranks)")
       ->check(CLI::IsMember({"drpack", "lammps"}));
   app.add_subcommand("config-reference", "print every case-file key as a Markdown table");
@@ -147,7 +150,8 @@ void dispatch(const CLI::App& app) {
   }
   if (name == "bench")
     return run_bench({opt.packing, opt.bench_threads, opt.steps, opt.bench_time_step, opt.tile, opt.json,
-                      opt.engine.empty() ? engine_name(EngineKind::drpack) : opt.engine});
+                      opt.engine.empty() ? engine_name(EngineKind::drpack) : opt.engine,
+                      opt.bench_platen_kpa * units::kPa});
   if (name == "target" && !(opt.dr >= 0.0 && opt.dr <= 1.0))
     throw InputError("--dr", fmt::format("must be in [0, 1], got {}", opt.dr));
   Pipeline p = make_pipeline();

@@ -6,12 +6,20 @@
 # then STEPS timed, the LAMMPS engine in the blocks a stage runs it in (the state read back every
 # 256 steps). One JSON line per run; docs/PERFORMANCE.md has the table. Memory: the peak resident
 # set of drpack's process (rank 0), and LAMMPS's own per-rank figure from its log.
-# Usage: scripts/bench/bench_lammps_engine.sh [STEPS]   (about 8 minutes on the 2-core machine)
+# MODE compaction puts QVC's servo platen on the bed at 14 kPa (`--platen-kpa 14`): the LAMMPS
+# engine then runs a compaction's 64-step blocks, and reports drpack's share of them.
+# Usage: scripts/bench/bench_lammps_engine.sh [STEPS] [settling|compaction]
+#        (about 8 minutes on the 2-core machine)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-steps=${1:-1000}
-bin=build/drpack
+steps=${1:-1000} mode=${2:-settling}
+bin=${DRPACK:-build/drpack}
 bed=(--packing bench/data/u153_full_settled.csv --tile 4 --steps "$steps" --json)
+case $mode in
+  settling) ;;
+  compaction) bed+=(--platen-kpa 14) ;;
+  *) echo "MODE must be settling or compaction" >&2; exit 2 ;;
+esac
 root=()
 [ "$(id -u)" -eq 0 ] && root=(--allow-run-as-root)
 log=${TMPDIR:-/tmp}/drpack-bench-lammps.log

@@ -23,6 +23,9 @@
 #include <fstream>
 #include <iterator>
 
+#include <nlohmann/json.hpp>
+
+#include "drpack/analysis/porosity.hpp"
 #include "drpack/engine/engine.hpp"
 #include "drpack/io/checkpoint.hpp"
 #include "drpack/io/results.hpp"
@@ -107,6 +110,32 @@ TEST(LammpsEngineCase, CompactsUnderTheServoOnOneAndOnTwoRanks) {
   EXPECT_LT(std::abs(n1.value - n2.value), 2.0 * std::hypot(n1.standard_error, n2.standard_error))
       << n1.value << " +- " << n1.standard_error << " on one rank, " << n2.value << " +- "
       << n2.standard_error << " on two";
+}
+
+// `drpack bench --platen-kpa` runs a compaction's blocks on the LAMMPS engine (the servo platen on
+// the bed, 64-step blocks with its mean force) and reports drpack's share of their wall time,
+// which issue #32's benchmark reads (scripts/bench/bench_lammps_engine.sh compaction).
+TEST(LammpsEngineCase, TheBenchRunsACompactionsBlocksAndReportsDrpacksShare) {
+  if (!lammps_engine_available()) GTEST_SKIP() << "built without LAMMPS";
+  const test::TinyCompaction one = test::compact_tiny_case("lammps_tiny", "drpack-lammps-1", /*fresh=*/false);
+  ASSERT_EQ(one.status, 0) << "see " << one.out << ".log";
+  const std::string out = one.out + "-bench.json";
+  const std::string cmd = std::string(DRPACK_BINARY) + " bench --packing " + one.out +
+                          "/loose/state.drpk --steps 8000 --platen-kpa 14 --engine lammps --json > " + out +
+                          " 2> " + out + ".log";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out << ".log";
+  std::ifstream in(out);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["engine"].get<std::string>(), "lammps, 1 MPI rank");
+  const double share = j["drpack_share_of_advance"].get<double>();
+  EXPECT_GT(share, 0.0);
+  EXPECT_LT(share, 1.0);
+  // The platen went down with the slumping bed and rests on it (the stress on this loose bed of
+  // 200 spheres comes and goes as its top sphere gives way).
+  const Checkpoint loose = read_checkpoint(one.out + "/loose/state.drpk");
+  const double platen = j["platen_height_m"].get<double>();
+  EXPECT_LT(platen, bed_height(loose.specimen.particles.position, loose.specimen.particles.radius) - 1e-4);
+  EXPECT_NEAR(platen, j["bed_height_m"].get<double>(), 1e-5);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -19,6 +20,11 @@ namespace {
 constexpr const char* field = "engine.backend";
 // A moving wall's block and the window of its mean force (lammps_engine.hpp).
 constexpr std::uint64_t servo_block = 64;
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 // The loads the particles put on each wall now, with the wall's own law, as drpack's force loop
 // measures them: the springs' history is not known here, so the tangential part is the dashpot's
@@ -281,7 +287,9 @@ void LammpsEngine::run_block(SpecimenState& s, std::uint64_t steps) {
   // Each run writes a few lines: after the set-up (kept in the log), the runs go to a second log
   // that starts afresh every 2 000 runs, so that it holds the last ones and any error, not 20 MB.
   if (runs_ % 2000 == 1) lammps_->command(fmt::format("log {}.runs", log_path_));
+  const auto t0 = Clock::now();
   lammps_->command(fmt::format("run {}{}", steps, runs_ == 0 ? " post no" : " pre no post no"));
+  run_seconds_ += seconds_since(t0);
   ++runs_;
   step_ += steps;
   gather(s);
@@ -311,6 +319,7 @@ void LammpsEngine::finish(SpecimenState& s) {
 }
 
 void LammpsEngine::advance(SpecimenState& s, std::uint64_t steps) {
+  const auto t0 = Clock::now();
   if (!lammps_) start(s);
   const bool moving = any_wall_moves(s);
   // Each block ends by measuring the loads its successor's controllers read (run_block), and
@@ -325,6 +334,7 @@ void LammpsEngine::advance(SpecimenState& s, std::uint64_t steps) {
     run_block(s, block);
     steps -= block;
   }
+  advance_seconds_ += seconds_since(t0);
 }
 
 }  // namespace drpack

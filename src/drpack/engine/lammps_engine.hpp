@@ -53,6 +53,11 @@ class LammpsEngine final : public Engine {
   void store_history(SpecimenState& specimen) const override;
   // "lammps", with its ranks once started: "lammps, 2 MPI ranks".
   std::string name() const override;
+  // Wall seconds in advance() so far, and of those inside LAMMPS's run commands: the rest is
+  // drpack's own share of a block (the gather, the walls' loads and paths), while the other ranks
+  // wait (issue #32 asks it to stay at most 5 %).
+  double advance_seconds() const { return advance_seconds_; }
+  double lammps_run_seconds() const { return run_seconds_; }
 
  private:
   void start(const SpecimenState& specimen);
@@ -75,6 +80,7 @@ class LammpsEngine final : public Engine {
   void controller_loads(SpecimenState& s) const;
   void read_mean_loads(SpecimenState& s) const;
   std::vector<double> buffer_;
+  double advance_seconds_ = 0.0, run_seconds_ = 0.0;
 };
 
 }  // namespace drpack

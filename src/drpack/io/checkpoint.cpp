@@ -59,9 +59,9 @@ class StateWriter {
   // The same calls as StateReader's, so that a record's fields are listed once for both
   // (params_fields, wall_fields).
   static constexpr bool reading = false;
-  template <class T>
-  void field(const T& v) {
-    pod(v);
+  template <class... T>
+  void field(const T&... v) {
+    (pod(v), ...);
   }
   void flag(bool v) { pod<std::uint8_t>(v); }
   template <class E>
@@ -107,9 +107,9 @@ class StateReader {
     return v;
   }
   static constexpr bool reading = true;
-  template <class T>
-  void field(T& v) {
-    v = pod<T>();
+  template <class... T>
+  void field(T&... v) {
+    ((v = pod<T>()), ...);  // a fold over the comma operator runs left to right: the file's order
   }
   void flag(bool& v) { v = pod<std::uint8_t>() != 0; }
   // An enum stored as a byte, refused beyond its last value `last`.
@@ -143,18 +143,11 @@ class StateReader {
 // StateWriter (p const) or a StateReader.
 template <class Io, class Params>
 void params_fields(Io& io, Params& p) {
-  io.field(p.normal_stiffness);
-  io.field(p.shear_stiffness);
-  io.field(p.friction);
-  io.field(p.normal_damping_ratio);
-  io.field(p.shear_damping_ratio);
+  io.field(p.normal_stiffness, p.shear_stiffness, p.friction, p.normal_damping_ratio, p.shear_damping_ratio);
   io.flag(p.no_tension);
   io.enumeration(p.model, ContactModel::hertz_mindlin, "contact model");
-  io.field(p.effective_youngs_modulus);
-  io.field(p.effective_shear_modulus);
-  io.field(p.restitution);
-  io.field(p.rolling_friction);
-  io.field(p.rolling_damping);
+  io.field(p.effective_youngs_modulus, p.effective_shear_modulus, p.restitution, p.rolling_friction,
+           p.rolling_damping);
 }
 void write_params(StateWriter& w, const ContactParams& p) { params_fields(w, p); }
 ContactParams read_params(StateReader& r) {
@@ -171,19 +164,12 @@ void wall_fields(Io& io, W& wall) {
   else
     io.str(wall.name);
   io.enumeration(wall.shape, WallShape::cylinder, "wall shape");
-  io.field(wall.normal);
-  io.field(wall.offset);
-  io.field(wall.axis);
-  io.field(wall.radius);
-  io.field(wall.velocity);
+  io.field(wall.normal, wall.offset, wall.axis, wall.radius, wall.velocity);
   if constexpr (Io::reading)
     wall.law = ContactLaw(read_params(io));
   else
     write_params(io, wall.law.params());
-  io.field(wall.force);
-  io.field(wall.contacts);
-  io.field(wall.velocity_response);
-  io.field(wall.area);
+  io.field(wall.force, wall.contacts, wall.velocity_response, wall.area);
 }
 
 // The whole file, its magic and checksum checked; returns the payload between them.
