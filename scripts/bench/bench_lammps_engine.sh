@@ -6,20 +6,28 @@
 # then STEPS timed, the LAMMPS engine in the blocks a stage runs it in (the state read back every
 # 256 steps). One JSON line per run; docs/PERFORMANCE.md has the table. Memory: the peak resident
 # set of drpack's process (rank 0), and LAMMPS's own per-rank figure from its log.
-# MODE compaction puts QVC's servo platen on the bed at 14 kPa (`--platen-kpa 14`): the LAMMPS
-# engine then runs a compaction's 64-step blocks, and reports drpack's share of them.
-# Usage: scripts/bench/bench_lammps_engine.sh [STEPS] [settling|compaction]
+# MODE (default settling) puts QVC's servo platen on the bed at 14 kPa (`--platen-kpa 14`) in the
+# other two, so that the LAMMPS engine runs a compaction's 64-step blocks and reports drpack's share
+# of them:
+# - approach: on the settled bed, the platen pushing its top spheres ahead at its top speed (a
+#   compaction's start);
+# - compaction: on bench/data/u153_full_compacted.csv, the full box's QVC mu_c = 0 end state
+#   (`drpack export` of docs/data/densest's run at 83220a6, the paper case's seed 1), the platen
+#   holding 14 kPa on it (a compaction's steady part).
+# Usage: scripts/bench/bench_lammps_engine.sh [STEPS] [settling|approach|compaction]
 #        (about 8 minutes on the 2-core machine)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 steps=${1:-1000} mode=${2:-settling}
 bin=${DRPACK:-build/drpack}
-bed=(--packing bench/data/u153_full_settled.csv --tile 4 --steps "$steps" --json)
+packing=bench/data/u153_full_settled.csv platen=()
 case $mode in
   settling) ;;
-  compaction) bed+=(--platen-kpa 14) ;;
-  *) echo "MODE must be settling or compaction" >&2; exit 2 ;;
+  approach) platen=(--platen-kpa 14) ;;
+  compaction) packing=bench/data/u153_full_compacted.csv platen=(--platen-kpa 14) ;;
+  *) echo "MODE must be settling, approach or compaction" >&2; exit 2 ;;
 esac
+bed=(--packing "$packing" --tile 4 --steps "$steps" --json "${platen[@]}")
 root=()
 [ "$(id -u)" -eq 0 ] && root=(--allow-run-as-root)
 log=${TMPDIR:-/tmp}/drpack-bench-lammps.log

@@ -20,6 +20,8 @@ namespace {
 constexpr const char* field = "engine.backend";
 // A moving wall's block and the window of its mean force (lammps_engine.hpp).
 constexpr std::uint64_t servo_block = 64;
+// The share of a moving wall's held load one new contact may reach within a block.
+constexpr double new_contact_share = 0.1;
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
@@ -244,10 +246,14 @@ void LammpsEngine::gather(SpecimenState& s) {
     p.force[i] -= s.gravity * p.mass[i];  // contacts only, as drpack's
 }
 
-// A moving wall must not run past a sphere it has not touched yet: drpack's engine sees the new
-// contact the next step, a block only at its end, so over a long block a platen approaching at
-// its top speed would drive into the first sphere it meets (a stress spike of several times the
-// target). The block is cut at the step that makes the first new contact.
+// A moving wall must not run far into a sphere it has not touched yet: drpack's engine sees the
+// new contact the next step, a block only at its end, so over a long block a platen approaching
+// at its top speed would drive into the first sphere it meets (a stress spike of several times
+// the target). The block is cut at the step where a new contact would carry a tenth of the load
+// the wall's motion holds (the static overlap of that load; none for a prescribed motion).
+// Cut at the first touch instead, a platen pushing a sphere ahead of it at its top speed ran
+// blocks of one or two steps (229 344 spheres: 2 ranks slower than 1, drpack 74 % of the time;
+// docs/PERFORMANCE.md).
 std::uint64_t LammpsEngine::steps_before_new_contact(const SpecimenState& s, std::uint64_t steps) const {
   const double dt = s.time_step;
   std::uint64_t allowed = steps;
@@ -262,7 +268,9 @@ std::uint64_t LammpsEngine::steps_before_new_contact(const SpecimenState& s, std
       const double g = wall.gap(s.particles.position[i]) - s.particles.radius[i];
       if (g > 0.0) gap = std::min(gap, g);
     }
-    allowed = std::min(allowed, static_cast<std::uint64_t>(gap / travel) + 1);
+    const double overlap =
+        wall.law.static_overlap(new_contact_share * wall.motion->held_load(wall), s.particles.max_radius());
+    allowed = std::min(allowed, static_cast<std::uint64_t>((gap + overlap) / travel) + 1);
   }
   return std::max<std::uint64_t>(1, allowed);
 }

@@ -27,6 +27,7 @@ class DeadLoadMotion final : public WallMotion {
   DeadLoadMotion(double mass, double gravity_along_normal, double max_speed,
                  std::function<double(double)> feed_forward = {}, double damping_rate = 0.0);
   void advance(Wall& wall, double t_new, double dt) const override;
+  double held_load(const Wall&) const override { return mass_ * gravity_n_; }
 
  private:
   double feed_forward(double t) const { return feed_forward_ ? feed_forward_(t) : 0.0; }

@@ -35,6 +35,7 @@ class ServoPlatenMotion final : public WallMotion {
   explicit ServoPlatenMotion(const ServoSettings& s, std::function<double(double)> feed_forward = {})
       : settings_(s), feed_forward_(std::move(feed_forward)) {}
   void advance(Wall& wall, double t_new, double dt) const override;
+  double held_load(const Wall& wall) const override { return settings_.target_stress * wall.area; }
   const ServoSettings& settings() const { return settings_; }
   // The velocity the controller asks for, given the wall's last measured state.
   double commanded_velocity(const Wall& wall) const;

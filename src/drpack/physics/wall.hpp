@@ -24,6 +24,9 @@ class WallMotion {
   // velocity. Controllers read wall.force, wall.contacts and wall.velocity_response from the last
   // force evaluation.
   virtual void advance(Wall& wall, double t_new, double dt) const = 0;
+  // The normal force this motion presses the wall on the bed with (a servo's target stress over
+  // the wall's area, a dead load's weight), N; 0 for a motion that is prescribed (a vibrating floor).
+  virtual double held_load(const Wall&) const { return 0.0; }
 };
 
 enum class WallShape : std::uint8_t { plane, cylinder };
