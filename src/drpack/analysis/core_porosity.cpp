@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -106,6 +107,32 @@ CoreMeasurement measure_core(std::span<const Vec3> positions, std::span<const do
     }
   if (m.particles > 0) m.coordination_number = static_cast<double>(cn) / static_cast<double>(m.particles);
   return m;
+}
+
+double bulk_standard_error(std::span<const Vec3> positions, std::span<const double> radii, const Box3& region,
+                           const BlockLayout& layout, bool walled) {
+  const std::vector<double> solid = block_solid(positions, radii, region, layout);
+  const auto edge = [](int i, int n) { return i == 0 || i == n - 1; };
+  std::map<int, std::vector<double>> groups;  // by (side walls touched) x 3 + (floor, inside, top)
+  for (int k = 0, b = 0; k < layout.nz; ++k)
+    for (int j = 0; j < layout.ny; ++j)
+      for (int i = 0; i < layout.nx; ++i, ++b) {
+        const int sides = walled ? edge(i, layout.nx) + edge(j, layout.ny) : 0;
+        const int level = k == 0 ? 0 : k == layout.nz - 1 ? 2 : 1;
+        groups[3 * sides + level].push_back(1.0 - solid[b] / block(region, layout, i, j, k).volume());
+      }
+  double variance = 0.0;
+  bool measured = false;
+  for (const auto& [key, g] : groups) {
+    if (g.size() < 2) continue;
+    measured = true;
+    const double m = mean(g);
+    double ss = 0.0;
+    for (double p : g) ss += (p - m) * (p - m);
+    const double share = static_cast<double>(g.size()) / layout.count();
+    variance += share * share * ss / static_cast<double>((g.size() - 1) * g.size());
+  }
+  return measured ? std::sqrt(variance) : NAN;
 }
 
 double porosity_covariance(const CoreMeasurement& a, const CoreMeasurement& b) {

@@ -45,6 +45,16 @@ struct CoreMeasurement {
 CoreMeasurement measure_core(std::span<const Vec3> positions, std::span<const double> radii,
                              std::span<const int> contacts, const Box3& region, const BlockLayout& layout);
 
+// The standard error of the bulk porosity: `region` (the container's bounding box below its top)
+// cut into the blocks of `layout`, each block grouped by the faces it touches (one or two side
+// walls, the floor, the top; `walled` false in a periodic cell, whose lateral faces are none).
+// The layers at a wall are looser or denser by construction in every specimen, so only the
+// scatter within a group is noise: se^2 = sum over groups of (n_g / n)^2 var_g / n_g, the
+// stratified batch means. NaN when no group holds two blocks. Not for a round container (its
+// bulk is not a box).
+double bulk_standard_error(std::span<const Vec3> positions, std::span<const double> radii, const Box3& region,
+                           const BlockLayout& layout, bool walled);
+
 // The covariance of two core porosities from their blocks (block k against block k): states
 // compacted from one loose bed share local fluctuations, which partly cancel in Dr. Zero when
 // the layouts differ (the estimates are then treated as independent, which overstates the error).

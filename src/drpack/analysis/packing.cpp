@@ -74,6 +74,11 @@ PackingAnalysis analyze_packing(std::span<const Vec3> positions, std::span<const
   out.top = top;
   out.held_by_platen = bounds.platen.has_value();
   out.bulk_porosity = bulk_porosity(positions, radii, bounds.box, top);  // whole spheres: no images
+  if (!bounds.box.shape->round()) {
+    const Box3 whole{{0.0, 0.0, 0.0}, {bounds.box.lx, bounds.box.ly, top}};
+    out.bulk_porosity_se = bulk_standard_error(
+        p.positions, p.radii, whole, block_layout(whole, s.block_dmax * dm), bounds.box.has_side_walls());
+  }
   return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Everything drpack reports about one packing, computed from positions and radii alone, so it
 // works on a specimen read from a file as well as on a running system.
+#include <cmath>
 #include <optional>
 #include <span>
 #include <vector>
@@ -41,7 +42,8 @@ struct PackingAnalysis {
   CnSizeRelation cn_size;              // centres inside the stated sphere
   double top = 0.0;                    // m: the platen, or the bed's highest point
   bool held_by_platen = false;
-  double bulk_porosity = 1.0;  // the container below `top`
+  double bulk_porosity = 1.0;     // the container below `top`
+  double bulk_porosity_se = NAN;  // its standard error (bulk_standard_error); NaN in a round container
 };
 
 // `layout`: the core's sub-blocks; empty chooses them from this specimen (block_dmax). States of

@@ -213,6 +213,9 @@ const Fields<W>& bulk_group() {
       "",
       {of_analysis(
            record::value("porosity", &PA::bulk_porosity).means("porosity of the container below the top")),
+       of_analysis(record::value("standard_error", &PA::bulk_porosity_se)
+                       .means("its standard error: blocks as the core's, grouped by the walls they touch "
+                              "(null in a round container)")),
        of_analysis(
            record::value("height_m", &PA::top).means("the top: the platen, or the bed's highest point, m")),
        dry_density("dry density of the bulk, g/cm3", [](const PA& a) { return a.bulk_porosity; })}};

@@ -152,7 +152,7 @@ void Pipeline::read_measures(StageResult& r) const {
       r.cn = a.primary.coordination_number;
       break;
     case PorosityMeasure::bulk:
-      r.porosity = {a.bulk_porosity, NAN};  // no error estimate for the bulk
+      r.porosity = {a.bulk_porosity, a.bulk_porosity_se};
       r.cn = a.primary.coordination_number;
       break;
   }

@@ -92,6 +92,36 @@ TEST(CorePorosity, CovarianceOfAStateWithItselfIsItsVariance) {
   EXPECT_EQ(porosity_covariance(a, other), 0.0);  // blocks that cannot be paired: independent
 }
 
+// A 4 x 4 x 4 box of unit blocks, one sphere in each: radius 0.3 in the blocks at a side wall, the
+// floor or the top, 0.4 inside. Each group of blocks is uniform, so the bulk's error is zero: the
+// wall layers' difference is in every specimen, not noise. One inside sphere made smaller gives
+// its group (the 8 inside blocks) a spread, and the error is that group's share of it.
+TEST(BulkPorosity, StandardErrorCountsTheScatterWithinEachGroupOfBlocks) {
+  const Box3 region{{0, 0, 0}, {4, 4, 4}};
+  const BlockLayout layout{4, 4, 4};
+  std::vector<Vec3> x;
+  std::vector<double> r;
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i) {
+        const bool boundary = i == 0 || i == 3 || j == 0 || j == 3 || k == 0 || k == 3;
+        x.push_back({i + 0.5, j + 0.5, k + 0.5});
+        r.push_back(boundary ? 0.3 : 0.4);
+      }
+  EXPECT_NEAR(bulk_standard_error(x, r, region, layout, true), 0.0, 1e-15);
+  // In a periodic cell the sides are no walls: the blocks at them join the inside ones, whose
+  // spread is then real.
+  EXPECT_GT(bulk_standard_error(x, r, region, layout, false), 1e-3);
+
+  const std::size_t inside = static_cast<std::size_t>((1 * 4 + 1) * 4 + 1);  // block (1, 1, 1)
+  r[inside] = 0.35;
+  const double step =
+      4.0 / 3.0 * M_PI * (std::pow(0.4, 3) - std::pow(0.35, 3));  // its porosity rises by this
+  const double n_g = 8.0, n = 64.0;
+  const double variance = step * step * (n_g - 1.0) / (n_g * n_g) * n_g / (n_g - 1.0);  // sample variance
+  EXPECT_NEAR(bulk_standard_error(x, r, region, layout, true), (n_g / n) * std::sqrt(variance / n_g), 1e-12);
+}
+
 TEST(CoreRegion, InsetsEveryFaceAndRefusesAnEmptyCore) {
   const Box3 c = core_region({0.05, 0.06, 0.3}, 0.08, 0.01);
   EXPECT_DOUBLE_EQ(c.lo.x, 0.01);
