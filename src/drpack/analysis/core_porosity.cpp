@@ -100,12 +100,32 @@ CoreMeasurement measure_core(std::span<const Vec3> positions, std::span<const do
     m.porosity.standard_error = std::sqrt(ss / static_cast<double>((blocks - 1) * blocks));
   }
   long cn = 0;
+  std::vector<double> block_cn(blocks, 0.0), block_count(blocks, 0.0);
+  const auto index = [&](const Vec3& x, int axis, int n) {
+    const double t = (x[axis] - region.lo[axis]) / (region.hi[axis] - region.lo[axis]);
+    return std::clamp(static_cast<int>(t * n), 0, n - 1);
+  };
   for (std::size_t i = 0; i < positions.size(); ++i)
     if (region.contains(positions[i])) {
       ++m.particles;
-      if (!contacts.empty()) cn += contacts[i];
+      if (contacts.empty()) continue;
+      cn += contacts[i];
+      const Vec3& x = positions[i];
+      const auto b = static_cast<std::size_t>(
+          (index(x, 2, layout.nz) * layout.ny + index(x, 1, layout.ny)) * layout.nx + index(x, 0, layout.nx));
+      block_cn[b] += contacts[i];
+      block_count[b] += 1.0;
     }
   if (m.particles > 0) m.coordination_number = static_cast<double>(cn) / static_cast<double>(m.particles);
+  std::vector<double> means;
+  for (std::size_t b = 0; b < blocks; ++b)
+    if (block_count[b] > 0.0) means.push_back(block_cn[b] / block_count[b]);
+  if (means.size() > 1) {
+    const double mc = mean(means);
+    double ss = 0.0;
+    for (double c : means) ss += (c - mc) * (c - mc);
+    m.coordination_number_se = std::sqrt(ss / static_cast<double>((means.size() - 1) * means.size()));
+  }
   return m;
 }
 

@@ -4,6 +4,7 @@
 // thick, docs/RESULTS.md) are left out. Its porosity carries a standard error measured on the
 // specimen itself: the spread of equal sub-blocks of the core (batch means), which sees the
 // packing's own fluctuations instead of assuming them.
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -36,7 +37,10 @@ struct CoreMeasurement {
   PorosityEstimate porosity;           // exact solid volume in the region; error from the blocks
   std::vector<double> block_porosity;  // x fastest, then y, then z
   double coordination_number = 0.0;    // mean CN of the centres inside (0 when contacts are empty)
-  std::size_t particles = 0;           // centres inside
+  // Its standard error: the spread of the blocks' mean CN (each over the centres in it) over
+  // sqrt(K), as the porosity's; NaN without contacts or with fewer than two blocks holding centres.
+  double coordination_number_se = NAN;
+  std::size_t particles = 0;  // centres inside
 };
 
 // The blocks divide the region evenly, so the core porosity is their mean and its standard error

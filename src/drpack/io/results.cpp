@@ -114,6 +114,8 @@ const Fields<CoreMeasurement>& core_fields() {
       {estimate("porosity", "standard_error", &S::porosity)
            .means("its porosity from the exact solid volume, and the sub-blocks' standard error"),
        record::value("cn", &S::coordination_number).means("mean CN of the centres inside"),
+       record::value("cn_standard_error", &S::coordination_number_se)
+           .means("its standard error: the spread of the sub-blocks' mean CN"),
        record::value("particles", &S::particles).means("centres inside"),
        record::custom<S, Box3>(
            "region_m", &S::region,

@@ -122,6 +122,19 @@ TEST(BulkPorosity, StandardErrorCountsTheScatterWithinEachGroupOfBlocks) {
   EXPECT_NEAR(bulk_standard_error(x, r, region, layout, true), (n_g / n) * std::sqrt(variance / n_g), 1e-12);
 }
 
+// The core's CN is the mean over its centres; its error the spread of the blocks' means: two
+// blocks with means 3 (CN 2 and 4) and 6 give (6 - 3) / 2 = 1.5.
+TEST(CorePorosity, CoordinationNumberErrorIsTheSpreadOfTheBlocksMeans) {
+  const Box3 region{{0, 0, 0}, {2, 1, 1}};
+  const std::vector<Vec3> x{{0.3, 0.5, 0.5}, {0.7, 0.5, 0.5}, {1.5, 0.5, 0.5}};
+  const std::vector<double> r{0.1, 0.1, 0.1};
+  const std::vector<int> cn{2, 4, 6};
+  const CoreMeasurement m = measure_core(x, r, cn, region, {2, 1, 1});
+  EXPECT_DOUBLE_EQ(m.coordination_number, 4.0);
+  EXPECT_NEAR(m.coordination_number_se, 1.5, 1e-12);
+  EXPECT_TRUE(std::isnan(measure_core(x, r, {}, region, {2, 1, 1}).coordination_number_se));  // no contacts
+}
+
 TEST(CoreRegion, InsetsEveryFaceAndRefusesAnEmptyCore) {
   const Box3 c = core_region({0.05, 0.06, 0.3}, 0.08, 0.01);
   EXPECT_DOUBLE_EQ(c.lo.x, 0.01);
