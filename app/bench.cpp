@@ -88,12 +88,16 @@ void run_bench(const BenchOptions& o) {
   const EngineKind kind = engine_kind(o.engine, "--engine");
   const std::shared_ptr<Engine> runner =
       make_engine(kind, (std::filesystem::temp_directory_path() / "drpack-bench-lammps.log").string());
-  // As a stage runs it: in blocks, the state read back between them.
+  // As a stage runs it: in blocks, the walls read back after each, the particles every 2 048
+  // steps (a stage's checks, 2 ms apart, at about this bed's step) and at the end.
   const auto run = [&](std::uint64_t steps) {
     for (std::uint64_t done = 0; done < steps;) {
       const std::uint64_t n = std::min(steps - done, runner->max_steps_per_advance(s));
-      runner->advance(s, n);
       done += n;
+      if (done == steps || done % 2048 < n)
+        runner->advance(s, n);
+      else
+        runner->advance_walls_only(s, n);
     }
   };
   run(2000);  // rebuild the contact history the file does not carry

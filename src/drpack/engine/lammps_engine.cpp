@@ -28,32 +28,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// The loads the particles put on each wall now, with the wall's own law, as drpack's force loop
-// measures them: the springs' history is not known here, so the tangential part is the dashpot's
-// alone; the normal force, which is what controllers and stresses read, is exact. The response is
-// that of one step, as in drpack's engine: the springs over a step and the dashpots.
-void measure_wall_loads(SpecimenState& s) {
-  const ParticleStore& p = s.particles;
-  for (Wall& wall : s.walls) {
-    wall.force = {};
-    wall.contacts = 0;
-    wall.velocity_response = 0.0;
-    const Vec3 wall_velocity = wall.normal * wall.velocity;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const ContactGeometry g = wall.contact(p.position[i], p.radius[i]);
-      if (g.overlap <= 0.0) continue;
-      const Vec3 v_rel =
-          contact_relative_velocity(g, p.velocity[i], p.angular_velocity[i], wall_velocity, {});
-      const double r = p.radius[i], sqrt_m = std::sqrt(p.mass[i]);
-      Vec3 spring{};
-      wall.force -= wall.law.evaluate(g, v_rel, sqrt_m, r, spring, 0.0).force;
-      ++wall.contacts;
-      wall.velocity_response += wall.law.normal_stiffness(g.overlap, r) * s.time_step +
-                                wall.law.normal_damping(g.overlap, sqrt_m, r);
-    }
-  }
-}
-
 bool any_wall_moves(const SpecimenState& s) {
   return std::any_of(s.walls.begin(), s.walls.end(), [](const Wall& w) { return w.motion != nullptr; });
 }
@@ -185,6 +159,9 @@ void LammpsEngine::start(const SpecimenState& s) {
   command("pair_coeff * * " + lammps_pair_coeff(s.particle_law.params(), field));
   command(fmt::format("timestep {:.17g}", s.time_step));
   start_offset_.clear();
+  // The radii as a per-atom vector that variables may read between runs (they cannot name the
+  // radius, and a compute of it is current only within a run); they never change.
+  command("fix radius all store/state 0 radius");
   for (std::size_t k = 0; k < s.walls.size(); ++k) {
     const Wall& wall = s.walls[k];
     start_offset_.push_back(wall.offset);
@@ -195,14 +172,32 @@ void LammpsEngine::start(const SpecimenState& s) {
           command(fmt::format("variable w{0}_d{1} equal {2:.17g}*v_w{0}_d", k, "xyz"[a], wall.normal[a]));
     }
     command(region_of(wall, static_cast<int>(k), domain));
-    command(fmt::format("fix w{0} all wall/gran/region {1} region w{0}{2}", k,
-                        lammps_granular_law(wall.law.params(), field), wall.motion ? " contacts" : ""));
-    if (!wall.motion) continue;
-    // Its contacts' force on the spheres (columns 2-4 of the fix's per-atom array), summed over
-    // every rank and averaged over each 64 steps.
-    command(fmt::format("compute w{0}_load all reduce sum f_w{0}[2] f_w{0}[3] f_w{0}[4]", k));
-    command(fmt::format("fix w{0}_mean all ave/time 1 {1} {1} c_w{0}_load[1] c_w{0}_load[2] c_w{0}_load[3]",
-                        k, servo_block));
+    command(fmt::format("fix w{0} all wall/gran/region {1} region w{0} contacts", k,
+                        lammps_granular_law(wall.law.params(), field)));
+    // Its loads as sums over every rank, read at a block's end (read_wall_loads): the contacts
+    // (column 1 of the fix's per-atom array: 1 in contact) and their force on the spheres
+    // (columns 2-4); for a moving wall's controller also sqrt(m) over the spheres in contact, for
+    // the dashpots' share of the response (an atom-style variable: slow, so only where needed).
+    if (!wall.motion) {
+      command(fmt::format("compute w{0}_load all reduce sum f_w{0}[1] f_w{0}[2] f_w{0}[3] f_w{0}[4]", k));
+      continue;
+    }
+    command(fmt::format("variable w{0}_sqrt_m atom f_w{0}[1]*sqrt(mass)", k));
+    command(fmt::format(
+        "compute w{0}_load all reduce sum f_w{0}[1] f_w{0}[2] f_w{0}[3] f_w{0}[4] v_w{0}_sqrt_m", k));
+    // The force alone, every step, averaged over each 64 steps.
+    command(fmt::format("compute w{0}_force all reduce sum f_w{0}[2] f_w{0}[3] f_w{0}[4]", k));
+    command(
+        fmt::format("fix w{0}_mean all ave/time 1 {1} {1} c_w{0}_force[1] c_w{0}_force[2] c_w{0}_force[3]", k,
+                    servo_block));
+    if (wall.shape != WallShape::plane) continue;
+    // The gap to the nearest sphere not yet touching (steps_before_new_contact); a huge number
+    // when every sphere touches or is beyond.
+    command(
+        fmt::format("variable w{0}_gap atom {1:.17g}*x+{2:.17g}*y+{3:.17g}*z-({4:.17g}+v_w{0}_d)-f_radius", k,
+                    wall.normal.x, wall.normal.y, wall.normal.z, wall.offset));
+    command(fmt::format("variable w{0}_free atom (v_w{0}_gap>0)*v_w{0}_gap+(v_w{0}_gap<=0)*1e30", k));
+    command(fmt::format("compute w{0}_gap all reduce min v_w{0}_free", k));
   }
   touching_steps_.assign(s.walls.size(), 0);
   const double g = norm(s.gravity);
@@ -212,6 +207,10 @@ void LammpsEngine::start(const SpecimenState& s) {
   command("fix integrate all nve/sphere");
   command("thermo_style custom step");
   command("thermo 0");
+  // A set-up run of no steps computes the walls' per-atom contacts, so the first block's
+  // controllers read their loads from LAMMPS as every later block's do.
+  command("run 0 post no");
+  ++runs_;
 }
 
 std::vector<Wall> LammpsEngine::move_walls(const SpecimenState& s, std::uint64_t steps) {
@@ -229,7 +228,9 @@ std::vector<Wall> LammpsEngine::move_walls(const SpecimenState& s, std::uint64_t
   return then;
 }
 
-void LammpsEngine::gather(SpecimenState& s) {
+void LammpsEngine::gather(SpecimenState& s) const {
+  if (!particles_stale_) return;
+  particles_stale_ = false;
   ParticleStore& p = s.particles;
   const auto read = [&](const char* name, std::vector<Vec3>& into) {
     lammps_->gather(name, 3, buffer_);  // by atom id
@@ -263,20 +264,35 @@ std::uint64_t LammpsEngine::steps_before_new_contact(const SpecimenState& s, std
     next.motion->advance(next, s.time + dt, dt);
     const double travel = std::abs(next.offset - wall.offset);  // per step
     if (travel == 0.0) continue;
-    double gap = std::numeric_limits<double>::max();
-    for (std::size_t i = 0; i < s.particles.size(); ++i) {
-      const double g = wall.gap(s.particles.position[i]) - s.particles.radius[i];
-      if (g > 0.0) gap = std::min(gap, g);
-    }
     const double overlap =
         wall.law.static_overlap(new_contact_share * wall.motion->held_load(wall), s.particles.max_radius());
+    // Slow enough that no sphere goes deeper than that in the whole block: no need for the gap
+    // (the servo's steady part; the gap is a per-atom variable in LAMMPS, not cheap).
+    if (travel * static_cast<double>(steps) <= overlap) continue;
+    const double gap = lammps_->compute_global(fmt::format("w{}_gap", &wall - s.walls.data()), 1)[0];
     allowed = std::min(allowed, static_cast<std::uint64_t>((gap + overlap) / travel) + 1);
   }
   return std::max<std::uint64_t>(1, allowed);
 }
 
+// Each wall's contacts, force and response (of one step, as in drpack's engine: the springs over
+// a step and the dashpots) from LAMMPS's sums. The LAMMPS engine runs the linear law alone, whose
+// stiffness is one constant and whose dashpot is linear in sqrt(m), so the sums are exact.
+void LammpsEngine::read_wall_loads(SpecimenState& s) const {
+  for (std::size_t k = 0; k < s.walls.size(); ++k) {
+    Wall& wall = s.walls[k];
+    const std::vector<double> c = lammps_->compute_global(fmt::format("w{}_load", k), wall.motion ? 5 : 4);
+    wall.contacts = static_cast<int>(std::llround(c[0]));
+    wall.force = -Vec3{c[1], c[2], c[3]};
+    wall.velocity_response = 0.0;  // what a controller reads: a fixed wall has none
+    if (wall.motion)
+      wall.velocity_response =
+          c[0] * wall.law.normal_stiffness(0.0, 0.0) * s.time_step + wall.law.normal_damping(0.0, c[4], 0.0);
+  }
+}
+
 void LammpsEngine::controller_loads(SpecimenState& s) const {
-  measure_wall_loads(s);
+  read_wall_loads(s);
   read_mean_loads(s);
 }
 
@@ -296,24 +312,25 @@ void LammpsEngine::run_block(SpecimenState& s, std::uint64_t steps) {
   // that starts afresh every 2 000 runs, so that it holds the last ones and any error, not 20 MB.
   if (runs_ % 2000 == 1) lammps_->command(fmt::format("log {}.runs", log_path_));
   const auto t0 = Clock::now();
-  lammps_->command(fmt::format("run {}{}", steps, runs_ == 0 ? " post no" : " pre no post no"));
+  lammps_->command(fmt::format("run {} pre no post no", steps));  // set up by start()'s run 0
   run_seconds_ += seconds_since(t0);
   ++runs_;
   step_ += steps;
-  gather(s);
+  particles_stale_ = true;
   for (std::size_t k = 0; k < s.walls.size(); ++k) {
     s.walls[k].offset = then[k].offset;
     s.walls[k].velocity = then[k].velocity;
   }
   s.time += static_cast<double>(steps) * s.time_step;
   s.steps += steps;
-  measure_wall_loads(s);
+  read_wall_loads(s);
   for (std::size_t k = 0; k < s.walls.size(); ++k)
     touching_steps_[k] = s.walls[k].contacts > 0 ? touching_steps_[k] + steps : 0;
   if (moving) read_mean_loads(s);
 }
 
 void LammpsEngine::store_history(SpecimenState& s) const {
+  gather(s);
   s.contacts = {};
   s.contacts.position_at_build = s.particles.position;
   for (const Wall& w : s.walls) s.contacts.wall_offset_at_build.push_back(w.offset);
@@ -327,12 +344,21 @@ void LammpsEngine::finish(SpecimenState& s) {
 }
 
 void LammpsEngine::advance(SpecimenState& s, std::uint64_t steps) {
+  advance_walls_only(s, steps);
   const auto t0 = Clock::now();
-  if (!lammps_) start(s);
+  gather(s);
+  advance_seconds_ += seconds_since(t0);
+}
+
+void LammpsEngine::advance_walls_only(SpecimenState& s, std::uint64_t steps) {
+  const auto t0 = Clock::now();
   const bool moving = any_wall_moves(s);
   // Each block ends by measuring the loads its successor's controllers read (run_block), and
   // nothing changes the specimen between blocks but the engine: the first block measures them.
-  if (moving && runs_ == 0) controller_loads(s);
+  if (!lammps_) {
+    start(s);
+    if (moving) controller_loads(s);
+  }
   while (steps > 0) {
     std::uint64_t block = steps;
     if (moving) {

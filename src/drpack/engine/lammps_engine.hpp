@@ -43,6 +43,9 @@ class LammpsEngine final : public Engine {
   LammpsEngine& operator=(const LammpsEngine&) = delete;
 
   void advance(SpecimenState& specimen, std::uint64_t steps) override;
+  // Leaves the particles where LAMMPS has them (no gather, the costly part of a block on several
+  // ranks) until the next advance(), store_history() or finish() brings them back.
+  void advance_walls_only(SpecimenState& specimen, std::uint64_t steps) override;
   // 64 steps while a wall moves (its controller's update: docs/lammps.md says why), else 256.
   std::uint64_t max_steps_per_advance(const SpecimenState& specimen) const override;
   // Builds drpack's lists afresh on the state LAMMPS left, without the history they held when the
@@ -63,22 +66,25 @@ class LammpsEngine final : public Engine {
   void create_atoms(const SpecimenState& specimen);
   // Sets each moving wall's region path for the next `steps` and returns where the walls end.
   std::vector<Wall> move_walls(const SpecimenState& specimen, std::uint64_t steps);
-  void gather(SpecimenState& specimen);
+  // Brings the particles back from LAMMPS when a block has run since the last time.
+  void gather(SpecimenState& specimen) const;
   std::uint64_t steps_before_new_contact(const SpecimenState& specimen, std::uint64_t steps) const;
   void run_block(SpecimenState& specimen, std::uint64_t steps);
 
   std::string log_path_;
   std::vector<std::size_t> slot_;  // particle i is LAMMPS's atom slot_[i] + 1 (its stable id)
   std::unique_ptr<LammpsLink> lammps_;
-  std::uint64_t runs_ = 0;            // LAMMPS run commands so far: the first sets up, the others continue
+  std::uint64_t runs_ = 0;            // LAMMPS run commands so far: the first (start()'s run 0) sets up
   std::vector<double> start_offset_;  // each wall's offset when its region was defined
   std::uint64_t step_ = 0;            // LAMMPS's step count (it starts each stage at 0)
   std::vector<std::uint64_t> touching_steps_;  // of each wall: steps since its contacts began
   // Each moving wall's loads for its controller (the force as the class comment says), and
   // that force alone.
   void controller_loads(SpecimenState& s) const;
+  void read_wall_loads(SpecimenState& s) const;
   void read_mean_loads(SpecimenState& s) const;
-  std::vector<double> buffer_;
+  mutable std::vector<double> buffer_;
+  mutable bool particles_stale_ = false;
   double advance_seconds_ = 0.0, run_seconds_ = 0.0;
 };
 

@@ -14,7 +14,16 @@ namespace drpack {
 
 namespace {
 
-enum Op : int { open_op = 1, command_op, create_atoms_op, scatter_op, gather_op, close_op, release_op };
+enum Op : int {
+  open_op = 1,
+  command_op,
+  create_atoms_op,
+  scatter_op,
+  gather_op,
+  compute_global_op,
+  close_op,
+  release_op
+};
 
 // A process started by mpirun (Open MPI, MPICH, PMIx): MPI is started before any work, so that
 // the ranks find out who they are. Otherwise MPI starts with the first LAMMPS instance.
@@ -88,6 +97,13 @@ void do_gather(void* lmp, std::string name, int count, std::vector<double>& data
   lammps_gather_atoms(lmp, name.data(), 1, count, data.data());
 }
 
+// LAMMPS computes the values on every rank if they are not current; the pointer is LAMMPS's own.
+// type: 0 the global scalar, 1 the global vector (LMP_TYPE_SCALAR, LMP_TYPE_VECTOR).
+const double* do_compute_global(void* lmp, std::string id, int type) {
+  share(id), share(type);
+  return static_cast<const double*>(lammps_extract_compute(lmp, id.data(), 0, type));
+}
+
 }  // namespace
 
 LammpsLink::LammpsLink(const std::string& log_path) : log_path_(log_path) {
@@ -132,6 +148,13 @@ void LammpsLink::gather(const std::string& name, int count, std::vector<double>&
 
 double LammpsLink::step() const { return lammps_get_thermo(lmp_, const_cast<char*>("step")); }
 
+std::vector<double> LammpsLink::compute_global(const std::string& compute, int n) {
+  announce(compute_global_op);
+  const double* v = do_compute_global(lmp_, compute, n == 1 ? 0 : 1);
+  if (!v) throw SimulationError(fmt::format("LAMMPS has no global values from compute {}", compute));
+  return {v, v + n};
+}
+
 double LammpsLink::fix_vector(const std::string& fix, int i) const {
   // A global vector's element comes back in memory LAMMPS allocated for it (its library API).
   auto* value = static_cast<double*>(lammps_extract_fix(lmp_, fix.c_str(), 0, 1, i, 0));
@@ -171,6 +194,9 @@ bool serve_lammps_ranks() {
         break;
       case gather_op:
         do_gather(lmp, {}, 0, scratch);
+        break;
+      case compute_global_op:
+        do_compute_global(lmp, {}, 0);
         break;
       case close_op:
         lammps_close(lmp), lmp = nullptr;

@@ -29,6 +29,10 @@ class LammpsLink {
   void gather(const std::string& name, int count, std::vector<double>& data);
 
   double step() const;  // the current time step number
+  // A compute's global values, made current on every rank (a compute reduce sums over the ranks,
+  // so all of them take part): its scalar when n is 1 (a reduce of one input gives a scalar),
+  // else the first n elements of its vector.
+  std::vector<double> compute_global(const std::string& compute, int n);
   // Element i (from 0) of a fix's global vector, as LAMMPS last computed it. Read on this rank
   // alone: the value is already summed over all ranks, so no other rank takes part.
   double fix_vector(const std::string& fix, int i) const;

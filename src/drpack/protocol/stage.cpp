@@ -47,15 +47,25 @@ StageOutcome run_stage(const char* name, SpecimenState& specimen, StopCriterion&
     return std::max<std::uint64_t>(1, std::min(n, static_cast<std::uint64_t>(std::ceil(left - 1e-9))));
   };
   while (specimen.time < limits.max_time) {
-    hooks.engine->advance(specimen, next_event(specimen.steps));
+    const std::uint64_t n = next_event(specimen.steps), k = specimen.steps + n;
+    // Clocks are read rarely, away from the hot loop, and before the block, so that the engine
+    // knows whether the particles are read after it (a sample, a check, a progress line; a
+    // checkpoint or a stop fetches them through store_history).
+    const bool clocks = k % 256 == 0;
+    const bool report = clocks && hooks.progress && since(last_progress) >= hooks.progress_every_wall_seconds;
+    const bool save =
+        clocks && hooks.checkpoint && since(last_checkpoint) >= hooks.checkpoint_every_wall_seconds;
+    if (k % sample_every == 0 || k % check_every == 0 || report)
+      hooks.engine->advance(specimen, n);
+    else
+      hooks.engine->advance_walls_only(specimen, n);
     criterion.on_step(specimen);
-    const std::uint64_t k = specimen.steps;
     if (k % sample_every == 0) state.series.rows.push_back(sample(specimen));
     if (k % check_every == 0 && criterion.check(specimen)) {
       out.converged = true;
       break;
     }
-    if (k % 256 != 0) continue;  // clocks are read rarely, away from the hot loop
+    if (!clocks) continue;
     if (stop_requested()) {
       state.criterion = criterion.state();
       hooks.engine->store_history(specimen);
@@ -63,7 +73,7 @@ StageOutcome run_stage(const char* name, SpecimenState& specimen, StopCriterion&
       throw Interrupted(fmt::format("{} stopped at t = {:.4f} s on request{}", name, specimen.time,
                                     hooks.checkpoint ? "; its checkpoint is written" : ""));
     }
-    if (hooks.progress && since(last_progress) >= hooks.progress_every_wall_seconds) {
+    if (report) {
       last_progress = Clock::now();
       StageProgress p{name, specimen.time, limits.max_time, kinetic_energy(specimen)};
       if (porosity_column != state.series.columns.end() && !state.series.rows.empty())
@@ -77,7 +87,7 @@ StageOutcome run_stage(const char* name, SpecimenState& specimen, StopCriterion&
       p.eta_high_seconds = std::max(0.0, limits.expected_high - specimen.time) / std::max(rate, 1e-30);
       hooks.progress(p);
     }
-    if (hooks.checkpoint && since(last_checkpoint) >= hooks.checkpoint_every_wall_seconds) {
+    if (save) {
       last_checkpoint = Clock::now();
       state.criterion = criterion.state();
       hooks.engine->store_history(specimen);

@@ -56,14 +56,21 @@ TEST(StageProgress, EtaToTheExpectedStopScalesWithTheTimeLeftToIt) {
 
 // docs/architecture.md's recipe "Add an engine", followed once: an engine of the test's own that
 // advances the specimen with drpack's own engine in blocks of 7 steps and counts them. A stage
-// hands every step to it, in blocks no longer than it asks, and lets it finish once.
+// hands every step to it, in blocks no longer than it asks, and lets it finish once; it asks for
+// the particles (advance rather than advance_walls_only) on the blocks that end on a sample or a
+// check, and on no other (no progress hook here).
 class CountingEngine final : public Engine {
  public:
   void advance(SpecimenState& specimen, std::uint64_t steps) override {
+    advance_walls_only(specimen, steps);
+    read_at.push_back(specimen.steps);
+  }
+  void advance_walls_only(SpecimenState& specimen, std::uint64_t steps) override {
     EXPECT_LE(steps, max_steps_per_advance(specimen));
     own.advance(specimen, steps);
     advanced += steps;
   }
+  std::vector<std::uint64_t> read_at;  // the steps after which the particles were asked for
   std::uint64_t max_steps_per_advance(const SpecimenState&) const override { return 7; }
   std::string name() const override { return "counting"; }
   void store_history(SpecimenState& specimen) const override { own.store_history(specimen); }
@@ -89,6 +96,10 @@ TEST(StageEngine, EveryStepOfAStageGoesThroughItsEngine) {
   EXPECT_EQ(s.steps, out.steps);
   EXPECT_GT(out.steps, 900u);
   EXPECT_EQ(engine->finished, 1);
+  // Samples and checks every 1e-4 s, 100 steps: the particles are read after those blocks only.
+  std::vector<std::uint64_t> expected;
+  for (std::uint64_t k = 100; k <= out.steps; k += 100) expected.push_back(k);
+  EXPECT_EQ(engine->read_at, expected);
 }
 
 }  // namespace
