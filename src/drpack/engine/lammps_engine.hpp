@@ -20,9 +20,10 @@
 // at a random phase. Within 128 steps of a wall's first contact the mean still holds the steps before it, and
 // the wall reads its force now. A controller's gain is the one it has in drpack's engine (the response of one
 // step), and its command is held for the block (docs/lammps.md: a gain for the whole block made the platen 3
-// times slower to reach its stress). After each block drpack gathers positions, velocities, spins and forces,
-// and measures each wall's load with its own law on them (normal force, contacts, response), so stop
-// criteria, samples and analysis read the same SpecimenState either engine leaves. Not carried: the
+// times slower to reach its stress). After each block drpack reads each wall's load (contacts, force,
+// response) as LAMMPS's sums over its ranks (read_wall_loads); it gathers positions, velocities,
+// spins and forces only where the stage reads them (advance rather than advance_walls_only), so
+// stop criteria, samples and analysis read the same SpecimenState either engine leaves. Not carried: the
 // tangential springs. LAMMPS starts each stage with none, and the specimen it leaves has none, so a resumed
 // or following stage starts from its contacts' normal forces only (LAMMPS 29 Sep 2021 crashed reading back
 // its own restarts of pair granular's history: tried and taken out, docs/lammps.md). Under mpirun only rank 0
