@@ -310,7 +310,10 @@ def block_fig8():
                    abs(d["table_minus_qvc"] / d["table_minus_qvc_combined_errors"]), math.sqrt(2) * U["dense_sphere_spread"]),
            compare("vibration table: CN, last second", "measurement sphere (no CN error measured)", P["vibration_cn"],
                    d["vibration_last_second_sphere_cn"], digits=2),
-           f"| simulated time to steady | stop rule | about {P['vibration_time_s']:g} s | {d['vibration_simulated_s']:.2f} s | | | | |",
+           f"| simulated time | {'stop rule' if str(d['vibration_converged']) == 'True' else 'max_time (the stop rule off)'} | "
+           f"about {P['vibration_time_s']:g} s | {d['vibration_simulated_s']:.2f} s | | | | |",
+           f"| core porosity's trend over the last 5 s (per s) | reduced box, fit to the half-second means | | "
+           f"{d['vibration_trend_last_5s_per_s']:.2e} +- {d['vibration_trend_se_per_s']:.1e} | | | | |",
            f"| platen stress, last second (kPa) | cycle means | {P['surcharge_kPa']:g} | "
            f"{d['vibration_last_second_platen_kPa']:.2f} | | | | |"]
     if exists("densest_full.tsv"):
@@ -332,9 +335,7 @@ def block_fig8():
     else:
         out += ["", "**The full box has no committed table run yet**: the rows above are the reduced box's."]
         files = ["densest_reduced.tsv"]
-    out += ["", f"The table's end state (the last step, mid-shake): {T['vibration_reduced_end_core_porosity']:.4f} +- "
-            f"{T['vibration_reduced_end_core_se']:.4f}, CN {T['vibration_reduced_end_core_cn']:.2f} (core).",
-            "", source_of(*files, "results_text.tsv", "paper_values.tsv")]
+    out += ["", source_of(*files, "paper_values.tsv")]
     return "\n".join(out)
 
 
