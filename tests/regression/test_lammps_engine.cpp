@@ -12,7 +12,8 @@
 // - the stopped run resumes from its checkpoint (drpack's state; LAMMPS starts again from it);
 // - one and two ranks agree on the core porosity within 2 combined standard errors: the
 //   decomposition changes the order of LAMMPS's sums, so the two runs part ways like two
-//   repeats of one specimen, by less than the specimen's noise.
+//   repeats of one specimen, by less than the specimen's noise; so do one and three ranks (three
+//   oversubscribed on a 2-core machine, run straight through).
 // Skipped in a build without LAMMPS; the two-rank half is skipped where mpirun is missing or
 // cannot start two processes (`mpirun -np 2 true` fails).
 #include <gtest/gtest.h>
@@ -65,7 +66,7 @@ std::string mpirun(int ranks) {
   return launcher;
 }
 
-TEST(LammpsEngineCase, CompactsUnderTheServoOnOneAndOnTwoRanks) {
+TEST(LammpsEngineCase, CompactsUnderTheServoOnOneTwoAndThreeRanks) {
   if (!lammps_engine_available()) GTEST_SKIP() << "built without LAMMPS";
   const test::TinyCompaction one = test::compact_tiny_case("lammps_tiny", "drpack-lammps-1", /*fresh=*/true);
   ASSERT_EQ(one.status, 0) << "see " << one.out << ".log";
@@ -110,6 +111,27 @@ TEST(LammpsEngineCase, CompactsUnderTheServoOnOneAndOnTwoRanks) {
   EXPECT_LT(std::abs(n1.value - n2.value), 2.0 * std::hypot(n1.standard_error, n2.standard_error))
       << n1.value << " +- " << n1.standard_error << " on one rank, " << n2.value << " +- "
       << n2.standard_error << " on two";
+
+  // Three ranks on this machine's two cores (oversubscribed): the same compaction from the same
+  // loose state, run straight through, agrees with one rank as two ranks do.
+  const std::string launcher3 = mpirun(3);
+  if (launcher3.empty())
+    GTEST_SKIP() << "mpirun cannot start three processes: the three-rank part is not run";
+  const fs::path three_dir = fs::temp_directory_path() / "drpack-lammps-3";
+  fs::remove_all(three_dir);
+  fs::create_directories(three_dir);
+  fs::copy(one.out + "/loose", three_dir / "loose", fs::copy_options::recursive);
+  const test::TinyCompaction three =
+      test::compact_tiny_case("lammps_tiny", "drpack-lammps-3", false, launcher3);
+  ASSERT_EQ(three.status, 0) << "see " << three.out << ".log";
+  const StageRecord dense3 = read_stage_record(three.result("compact/mu_0.300000"));
+  EXPECT_TRUE(dense3.converged);
+  EXPECT_EQ(dense3.engine, "lammps, 3 MPI ranks");
+  EXPECT_NEAR(platen_stress(three), 14.0e3, instant_tolerance * 14.0e3);
+  const PorosityEstimate n3 = dense3.porosity_for_dr;
+  EXPECT_LT(std::abs(n1.value - n3.value), 2.0 * std::hypot(n1.standard_error, n3.standard_error))
+      << n1.value << " +- " << n1.standard_error << " on one rank, " << n3.value << " +- "
+      << n3.standard_error << " on three";
 }
 
 // `drpack bench --platen-kpa` runs a compaction's blocks on the LAMMPS engine (the servo platen on
