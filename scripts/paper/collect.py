@@ -33,7 +33,7 @@ RUN_U153_OLD = ("`./build/drpack run examples/paper.toml -o runs/paper` with rep
                 "(seed 1 deposition), 41cbb83 (compactions), seeds 2 and 3 on 82ece1d/217aec2/877fa60 (physics before "
                 f"version 4, the measurement sphere, the old stop rule), {VM}, shared, 2026-12-13/14")
 RUN_DENSEST = ("`scripts/studies/densest/run.sh reduced 25 1 DIR` with vibration.resolved_fraction = 1e-12 (the table to 25 s), code 75ae169 (the table; the loose state and QVC reused from 37848c4, the same physics) and 8787106 (frictionless walls), "
-               f"one thread each, {VM}, the other core running the fuzzers")
+               f"one thread each, {VM}, the other core busy (the fuzzers, then the full box's shake)")
 RUN_DENSEST_FULL = ("`DRPACK=BINARY scripts/studies/densest/run.sh full 25 1 /work/runs/densest-full`, the binary of "
                     f"83220a6 (physics version 6), one thread, resumed over four sessions (2026-12-20/21), {VM}, "
                     "the other core busy; the table's wall time in the summary")
