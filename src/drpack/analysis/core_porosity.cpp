@@ -79,6 +79,15 @@ double mean(std::span<const double> v) {
   return s / static_cast<double>(v.size());
 }
 
+// The batch means' variance of the mean: the sample variance of the values over their count
+// (at least two values).
+double variance_of_mean(std::span<const double> v) {
+  const double m = mean(v);
+  double ss = 0.0;
+  for (double x : v) ss += (x - m) * (x - m);
+  return ss / static_cast<double>((v.size() - 1) * v.size());
+}
+
 }  // namespace
 
 CoreMeasurement measure_core(std::span<const Vec3> positions, std::span<const double> radii,
@@ -93,12 +102,7 @@ CoreMeasurement measure_core(std::span<const Vec3> positions, std::span<const do
         m.block_porosity[b] = 1.0 - m.block_porosity[b] / block(region, layout, i, j, k).volume();
   m.porosity.value = 1.0 - solid_volume_in_box(positions, radii, region) / region.volume();
   const std::size_t blocks = m.block_porosity.size();
-  if (blocks > 1) {
-    const double mb = mean(m.block_porosity);
-    double ss = 0.0;
-    for (double p : m.block_porosity) ss += (p - mb) * (p - mb);
-    m.porosity.standard_error = std::sqrt(ss / static_cast<double>((blocks - 1) * blocks));
-  }
+  if (blocks > 1) m.porosity.standard_error = std::sqrt(variance_of_mean(m.block_porosity));
   long cn = 0;
   std::vector<double> block_cn(blocks, 0.0), block_count(blocks, 0.0);
   const auto index = [&](const Vec3& x, int axis, int n) {
@@ -120,12 +124,7 @@ CoreMeasurement measure_core(std::span<const Vec3> positions, std::span<const do
   std::vector<double> means;
   for (std::size_t b = 0; b < blocks; ++b)
     if (block_count[b] > 0.0) means.push_back(block_cn[b] / block_count[b]);
-  if (means.size() > 1) {
-    const double mc = mean(means);
-    double ss = 0.0;
-    for (double c : means) ss += (c - mc) * (c - mc);
-    m.coordination_number_se = std::sqrt(ss / static_cast<double>((means.size() - 1) * means.size()));
-  }
+  if (means.size() > 1) m.coordination_number_se = std::sqrt(variance_of_mean(means));
   return m;
 }
 
@@ -146,11 +145,8 @@ double bulk_standard_error(std::span<const Vec3> positions, std::span<const doub
   for (const auto& [key, g] : groups) {
     if (g.size() < 2) continue;
     measured = true;
-    const double m = mean(g);
-    double ss = 0.0;
-    for (double p : g) ss += (p - m) * (p - m);
     const double share = static_cast<double>(g.size()) / layout.count();
-    variance += share * share * ss / static_cast<double>((g.size() - 1) * g.size());
+    variance += share * share * variance_of_mean(g);
   }
   return measured ? std::sqrt(variance) : NAN;
 }

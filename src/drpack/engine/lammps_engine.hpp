@@ -11,23 +11,25 @@
 // - gravity, the time step and the neighbour skin.
 // A wall with a motion (the servo platen, the vibration table's floor) moves as drpack's own
 // WallMotion says: before each block drpack advances a copy of the wall through the block's steps
-// on the loads it measured at the block's start, and LAMMPS moves the region linearly to where
-// the copy ends, and a block is cut where a new contact would carry a tenth of the load the
-// wall's motion holds (steps_before_new_contact). While a wall moves the blocks are 64 steps,
-// ending on LAMMPS's multiples of 64, and the force a moving wall reads is its mean over the
-// last 64 steps, which LAMMPS sums over its ranks (fix wall/gran/region's contacts, compute reduce, fix
-// ave/time): a contact rings with a period of a few steps, and an instant read once per block would catch it
-// at a random phase. Within 128 steps of a wall's first contact the mean still holds the steps before it, and
-// the wall reads its force now. A controller's gain is the one it has in drpack's engine (the response of one
-// step), and its command is held for the block (docs/lammps.md: a gain for the whole block made the platen 3
-// times slower to reach its stress). After each block drpack reads each wall's load (contacts, force,
-// response) as LAMMPS's sums over its ranks (read_wall_loads); it gathers positions, velocities,
-// spins and forces only where the stage reads them (advance rather than advance_walls_only), so
-// stop criteria, samples and analysis read the same SpecimenState either engine leaves. Not carried: the
-// tangential springs. LAMMPS starts each stage with none, and the specimen it leaves has none, so a resumed
-// or following stage starts from its contacts' normal forces only (LAMMPS 29 Sep 2021 crashed reading back
-// its own restarts of pair granular's history: tried and taken out, docs/lammps.md). Under mpirun only rank 0
-// runs this; the other ranks serve its LAMMPS calls (lammps_link.hpp).
+// on the loads it measured at the block's start, and LAMMPS moves the region linearly to where the
+// copy ends, and a block is cut where a new contact would carry a tenth of the load the wall's
+// motion holds (steps_before_new_contact). While a wall moves the blocks are 64 steps, ending on
+// LAMMPS's multiples of 64, and the force a moving wall reads is its mean over the last 64 steps,
+// which LAMMPS sums over its ranks (fix wall/gran/region's contacts, compute reduce, fix
+// ave/time): a contact rings with a period of a few steps, and an instant read once per block
+// would catch it at a random phase. Within 128 steps of a wall's first contact the mean still
+// holds the steps before it, and the wall reads its force now. A controller's gain is the one it
+// has in drpack's engine (the response of one step), and its command is held for the block
+// (docs/lammps.md: a gain for the whole block made the platen 3 times slower to reach its stress).
+// After each block drpack reads each wall's load (contacts, force, response) as LAMMPS's sums over
+// its ranks (read_wall_loads); it gathers positions, velocities, spins and forces only where the
+// stage reads them (advance rather than advance_walls_only), so stop criteria, samples and
+// analysis read the same SpecimenState either engine leaves.
+// Not carried: the tangential springs. LAMMPS starts each stage with none, and the specimen it
+// leaves has none, so a resumed or following stage starts from its contacts' normal forces only
+// (LAMMPS 29 Sep 2021 crashed reading back its own restarts of pair granular's history: tried and
+// taken out, docs/lammps.md).
+// Under mpirun only rank 0 runs this; the other ranks serve its LAMMPS calls (lammps_link.hpp).
 #include <memory>
 #include <string>
 #include <vector>

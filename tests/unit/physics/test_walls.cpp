@@ -134,6 +134,19 @@ TEST(DeadLoadPlaten, FallsFreelyThenRestsWhereTheBedCarriesItsWeight) {
   EXPECT_THROW(DeadLoadMotion(0.0, 9.81, 1.0), InputError);
 }
 
+// What a motion presses its wall on the bed with (the LAMMPS engine bounds a new contact's force
+// within a block by a tenth of it): a servo's target stress over the wall's area, a dead load's
+// weight along the normal, nothing for a prescribed motion.
+TEST(WallKind, HeldLoadIsTheTargetStressTimesTheAreaOrTheWeight) {
+  Wall w = test::plane("platen", {0, 0, -1}, -0.1, test::contact(1e7, 4e6, 0.8, 0.5));
+  w.area = 0.01;
+  ServoSettings set;
+  set.target_stress = 14.0e3;
+  EXPECT_DOUBLE_EQ(ServoPlatenMotion(set).held_load(w), 140.0);
+  EXPECT_DOUBLE_EQ(DeadLoadMotion(14.27, 9.81, 1.0).held_load(w), 14.27 * 9.81);
+  EXPECT_EQ(SinusoidalMotion(0.0, 0.64e-3, 60.0, 0.0).held_load(w), 0.0);
+}
+
 TEST(ServoPlaten, RidesWithTheTableAndCorrectsOnlyTheStress) {
   Wall w = test::plane("platen", {0, 0, -1}, -0.1, test::contact(1e7, 4e6, 0.8, 0.5));
   w.area = 0.01;
