@@ -20,6 +20,7 @@
 #include "drpack/protocol/stage.hpp"
 #ifdef DRPACK_HAVE_LAMMPS
 #include "drpack/engine/lammps_link.hpp"
+#include "drpack/pipeline/pipeline.hpp"
 #endif
 
 namespace {
@@ -43,13 +44,26 @@ void prefer_short_openmp_spin(char** argv) {
   ::setenv("GOMP_SPINCOUNT", "1000", 1);
   ::execv("/proc/self/exe", argv);  // returns only on failure: go on with libgomp's defaults
 }
+
+#ifdef DRPACK_HAVE_LAMMPS
+// A rank other than 0 that runs its group's share of the sweep under mpirun: it takes a stop
+// request as rank 0 does (its compactions checkpoint and stop), and serves again after.
+std::string share_of_sweep(int group, int groups, const std::string& payload) {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  std::string reply = drpack::sweep_share(group, groups, payload);
+  std::signal(SIGINT, SIG_IGN);
+  std::signal(SIGTERM, SIG_IGN);
+  return reply;
+}
+#endif
 }  // namespace
 
 int main(int argc, char** argv) {
   prefer_short_openmp_spin(argv);
 #ifdef DRPACK_HAVE_LAMMPS
   // Under mpirun the ranks other than 0 only serve the LAMMPS engine's calls (lammps_link.hpp).
-  if (drpack::serve_lammps_ranks()) return 0;
+  if (drpack::serve_lammps_ranks(share_of_sweep)) return 0;
   struct Release {
     ~Release() { drpack::release_lammps_ranks(); }
   } release;

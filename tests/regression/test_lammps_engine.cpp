@@ -134,6 +134,73 @@ TEST(LammpsEngineCase, CompactsUnderTheServoOnOneTwoAndThreeRanks) {
       << n3.standard_error << " on three";
 }
 
+std::string text_of(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The sweep under mpirun in groups of ranks (issue #32): calibration.parallel_runs 2 on 3 ranks
+// splits them into rank 0 alone and a group of two. mu_c = 0 (always in the sweep), the longest,
+// runs on the two while rank 0 runs 0.3 and 0.5 (plan_sweep_groups). The loose state is
+// deposited on one rank first: three ranks oversubscribed on two cores deposit it slowly. Stopped
+// by a SIGTERM to mpirun once a compaction has checkpointed, the same command resumes; each
+// record names the ranks that ran it; and rank 0's mu_c = 0.3 agrees with the same compaction
+// run alone from the same loose state, within 2 combined errors as in the test above.
+TEST(LammpsEngineCase, TheSweepRunsInGroupsOfRanksSideBySideAndResumes) {
+  if (!lammps_engine_available()) GTEST_SKIP() << "built without LAMMPS";
+  const std::string launcher = mpirun(3);
+  if (launcher.empty()) GTEST_SKIP() << "mpirun cannot start three processes: the groups are not run";
+  const fs::path dir = fs::temp_directory_path() / "drpack-lammps-groups";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // lammps_tiny.toml with a three-point sweep, its grading's path made absolute.
+  std::string text = text_of(DRPACK_SOURCE_DIR "/tests/regression/data/lammps_tiny.toml");
+  const std::string relative = "../../../data/";
+  text.replace(text.find(relative), relative.size(), DRPACK_SOURCE_DIR "/data/");
+  const std::string case_file = (dir / "case.toml").string();
+  std::ofstream(case_file) << text << "\n[calibration]\nfrictions = [0.3, 0.5]\nparallel_runs = 2\n";
+  const std::string out = (dir / "run").string(), log = out + ".log";
+  ASSERT_EQ(
+      std::system(
+          (DRPACK_BINARY " deposit " + case_file + " --threads 1 -o " + out + " > " + log + " 2>&1").c_str()),
+      0)
+      << "see " << log;
+  const std::string calibrate =
+      launcher + " " DRPACK_BINARY " calibrate " + case_file + " --threads 1 -o " + out;
+  const std::string stop = "sh -c '" + calibrate + " >> " + log +
+                           " 2>&1 & pid=$!; while kill -0 $pid 2> /dev/null && [ -z \"$(ls " + out +
+                           "/compact/*/checkpoint.drpk 2> /dev/null)\" ]; do sleep 0.2; done; sleep 1; "
+                           "kill -TERM $pid; wait $pid'";
+  EXPECT_NE(std::system(stop.c_str()), 0) << "the run was not stopped";
+  ASSERT_EQ(std::system((calibrate + " >> " + log + " 2>&1").c_str()), 0) << "see " << log;
+  EXPECT_TRUE(contains(log, "3 compactions in 2 groups of the 3 MPI ranks side by side"));
+  EXPECT_TRUE(contains(log, "resuming from the checkpoint"));
+  const auto record = [&](const char* mu) {
+    return read_stage_record(out + "/compact/mu_" + mu + "/result.json");
+  };
+  const StageRecord zero = record("0.000000"), group = record("0.300000");
+  EXPECT_EQ(zero.engine, "lammps, 2 MPI ranks");
+  EXPECT_EQ(group.engine, "lammps, 1 MPI rank");
+  EXPECT_EQ(record("0.500000").engine, "lammps, 1 MPI rank");
+  EXPECT_TRUE(zero.converged && group.converged);
+  for (const char* mu : {"0.000000", "0.300000", "0.500000"})
+    EXPECT_FALSE(fs::exists(out + "/compact/mu_" + mu + "/checkpoint.drpk")) << mu;
+
+  const std::string one = (dir / "one").string();
+  fs::create_directories(one);
+  fs::copy(out + "/loose", one + "/loose", fs::copy_options::recursive);
+  ASSERT_EQ(std::system((DRPACK_BINARY " compact " + case_file + " --mu 0.3 --threads 1 -o " + one + " > " +
+                         one + ".log 2>&1")
+                            .c_str()),
+            0)
+      << "see " << one << ".log";
+  const PorosityEstimate n1 = read_stage_record(one + "/compact/mu_0.300000/result.json").porosity_for_dr,
+                         ng = group.porosity_for_dr;
+  EXPECT_LT(std::abs(n1.value - ng.value), 2.0 * std::hypot(n1.standard_error, ng.standard_error))
+      << n1.value << " +- " << n1.standard_error << " alone, " << ng.value << " +- " << ng.standard_error
+      << " in the sweep's group";
+}
+
 // `drpack bench --platen-kpa` runs a compaction's blocks on the LAMMPS engine (the servo platen on
 // the bed, 64-step blocks with its mean force) and reports drpack's share of their wall time,
 // which issue #32's benchmark reads (scripts/bench/bench_lammps_engine.sh compaction).

@@ -5,6 +5,7 @@
 #include "drpack/core/error.hpp"
 #include "drpack/engine/lammps_law.hpp"
 #include "drpack/engine/own_engine.hpp"
+#include "drpack/engine/rank_groups.hpp"
 #ifdef DRPACK_HAVE_LAMMPS
 #include "drpack/engine/lammps_engine.hpp"
 #endif
@@ -18,6 +19,23 @@ bool lammps_engine_available() {
   return false;
 #endif
 }
+
+int group_of_rank(int rank, int ranks, int groups) {
+  // Group g holds ranks [g * ranks / groups, (g + 1) * ranks / groups).
+  int g = 0;
+  while (g + 1 < groups && static_cast<long>(g + 1) * ranks / groups <= rank) ++g;
+  return g;
+}
+
+#ifndef DRPACK_HAVE_LAMMPS
+// Without LAMMPS there is no MPI: one rank, one group (lammps_link.cpp has the real ones).
+int world_ranks() { return 1; }
+
+std::vector<std::string> run_in_rank_groups(int groups, const std::string& payload, const GroupWork& work) {
+  if (groups != 1) throw InputError("calibration.parallel_runs", "one process holds one group of ranks");
+  return {work(0, 1, payload)};
+}
+#endif
 
 EngineKind engine_kind(std::string_view name, const std::string& field) {
   if (name == "drpack") return EngineKind::drpack;

@@ -1,10 +1,15 @@
 #include "drpack/engine/lammps_link.hpp"
 
+#define LAMMPS_LIB_MPI  // lammps_open() on a communicator
 #include <lammps/library.h>
 #include <mpi.h>
 
+#include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
+#include <limits>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -22,6 +27,7 @@ enum Op : int {
   gather_op,
   compute_global_op,
   close_op,
+  groups_op,
   release_op
 };
 
@@ -38,14 +44,19 @@ bool mpi_running() {
   return on && !off;
 }
 
-int world(int (*what)(MPI_Comm, int*)) {
+// The ranks LAMMPS runs on and drpack's calls go to: the world, or this rank's group while the
+// groups run (run_in_rank_groups); its rank 0 makes the calls, the others serve them.
+MPI_Comm link_comm = MPI_COMM_WORLD;
+
+int of(MPI_Comm comm, int (*what)(MPI_Comm, int*)) {
   if (!mpi_running()) return what == MPI_Comm_rank ? 0 : 1;
   int v = 0;
-  what(MPI_COMM_WORLD, &v);
+  what(comm, &v);
   return v;
 }
-int world_rank() { return world(MPI_Comm_rank); }
-int world_size() { return world(MPI_Comm_size); }
+int world_rank() { return of(MPI_COMM_WORLD, MPI_Comm_rank); }
+int link_rank() { return of(link_comm, MPI_Comm_rank); }
+int link_size() { return of(link_comm, MPI_Comm_size); }
 
 void finalize_at_exit() {
   static const bool registered = [] { return std::atexit(lammps_mpi_finalize) == 0; }();
@@ -54,20 +65,20 @@ void finalize_at_exit() {
 
 // Rank 0 sends, the others receive (no-ops on one rank).
 void share(int& v) {
-  if (world_size() > 1) MPI_Bcast(&v, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (link_size() > 1) MPI_Bcast(&v, 1, MPI_INT, 0, link_comm);
 }
 void share(std::string& s) {
   int n = static_cast<int>(s.size());
   share(n);
   s.resize(static_cast<std::size_t>(n));
-  if (world_size() > 1) MPI_Bcast(s.data(), n, MPI_CHAR, 0, MPI_COMM_WORLD);
+  if (link_size() > 1) MPI_Bcast(s.data(), n, MPI_CHAR, 0, link_comm);
 }
 template <class T>
 void share(std::vector<T>& v) {
   int n = static_cast<int>(v.size());
   share(n);
   v.resize(static_cast<std::size_t>(n));
-  if (world_size() > 1) MPI_Bcast(v.data(), static_cast<int>(n * sizeof(T)), MPI_BYTE, 0, MPI_COMM_WORLD);
+  if (link_size() > 1) MPI_Bcast(v.data(), static_cast<int>(n * sizeof(T)), MPI_BYTE, 0, link_comm);
 }
 void announce(int op) { share(op); }
 
@@ -75,7 +86,8 @@ void announce(int op) { share(op); }
 void* do_open(std::string log_path) {
   share(log_path);
   const char* args[] = {"drpack", "-log", log_path.c_str(), "-screen", "none", "-nocite"};
-  return lammps_open_no_mpi(6, const_cast<char**>(args), nullptr);
+  if (!mpi_running()) return lammps_open_no_mpi(6, const_cast<char**>(args), nullptr);
+  return lammps_open(6, const_cast<char**>(args), link_comm, nullptr);
 }
 void do_command(void* lmp, std::string line) {
   share(line);
@@ -105,15 +117,15 @@ void do_gather(void* lmp, std::string name, int count, std::vector<double>& data
   const double* local = nlocal == 0  ? nullptr
                         : count == 1 ? static_cast<double*>(values)
                                      : static_cast<double**>(values)[0];
-  const int ranks = world_size();
+  const int ranks = link_size();
   std::vector<int> counts(static_cast<std::size_t>(ranks)), offsets(counts.size());
   if (ranks > 1)
-    MPI_Gather(&nlocal, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+    MPI_Gather(&nlocal, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, link_comm);
   else
     counts[0] = nlocal;
   std::vector<int> ids;
   std::vector<double> received;
-  const bool root = world_rank() == 0;
+  const bool root = link_rank() == 0;
   if (root) {
     int total = 0;
     for (std::size_t r = 0; r < counts.size(); ++r) offsets[r] = total, total += counts[r];
@@ -121,10 +133,10 @@ void do_gather(void* lmp, std::string name, int count, std::vector<double>& data
     received.resize(static_cast<std::size_t>(total) * count);
   }
   if (ranks > 1) {
-    MPI_Gatherv(id, nlocal, MPI_INT, ids.data(), counts.data(), offsets.data(), MPI_INT, 0, MPI_COMM_WORLD);
+    MPI_Gatherv(id, nlocal, MPI_INT, ids.data(), counts.data(), offsets.data(), MPI_INT, 0, link_comm);
     for (std::size_t r = 0; r < counts.size(); ++r) counts[r] *= count, offsets[r] *= count;
     MPI_Gatherv(local, nlocal * count, MPI_DOUBLE, received.data(), counts.data(), offsets.data(), MPI_DOUBLE,
-                0, MPI_COMM_WORLD);
+                0, link_comm);
   } else {
     ids.assign(id, id + nlocal);
     received.assign(local, local + static_cast<std::size_t>(nlocal) * count);
@@ -153,7 +165,7 @@ LammpsLink::LammpsLink(const std::string& log_path) : log_path_(log_path) {
   lmp_ = do_open(log_path);
   if (!lmp_) throw SimulationError("LAMMPS did not start (lammps_open_no_mpi)");
   finalize_at_exit();
-  ranks_ = world_size();
+  ranks_ = link_size();
 }
 
 LammpsLink::~LammpsLink() {
@@ -206,16 +218,71 @@ double LammpsLink::fix_vector(const std::string& fix, int i) const {
   return v;
 }
 
-bool serve_lammps_ranks() {
-  if (!mpi_running() && launched_by_mpirun()) {
-    lammps_mpi_init();
-    finalize_at_exit();
+namespace {
+
+// Serves the calls of link_comm's rank 0 until it releases this rank.
+void serve(const GroupWork& work);
+
+// A rank whose group has finished waits for the slowest group, maybe for minutes: it tests its
+// request every millisecond instead of in MPI's spin, leaving its core to the groups still running
+// (on 2 cores, with rank 0 spinning, a group of 2 ranks took 189 s for what took 47 s).
+void wait_idly(MPI_Request& request) {
+  for (int done = 0;;) {
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  if (world_rank() == 0) return false;
-  // mpirun passes a stop request to every rank; rank 0 alone acts on it (it checkpoints, then
-  // releases these ranks), so the others must not end before it.
-  std::signal(SIGINT, SIG_IGN);
-  std::signal(SIGTERM, SIG_IGN);
+}
+
+// Every rank, once rank 0 has announced the groups: its group's share, then every group's reply
+// to rank 0, where they are returned by group (empty elsewhere).
+std::vector<std::string> run_share(int groups, std::string payload, const GroupWork& work) {
+  share(groups), share(payload);
+  const int rank = world_rank(), ranks = world_ranks();
+  const int group = group_of_rank(rank, ranks, groups);
+  MPI_Comm group_comm = MPI_COMM_NULL;
+  MPI_Comm_split(MPI_COMM_WORLD, group, rank, &group_comm);
+  link_comm = group_comm;
+  std::string reply;
+  if (link_rank() == 0) {
+    try {
+      reply = work(group, groups, payload);
+    } catch (const std::exception& e) {  // broke the contract: the group's reply is lost, not the run
+      std::fprintf(stderr, "drpack: rank %d's share of the work failed: %s\n", rank, e.what());
+    }
+    announce(release_op);
+  } else {
+    serve(work);
+  }
+  link_comm = MPI_COMM_WORLD;
+  MPI_Comm_free(&group_comm);
+  int size = static_cast<int>(reply.size());
+  std::vector<int> sizes(static_cast<std::size_t>(ranks)), offsets(sizes.size());
+  MPI_Request request = MPI_REQUEST_NULL;
+  MPI_Igather(&size, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD, &request);
+  wait_idly(request);
+  std::string all;
+  if (rank == 0) {
+    long total = 0;
+    for (std::size_t r = 0; r < sizes.size(); ++r) offsets[r] = static_cast<int>(total), total += sizes[r];
+    if (total > std::numeric_limits<int>::max())
+      throw SimulationError("the groups' replies exceed what one MPI message carries (2 GB)");
+    all.resize(static_cast<std::size_t>(total));
+  }
+  MPI_Igatherv(reply.data(), size, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, 0,
+               MPI_COMM_WORLD, &request);
+  wait_idly(request);
+  std::vector<std::string> replies;
+  if (rank != 0) return replies;
+  for (int g = 0; g < groups; ++g) {
+    const auto leader = static_cast<std::size_t>(static_cast<long>(g) * ranks / groups);
+    replies.push_back(
+        all.substr(static_cast<std::size_t>(offsets[leader]), static_cast<std::size_t>(sizes[leader])));
+  }
+  return replies;
+}
+
+void serve(const GroupWork& work) {
   void* lmp = nullptr;
   std::vector<double> scratch;
   for (;;) {
@@ -243,14 +310,44 @@ bool serve_lammps_ranks() {
       case close_op:
         lammps_close(lmp), lmp = nullptr;
         break;
+      case groups_op:
+        run_share(0, {}, work);
+        break;
       default:
-        return true;  // released
+        return;  // released
     }
   }
 }
 
+}  // namespace
+
+int world_ranks() { return of(MPI_COMM_WORLD, MPI_Comm_size); }
+
+std::vector<std::string> run_in_rank_groups(int groups, const std::string& payload, const GroupWork& work) {
+  if (groups < 1 || groups > world_ranks() || link_comm != MPI_COMM_WORLD)
+    throw SimulationError(fmt::format("{} groups of {} ranks cannot be made here", groups, world_ranks()));
+  if (world_ranks() == 1) return {work(0, 1, payload)};
+  announce(groups_op);
+  return run_share(groups, payload, work);
+}
+
+bool serve_lammps_ranks(const GroupWork& work) {
+  if (!mpi_running() && launched_by_mpirun()) {
+    lammps_mpi_init();
+    finalize_at_exit();
+  }
+  if (world_rank() == 0) return false;
+  // mpirun passes a stop request to every rank; rank 0 alone acts on it (it checkpoints, then
+  // releases these ranks), so the others must not end before it. A group's first rank running
+  // its share takes the request as `work` says.
+  std::signal(SIGINT, SIG_IGN);
+  std::signal(SIGTERM, SIG_IGN);
+  serve(work);
+  return true;
+}
+
 void release_lammps_ranks() {
-  if (world_rank() == 0 && world_size() > 1) announce(release_op);
+  if (world_rank() == 0 && world_ranks() > 1) announce(release_op);
 }
 
 }  // namespace drpack

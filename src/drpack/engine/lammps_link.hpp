@@ -2,10 +2,13 @@
 // Every call drpack makes into LAMMPS, made on every MPI rank. Only rank 0 runs drpack itself
 // (the protocols, the analysis, every file and log line); the other ranks wait in
 // serve_lammps_ranks() and make each call rank 0 broadcasts to them, so that LAMMPS, whose calls
-// are collective, decomposes the domain over all ranks while drpack's logic runs once.
+// are collective, decomposes the domain over all ranks while drpack's logic runs once. While the
+// ranks run in groups (rank_groups.hpp), each group's first rank is its group's rank 0.
 // Built only with the LAMMPS engine.
 #include <string>
 #include <vector>
+
+#include "drpack/engine/rank_groups.hpp"
 
 namespace drpack {
 
@@ -47,9 +50,10 @@ class LammpsLink {
 };
 
 // On an MPI rank other than 0 (a process started by mpirun): serves rank 0's LAMMPS calls until
-// rank 0 releases it, then returns true (the process should end). On rank 0, or without MPI,
-// returns false at once.
-bool serve_lammps_ranks();
+// rank 0 releases it, then returns true (the process should end); when rank 0 splits the ranks
+// into groups (run_in_rank_groups), this rank runs `work` if it is its group's first, else serves
+// that one. On rank 0, or without MPI, returns false at once.
+bool serve_lammps_ranks(const GroupWork& work);
 // On rank 0, once at the end (also after an error): lets the other ranks return.
 void release_lammps_ranks();
 

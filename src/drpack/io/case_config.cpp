@@ -594,9 +594,9 @@ CaseConfig read(const toml::table& root, const std::string& base_dir, bool docum
   std::sort(c.calibration.frictions.begin(), c.calibration.frictions.end());
   c.calibration.frictions.erase(std::unique(c.calibration.frictions.begin(), c.calibration.frictions.end()),
                                 c.calibration.frictions.end());
-  c.calibration.parallel_runs =
-      static_cast<int>(r.integer("calibration.parallel_runs", d0.calibration.parallel_runs, {1, 64},
-                                 "sweep compactions run side by side (one thread each)"));
+  c.calibration.parallel_runs = static_cast<int>(r.integer(
+      "calibration.parallel_runs", d0.calibration.parallel_runs, {1, 64},
+      "sweep compactions run side by side (one thread each; on LAMMPS under mpirun, a group of ranks each)"));
 
   c.target.dr = r.optional_number("target.dr", {0, 1}, none,
                                   "requested relative density in [0, 1]; absent: no target stage");
@@ -740,8 +740,12 @@ CaseConfig parse_case(const std::string& text, const std::string& source, const 
     throw InputError(fmt::format("{}:{}:{}", source, where.line, where.column), std::string(e.description()));
   }
   apply(root, overrides);
-  return read(root, base_dir, false);
+  CaseConfig c = read(root, base_dir, false);
+  c.source = {text, source, base_dir, overrides};
+  return c;
 }
+
+CaseConfig parse_case(const CaseSource& s) { return parse_case(s.text, s.name, s.base_dir, s.overrides); }
 
 std::string read_case_text(const std::string& path) {
   std::ifstream in(path);

@@ -46,6 +46,15 @@ struct OutputSettings {
   double checkpoint_interval = 60.0;  // wall seconds between mid-stage checkpoints
 };
 
+// What a case was read from, so that another process (an MPI rank that runs a share of the sweep)
+// reads the same case again: parse_case(source) gives an equal CaseConfig.
+struct CaseSource {
+  std::string text;                              // the TOML
+  std::string name;                              // the file, in messages
+  std::string base_dir;                          // where the case's relative paths start
+  std::map<std::string, std::string> overrides;  // CaseOverrides
+};
+
 struct CaseConfig {
   std::string name = "case";
   Container box;
@@ -71,6 +80,7 @@ struct CaseConfig {
   OutputSettings output;
 
   nlohmann::json resolved;  // every option with the value used, SI, for the outputs and hashes
+  CaseSource source;
   Grading grading() const { return Grading(grading_points, interpolation, "grading"); }
 };
 
@@ -84,6 +94,7 @@ using CaseOverrides = std::map<std::string, std::string>;
 CaseConfig read_case_file(const std::string& path, const CaseOverrides& overrides = {});
 CaseConfig parse_case(const std::string& toml_text, const std::string& source_name,
                       const std::string& base_dir, const CaseOverrides& overrides = {});
+CaseConfig parse_case(const CaseSource& source);
 
 // The config reference (every key, unit, default, range, help), as Markdown.
 std::string case_config_reference();

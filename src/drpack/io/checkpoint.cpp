@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string_view>
 #include <type_traits>
 
@@ -186,44 +187,51 @@ std::string_view checked_payload(const std::string& bytes, const std::string& pa
   return std::string_view(bytes).substr(sizeof magic, end - sizeof magic);
 }
 
+// The whole file, as write_checkpoint writes it.
+void write_state(std::ostream& out, const Checkpoint& c) {
+  StateWriter w(out);
+  w.bytes(magic, sizeof magic);
+  w.str(c.stage);
+  w.str(c.inputs_hash);
+  w.pod<std::uint8_t>(c.finished);
+  w.pod(c.wall_seconds);
+  const SpecimenState& s = c.specimen;
+  s.particles.for_each_field([&](const auto& field) { w.vec(field); });
+  w.pod<std::uint64_t>(s.walls.size());
+  for (const Wall& wall : s.walls) wall_fields(w, wall);
+  write_params(w, s.particle_law.params());
+  w.pod(s.gravity);
+  w.pod(s.cell.lx);
+  w.pod(s.cell.ly);
+  w.pod(s.limits.max_overlap_fraction);
+  w.pod(s.skin);
+  w.pod(s.time_step);
+  w.pod(s.time);
+  w.pod(s.steps);
+  const ContactHistory& ns = s.contacts;
+  w.vec(ns.pairs);
+  w.vec(ns.walls);
+  w.vec(ns.position_at_build);
+  w.vec(ns.wall_offset_at_build);
+  w.vec(c.stage_state.criterion);
+  w.pod<std::uint64_t>(c.stage_state.series.columns.size());
+  for (const auto& col : c.stage_state.series.columns) w.str(col);
+  w.pod<std::uint64_t>(c.stage_state.series.rows.size());
+  for (const auto& row : c.stage_state.series.rows) w.vec(row);
+  w.finish();
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
   write_atomically(
-      path,
-      [&](std::ostream& out) {
-        StateWriter w(out);
-        w.bytes(magic, sizeof magic);
-        w.str(c.stage);
-        w.str(c.inputs_hash);
-        w.pod<std::uint8_t>(c.finished);
-        w.pod(c.wall_seconds);
-        const SpecimenState& s = c.specimen;
-        s.particles.for_each_field([&](const auto& field) { w.vec(field); });
-        w.pod<std::uint64_t>(s.walls.size());
-        for (const Wall& wall : s.walls) wall_fields(w, wall);
-        write_params(w, s.particle_law.params());
-        w.pod(s.gravity);
-        w.pod(s.cell.lx);
-        w.pod(s.cell.ly);
-        w.pod(s.limits.max_overlap_fraction);
-        w.pod(s.skin);
-        w.pod(s.time_step);
-        w.pod(s.time);
-        w.pod(s.steps);
-        const ContactHistory& ns = s.contacts;
-        w.vec(ns.pairs);
-        w.vec(ns.walls);
-        w.vec(ns.position_at_build);
-        w.vec(ns.wall_offset_at_build);
-        w.vec(c.stage_state.criterion);
-        w.pod<std::uint64_t>(c.stage_state.series.columns.size());
-        for (const auto& col : c.stage_state.series.columns) w.str(col);
-        w.pod<std::uint64_t>(c.stage_state.series.rows.size());
-        for (const auto& row : c.stage_state.series.rows) w.vec(row);
-        w.finish();
-      },
-      true);
+      path, [&](std::ostream& out) { write_state(out, c); }, true);
+}
+
+std::string checkpoint_bytes(const Checkpoint& c) {
+  std::ostringstream out(std::ios::binary);
+  write_state(out, c);
+  return out.str();
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
@@ -231,6 +239,10 @@ Checkpoint read_checkpoint(const std::string& path) {
   if (!in) throw InputError(path, "cannot open the checkpoint file");
   const std::string bytes((std::istreambuf_iterator<char>(in)), {});
   if (in.bad()) throw InputError(path, "cannot read the checkpoint file");
+  return checkpoint_of_bytes(bytes, path);
+}
+
+Checkpoint checkpoint_of_bytes(const std::string& bytes, const std::string& path) {
   StateReader r(checked_payload(bytes, path), path);
   Checkpoint c;
   c.stage = r.str();

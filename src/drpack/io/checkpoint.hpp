@@ -24,5 +24,8 @@ struct Checkpoint {
 
 void write_checkpoint(const std::string& path, const Checkpoint& c);
 Checkpoint read_checkpoint(const std::string& path);
+// The same bytes in memory, for a state sent to another process; `source` names it in errors.
+std::string checkpoint_bytes(const Checkpoint& c);
+Checkpoint checkpoint_of_bytes(const std::string& bytes, const std::string& source);
 
 }  // namespace drpack

@@ -382,13 +382,17 @@ json read_json_file(const std::string& path) {
 }
 
 template <class T>
-T typed_from_file(const std::string& path, T (*of)(const json&)) {
-  const json j = read_json_file(path);
+T typed_of(const json& j, const std::string& source, T (*of)(const json&)) {
   try {
     return of(j);
   } catch (const json::exception& e) {
-    throw InputError(path, std::string("a field is missing or has the wrong type: ") + e.what());
+    throw InputError(source, std::string("a field is missing or has the wrong type: ") + e.what());
   }
+}
+
+template <class T>
+T typed_from_file(const std::string& path, T (*of)(const json&)) {
+  return typed_of(read_json_file(path), path, of);
 }
 
 void write_json_file(const std::string& path, const json& j) {
@@ -398,6 +402,10 @@ void write_json_file(const std::string& path, const json& j) {
 
 StageRecord read_stage_record(const std::string& path) {
   return typed_from_file(path, &stage_record_of_json);
+}
+
+StageRecord stage_record_of(const json& j, const std::string& source) {
+  return typed_of(j, source, &stage_record_of_json);
 }
 
 void write_stage_record(const std::string& path, const StageRecord& r, const AnalysisContext& context) {

@@ -50,6 +50,8 @@ struct StageRecord {
 nlohmann::json stage_record_json(const StageRecord& r, const AnalysisContext& context);
 // Throws InputError(path) when the file does not parse or lacks a field.
 StageRecord read_stage_record(const std::string& path);
+// The same from JSON in memory (a record sent by another process); `source` names it in errors.
+StageRecord stage_record_of(const nlohmann::json& j, const std::string& source);
 void write_stage_record(const std::string& path, const StageRecord& r, const AnalysisContext& context);
 
 // A specimen state as the summary reports it.

@@ -22,6 +22,7 @@
 #include "drpack/core/error.hpp"
 #include "drpack/core/units.hpp"
 #include "drpack/core/version.hpp"
+#include "drpack/engine/rank_groups.hpp"
 #include "drpack/io/atomic_file.hpp"
 #include "drpack/io/case_rules.hpp"
 #include "drpack/io/deck.hpp"
@@ -113,12 +114,12 @@ SpecimenBounds bounds_of(const SpecimenState& s, const Container& box) {
 
 }  // namespace
 
-Pipeline::Pipeline(CaseConfig config, const std::string& case_text, std::string out_dir)
-    : config_(std::move(config)),
-      case_hash_(hash_text(case_text)),
-      out_(std::move(out_dir)),
-      lock_((fs::create_directories(out_), out_)) {
+Pipeline::Pipeline(CaseConfig config, const std::string& case_text, std::string out_dir, Role role)
+    : config_(std::move(config)), case_hash_(hash_text(case_text)), out_(std::move(out_dir)) {
   if (config_.threads > 0) omp_set_num_threads(config_.threads);
+  if (role == Role::sweep_share) return;  // rank 0's run holds the folder and writes its files
+  fs::create_directories(out_);
+  lock_.emplace(out_);
   write_json(out_ + "/resolved_config.json", config_.resolved);
 }
 
@@ -376,11 +377,13 @@ StageResult Pipeline::compact_loose(double mu, bool smooth_walls) {
 
 std::vector<StageResult> Pipeline::sweep() {
   loose();  // once, before the parallel runs share it
+  const bool lammps = config_.engine.backend == EngineKind::lammps;
+  const int parallel = sweep_side_by_side(config_, lammps ? world_ranks() : omp_get_max_threads());
+  if (lammps && parallel > 1) return sweep_in_rank_groups(parallel);
   const auto& mus = config_.calibration.frictions;
   std::vector<StageResult> out(mus.size());
   std::exception_ptr error;
-  const int parallel = sweep_side_by_side(config_, omp_get_max_threads());
-#pragma omp parallel for num_threads(parallel) schedule(dynamic, 1) if (parallel > 1)
+#pragma omp parallel for num_threads(parallel) schedule(dynamic, 1) if (parallel > 1 && !lammps)
   for (std::size_t k = 0; k < mus.size(); ++k) {
     // Once a compaction has failed or was interrupted, the ones not yet begun are not started: a
     // stop request would otherwise start each of them only to checkpoint it after one step.
@@ -396,6 +399,130 @@ std::vector<StageResult> Pipeline::sweep() {
     }
   }
   if (error) std::rethrow_exception(error);
+  return out;
+}
+
+namespace {
+
+json error_json(const std::exception_ptr& e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const Interrupted& x) {
+    return {{"kind", "interrupted"}, {"what", x.what()}};
+  } catch (const InputError& x) {
+    return {{"kind", "input"},
+            {"field", x.field()},
+            {"what", std::string(x.what()).substr(x.field().size() + 2)}};
+  } catch (const SimulationError& x) {
+    return {{"kind", "simulation"}, {"what", x.what()}};
+  } catch (const std::exception& x) {
+    return {{"kind", "other"}, {"what", x.what()}};
+  }
+}
+
+[[noreturn]] void rethrow(const json& error) {
+  const std::string kind = error.at("kind"), what = error.at("what");
+  if (kind == "interrupted") throw Interrupted(what);
+  if (kind == "input") throw InputError(error.at("field"), what);
+  if (kind == "simulation") throw SimulationError(what);
+  throw Error(what);
+}
+
+json source_json(const CaseSource& s) {
+  return {{"text", s.text}, {"name", s.name}, {"base_dir", s.base_dir}, {"overrides", s.overrides}};
+}
+CaseSource source_of(const json& j) {
+  return {j.at("text"), j.at("name"), j.at("base_dir"), j.at("overrides").get<CaseOverrides>()};
+}
+
+json::binary_t binary_of(const std::string& bytes) { return json::binary_t({bytes.begin(), bytes.end()}); }
+std::string bytes_of(const json& j) {
+  const auto& b = j.get_binary();
+  return {b.begin(), b.end()};
+}
+
+}  // namespace
+
+json Pipeline::result_json(const std::string& key, const StageResult& r) const {
+  return {{"key", key},
+          {"dir", r.dir},
+          {"hash", r.hash},
+          {"record", stage_record_json(r.record, analysis_context())},
+          {"state", binary_of(checkpoint_bytes(*r.state))}};
+}
+
+std::pair<std::string, StageResult> Pipeline::result_of(const json& j) const {
+  const std::string dir = j.at("dir");
+  StageResult r{dir, j.at("hash"), {}, stage_record_of(j.at("record"), dir + "/result.json"), {}, 0.0};
+  r.state =
+      std::make_shared<const Checkpoint>(checkpoint_of_bytes(bytes_of(j.at("state")), dir + "/state.drpk"));
+  read_measures(r);
+  return {j.at("key"), std::move(r)};
+}
+
+std::string Pipeline::run_share(const json& plan, int group) {
+  const std::vector<double> mus = plan.at("frictions");
+  json reply = {{"results", json::array()}};
+  try {
+    for (std::size_t k :
+         plan.at("groups").at(static_cast<std::size_t>(group)).get<std::vector<std::size_t>>())
+      reply["results"].push_back(result_json(layout::compaction(mus[k]), compact(mus[k])));
+  } catch (...) {
+    reply["error"] = error_json(std::current_exception());
+  }
+  const std::vector<std::uint8_t> bytes = json::to_cbor(reply);
+  return {bytes.begin(), bytes.end()};
+}
+
+std::string sweep_share(int group, int groups, const std::string& payload) {
+  (void)groups;
+  try {
+    const json p = json::from_cbor(payload);
+    CaseConfig config = parse_case(source_of(p.at("case")));
+    config.threads = p.at("threads");
+    const std::string text = config.source.text;
+    Pipeline share(std::move(config), text, p.at("out"), Pipeline::Role::sweep_share);
+    auto [key, loose] = share.result_of(p.at("loose"));
+    share.finished_.emplace(key, std::move(loose));
+    return share.run_share(p.at("plan"), group);
+  } catch (...) {
+    const std::vector<std::uint8_t> bytes = json::to_cbor({{"error", error_json(std::current_exception())}});
+    return {bytes.begin(), bytes.end()};
+  }
+}
+
+std::vector<StageResult> Pipeline::sweep_in_rank_groups(int groups) {
+  const auto& mus = config_.calibration.frictions;
+  const json plan = {{"frictions", mus}, {"groups", plan_sweep_groups(mus, groups, world_ranks())}};
+  spdlog::info("sweep: {} compactions in {} groups of the {} MPI ranks side by side", mus.size(), groups,
+               world_ranks());
+  const json payload = {{"case", source_json(config_.source)},
+                        {"threads", omp_get_max_threads()},
+                        {"out", out_},
+                        {"loose", result_json(layout::loose, loose())},
+                        {"plan", plan}};
+  const std::vector<std::uint8_t> bytes = json::to_cbor(payload);
+  const std::vector<std::string> replies =
+      run_in_rank_groups(groups, {bytes.begin(), bytes.end()},
+                         [&](int group, int, const std::string&) { return run_share(plan, group); });
+  std::optional<json> error;
+  for (const std::string& r : replies) {
+    if (r.empty()) {  // run_in_rank_groups lost it: its rank printed why
+      error = error.value_or(
+          json{{"kind", "other"}, {"what", "a group of ranks ended its share without a reply"}});
+      continue;
+    }
+    const json reply = json::from_cbor(r);
+    if (reply.contains("error") && !error) error = reply["error"];
+    for (const json& result : reply.value("results", json::array())) {
+      auto [key, stage] = result_of(result);
+      const std::lock_guard<std::mutex> hold(finished_mutex_);
+      finished_.insert_or_assign(key, std::move(stage));
+    }
+  }
+  if (error) rethrow(*error);
+  std::vector<StageResult> out;
+  for (double mu : mus) out.push_back(finished_.at(layout::compaction(mu)));
   return out;
 }
 

@@ -58,12 +58,17 @@ std::string stage_hash(const std::vector<nlohmann::json>& inputs);
 
 class Pipeline {
  public:
-  Pipeline(CaseConfig config, const std::string& case_text, std::string out_dir);
+  // run: the run itself, which holds the output folder's lock for its life. sweep_share: a rank
+  // that runs a share of that run's sweep under mpirun (sweep_share() below), into its folder.
+  enum class Role { run, sweep_share };
+  Pipeline(CaseConfig config, const std::string& case_text, std::string out_dir, Role role = Role::run);
 
   StageResult loose(std::uint64_t seed);  // generate + deposit
   StageResult loose() { return loose(config_.placement.seed); }
   StageResult compact(double friction);  // QVC from the loose state
-  std::vector<StageResult> sweep();      // every calibration friction, in parallel
+  // Every calibration friction, calibration.parallel_runs side by side: one thread each, or on
+  // the LAMMPS engine under mpirun, a group of the ranks each (rank_groups.hpp).
+  std::vector<StageResult> sweep();
   CalibrationFits calibrate(const std::vector<StageResult>& sweep);
   StageResult target(double dr);  // closed loop; writes target/
   const TargetOutcome& target_outcome() const { return target_outcome_; }
@@ -91,6 +96,14 @@ class Pipeline {
  private:
   // The stage run here and now (resumed from its checkpoint when there is one), its files written.
   StageResult compute_stage(const StageSpec& spec, const std::string& hash);
+  // The sweep on the LAMMPS engine in `groups` groups of MPI ranks: rank 0 sends each group's
+  // first rank the loose state and its share of the frictions, and takes every result back.
+  std::vector<StageResult> sweep_in_rank_groups(int groups);
+  friend std::string sweep_share(int group, int groups, const std::string& payload);
+  // Runs `plan`'s share for `group`; the reply carries each result, or the error that stopped it.
+  std::string run_share(const nlohmann::json& plan, int group);
+  nlohmann::json result_json(const std::string& key, const StageResult& r) const;
+  std::pair<std::string, StageResult> result_of(const nlohmann::json& j) const;
   std::optional<StageResult> reuse(const std::string& name, const std::string& dir_rel,
                                    const std::string& hash, std::optional<BlockLayout> layout) const;
   StageResult reequilibrate(const StageResult& target);
@@ -119,7 +132,7 @@ class Pipeline {
   CaseConfig config_;
   std::string case_hash_;
   std::string out_;
-  OutputLock lock_;
+  std::optional<OutputLock> lock_;  // Role::run only
   TargetOutcome target_outcome_;
   double target_resolution_ = 0.0;  // one compaction's Dr standard error, from the sweep
   // Every stage this run has finished or reused, by folder: a stage asked for again (the loose
@@ -133,5 +146,10 @@ class Pipeline {
 };
 
 std::string hash_text(const std::string& text);  // FNV-1a 64, hex
+
+// What a rank other than 0 does with its group's share of a sweep (the GroupWork that
+// serve_lammps_ranks runs): reads the case as rank 0 did, runs its compactions into rank 0's
+// output folder, and replies with their results for rank 0's run to keep in memory.
+std::string sweep_share(int group, int groups, const std::string& payload);
 
 }  // namespace drpack

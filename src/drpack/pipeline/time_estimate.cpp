@@ -1,5 +1,7 @@
 #include "drpack/pipeline/time_estimate.hpp"
 
+#include "drpack/engine/rank_groups.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -40,9 +42,34 @@ TimeRange deposition_time(const CaseConfig& c, double solid_volume, double highe
   return {fall + settling.low, fall + settling.high};
 }
 
-int sweep_side_by_side(const CaseConfig& c, int threads) {
-  if (c.engine.backend == EngineKind::lammps) return 1;
-  return std::max(1, std::min(c.calibration.parallel_runs, threads));
+int sweep_side_by_side(const CaseConfig& c, int lanes) {
+  const int frictions = static_cast<int>(c.calibration.frictions.size());
+  return std::max(1, std::min({c.calibration.parallel_runs, lanes, frictions}));
+}
+
+std::vector<std::vector<std::size_t>> plan_sweep_groups(const std::vector<double>& mus, int groups,
+                                                        int ranks) {
+  std::vector<std::size_t> order(mus.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  const auto expected = [&](std::size_t k) {
+    const TimeRange t = compaction_time(mus[k]);
+    return t.low + t.high;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return expected(a) > expected(b); });
+  std::vector<std::vector<std::size_t>> plan(static_cast<std::size_t>(groups));
+  std::vector<double> load(plan.size(), 0.0);
+  const auto size = [&](int g) {
+    return static_cast<double>(static_cast<long>(g + 1) * ranks / groups -
+                               static_cast<long>(g) * ranks / groups);
+  };
+  for (std::size_t k : order) {
+    int best = 0;
+    for (int g = 1; g < groups; ++g)
+      if ((load[g] + expected(k)) / size(g) < (load[best] + expected(k)) / size(best)) best = g;
+    load[best] += expected(k);
+    plan[best].push_back(k);
+  }
+  return plan;
 }
 
 TimeRange compaction_time(double friction) { return friction == 0.0 ? frictionless : with_friction; }
@@ -59,7 +86,8 @@ RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_
     e.sweep_longest = {std::max(e.sweep_longest.low, t.low), std::max(e.sweep_longest.high, t.high)};
   }
   e.on_lammps = c.engine.backend == EngineKind::lammps;
-  e.parallel_runs = sweep_side_by_side(c, std::numeric_limits<int>::max());
+  e.parallel_runs = sweep_side_by_side(
+      c, c.engine.backend == EngineKind::lammps ? world_ranks() : std::numeric_limits<int>::max());
   if (c.target.dr) {
     e.target = {target_compactions_low * with_friction.low, target_compactions_high * with_friction.high};
     if (c.reequilibrate) e.target += reequilibration;

@@ -6,6 +6,7 @@
 // reference machine's before the run and the measured one in the progress line.
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "drpack/io/case_config.hpp"
 
@@ -35,10 +36,16 @@ struct RunEstimate {
   bool on_lammps = false;               // the rate is drpack's engine's; LAMMPS runs slower
 };
 
-// How many of the sweep's compactions run side by side on `threads` threads, one thread each
-// (Pipeline::sweep): calibration.parallel_runs, at most one per thread; on LAMMPS one at a time,
-// over all its ranks.
-int sweep_side_by_side(const CaseConfig& c, int threads);
+// How many of the sweep's compactions run side by side (Pipeline::sweep): calibration.parallel_runs,
+// at most one per lane and one per friction. A lane is a thread on drpack's engine, an MPI rank on
+// LAMMPS's (a group of ranks runs each; outside mpirun, one compaction at a time).
+int sweep_side_by_side(const CaseConfig& c, int lanes);
+// Which of `frictions` (by index) each of `groups` groups of `ranks` MPI ranks runs
+// (rank_groups.hpp): the longest expected first (mu_c = 0 takes about three times a compaction
+// with friction), each to the group that would end it first for its ranks. The same frictions
+// and ranks always give the same plan.
+std::vector<std::vector<std::size_t>> plan_sweep_groups(const std::vector<double>& frictions, int groups,
+                                                        int ranks);
 
 RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_volume,
                          double highest_sphere_z, double time_step);

@@ -4,6 +4,7 @@
 
 #include "drpack/core/error.hpp"
 #include "drpack/engine/engine.hpp"
+#include "drpack/engine/rank_groups.hpp"
 #include "drpack/protocol/stage.hpp"
 
 namespace drpack {
@@ -16,6 +17,15 @@ std::string refused_field(const std::function<void()>& f) {
     return e.field();
   }
   return "";
+}
+
+// The sweep's groups of MPI ranks are contiguous, as equal as the count allows, none empty.
+TEST(RankGroups, RanksSplitIntoContiguousNearlyEqualGroups) {
+  const std::vector<int> five_in_three = {0, 1, 1, 2, 2};
+  for (int r = 0; r < 5; ++r) EXPECT_EQ(group_of_rank(r, 5, 3), five_in_three[r]) << "rank " << r;
+  for (int r = 0; r < 4; ++r) EXPECT_EQ(group_of_rank(r, 4, 4), r);
+  for (int r = 0; r < 4; ++r) EXPECT_EQ(group_of_rank(r, 4, 1), 0);
+  EXPECT_EQ(world_ranks(), 1);  // outside mpirun
 }
 
 TEST(EngineKind, NamesRoundTripAndUnknownOnesAreRefusedByField) {

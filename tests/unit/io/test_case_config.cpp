@@ -69,6 +69,16 @@ TEST(CaseConfig, ACommandLineOverrideIsReadAsTheCasesOwnKey) {
   }
 }
 
+// Another MPI rank reads the case again from what it was read from, overrides included.
+TEST(CaseConfig, ItsSourceReadsAgainAsTheSameCase) {
+  const std::string text = grading + "[engine]\nbackend = \"lammps\"\n";
+  const CaseConfig c = parse_case(text, "test.toml", DRPACK_SOURCE_DIR, {{"engine.backend", "drpack"}});
+  const CaseConfig again = parse_case(c.source);
+  EXPECT_EQ(again.resolved, c.resolved);
+  EXPECT_EQ(again.engine.backend, EngineKind::drpack);
+  EXPECT_EQ(again.source.name, "test.toml");
+}
+
 TEST(CaseConfig, TheLammpsEngineTakesTheLinearLawOnly) {
   if (!lammps_engine_available()) {
     EXPECT_EQ(field_of(grading + "[engine]\nbackend = \"lammps\"\n"), "engine.backend");

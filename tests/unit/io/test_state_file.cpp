@@ -250,5 +250,25 @@ TEST(StateFile, WriteReadWriteGivesTheSameBytes) {
   EXPECT_TRUE(read_bytes(a) == read_bytes(b)) << "a state read back and written again differs";
 }
 
+// A state sent to another MPI rank (the sweep in groups of ranks) is the file's bytes in memory:
+// the same bytes, read back bitwise, and refused by the same checks.
+TEST(StateFile, TheBytesInMemoryAreTheFilesAndReadBackTheSame) {
+  omp_set_num_threads(1);
+  const std::string path = test::scratch_path("state-test", "memory.drpk");
+  const Checkpoint c = sample_state();
+  write_checkpoint(path, c);
+  const std::string bytes = checkpoint_bytes(c);
+  EXPECT_TRUE(bytes == read_bytes(path));
+  EXPECT_TRUE(checkpoint_bytes(checkpoint_of_bytes(bytes, "sent")) == bytes);
+  std::string damaged = bytes;
+  damaged[damaged.size() / 2] ^= 0x01;
+  try {
+    checkpoint_of_bytes(damaged, "rank 1's reply");
+    ADD_FAILURE() << "a damaged state was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "rank 1's reply");
+  }
+}
+
 }  // namespace
 }  // namespace drpack

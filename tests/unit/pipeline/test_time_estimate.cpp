@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -74,14 +75,33 @@ TEST(TimeEstimate, TheSweepCannotBeFasterThanItsLongestCompactionOnOneThread) {
   EXPECT_NE(describe(e, 2).find("14334 spheres"), std::string::npos);
 }
 
-TEST(TimeEstimate, TheSweepRunsAtMostOneCompactionPerThreadAndOneOnLammps) {
+TEST(TimeEstimate, TheSweepRunsAtMostOneCompactionPerLaneAndPerFriction) {
   CaseConfig c = shipped("quick.toml");
   c.calibration.parallel_runs = 2;
   EXPECT_EQ(sweep_side_by_side(c, 1), 1);
   EXPECT_EQ(sweep_side_by_side(c, 8), 2);
   EXPECT_EQ(estimate_run(c, 2635, 1e-5, 0.15, 7.1e-7).parallel_runs, 2);
+  c.calibration.parallel_runs = 64;
+  EXPECT_EQ(sweep_side_by_side(c, 64), static_cast<int>(c.calibration.frictions.size()));
+  // On LAMMPS a lane is an MPI rank: outside mpirun (this test) there is one.
   c.engine.backend = EngineKind::lammps;
-  EXPECT_EQ(sweep_side_by_side(c, 8), 1);
+  EXPECT_EQ(estimate_run(c, 2635, 1e-5, 0.15, 7.1e-7).parallel_runs, 1);
+}
+
+// mu_c = 0 runs about three times as long as a compaction with friction: on two equal groups it
+// runs alone while the other group runs the rest; on a group of one rank beside one of two, it
+// goes to the two.
+TEST(TimeEstimate, TheSweepsGroupsTakeTheLongestCompactionFirst) {
+  using Plan = std::vector<std::vector<std::size_t>>;
+  EXPECT_EQ(plan_sweep_groups({0.0, 0.1, 0.3, 0.5}, 2, 2), (Plan{{0}, {1, 2, 3}}));
+  EXPECT_EQ(plan_sweep_groups({0.0, 0.3, 0.5}, 2, 3), (Plan{{1, 2}, {0}}));
+  EXPECT_EQ(plan_sweep_groups({0.0, 0.3}, 1, 4), (Plan{{0, 1}}));
+  // Every friction once, whatever the groups.
+  const Plan four = plan_sweep_groups({0.0, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5}, 4, 7);
+  std::vector<std::size_t> all;
+  for (const auto& g : four) all.insert(all.end(), g.begin(), g.end());
+  std::sort(all.begin(), all.end());
+  EXPECT_EQ(all, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6}));
 }
 
 }  // namespace
