@@ -32,10 +32,11 @@ class Engine {
   // contacts) and clock are the new state. The first call for a specimen starts from the contact
   // history it holds.
   virtual void advance(SpecimenState& specimen, std::uint64_t steps) = 0;
-  // The same, for a caller that reads only the walls (their loads, offsets) and the clock until
-  // its next advance(): an engine whose particles live elsewhere (LAMMPS's ranks) may leave the
-  // specimen's particles as they were until then, or until store_history() or finish(). The
-  // stage loop calls it between the steps that sample, check or report.
+  // The same, for a caller that reads only the moving walls (their loads, offsets) and the clock
+  // until its next advance(): an engine whose particles live elsewhere (LAMMPS's ranks) may leave
+  // the specimen's particles and its fixed walls' loads as they were until then, or until
+  // store_history() or finish(). The stage loop calls it between the steps that sample, check or
+  // report.
   virtual void advance_walls_only(SpecimenState& specimen, std::uint64_t steps) { advance(specimen, steps); }
   // The most steps one advance() of this specimen takes: a caller that must see every step (a stop
   // criterion's running mean) sees every this many.

@@ -231,6 +231,7 @@ std::vector<Wall> LammpsEngine::move_walls(const SpecimenState& s, std::uint64_t
 void LammpsEngine::gather(SpecimenState& s) const {
   if (!particles_stale_) return;
   particles_stale_ = false;
+  read_wall_loads(s, WallsRead::fixed);
   ParticleStore& p = s.particles;
   const auto read = [&](const char* name, std::vector<Vec3>& into) {
     lammps_->gather(name, 3, buffer_);  // by atom id
@@ -278,9 +279,10 @@ std::uint64_t LammpsEngine::steps_before_new_contact(const SpecimenState& s, std
 // Each wall's contacts, force and response (of one step, as in drpack's engine: the springs over
 // a step and the dashpots) from LAMMPS's sums. The LAMMPS engine runs the linear law alone, whose
 // stiffness is one constant and whose dashpot is linear in sqrt(m), so the sums are exact.
-void LammpsEngine::read_wall_loads(SpecimenState& s) const {
+void LammpsEngine::read_wall_loads(SpecimenState& s, WallsRead which) const {
   for (std::size_t k = 0; k < s.walls.size(); ++k) {
     Wall& wall = s.walls[k];
+    if ((which == WallsRead::moving && !wall.motion) || (which == WallsRead::fixed && wall.motion)) continue;
     const std::vector<double> c = lammps_->compute_global(fmt::format("w{}_load", k), wall.motion ? 5 : 4);
     wall.contacts = static_cast<int>(std::llround(c[0]));
     wall.force = -Vec3{c[1], c[2], c[3]};
@@ -292,7 +294,7 @@ void LammpsEngine::read_wall_loads(SpecimenState& s) const {
 }
 
 void LammpsEngine::controller_loads(SpecimenState& s) const {
-  read_wall_loads(s);
+  read_wall_loads(s, WallsRead::all);
   read_mean_loads(s);
 }
 
@@ -323,9 +325,13 @@ void LammpsEngine::run_block(SpecimenState& s, std::uint64_t steps) {
   }
   s.time += static_cast<double>(steps) * s.time_step;
   s.steps += steps;
-  read_wall_loads(s);
+  // Only a moving wall's loads are read after every block (its controller and the stop rule's
+  // running mean of the platen's stress read them); the fixed walls' come with the particles
+  // (gather), when the stage reads the state: a sum over every atom for each wall, six walls in
+  // a box, every 64 steps.
+  read_wall_loads(s, WallsRead::moving);
   for (std::size_t k = 0; k < s.walls.size(); ++k)
-    touching_steps_[k] = s.walls[k].contacts > 0 ? touching_steps_[k] + steps : 0;
+    if (s.walls[k].motion) touching_steps_[k] = s.walls[k].contacts > 0 ? touching_steps_[k] + steps : 0;
   if (moving) read_mean_loads(s);
 }
 

@@ -21,10 +21,11 @@
 // holds the steps before it, and the wall reads its force now. A controller's gain is the one it
 // has in drpack's engine (the response of one step), and its command is held for the block
 // (docs/lammps.md: a gain for the whole block made the platen 3 times slower to reach its stress).
-// After each block drpack reads each wall's load (contacts, force, response) as LAMMPS's sums over
-// its ranks (read_wall_loads); it gathers positions, velocities, spins and forces only where the
-// stage reads them (advance rather than advance_walls_only), so stop criteria, samples and
-// analysis read the same SpecimenState either engine leaves.
+// After each block drpack reads each moving wall's load (contacts, force, response) as LAMMPS's
+// sums over its ranks (read_wall_loads); it gathers positions, velocities, spins and forces, and
+// the fixed walls' loads, only where the stage reads them (advance rather than
+// advance_walls_only), so stop criteria, samples and analysis read the same SpecimenState either
+// engine leaves.
 // Not carried: the tangential springs. LAMMPS starts each stage with none, and the specimen it
 // leaves has none, so a resumed or following stage starts from its contacts' normal forces only
 // (LAMMPS 29 Sep 2021 crashed reading back its own restarts of pair granular's history: tried and
@@ -84,7 +85,8 @@ class LammpsEngine final : public Engine {
   // Each moving wall's loads for its controller (the force as the class comment says), and
   // that force alone.
   void controller_loads(SpecimenState& s) const;
-  void read_wall_loads(SpecimenState& s) const;
+  enum class WallsRead { moving, fixed, all };
+  void read_wall_loads(SpecimenState& s, WallsRead which) const;
   void read_mean_loads(SpecimenState& s) const;
   mutable std::vector<double> buffer_;
   mutable bool particles_stale_ = false;
