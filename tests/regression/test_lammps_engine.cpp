@@ -142,10 +142,12 @@ std::string text_of(const std::string& path) {
 // The sweep under mpirun in groups of ranks (issue #32): calibration.parallel_runs 2 on 3 ranks
 // splits them into rank 0 alone and a group of two. mu_c = 0 (always in the sweep), the longest,
 // runs on the two while rank 0 runs 0.3 and 0.5 (plan_sweep_groups). The loose state is
-// deposited on one rank first: three ranks oversubscribed on two cores deposit it slowly. Stopped
-// by a SIGTERM to mpirun once a compaction has checkpointed, the same command resumes; each
-// record names the ranks that ran it; and rank 0's mu_c = 0.3 agrees with the same compaction
-// run alone from the same loose state, within 2 combined errors as in the test above.
+// deposited on one rank first: three ranks oversubscribed on two cores deposit it slowly. The
+// sweep (`drpack calibrate`) is stopped by a SIGTERM to mpirun once a compaction has checkpointed,
+// and the whole run (`drpack run`, with a target) resumes it and runs the sweep in groups once;
+// each record and the summary's sweep rows name the ranks that ran them; and rank 0's mu_c = 0.3
+// agrees with the same compaction run alone from the same loose state, within 2 combined errors
+// as in the test above.
 TEST(LammpsEngineCase, TheSweepRunsInGroupsOfRanksSideBySideAndResumes) {
   if (!lammps_engine_available()) GTEST_SKIP() << "built without LAMMPS";
   const std::string launcher = mpirun(3);
@@ -158,7 +160,8 @@ TEST(LammpsEngineCase, TheSweepRunsInGroupsOfRanksSideBySideAndResumes) {
   const std::string relative = "../../../data/";
   text.replace(text.find(relative), relative.size(), DRPACK_SOURCE_DIR "/data/");
   const std::string case_file = (dir / "case.toml").string();
-  std::ofstream(case_file) << text << "\n[calibration]\nfrictions = [0.3, 0.5]\nparallel_runs = 2\n";
+  std::ofstream(case_file) << text << "\n[calibration]\nfrictions = [0.3, 0.5]\nparallel_runs = 2\n"
+                           << "\n[target]\ndr = 0.5\ntolerance = 0.3\nmax_iterations = 1\n";
   const std::string out = (dir / "run").string(), log = out + ".log";
   ASSERT_EQ(
       std::system(
@@ -172,9 +175,27 @@ TEST(LammpsEngineCase, TheSweepRunsInGroupsOfRanksSideBySideAndResumes) {
                            "/compact/*/checkpoint.drpk 2> /dev/null)\" ]; do sleep 0.2; done; sleep 1; "
                            "kill -TERM $pid; wait $pid'";
   EXPECT_NE(std::system(stop.c_str()), 0) << "the run was not stopped";
-  ASSERT_EQ(std::system((calibrate + " >> " + log + " 2>&1").c_str()), 0) << "see " << log;
-  EXPECT_TRUE(contains(log, "3 compactions in 2 groups of the 3 MPI ranks side by side"));
-  EXPECT_TRUE(contains(log, "resuming from the checkpoint"));
+  // The whole run resumes it: the sweep in groups once (the target asks for the sweep again and
+  // has it from memory), then the target's compaction on all three ranks (one: the tiny case
+  // resolves Dr to about 0.2, so the loop would only chase noise).
+  const std::string run_log = out + ".run.log";
+  ASSERT_EQ(std::system((launcher + " " DRPACK_BINARY " run " + case_file + " --threads 1 -o " + out + " > " +
+                         run_log + " 2>&1")
+                            .c_str()),
+            0)
+      << "see " << run_log;
+  const std::string text_of_run = text_of(run_log);
+  const std::string groups_line = "3 compactions in 2 groups of the 3 MPI ranks side by side";
+  EXPECT_NE(text_of_run.find(groups_line), std::string::npos);
+  EXPECT_EQ(text_of_run.find(groups_line), text_of_run.rfind(groups_line)) << "the sweep ran twice";
+  EXPECT_TRUE(contains(run_log, "resuming from the checkpoint"));
+  const RunSummary summary = read_summary(out + "/summary.json");
+  ASSERT_EQ(summary.sweep.size(), 3u);
+  EXPECT_EQ(summary.sweep[0].engine, "lammps, 2 MPI ranks");  // mu_c = 0
+  EXPECT_EQ(summary.sweep[1].engine, "lammps, 1 MPI rank");
+  EXPECT_EQ(summary.engine, "lammps, 1 MPI rank");  // the loose state, deposited on one rank
+  ASSERT_TRUE(summary.target.has_value());
+  EXPECT_FALSE(summary.target->iterations.empty());
   const auto record = [&](const char* mu) {
     return read_stage_record(out + "/compact/mu_" + mu + "/result.json");
   };

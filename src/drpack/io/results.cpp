@@ -515,7 +515,9 @@ const Fields<SweepRow>& sweep_row_fields() {
        record::value("converged", &S::converged).means("whether its stop rule held"),
        record::value("simulated_time_s", &S::simulated_time).means("simulated time, s"),
        record::value("wall_seconds", &S::wall_seconds).means("wall time, s"),
-       estimate("dr", "dr_standard_error", &S::dr).means("its relative density, with its error")}};
+       estimate("dr", "dr_standard_error", &S::dr).means("its relative density, with its error"),
+       record::text_or("engine", &S::engine, "drpack")  // older summaries were all drpack's
+           .means("who ran it: drpack, or lammps with the ranks of its group")}};
   return f;
 }
 

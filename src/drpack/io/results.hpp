@@ -82,6 +82,7 @@ struct SweepRow {
   double simulated_time = 0.0;
   double wall_seconds = 0.0;
   DrEstimate dr;
+  std::string engine = "drpack";  // as StageRecord::engine: in the sweep's groups, its group's ranks
 };
 
 // A fit in the paper's form (n = a - b exp(-c mu_c), CN = a + b exp(-c mu_c)) with its errors.

@@ -5,6 +5,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -493,6 +494,16 @@ std::string sweep_share(int group, int groups, const std::string& payload) {
 
 std::vector<StageResult> Pipeline::sweep_in_rank_groups(int groups) {
   const auto& mus = config_.calibration.frictions;
+  std::vector<StageResult> out;
+  const auto kept = [&] {  // asked for again (the target after the sweep): this run has them all
+    const std::lock_guard<std::mutex> hold(finished_mutex_);
+    return std::all_of(mus.begin(), mus.end(),
+                       [&](double mu) { return finished_.count(layout::compaction(mu)); });
+  };
+  if (kept()) {
+    for (double mu : mus) out.push_back(compact(mu));  // from memory, its inputs' hash checked
+    return out;
+  }
   const json plan = {{"frictions", mus}, {"groups", plan_sweep_groups(mus, groups, world_ranks())}};
   spdlog::info("sweep: {} compactions in {} groups of the {} MPI ranks side by side", mus.size(), groups,
                world_ranks());
@@ -521,7 +532,6 @@ std::vector<StageResult> Pipeline::sweep_in_rank_groups(int groups) {
     }
   }
   if (error) rethrow(*error);
-  std::vector<StageResult> out;
   for (double mu : mus) out.push_back(finished_.at(layout::compaction(mu)));
   return out;
 }

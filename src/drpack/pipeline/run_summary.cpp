@@ -85,7 +85,8 @@ CalibrationFits Pipeline::summarize_sweep(RunSummary& summary, const std::vector
     const StageRecord& r = results[k].record;
     const double mu = config_.calibration.frictions[k];
     summary.sweep.push_back({mu, results[k].porosity, results[k].cn, r.analysis.primary.porosity, r.converged,
-                             r.simulated_time, r.wall_seconds, measured(lo, dense, results[k], mu).dr});
+                             r.simulated_time, r.wall_seconds, measured(lo, dense, results[k], mu).dr,
+                             r.engine});
     wall += r.wall_seconds;
   }
   summary.wall_seconds["sweep_cpu_wall_sum"] = wall;
