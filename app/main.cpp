@@ -48,10 +48,10 @@ void prefer_short_openmp_spin(char** argv) {
 #ifdef DRPACK_HAVE_LAMMPS
 // A rank other than 0 that runs its group's share of the sweep under mpirun: it takes a stop
 // request as rank 0 does (its compactions checkpoint and stop), and serves again after.
-std::string share_of_sweep(int group, int groups, const std::string& payload) {
+std::string share_of_sweep(int group, const std::string& payload) {
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
-  std::string reply = drpack::sweep_share(group, groups, payload);
+  std::string reply = drpack::sweep_share(group, payload);
   std::signal(SIGINT, SIG_IGN);
   std::signal(SIGTERM, SIG_IGN);
   return reply;

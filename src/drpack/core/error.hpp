@@ -15,11 +15,12 @@ class Error : public std::runtime_error {
 class InputError : public Error {
  public:
   InputError(const std::string& field, const std::string& reason)
-      : Error(field + ": " + reason), field_(field) {}
+      : Error(field + ": " + reason), field_(field), reason_(reason) {}
   const std::string& field() const { return field_; }
+  const std::string& reason() const { return reason_; }
 
  private:
-  std::string field_;
+  std::string field_, reason_;
 };
 
 // A run that cannot go on: blow-up, instability, an unreachable target.

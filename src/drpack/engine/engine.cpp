@@ -20,10 +20,13 @@ bool lammps_engine_available() {
 #endif
 }
 
+int first_rank_of_group(int group, int ranks, int groups) {
+  return static_cast<int>(static_cast<long>(group) * ranks / groups);
+}
+
 int group_of_rank(int rank, int ranks, int groups) {
-  // Group g holds ranks [g * ranks / groups, (g + 1) * ranks / groups).
   int g = 0;
-  while (g + 1 < groups && static_cast<long>(g + 1) * ranks / groups <= rank) ++g;
+  while (g + 1 < groups && first_rank_of_group(g + 1, ranks, groups) <= rank) ++g;
   return g;
 }
 
@@ -33,7 +36,7 @@ int world_ranks() { return 1; }
 
 std::vector<std::string> run_in_rank_groups(int groups, const std::string& payload, const GroupWork& work) {
   if (groups != 1) throw InputError("calibration.parallel_runs", "one process holds one group of ranks");
-  return {work(0, 1, payload)};
+  return {work(0, payload)};
 }
 #endif
 

@@ -225,7 +225,7 @@ void serve(const GroupWork& work);
 
 // A rank whose group has finished waits for the slowest group, maybe for minutes: it tests its
 // request every millisecond instead of in MPI's spin, leaving its core to the groups still running
-// (on 2 cores, with rank 0 spinning, a group of 2 ranks took 189 s for what took 47 s).
+// (measured: docs/lammps.md, "The sweep runs side by side in groups of ranks").
 void wait_idly(MPI_Request& request) {
   for (int done = 0;;) {
     MPI_Test(&request, &done, MPI_STATUS_IGNORE);
@@ -246,7 +246,7 @@ std::vector<std::string> run_share(int groups, std::string payload, const GroupW
   std::string reply;
   if (link_rank() == 0) {
     try {
-      reply = work(group, groups, payload);
+      reply = work(group, payload);
     } catch (const std::exception& e) {  // broke the contract: the group's reply is lost, not the run
       std::fprintf(stderr, "drpack: rank %d's share of the work failed: %s\n", rank, e.what());
     }
@@ -275,7 +275,7 @@ std::vector<std::string> run_share(int groups, std::string payload, const GroupW
   std::vector<std::string> replies;
   if (rank != 0) return replies;
   for (int g = 0; g < groups; ++g) {
-    const auto leader = static_cast<std::size_t>(static_cast<long>(g) * ranks / groups);
+    const auto leader = static_cast<std::size_t>(first_rank_of_group(g, ranks, groups));
     replies.push_back(
         all.substr(static_cast<std::size_t>(offsets[leader]), static_cast<std::size_t>(sizes[leader])));
   }
@@ -326,7 +326,7 @@ int world_ranks() { return of(MPI_COMM_WORLD, MPI_Comm_size); }
 std::vector<std::string> run_in_rank_groups(int groups, const std::string& payload, const GroupWork& work) {
   if (groups < 1 || groups > world_ranks() || link_comm != MPI_COMM_WORLD)
     throw SimulationError(fmt::format("{} groups of {} ranks cannot be made here", groups, world_ranks()));
-  if (world_ranks() == 1) return {work(0, 1, payload)};
+  if (world_ranks() == 1) return {work(0, payload)};
   announce(groups_op);
   return run_share(groups, payload, work);
 }

@@ -16,7 +16,7 @@ int world_ranks();
 // A group's share of the work, run on its first rank: `payload` is what rank 0 sent every rank,
 // and the reply goes back to rank 0. It must not throw (the reply carries an error), since the
 // other groups go on and every rank must reach the collection.
-using GroupWork = std::function<std::string(int group, int groups, const std::string& payload)>;
+using GroupWork = std::function<std::string(int group, const std::string& payload)>;
 
 // On rank 0, while the other ranks serve it: splits the ranks into `groups` (1 to world_ranks())
 // contiguous groups, as equal as the count allows, runs `work` on each group's first rank (rank 0
@@ -24,7 +24,9 @@ using GroupWork = std::function<std::string(int group, int groups, const std::st
 // with the work they were handed when they began to serve (serve_lammps_ranks).
 std::vector<std::string> run_in_rank_groups(int groups, const std::string& payload, const GroupWork& work);
 
-// The group a rank is in when `ranks` split into `groups` contiguous groups.
+// When `ranks` split into `groups` contiguous groups: group g holds ranks first_rank_of_group(g)
+// to first_rank_of_group(g + 1) - 1, and each rank is in group_of_rank.
+int first_rank_of_group(int group, int ranks, int groups);
 int group_of_rank(int rank, int ranks, int groups);
 
 }  // namespace drpack

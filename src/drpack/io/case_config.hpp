@@ -46,13 +46,18 @@ struct OutputSettings {
   double checkpoint_interval = 60.0;  // wall seconds between mid-stage checkpoints
 };
 
+// Text values given on the command line in place of the case file's, by key ("engine.backend"):
+// set in the file's table before it is read, so that the checks, the resolved configuration and
+// the stages' hashes see them as the case's own.
+using CaseOverrides = std::map<std::string, std::string>;
+
 // What a case was read from, so that another process (an MPI rank that runs a share of the sweep)
 // reads the same case again: parse_case(source) gives an equal CaseConfig.
 struct CaseSource {
-  std::string text;                              // the TOML
-  std::string name;                              // the file, in messages
-  std::string base_dir;                          // where the case's relative paths start
-  std::map<std::string, std::string> overrides;  // CaseOverrides
+  std::string text;      // the TOML
+  std::string name;      // the file, in messages
+  std::string base_dir;  // where the case's relative paths start
+  CaseOverrides overrides;
 };
 
 struct CaseConfig {
@@ -86,10 +91,6 @@ struct CaseConfig {
 
 // The case file's text (hashed by the stage cache); throws InputError when it cannot be read.
 std::string read_case_text(const std::string& path);
-// Text values given on the command line in place of the case file's, by key ("engine.backend"):
-// set in the file's table before it is read, so that the checks, the resolved configuration and
-// the stages' hashes see them as the case's own.
-using CaseOverrides = std::map<std::string, std::string>;
 // Parses and validates; throws InputError naming the key.
 CaseConfig read_case_file(const std::string& path, const CaseOverrides& overrides = {});
 CaseConfig parse_case(const std::string& toml_text, const std::string& source_name,

@@ -411,9 +411,7 @@ json error_json(const std::exception_ptr& e) {
   } catch (const Interrupted& x) {
     return {{"kind", "interrupted"}, {"what", x.what()}};
   } catch (const InputError& x) {
-    return {{"kind", "input"},
-            {"field", x.field()},
-            {"what", std::string(x.what()).substr(x.field().size() + 2)}};
+    return {{"kind", "input"}, {"field", x.field()}, {"what", x.reason()}};
   } catch (const SimulationError& x) {
     return {{"kind", "simulation"}, {"what", x.what()}};
   } catch (const std::exception& x) {
@@ -434,6 +432,12 @@ json source_json(const CaseSource& s) {
 }
 CaseSource source_of(const json& j) {
   return {j.at("text"), j.at("name"), j.at("base_dir"), j.at("overrides").get<CaseOverrides>()};
+}
+
+// The messages between ranks are CBOR (JSON with binary fields: the states' bytes).
+std::string cbor_of(const json& j) {
+  const std::vector<std::uint8_t> bytes = json::to_cbor(j);
+  return {bytes.begin(), bytes.end()};
 }
 
 json::binary_t binary_of(const std::string& bytes) { return json::binary_t({bytes.begin(), bytes.end()}); }
@@ -471,12 +475,10 @@ std::string Pipeline::run_share(const json& plan, int group) {
   } catch (...) {
     reply["error"] = error_json(std::current_exception());
   }
-  const std::vector<std::uint8_t> bytes = json::to_cbor(reply);
-  return {bytes.begin(), bytes.end()};
+  return cbor_of(reply);
 }
 
-std::string sweep_share(int group, int groups, const std::string& payload) {
-  (void)groups;
+std::string sweep_share(int group, const std::string& payload) {
   try {
     const json p = json::from_cbor(payload);
     CaseConfig config = parse_case(source_of(p.at("case")));
@@ -487,8 +489,7 @@ std::string sweep_share(int group, int groups, const std::string& payload) {
     share.finished_.emplace(key, std::move(loose));
     return share.run_share(p.at("plan"), group);
   } catch (...) {
-    const std::vector<std::uint8_t> bytes = json::to_cbor({{"error", error_json(std::current_exception())}});
-    return {bytes.begin(), bytes.end()};
+    return cbor_of({{"error", error_json(std::current_exception())}});
   }
 }
 
@@ -512,10 +513,8 @@ std::vector<StageResult> Pipeline::sweep_in_rank_groups(int groups) {
                         {"out", out_},
                         {"loose", result_json(layout::loose, loose())},
                         {"plan", plan}};
-  const std::vector<std::uint8_t> bytes = json::to_cbor(payload);
-  const std::vector<std::string> replies =
-      run_in_rank_groups(groups, {bytes.begin(), bytes.end()},
-                         [&](int group, int, const std::string&) { return run_share(plan, group); });
+  const std::vector<std::string> replies = run_in_rank_groups(
+      groups, cbor_of(payload), [&](int group, const std::string&) { return run_share(plan, group); });
   std::optional<json> error;
   for (const std::string& r : replies) {
     if (r.empty()) {  // run_in_rank_groups lost it: its rank printed why

@@ -99,7 +99,7 @@ class Pipeline {
   // The sweep on the LAMMPS engine in `groups` groups of MPI ranks: rank 0 sends each group's
   // first rank the loose state and its share of the frictions, and takes every result back.
   std::vector<StageResult> sweep_in_rank_groups(int groups);
-  friend std::string sweep_share(int group, int groups, const std::string& payload);
+  friend std::string sweep_share(int group, const std::string& payload);
   // Runs `plan`'s share for `group`; the reply carries each result, or the error that stopped it.
   std::string run_share(const nlohmann::json& plan, int group);
   nlohmann::json result_json(const std::string& key, const StageResult& r) const;
@@ -150,6 +150,6 @@ std::string hash_text(const std::string& text);  // FNV-1a 64, hex
 // What a rank other than 0 does with its group's share of a sweep (the GroupWork that
 // serve_lammps_ranks runs): reads the case as rank 0 did, runs its compactions into rank 0's
 // output folder, and replies with their results for rank 0's run to keep in memory.
-std::string sweep_share(int group, int groups, const std::string& payload);
+std::string sweep_share(int group, const std::string& payload);
 
 }  // namespace drpack

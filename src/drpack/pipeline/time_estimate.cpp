@@ -59,8 +59,8 @@ std::vector<std::vector<std::size_t>> plan_sweep_groups(const std::vector<double
   std::vector<std::vector<std::size_t>> plan(static_cast<std::size_t>(groups));
   std::vector<double> load(plan.size(), 0.0);
   const auto size = [&](int g) {
-    return static_cast<double>(static_cast<long>(g + 1) * ranks / groups -
-                               static_cast<long>(g) * ranks / groups);
+    return static_cast<double>(first_rank_of_group(g + 1, ranks, groups) -
+                               first_rank_of_group(g, ranks, groups));
   };
   for (std::size_t k : order) {
     int best = 0;
