@@ -283,7 +283,7 @@ TimeRange Pipeline::announce_estimate(const ParticleStore& placed, double time_s
   RunEstimate e = estimate_run(config_, placed.size(), placed.solid_volume(),
                                bed_height(placed.position, placed.radius), time_step);
   if (!estimate_whole_run_) e.sweep = e.sweep_longest = e.target = {};
-  spdlog::info("{}", describe(e, omp_get_max_threads()));
+  spdlog::info("{}", describe(e, run_lanes(config_)));
   return e.deposition;
 }
 
@@ -379,7 +379,7 @@ StageResult Pipeline::compact_loose(double mu, bool smooth_walls) {
 std::vector<StageResult> Pipeline::sweep() {
   loose();  // once, before the parallel runs share it
   const bool lammps = config_.engine.backend == EngineKind::lammps;
-  const int parallel = sweep_side_by_side(config_, lammps ? world_ranks() : omp_get_max_threads());
+  const int parallel = sweep_side_by_side(config_, run_lanes(config_));
   if (lammps && parallel > 1) return sweep_in_rank_groups(parallel);
   const auto& mus = config_.calibration.frictions;
   std::vector<StageResult> out(mus.size());

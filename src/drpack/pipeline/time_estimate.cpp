@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include <omp.h>
+
 #include <fmt/format.h>
 
 namespace drpack {
@@ -47,6 +49,10 @@ int sweep_side_by_side(const CaseConfig& c, int lanes) {
   return std::max(1, std::min({c.calibration.parallel_runs, lanes, frictions}));
 }
 
+int run_lanes(const CaseConfig& c) {
+  return c.engine.backend == EngineKind::lammps ? world_ranks() : omp_get_max_threads();
+}
+
 std::vector<std::vector<std::size_t>> plan_sweep_groups(const std::vector<double>& mus, int groups,
                                                         int ranks) {
   std::vector<std::size_t> order(mus.size());
@@ -86,6 +92,7 @@ RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_
     e.sweep_longest = {std::max(e.sweep_longest.low, t.low), std::max(e.sweep_longest.high, t.high)};
   }
   e.on_lammps = c.engine.backend == EngineKind::lammps;
+  // On drpack's engine wall_time caps it by the threads it is given.
   e.parallel_runs = sweep_side_by_side(
       c, c.engine.backend == EngineKind::lammps ? world_ranks() : std::numeric_limits<int>::max());
   if (c.target.dr) {
@@ -97,21 +104,22 @@ RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_
 
 double reference_rate_per_thread(std::size_t spheres) { return spheres < 5000 ? 0.85e7 : 1.2e7; }
 
-TimeRange wall_time(const RunEstimate& e, double rate_per_thread, int threads) {
-  const int t = std::max(1, threads), side_by_side = std::min(t, e.parallel_runs);  // sweep_side_by_side
-  const double all_threads = rate_per_thread * t;
+TimeRange wall_time(const RunEstimate& e, double rate_per_lane, int lanes) {
+  const int n = std::max(1, lanes), side_by_side = std::min(n, e.parallel_runs);  // sweep_side_by_side
+  const double all_lanes = rate_per_lane * n;
   const auto at = [&](double simulated, double rate) { return particle_steps(simulated, e) / rate; };
-  // The sweep's compactions share the threads one each; its longest is a floor.
+  // The sweep's compactions share the lanes, one each at least; its longest is a floor.
   const auto sweep = [&](double summed, double longest) {
-    return std::max(at(summed, rate_per_thread * side_by_side), at(longest, rate_per_thread));
+    return std::max(at(summed, rate_per_lane * side_by_side), at(longest, rate_per_lane));
   };
-  return {at(e.deposition.low + e.target.low, all_threads) + sweep(e.sweep.low, e.sweep_longest.low),
-          at(e.deposition.high + e.target.high, all_threads) + sweep(e.sweep.high, e.sweep_longest.high)};
+  return {at(e.deposition.low + e.target.low, all_lanes) + sweep(e.sweep.low, e.sweep_longest.low),
+          at(e.deposition.high + e.target.high, all_lanes) + sweep(e.sweep.high, e.sweep_longest.high)};
 }
 
-std::string describe(const RunEstimate& e, int threads) {
+std::string describe(const RunEstimate& e, int lanes) {
   const double rate = reference_rate_per_thread(e.spheres);
-  const TimeRange wall = wall_time(e, rate, threads);
+  const TimeRange wall = wall_time(e, rate, lanes);
+  const char* lane = e.on_lammps ? "MPI rank" : "thread";
   const auto steps = [&](const TimeRange& t) {
     return fmt::format("{:.1e}-{:.1e}", particle_steps(t.low, e), particle_steps(t.high, e));
   };
@@ -121,12 +129,12 @@ std::string describe(const RunEstimate& e, int threads) {
   if (e.sweep.high > 0.0) text += fmt::format(", sweep {}", steps(e.sweep));
   if (e.target.high > 0.0) text += fmt::format(", target {}", steps(e.target));
   text += fmt::format(
-      ". At the reference machine's {:.1e} particle-steps/s per thread on {} thread(s): {} to {} of wall "
+      ". At the reference machine's {:.1e} particle-steps/s per {} on {} {}(s): {} to {} of wall "
       "time (the progress lines measure this machine's rate)",
-      rate, threads, duration(wall.low), duration(wall.high));
+      rate, lane, lanes, lane, duration(wall.low), duration(wall.high));
   if (e.on_lammps)
     text +=
-        "; that rate is drpack's own engine's: the LAMMPS engine ran about 3 times slower per "
+        "; that rate is drpack's own engine's per thread: the LAMMPS engine ran about 3 times slower per "
         "particle-step on one rank (docs/PERFORMANCE.md)";
   return text;
 }

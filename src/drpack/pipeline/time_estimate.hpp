@@ -40,6 +40,9 @@ struct RunEstimate {
 // at most one per lane and one per friction. A lane is a thread on drpack's engine, an MPI rank on
 // LAMMPS's (a group of ranks runs each; outside mpirun, one compaction at a time).
 int sweep_side_by_side(const CaseConfig& c, int lanes);
+// This process's lanes for case `c`: its OpenMP threads on drpack's engine, the MPI ranks of the
+// world on LAMMPS's (one outside mpirun), whatever OMP_NUM_THREADS says there.
+int run_lanes(const CaseConfig& c);
 // Which of `frictions` (by index) each of `groups` groups of `ranks` MPI ranks runs
 // (rank_groups.hpp): the longest expected first (mu_c = 0 takes about three times a compaction
 // with friction), each to the group that would end it first for its ranks. The same frictions
@@ -50,8 +53,8 @@ std::vector<std::vector<std::size_t>> plan_sweep_groups(const std::vector<double
 RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_volume,
                          double highest_sphere_z, double time_step);
 
-// Wall seconds, low and high, at `rate_per_thread` particle-steps/s per thread on `threads`.
-TimeRange wall_time(const RunEstimate& e, double rate_per_thread, int threads);
+// Wall seconds, low and high, at `rate_per_lane` particle-steps/s per lane on `lanes` (run_lanes).
+TimeRange wall_time(const RunEstimate& e, double rate_per_lane, int lanes);
 
 // The reference machine's engine rate per thread with every thread busy, particle-steps/s, for
 // the estimate before a run: the 2-core VM's, from its stages and its 2-thread benchmark up to
@@ -59,7 +62,7 @@ TimeRange wall_time(const RunEstimate& e, double rate_per_thread, int threads);
 // cost: the estimate before it starts").
 double reference_rate_per_thread(std::size_t spheres);
 
-// One log line: particle-steps of each part and the wall time at the reference rate.
-std::string describe(const RunEstimate& e, int threads);
+// One log line: particle-steps of each part and the wall time at the reference rate on `lanes`.
+std::string describe(const RunEstimate& e, int lanes);
 
 }  // namespace drpack

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -86,6 +87,22 @@ TEST(TimeEstimate, TheSweepRunsAtMostOneCompactionPerLaneAndPerFriction) {
   // On LAMMPS a lane is an MPI rank: outside mpirun (this test) there is one.
   c.engine.backend = EngineKind::lammps;
   EXPECT_EQ(estimate_run(c, 2635, 1e-5, 0.15, 7.1e-7).parallel_runs, 1);
+}
+
+// The LAMMPS engine's lanes are its ranks, not its threads: outside mpirun one, and the estimate
+// names them.
+TEST(TimeEstimate, TheLanesAreThreadsOnDrpacksEngineAndRanksOnLammps) {
+  CaseConfig c = shipped("quick.toml");
+  EXPECT_EQ(run_lanes(c), omp_get_max_threads());
+  RunEstimate e = estimate_run(c, 2635, 1e-5, 0.15, 7.1e-7);
+  EXPECT_NE(describe(e, 2).find("per thread on 2 thread(s)"), std::string::npos);
+  c.engine.backend = EngineKind::lammps;
+  EXPECT_EQ(run_lanes(c), 1);
+  e = estimate_run(c, 2635, 1e-5, 0.15, 7.1e-7);
+  EXPECT_NE(describe(e, 4).find("per MPI rank on 4 MPI rank(s)"), std::string::npos);
+  // 4 ranks in 2 groups: the stages on all 4, the sweep 2 at a time (its longest a floor).
+  e.parallel_runs = 2;
+  EXPECT_LT(wall_time(e, 1e7, 4).high, wall_time(e, 1e7, 1).high / 2.0);
 }
 
 // mu_c = 0 runs about three times as long as a compaction with friction: on two equal groups it
