@@ -27,7 +27,7 @@
 #                    CSV and the name substituted. Same box, platen, frictions, core and sphere settings as A. C has
 #                    about 37 000 spheres at a shorter time step: about 13 h of one thread or more.
 # A step left unfinished at a session's end is packed by scripts/paper/stash.sh STEP FOLDER into
-# stash/STEP/ and committed; on a machine without the step's folder this script unpacks it
+# stash/STEP.tar.xz and committed; on a machine without the step's folder this script unpacks it
 # there first, so the step resumes.
 # Each finished step's summary.json is copied to docs/data/paper/runs/STEP.json, so that it can
 # be committed as the step ends; ROOT/times.txt gets its wall time and drpack's commit.
@@ -57,12 +57,12 @@ step() {
   local name=$1 out=$2; shift 2
   case " $steps " in *" $name "*) ;; *) return 0 ;; esac
   echo "== $name: $*"
-  local start end s sub part stash=stash/$name
+  local start end s sub stash=stash/$name.tar.xz
   # An earlier session's unfinished run (scripts/paper/stash.sh), on a machine that lacks it.
-  if [ ! -e "$out" ] && [ -d "$stash" ]; then
-    echo "== $name: unpacking $stash/ (an earlier session's unfinished run) into $out"
+  if [ ! -e "$out" ] && [ -f "$stash" ]; then
+    echo "== $name: unpacking $stash (an earlier session's unfinished run) into $out"
     mkdir -p "$out"
-    for part in "$stash"/*.tar.xz; do tar -xJf "$part" -C "$out"; done
+    tar -xJf "$stash" -C "$out"
   fi
   start=$(date +%s)
   "$@"
@@ -75,7 +75,7 @@ step() {
     cp "$s" "docs/data/paper/runs/$name$sub.json.new"
     mv "docs/data/paper/runs/$name$sub.json.new" "docs/data/paper/runs/$name$sub.json"
   done
-  [ ! -d "$stash" ] || echo "== $name: finished; $stash/ is no longer needed (git rm -r it)"
+  [ ! -f "$stash" ] || echo "== $name: finished; $stash is no longer needed (git rm it)"
 }
 
 write_case examples/paper.toml "$root/cases/paper_repeat.toml" -e 's/^# repeat_seeds = \[2, 3\]/repeat_seeds = [2, 3]/'

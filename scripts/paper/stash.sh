@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Packs a step's unfinished run into stash/STEP/ (a .tar.xz per stage folder), to be committed, so that a later session
+# Packs a step's unfinished run into stash/STEP.tar.xz, to be committed, so that a later session
 # on a fresh machine resumes it: scripts/paper/run.sh unpacks it where the step's folder is
 # missing. A session's processes and its /work/runs end with it; the full boxes take longer than a
 # session.
@@ -19,14 +19,11 @@ if [ -f "$dir/.drpack.lock" ]; then
     exit 2
   fi
 fi
-# One file per stage folder, each well under a forge's 50 MB warning for a single file.
-rm -rf "stash/$step.new" && mkdir -p "stash/$step.new"
+mkdir -p stash
 parts=()
-for p in "$dir"/{resolved_config.json,loose*,compact/*,target,vibration,densest}; do
+for p in "$dir"/{resolved_config.json,loose*,compact,target,vibration,densest}; do
   [ -e "$p" ] && parts+=("${p#"$dir"/}")
 done
-for p in "${parts[@]}"; do
-  tar -C "$dir" -cf - "$p" | xz -T2 -6 >"stash/$step.new/$(echo "$p" | tr / _).tar.xz"
-done
-rm -rf "stash/$step" && mv "stash/$step.new" "stash/$step"
-echo "stash/$step/: $(du -sh "stash/$step" | cut -f1) of ${parts[*]} from $dir; commit it"
+tar -C "$dir" -cf - "${parts[@]}" | xz -T2 -6 >"stash/$step.tar.xz.new"
+mv "stash/$step.tar.xz.new" "stash/$step.tar.xz"
+echo "stash/$step.tar.xz: $(du -h "stash/$step.tar.xz" | cut -f1) of ${parts[*]} from $dir; commit it"
