@@ -26,9 +26,6 @@
 #                    (the paper's box of examples/paper.toml with grading A) with the grading's
 #                    CSV and the name substituted. Same box, platen, frictions, core and sphere settings as A. C has
 #                    about 37 000 spheres at a shorter time step: about 13 h of one thread or more.
-# A step left unfinished at a session's end is packed by scripts/paper/stash.sh STEP FOLDER into
-# stash/STEP.tar.xz and committed; on a machine without the step's folder this script unpacks it
-# there first, so the step resumes.
 # Each finished step's summary.json is copied to docs/data/paper/runs/STEP.json, so that it can
 # be committed as the step ends; ROOT/times.txt gets its wall time and drpack's commit.
 # DRPACK names the binary (default build/drpack, built by scripts/build.sh if missing).
@@ -57,13 +54,7 @@ step() {
   local name=$1 out=$2; shift 2
   case " $steps " in *" $name "*) ;; *) return 0 ;; esac
   echo "== $name: $*"
-  local start end s sub stash=stash/$name.tar.xz
-  # An earlier session's unfinished run (scripts/paper/stash.sh), on a machine that lacks it.
-  if [ ! -e "$out" ] && [ -f "$stash" ]; then
-    echo "== $name: unpacking $stash (an earlier session's unfinished run) into $out"
-    mkdir -p "$out"
-    tar -xJf "$stash" -C "$out"
-  fi
+  local start end s sub
   start=$(date +%s)
   "$@"
   end=$(date +%s)
@@ -75,7 +66,6 @@ step() {
     cp "$s" "docs/data/paper/runs/$name$sub.json.new"
     mv "docs/data/paper/runs/$name$sub.json.new" "docs/data/paper/runs/$name$sub.json"
   done
-  [ ! -f "$stash" ] || echo "== $name: finished; $stash is no longer needed (git rm it)"
 }
 
 write_case examples/paper.toml "$root/cases/paper_repeat.toml" -e 's/^# repeat_seeds = \[2, 3\]/repeat_seeds = [2, 3]/'
