@@ -93,8 +93,7 @@ RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_
   }
   e.on_lammps = c.engine.backend == EngineKind::lammps;
   // On drpack's engine wall_time caps it by the threads it is given.
-  e.parallel_runs = sweep_side_by_side(
-      c, c.engine.backend == EngineKind::lammps ? world_ranks() : std::numeric_limits<int>::max());
+  e.parallel_runs = sweep_side_by_side(c, e.on_lammps ? run_lanes(c) : std::numeric_limits<int>::max());
   if (c.target.dr) {
     e.target = {target_compactions_low * with_friction.low, target_compactions_high * with_friction.high};
     if (c.reequilibrate) e.target += reequilibration;
