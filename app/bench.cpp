@@ -64,6 +64,37 @@ ParticleStore load(const std::string& path, int tile, Container& box) {
   return p;
 }
 
+// That what the engine measures where its particles are (on LAMMPS, each rank over its own atoms
+// and its ghosts) is what the same state gives once gathered, after one more step: the largest
+// relative difference over the energies, the unbalanced force, the bed's height and a centred
+// sphere's and the core's readings, with the sphere's CN both ways.
+nlohmann::json measures_where_they_are(Engine& engine, SpecimenState& s, const Container& box,
+                                       GrainSizes sizes) {
+  engine.advance_walls_only(s, 1);
+  const double bed = engine.measure(s, {}).bed_height;
+  AnalysisSettings centred;
+  centred.sphere_centre = {0.5 * box.lx, 0.5 * box.ly, 0.5 * bed};
+  const std::optional<double> platen = platen_height(s);
+  const PackingSumsRequest request =
+      sums_request(centred, box, sizes, true, platen ? *platen : bed - sizes.d_max);
+  const StateMeasures there = engine.measure(s, request);
+  engine.advance(s, 0);  // the particles, back in the specimen
+  const StateMeasures here = measure_particles(s, request);
+  double worst = 0.0;
+  for (const auto& [a, b] : {std::pair{there.kinetic_energy, here.kinetic_energy},
+                             {there.translational_kinetic_energy, here.translational_kinetic_energy},
+                             {there.unbalanced_force_ratio, here.unbalanced_force_ratio},
+                             {there.bed_height, here.bed_height},
+                             {there.sphere.porosity, here.sphere.porosity},
+                             {there.core.porosity.value, here.core.porosity.value},
+                             {there.core.porosity.standard_error, here.core.porosity.standard_error}})
+    worst = std::max(worst, std::abs(a - b) / std::max(std::abs(b), 1e-300));
+  return {{"max_relative_difference", worst},
+          {"sphere_cn", {there.sphere.coordination_number, here.sphere.coordination_number}},
+          {"sphere_centres", {there.sphere.particles, here.sphere.particles}},
+          {"core_centres", {there.core.particles, here.core.particles}}};
+}
+
 }  // namespace
 
 void run_bench(const BenchOptions& o) {
@@ -88,16 +119,20 @@ void run_bench(const BenchOptions& o) {
   const EngineKind kind = engine_kind(o.engine, "--engine");
   const std::shared_ptr<Engine> runner =
       make_engine(kind, (std::filesystem::temp_directory_path() / "drpack-bench-lammps.log").string());
-  // As a stage runs it: in blocks, the walls read back after each, the particles every 2 048
-  // steps (a stage's checks, 2 ms apart, at about this bed's step) and at the end.
+  // As a stage runs it: in blocks, the walls read back after each, the core's porosity measured
+  // every 2 048 steps (a stage's checks, 2 ms apart, at about this bed's step), the particles
+  // fetched at the end.
+  const GrainSizes sizes = grain_sizes(s.particles.radius);
   const auto run = [&](std::uint64_t steps) {
     for (std::uint64_t done = 0; done < steps;) {
       const std::uint64_t n = std::min(steps - done, runner->max_steps_per_advance(s));
       done += n;
-      if (done == steps || done % 2048 < n)
+      if (done == steps) {
         runner->advance(s, n);
-      else
-        runner->advance_walls_only(s, n);
+        continue;
+      }
+      runner->advance_walls_only(s, n);
+      if (done % 2048 < n) measure_stage(*runner, s, AnalysisSettings{}, box, sizes, false);
     }
   };
   run(2000);  // rebuild the contact history the file does not carry
@@ -115,6 +150,7 @@ void run_bench(const BenchOptions& o) {
   // The peak resident set of the run itself, before the checks below count the contacts anew.
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);  // in KiB on Linux
+  const nlohmann::json measured = measures_where_they_are(*runner, s, box, sizes);
   const double rate = static_cast<double>(s.particles.size()) * o.steps / wall;
   nlohmann::json j = {{"particles", s.particles.size()},
                       {"steps", o.steps},
@@ -148,6 +184,7 @@ void run_bench(const BenchOptions& o) {
   j["peak_resident_bytes_per_sphere"] = 1024.0 * static_cast<double>(usage.ru_maxrss) / s.particles.size();
   j["unbalanced_force_ratio"] = unbalanced_force_ratio(s);
   j["critical_time_step_s"] = critical_time_step(s);
+  j["measures_where_the_particles_are"] = measured;
   if (o.json)
     std::cout << j.dump() << "\n";
   else

@@ -248,5 +248,37 @@ TEST(LammpsEngineCase, TheBenchRunsACompactionsBlocksAndReportsDrpacksShare) {
   EXPECT_NEAR(platen, j["bed_height_m"].get<double>(), 1e-5);
 }
 
+// Between blocks each rank measures its own atoms (with its ghosts for their contacts), and rank 0
+// adds the sums (issue #32): what a stage's samples and checks read equals what the gathered state
+// gives, to rounding, and the sphere's CN exactly, on 1, 2 and 3 ranks (3 oversubscribed), in the
+// walled box and in the periodic cell (whose images cross the ranks). `drpack bench` makes both
+// readings of one state (measures_where_the_particles_are).
+TEST(LammpsEngineCase, EachRankMeasuresItsOwnAtomsAsTheGatheredStateIsMeasured) {
+  if (!lammps_engine_available()) GTEST_SKIP() << "built without LAMMPS";
+  for (const auto& [name, folder] :
+       {std::pair{"lammps_tiny", "drpack-lammps-1"}, {"periodic_tiny", "drpack-periodic"}}) {
+    const test::TinyCompaction bed = test::compact_tiny_case(name, folder, /*fresh=*/false);
+    ASSERT_EQ(bed.status, 0) << "see " << bed.out << ".log";
+    for (int ranks = 1; ranks <= 3; ++ranks) {
+      const std::string launcher = ranks == 1 ? "" : mpirun(ranks);
+      if (ranks > 1 && launcher.empty()) continue;
+      const std::string out = bed.out + "-measures-" + std::to_string(ranks) + ".json";
+      const std::string cmd = launcher + (launcher.empty() ? "" : " ") + DRPACK_BINARY + " bench --packing " +
+                              bed.out +
+                              "/loose/state.drpk --steps 500 --platen-kpa 14 --engine lammps --json > " +
+                              out + " 2> " + out + ".log";
+      ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out << ".log";
+      std::ifstream in(out);
+      const nlohmann::json m = nlohmann::json::parse(in)["measures_where_the_particles_are"];
+      const std::string where = std::string(name) + " on " + std::to_string(ranks) + " rank(s)";
+      EXPECT_LT(m["max_relative_difference"].get<double>(), 1e-9) << where;
+      EXPECT_EQ(m["sphere_cn"][0].get<double>(), m["sphere_cn"][1].get<double>()) << where;
+      EXPECT_GT(m["sphere_cn"][1].get<double>(), 2.0) << where;  // the sphere holds a packing
+      EXPECT_EQ(m["sphere_centres"][0], m["sphere_centres"][1]) << where;
+      EXPECT_EQ(m["core_centres"][0], m["core_centres"][1]) << where;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace drpack::test_lammps_engine

@@ -90,19 +90,36 @@ double variance_of_mean(std::span<const double> v) {
 
 }  // namespace
 
-CoreMeasurement measure_core(std::span<const Vec3> positions, std::span<const double> radii,
-                             std::span<const int> contacts, const Box3& region, const BlockLayout& layout) {
+std::vector<double> core_sums(std::span<const Vec3> positions, std::span<const double> radii,
+                              const Box3& region, const BlockLayout& layout) {
+  std::vector<double> sums = block_solid(positions, radii, region, layout);
+  sums.push_back(solid_volume_in_box(positions, radii, region));
+  sums.push_back(static_cast<double>(
+      std::count_if(positions.begin(), positions.end(), [&](const Vec3& x) { return region.contains(x); })));
+  return sums;
+}
+
+CoreMeasurement core_from_sums(std::span<const double> sums, const Box3& region, const BlockLayout& layout) {
   CoreMeasurement m;
   m.region = region;
   m.layout = layout;
-  m.block_porosity = block_solid(positions, radii, region, layout);
+  const auto blocks = static_cast<std::size_t>(layout.count());
+  if (sums.size() != blocks + 2) throw SimulationError("the core's sums do not match its blocks");
+  m.block_porosity.assign(sums.begin(), sums.begin() + static_cast<std::ptrdiff_t>(blocks));
   for (int k = 0, b = 0; k < layout.nz; ++k)
     for (int j = 0; j < layout.ny; ++j)
       for (int i = 0; i < layout.nx; ++i, ++b)
         m.block_porosity[b] = 1.0 - m.block_porosity[b] / block(region, layout, i, j, k).volume();
-  m.porosity.value = 1.0 - solid_volume_in_box(positions, radii, region) / region.volume();
-  const std::size_t blocks = m.block_porosity.size();
+  m.porosity.value = 1.0 - sums[blocks] / region.volume();
   if (blocks > 1) m.porosity.standard_error = std::sqrt(variance_of_mean(m.block_porosity));
+  m.particles = static_cast<std::size_t>(sums[blocks + 1]);
+  return m;
+}
+
+CoreMeasurement measure_core(std::span<const Vec3> positions, std::span<const double> radii,
+                             std::span<const int> contacts, const Box3& region, const BlockLayout& layout) {
+  CoreMeasurement m = core_from_sums(core_sums(positions, radii, region, layout), region, layout);
+  const std::size_t blocks = m.block_porosity.size();
   long cn = 0;
   std::vector<double> block_cn(blocks, 0.0), block_count(blocks, 0.0);
   const auto index = [&](const Vec3& x, int axis, int n) {
@@ -110,9 +127,7 @@ CoreMeasurement measure_core(std::span<const Vec3> positions, std::span<const do
     return std::clamp(static_cast<int>(t * n), 0, n - 1);
   };
   for (std::size_t i = 0; i < positions.size(); ++i)
-    if (region.contains(positions[i])) {
-      ++m.particles;
-      if (contacts.empty()) continue;
+    if (!contacts.empty() && region.contains(positions[i])) {
       cn += contacts[i];
       const Vec3& x = positions[i];
       const auto b = static_cast<std::size_t>(

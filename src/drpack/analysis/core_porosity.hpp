@@ -43,6 +43,14 @@ struct CoreMeasurement {
   std::size_t particles = 0;  // centres inside
 };
 
+// What the core's porosity adds up over the spheres (so that parts of a packing can be added
+// before it is finished): the solid volume in each block (x fastest), then in the region, then the
+// centres in the region.
+std::vector<double> core_sums(std::span<const Vec3> positions, std::span<const double> radii,
+                              const Box3& region, const BlockLayout& layout);
+// The porosity, its error and the blocks' porosities from those sums (no CN).
+CoreMeasurement core_from_sums(std::span<const double> sums, const Box3& region, const BlockLayout& layout);
+
 // The blocks divide the region evenly, so the core porosity is their mean and its standard error
 // their standard deviation over sqrt(K). Blocks are placed relative to the region, so a layout
 // reused on a compacted state puts block k over about the same grains.

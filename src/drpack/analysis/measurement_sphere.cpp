@@ -17,8 +17,8 @@ double lens_volume(double R, double r, double d) {
          (12.0 * d);
 }
 
-SphereMeasurement measure(std::span<const Vec3> positions, std::span<const double> radii,
-                          std::span<const int> contacts, const MeasurementSphere& sphere) {
+SphereSums sphere_sums(std::span<const Vec3> positions, std::span<const double> radii,
+                       std::span<const int> contacts, const MeasurementSphere& sphere) {
   double solid = 0.0;
   long cn_sum = 0;
   std::size_t inside = 0;
@@ -31,13 +31,22 @@ SphereMeasurement measure(std::span<const Vec3> positions, std::span<const doubl
       if (!contacts.empty()) cn_sum += contacts[i];
     }
   }
+  return {solid, static_cast<double>(inside), static_cast<double>(cn_sum)};
+}
+
+SphereMeasurement sphere_from_sums(const SphereSums& sums, const MeasurementSphere& sphere) {
   SphereMeasurement m;
   m.diameter = 2.0 * sphere.radius;
   const double volume = 4.0 / 3.0 * units::pi * std::pow(sphere.radius, 3);
-  m.porosity = 1.0 - solid / volume;
-  m.particles = inside;
-  m.coordination_number = inside > 0 ? static_cast<double>(cn_sum) / inside : 0.0;
+  m.porosity = 1.0 - sums.solid / volume;
+  m.particles = static_cast<std::size_t>(sums.inside);
+  m.coordination_number = sums.inside > 0.0 ? sums.cn / sums.inside : 0.0;
   return m;
+}
+
+SphereMeasurement measure(std::span<const Vec3> positions, std::span<const double> radii,
+                          std::span<const int> contacts, const MeasurementSphere& sphere) {
+  return sphere_from_sums(sphere_sums(positions, radii, contacts, sphere), sphere);
 }
 
 namespace {

@@ -25,6 +25,15 @@ struct SphereMeasurement {
 // when their centres are a distance d apart: the two-sphere lens.
 double lens_volume(double R, double r, double d);
 
+// What a reading adds up over the spheres (so that parts of a packing can be added before it is
+// finished): the solid volume inside, the centres inside and their CN.
+struct SphereSums {
+  double solid = 0.0, inside = 0.0, cn = 0.0;
+};
+SphereSums sphere_sums(std::span<const Vec3> positions, std::span<const double> radii,
+                       std::span<const int> contacts, const MeasurementSphere& sphere);
+SphereMeasurement sphere_from_sums(const SphereSums& sums, const MeasurementSphere& sphere);
+
 // contacts[i]: the CN of particle i (analysis/coordination.hpp); may be empty (CN not reported).
 SphereMeasurement measure(std::span<const Vec3> positions, std::span<const double> radii,
                           std::span<const int> contacts, const MeasurementSphere& sphere);

@@ -17,13 +17,33 @@ ImagedPacking volume_view(std::span<const Vec3> positions, std::span<const doubl
 }
 }  // namespace
 
+GrainSizes grain_sizes(std::span<const double> radii) {
+  if (radii.empty()) return {};
+  return {d_min(radii), d_max(radii)};
+}
+
+PackingSumsRequest sums_request(const AnalysisSettings& s, const Container& box, GrainSizes sizes,
+                                bool sphere, std::optional<double> core_top) {
+  PackingSumsRequest r;
+  r.cell = box.periodic_cell();
+  r.reach = sizes.d_max;
+  r.sphere = sphere;
+  r.measurement_sphere = {s.sphere_centre, 0.5 * s.sphere_diameter_dmax * sizes.d_max};
+  r.cn_tolerance = s.cn_tolerance_dmin * sizes.d_min;
+  r.core = core_top.has_value();
+  if (r.core) {
+    r.core_region = core_region(box, *core_top, s.core_margin_dmax * sizes.d_max);
+    r.layout = block_layout(r.core_region, s.block_dmax * sizes.d_max);
+  }
+  return r;
+}
+
 SphereMeasurement measure_primary(std::span<const Vec3> positions, std::span<const double> radii,
                                   const AnalysisSettings& s, const Container& box) {
   if (radii.empty()) return {};
-  const auto cn = contact_counts(positions, radii, s.cn_tolerance_dmin * d_min(radii), box.periodic_cell());
-  const ImagedPacking p = volume_view(positions, radii, box);
-  return measure(p.positions, p.radii, p.spread<int>(cn),
-                 {s.sphere_centre, 0.5 * s.sphere_diameter_dmax * d_max(radii)});
+  const PackingSumsRequest r = sums_request(s, box, grain_sizes(radii), true, std::nullopt);
+  const auto cn = contact_counts(positions, radii, r.cn_tolerance, r.cell);
+  return sphere_from_sums(packing_sums(positions, radii, cn, r), r);
 }
 
 Box3 core_of(std::span<const Vec3> positions, std::span<const double> radii, const AnalysisSettings& s,
@@ -35,9 +55,9 @@ Box3 core_of(std::span<const Vec3> positions, std::span<const double> radii, con
 CoreMeasurement measure_core_porosity(std::span<const Vec3> positions, std::span<const double> radii,
                                       const AnalysisSettings& s, const SpecimenBounds& bounds) {
   if (radii.empty()) return {};
-  const Box3 core = core_of(positions, radii, s, bounds);
-  const ImagedPacking p = volume_view(positions, radii, bounds.box);
-  return measure_core(p.positions, p.radii, {}, core, block_layout(core, s.block_dmax * d_max(radii)));
+  const double top = bounds.platen ? *bounds.platen : free_surface_level(positions, radii);
+  const PackingSumsRequest r = sums_request(s, bounds.box, grain_sizes(radii), false, top);
+  return core_from_sums(packing_sums(positions, radii, {}, r), r);
 }
 
 PackingAnalysis analyze_packing(std::span<const Vec3> positions, std::span<const double> radii,

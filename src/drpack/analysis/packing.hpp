@@ -9,6 +9,7 @@
 #include "drpack/analysis/coordination.hpp"
 #include "drpack/analysis/core_porosity.hpp"
 #include "drpack/analysis/measurement_sphere.hpp"
+#include "drpack/analysis/packing_sums.hpp"
 #include "drpack/analysis/porosity_profile.hpp"
 
 namespace drpack {
@@ -60,6 +61,18 @@ Box3 core_of(std::span<const Vec3> positions, std::span<const double> radii, con
 // stop criterion.
 CoreMeasurement measure_core_porosity(std::span<const Vec3> positions, std::span<const double> radii,
                                       const AnalysisSettings& settings, const SpecimenBounds& bounds);
+
+// The smallest and largest diameters, on which the settings' lengths are scaled.
+struct GrainSizes {
+  double d_min = 0.0, d_max = 0.0;
+};
+GrainSizes grain_sizes(std::span<const double> radii);
+
+// What a sample or a check adds up (packing_sums.hpp): the stated sphere's reading with its CN
+// when `sphere`, the core's porosity under a top at `core_top` (a platen's height, or a free
+// surface's level) when there is one. A stage's grains do not change, so it takes `sizes` once.
+PackingSumsRequest sums_request(const AnalysisSettings& settings, const Container& box, GrainSizes sizes,
+                                bool sphere, std::optional<double> core_top);
 
 // Porosity and mean CN in the stated sphere only: the cheap measurement used in time series.
 SphereMeasurement measure_primary(std::span<const Vec3> positions, std::span<const double> radii,

@@ -1,15 +1,16 @@
 #pragma once
 // Who advances a specimen: drpack's own time loop (own_engine.hpp), or another code (LAMMPS
 // through its library). The protocols drive either through this interface and read the
-// SpecimenState between calls (particles, walls and their loads, clock), so they never know which
-// one runs. Each engine keeps what only it needs (lists, the contacts' springs, the threads' work)
-// and hands the contact history back into the state when asked.
+// SpecimenState between calls (walls and their loads, clock) and the particles' measures
+// (measure()), so they never know which one runs. Each engine keeps what only it needs (lists, the contacts'
+// springs, the threads' work) and hands the contact history back into the state when asked.
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
 
 #include "drpack/engine/specimen_state.hpp"
+#include "drpack/engine/state_measures.hpp"
 
 namespace drpack {
 
@@ -32,12 +33,16 @@ class Engine {
   // contacts) and clock are the new state. The first call for a specimen starts from the contact
   // history it holds.
   virtual void advance(SpecimenState& specimen, std::uint64_t steps) = 0;
-  // The same, for a caller that reads only the moving walls (their loads, offsets) and the clock
-  // until its next advance(): an engine whose particles live elsewhere (LAMMPS's ranks) may leave
-  // the specimen's particles and its fixed walls' loads as they were until then, or until
-  // store_history() or finish(). The stage loop calls it between the steps that sample, check or
-  // report.
+  // The same, for a caller that reads only the moving walls (their loads, offsets), the clock and
+  // measure() until its next advance(): an engine whose particles live elsewhere (LAMMPS's ranks)
+  // may leave the specimen's particles and its fixed walls' loads as they were until then, or
+  // until store_history() or finish(). The stage loop advances so.
   virtual void advance_walls_only(SpecimenState& specimen, std::uint64_t steps) { advance(specimen, steps); }
+  // The particles' energies, unbalanced force, bed height and the request's packing sums, where
+  // the particles are: by default over the specimen's own.
+  virtual StateMeasures measure(const SpecimenState& specimen, const PackingSumsRequest& request) const {
+    return measure_particles(specimen, request);
+  }
   // The most steps one advance() of this specimen takes: a caller that must see every step (a stop
   // criterion's running mean) sees every this many.
   virtual std::uint64_t max_steps_per_advance(const SpecimenState& specimen) const = 0;

@@ -349,6 +349,19 @@ void LammpsEngine::finish(SpecimenState& s) {
   drpack_engine.store_history(s);
 }
 
+StateMeasures LammpsEngine::measure(const SpecimenState& s, const PackingSumsRequest& request) const {
+  if (!particles_stale_) return Engine::measure(s, request);
+  if (request.sphere && request.cn_tolerance > s.skin)
+    throw InputError("measurement.cn_tolerance_dmin",
+                     fmt::format("a contact's gap of {:.3g} mm is more than the neighbour skin ({:.3g} mm), "
+                                 "which is as far as the LAMMPS engine's ranks see each other's spheres",
+                                 request.cn_tolerance * 1e3, s.skin * 1e3));
+  const auto t0 = Clock::now();
+  const StateMeasures m = measures_from_sums(lammps_->measure(request, norm(s.gravity)), request);
+  advance_seconds_ += seconds_since(t0);
+  return m;
+}
+
 void LammpsEngine::advance(SpecimenState& s, std::uint64_t steps) {
   advance_walls_only(s, steps);
   const auto t0 = Clock::now();

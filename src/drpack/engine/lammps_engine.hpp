@@ -22,15 +22,17 @@
 // has in drpack's engine (the response of one step), and its command is held for the block
 // (docs/lammps.md: a gain for the whole block made the platen 3 times slower to reach its stress).
 // After each block drpack reads each moving wall's load (contacts, force, response) as LAMMPS's
-// sums over its ranks (read_wall_loads); it gathers positions, velocities, spins and forces, and
-// the fixed walls' loads, only where the stage reads them (advance rather than
-// advance_walls_only), so stop criteria, samples and analysis read the same SpecimenState either
-// engine leaves.
+// sums over its ranks (read_wall_loads). A stage's samples, checks and progress lines read the
+// particles' sums (measure: each rank over its own atoms, added on rank 0), so nothing is gathered
+// during a stage; positions, velocities, spins and forces, and the fixed walls' loads, come back
+// to rank 0 only for a checkpoint, at the stage's end (store_history, finish) and on advance(), so
+// that analysis reads the same SpecimenState either engine leaves.
 // Not carried: the tangential springs. LAMMPS starts each stage with none, and the specimen it
 // leaves has none, so a resumed or following stage starts from its contacts' normal forces only
 // (LAMMPS 29 Sep 2021 crashed reading back its own restarts of pair granular's history: tried and
 // taken out, docs/lammps.md).
-// Under mpirun only rank 0 runs this; the other ranks serve its LAMMPS calls (lammps_link.hpp).
+// Under mpirun only rank 0 runs this; the other ranks serve its LAMMPS calls, and measure their own
+// atoms for it (lammps_link.hpp).
 #include <memory>
 #include <string>
 #include <vector>
@@ -50,6 +52,8 @@ class LammpsEngine final : public Engine {
   // Leaves the particles where LAMMPS has them (no gather, the costly part of a block on several
   // ranks) until the next advance(), store_history() or finish() brings them back.
   void advance_walls_only(SpecimenState& specimen, std::uint64_t steps) override;
+  // Each rank measures its own atoms and rank 0 adds their sums (LammpsLink::measure): no gather.
+  StateMeasures measure(const SpecimenState& specimen, const PackingSumsRequest& request) const override;
   // 64 steps while a wall moves (its controller's update: docs/lammps.md says why), else 256.
   std::uint64_t max_steps_per_advance(const SpecimenState& specimen) const override;
   // Builds drpack's lists afresh on the state LAMMPS left, without the history they held when the
@@ -59,9 +63,9 @@ class LammpsEngine final : public Engine {
   void store_history(SpecimenState& specimen) const override;
   // "lammps", with its ranks once started: "lammps, 2 MPI ranks".
   std::string name() const override;
-  // Wall seconds in advance() so far, and of those inside LAMMPS's run commands: the rest is
-  // drpack's own share of a block (the gather, the walls' loads and paths), while the other ranks
-  // wait (issue #32 asks it to stay at most 5 %).
+  // Wall seconds in advance() and measure() so far, and of those inside LAMMPS's run commands: the
+  // rest is drpack's own share of a block (the walls' loads and paths, the measures, a gather)
+  // (issue #32 asks it to stay at most 5 %).
   double advance_seconds() const { return advance_seconds_; }
   double lammps_run_seconds() const { return run_seconds_; }
 
@@ -90,7 +94,8 @@ class LammpsEngine final : public Engine {
   void read_mean_loads(SpecimenState& s) const;
   mutable std::vector<double> buffer_;
   mutable bool particles_stale_ = false;
-  double advance_seconds_ = 0.0, run_seconds_ = 0.0;
+  mutable double advance_seconds_ = 0.0;
+  double run_seconds_ = 0.0;
 };
 
 }  // namespace drpack

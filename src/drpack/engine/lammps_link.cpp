@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <limits>
 #include <thread>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -26,6 +27,7 @@ enum Op : int {
   scatter_op,
   gather_op,
   compute_global_op,
+  measure_op,
   close_op,
   groups_op,
   release_op
@@ -158,6 +160,54 @@ const double* do_compute_global(void* lmp, std::string id, int type) {
   return static_cast<const double*>(lammps_extract_compute(lmp, id.data(), 0, type));
 }
 
+template <class T>
+void share(T& value) requires std::is_trivially_copyable_v<T> {
+  if (link_size() > 1) MPI_Bcast(&value, sizeof value, MPI_BYTE, 0, link_comm);
+}
+
+// LAMMPS's per-atom array of 3 doubles (contiguous rows) for the first n atoms.
+std::vector<Vec3> vectors_of(void* lmp, const char* name, int n) {
+  auto* rows = static_cast<double**>(lammps_extract_atom(lmp, name));
+  std::vector<Vec3> out(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) out[i] = {rows[0][3 * i], rows[0][3 * i + 1], rows[0][3 * i + 2]};
+  return out;
+}
+
+// This rank's sums; rank 0's are returned with every rank's added.
+PartSums do_measure(void* lmp, PackingSumsRequest request, double gravity) {
+  share(request), share(gravity);
+  const int nlocal = *static_cast<int*>(lammps_extract_global(lmp, "nlocal"));
+  const int nall = nlocal + *static_cast<int*>(lammps_extract_global(lmp, "nghost"));
+  const std::vector<Vec3> x = vectors_of(lmp, "x", nall), v = vectors_of(lmp, "v", nlocal),
+                          omega = vectors_of(lmp, "omega", nlocal), f = vectors_of(lmp, "f", nlocal);
+  const auto* radius_of = static_cast<double*>(lammps_extract_atom(lmp, "radius"));
+  const auto* mass_of = static_cast<double*>(lammps_extract_atom(lmp, "rmass"));
+  const std::vector<double> radius(radius_of, radius_of + nall), mass(mass_of, mass_of + nlocal);
+  std::vector<double> inv_inertia(static_cast<std::size_t>(nlocal));
+  for (int i = 0; i < nlocal; ++i)
+    inv_inertia[i] = 1.0 / (0.4 * mass[i] * radius[i] * radius[i]);  // LAMMPS's
+  const ParticlePart part{.position = x,
+                          .radius = radius,
+                          .owned = static_cast<std::size_t>(nlocal),
+                          .contact_cell = {},
+                          .velocity = v,
+                          .angular_velocity = omega,
+                          .force = f,
+                          .mass = mass,
+                          .inv_inertia = inv_inertia,
+                          .weight_missing = {},
+                          .gravity = gravity};
+  PartSums mine = part_sums(part, request);
+  if (link_size() == 1) return mine;
+  PartSums all;
+  all.sums.resize(mine.sums.size());
+  const bool root = link_rank() == 0;
+  MPI_Reduce(mine.sums.data(), root ? all.sums.data() : nullptr, static_cast<int>(mine.sums.size()),
+             MPI_DOUBLE, MPI_SUM, 0, link_comm);
+  MPI_Reduce(&mine.top, root ? &all.top : nullptr, 1, MPI_DOUBLE, MPI_MAX, 0, link_comm);
+  return all;
+}
+
 }  // namespace
 
 LammpsLink::LammpsLink(const std::string& log_path) : log_path_(log_path) {
@@ -198,6 +248,11 @@ void LammpsLink::scatter(const std::string& name, int count, const std::vector<d
 void LammpsLink::gather(const std::string& name, int count, std::vector<double>& data) {
   announce(gather_op);
   do_gather(lmp_, name, count, data);
+}
+
+PartSums LammpsLink::measure(const PackingSumsRequest& request, double gravity) {
+  announce(measure_op);
+  return do_measure(lmp_, request, gravity);
 }
 
 double LammpsLink::step() const { return lammps_get_thermo(lmp_, const_cast<char*>("step")); }
@@ -306,6 +361,9 @@ void serve(const GroupWork& work) {
         break;
       case compute_global_op:
         do_compute_global(lmp, {}, 0);
+        break;
+      case measure_op:
+        do_measure(lmp, {}, 0.0);
         break;
       case close_op:
         lammps_close(lmp), lmp = nullptr;

@@ -2,13 +2,15 @@
 // Every call drpack makes into LAMMPS, made on every MPI rank. Only rank 0 runs drpack itself
 // (the protocols, the analysis, every file and log line); the other ranks wait in
 // serve_lammps_ranks() and make each call rank 0 broadcasts to them, so that LAMMPS, whose calls
-// are collective, decomposes the domain over all ranks while drpack's logic runs once. While the
+// are collective, decomposes the domain over all ranks while drpack's logic runs once. What the
+// protocols measure between blocks, every rank measures on its own atoms (measure). While the
 // ranks run in groups (rank_groups.hpp), each group's first rank is its group's rank 0.
 // Built only with the LAMMPS engine.
 #include <string>
 #include <vector>
 
 #include "drpack/engine/rank_groups.hpp"
+#include "drpack/engine/state_measures.hpp"
 
 namespace drpack {
 
@@ -32,6 +34,12 @@ class LammpsLink {
   // alone (no rank but 0 holds all of them).
   void scatter(const std::string& name, int count, const std::vector<double>& data);
   void gather(const std::string& name, int count, std::vector<double>& data);
+
+  // Every rank takes the sums of its own atoms (with its ghosts for their contacts: they reach
+  // the neighbour skin beyond a contact, so `request.cn_tolerance` must not exceed it), and rank 0
+  // gets them added, and the highest top of all; the other ranks get nothing. LAMMPS's forces
+  // hold the weight, and `gravity` is |g|.
+  PartSums measure(const PackingSumsRequest& request, double gravity);
 
   double step() const;  // the current time step number
   // A compute's global values, made current on every rank (a compute reduce sums over the ranks,

@@ -74,26 +74,25 @@ StageOutcome run_under_platen(const char* stage, SpecimenState& specimen, const 
   platen->motion = std::move(platen_motion);
   const double solid = specimen.particles.solid_volume();
   state.series.columns = platen_series().names();
+  const GrainSizes sizes = grain_sizes(specimen.particles.radius);
   const auto sample = [&](const SpecimenState& s) {
-    const auto m = measure_primary(s.particles.position, s.particles.radius, analysis, box);
+    const StateMeasures m = measure_stage(*hooks.engine, s, analysis, box, sizes, true);
     double stress = 0.0, position = 0.0;
     for (const Wall& w : s.walls)
       if (w.name == platen_wall) {
         stress = w.normal_stress();
         position = -w.offset;
       }
-    const auto core =
-        measure_core_porosity(s.particles.position, s.particles.radius, analysis, {box, position});
     return PlatenSample{.time = s.time,
-                        .porosity = m.porosity,
-                        .cn = m.coordination_number,
+                        .porosity = m.sphere.porosity,
+                        .cn = m.sphere.coordination_number,
                         .bulk_porosity = porosity_below_platen(s, box, solid),
                         .platen_stress = stress,
                         .platen_position = position,
-                        .kinetic_energy = kinetic_energy(s),
-                        .core_porosity = core.porosity.value,
-                        .core_porosity_se = core.porosity.standard_error,
-                        .translational_kinetic_energy = translational_kinetic_energy(s),
+                        .kinetic_energy = m.kinetic_energy,
+                        .core_porosity = m.core.porosity.value,
+                        .core_porosity_se = m.core.porosity.standard_error,
+                        .translational_kinetic_energy = m.translational_kinetic_energy,
                         .interval_platen_stress = criterion.last_interval_stress()};
   };
   return run_stage(stage, specimen, criterion, platen_series().sampler(sample), limits, hooks, state);

@@ -35,18 +35,18 @@ StageOutcome run_deposition(SpecimenState& specimen, const Container& box, const
                             const AnalysisSettings& analysis, const StageHooks& hooks, StageState& state) {
   SteadyStateCriterion criterion(settings.settled, box, std::nullopt, specimen.particles, analysis);
   state.series.columns = deposition_series().names();
+  const GrainSizes sizes = grain_sizes(specimen.particles.radius);
   const auto sample = [&](const SpecimenState& s) {
-    const auto m = measure_primary(s.particles.position, s.particles.radius, analysis, box);
-    const auto core = measure_core_porosity(s.particles.position, s.particles.radius, analysis, {box, {}});
+    const StateMeasures m = measure_stage(*hooks.engine, s, analysis, box, sizes, true);
     return DepositionSample{.time = s.time,
-                            .kinetic_energy = kinetic_energy(s),
-                            .porosity = m.porosity,
-                            .cn = m.coordination_number,
-                            .bed_height = bed_height(s.particles.position, s.particles.radius),
-                            .unbalanced_force_ratio = unbalanced_force_ratio(s),
-                            .core_porosity = core.porosity.value,
-                            .core_porosity_se = core.porosity.standard_error,
-                            .translational_kinetic_energy = translational_kinetic_energy(s)};
+                            .kinetic_energy = m.kinetic_energy,
+                            .porosity = m.sphere.porosity,
+                            .cn = m.sphere.coordination_number,
+                            .bed_height = m.bed_height,
+                            .unbalanced_force_ratio = m.unbalanced_force_ratio,
+                            .core_porosity = m.core.porosity.value,
+                            .core_porosity_se = m.core.porosity.standard_error,
+                            .translational_kinetic_energy = m.translational_kinetic_energy};
   };
   return run_stage("deposit", specimen, criterion, deposition_series().sampler(sample), settings.limits,
                    hooks, state);

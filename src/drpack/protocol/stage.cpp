@@ -48,20 +48,17 @@ StageOutcome run_stage(const char* name, SpecimenState& specimen, StopCriterion&
   };
   while (specimen.time < limits.max_time) {
     const std::uint64_t n = next_event(specimen.steps), k = specimen.steps + n;
-    // Clocks are read rarely, away from the hot loop, and before the block, so that the engine
-    // knows whether the particles are read after it (a sample, a check, a progress line; a
-    // checkpoint or a stop fetches them through store_history).
+    // Clocks are read rarely, away from the hot loop. Samples, checks and progress lines read the
+    // particles through the engine's measures; a checkpoint, a stop and the stage's end bring them
+    // into the specimen (store_history, finish).
     const bool clocks = k % 256 == 0;
     const bool report = clocks && hooks.progress && since(last_progress) >= hooks.progress_every_wall_seconds;
     const bool save =
         clocks && hooks.checkpoint && since(last_checkpoint) >= hooks.checkpoint_every_wall_seconds;
-    if (k % sample_every == 0 || k % check_every == 0 || report)
-      hooks.engine->advance(specimen, n);
-    else
-      hooks.engine->advance_walls_only(specimen, n);
+    hooks.engine->advance_walls_only(specimen, n);
     criterion.on_step(specimen);
     if (k % sample_every == 0) state.series.rows.push_back(sample(specimen));
-    if (k % check_every == 0 && criterion.check(specimen)) {
+    if (k % check_every == 0 && criterion.check(specimen, *hooks.engine)) {
       out.converged = true;
       break;
     }
@@ -75,7 +72,8 @@ StageOutcome run_stage(const char* name, SpecimenState& specimen, StopCriterion&
     }
     if (report) {
       last_progress = Clock::now();
-      StageProgress p{name, specimen.time, limits.max_time, kinetic_energy(specimen)};
+      StageProgress p{name, specimen.time, limits.max_time,
+                      hooks.engine->measure(specimen, {}).kinetic_energy};
       if (porosity_column != state.series.columns.end() && !state.series.rows.empty())
         p.porosity = state.series.rows.back()[porosity_column - state.series.columns.begin()];
       p.wall_seconds = since(start);

@@ -23,8 +23,9 @@ class StopCriterion {
  public:
   virtual ~StopCriterion() = default;
   virtual void on_step(const SpecimenState&) {}
-  // Called every check interval; true when the stage has converged.
-  virtual bool check(const SpecimenState& specimen) = 0;
+  // Called every check interval; true when the stage has converged. The particles are read
+  // through `engine`'s measures (the specimen's may not be current).
+  virtual bool check(const SpecimenState& specimen, const Engine& engine) = 0;
   // The criterion's memory, for checkpoints.
   virtual std::vector<double> state() const = 0;
   virtual void restore(std::span<const double> state) = 0;
@@ -89,8 +90,9 @@ bool stop_requested();
 // interruption (the Python module) can start the next run.
 void clear_stop();
 
-// sample(specimen) returns one row of `state.series` (columns set by the caller); its column
-// "porosity", when present, is shown in progress lines. The stage clock is specimen.time.
+// sample(specimen) returns one row of `state.series` (columns set by the caller), reading the
+// particles through hooks.engine->measure(); its column "porosity", when present, is shown in
+// progress lines. The stage clock is specimen.time.
 StageOutcome run_stage(const char* name, SpecimenState& specimen, StopCriterion& criterion,
                        const std::function<std::vector<double>(const SpecimenState&)>& sample,
                        const StageLimits& limits, const StageHooks& hooks, StageState& state);

@@ -23,6 +23,13 @@ std::optional<double> platen_height(const SpecimenState& specimen) {
   return std::nullopt;
 }
 
+StateMeasures measure_stage(const Engine& engine, const SpecimenState& s, const AnalysisSettings& analysis,
+                            const Container& box, GrainSizes sizes, bool sphere) {
+  std::optional<double> top = platen_height(s);
+  if (!top) top = engine.measure(s, {}).bed_height - sizes.d_max;
+  return engine.measure(s, sums_request(analysis, box, sizes, sphere, top));
+}
+
 SteadyStateCriterion::SteadyStateCriterion(const SteadyStateSettings& s, const Container& box,
                                            std::optional<double> target_stress,
                                            const ParticleStore& particles, const AnalysisSettings& analysis)
@@ -30,6 +37,7 @@ SteadyStateCriterion::SteadyStateCriterion(const SteadyStateSettings& s, const C
       box_(box),
       target_stress_(target_stress),
       total_mass_(particles.total_mass()),
+      sizes_(grain_sizes(particles.radius)),
       analysis_(analysis) {}
 
 void SteadyStateCriterion::on_step(const SpecimenState& specimen) {
@@ -56,11 +64,10 @@ bool SteadyStateCriterion::resolved() const {
   return std::fabs(sxp / sxx) * now.time < s_.resolved_fraction * now.standard_error;
 }
 
-bool SteadyStateCriterion::check(const SpecimenState& specimen) {
+bool SteadyStateCriterion::check(const SpecimenState& specimen, const Engine& engine) {
   const double t = specimen.time;
-  const auto& p = specimen.particles;
-  const CoreMeasurement core =
-      measure_core_porosity(p.position, p.radius, analysis_, {box_, platen_height(specimen)});
+  const StateMeasures measures = measure_stage(engine, specimen, analysis_, box_, sizes_, false);
+  const CoreMeasurement& core = measures.core;
   const double stress = count_ > 0 ? sum_stress_ / count_ : 0.0;
   sum_stress_ = 0.0;
   count_ = 0;
@@ -73,7 +80,7 @@ bool SteadyStateCriterion::check(const SpecimenState& specimen) {
     for (const Point& h : history_) mean_stress += h.stress / history_.size();
     stress_held = std::fabs(mean_stress - *target_stress_) <= s_.stress_tolerance * *target_stress_;
   }
-  const bool quiet = translational_kinetic_energy(specimen) / total_mass_ <= s_.max_specific_kinetic_energy;
+  const bool quiet = measures.translational_kinetic_energy / total_mass_ <= s_.max_specific_kinetic_energy;
   return stress_held && quiet && resolved();
 }
 

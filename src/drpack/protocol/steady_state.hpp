@@ -34,7 +34,7 @@ class SteadyStateCriterion final : public StopCriterion {
                        std::optional<double> target_stress, const ParticleStore& particles,
                        const AnalysisSettings& analysis);
   void on_step(const SpecimenState& specimen) override;
-  bool check(const SpecimenState& specimen) override;
+  bool check(const SpecimenState& specimen, const Engine& engine) override;
   std::vector<double> state() const override;
   void restore(std::span<const double> st) override;
   std::string describe() const override;
@@ -51,11 +51,19 @@ class SteadyStateCriterion final : public StopCriterion {
   Container box_;
   std::optional<double> target_stress_;
   double total_mass_;
+  GrainSizes sizes_;
   AnalysisSettings analysis_;
   double sum_stress_ = 0;
   long count_ = 0;
   std::deque<Point> history_;
 };
+
+// The particles' measures for a sample or a check, where `engine` has them: with the stated
+// sphere's reading when `sphere`, and the core's porosity under the platen or, in a bed without
+// one, under its free surface's level (the bed's height, measured first, less d_max).
+StateMeasures measure_stage(const Engine& engine, const SpecimenState& specimen,
+                            const AnalysisSettings& analysis, const Container& box, GrainSizes sizes,
+                            bool sphere);
 
 // Bulk porosity below the platen and above the floor of a box specimen.
 double porosity_below_platen(const SpecimenState& specimen, const Container& box, double solid_volume);

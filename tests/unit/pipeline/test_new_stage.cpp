@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 class AfterTime final : public StopCriterion {
  public:
   explicit AfterTime(double until) : until_(until) {}
-  bool check(const SpecimenState& s) override { return s.time >= until_; }
+  bool check(const SpecimenState& s, const Engine&) override { return s.time >= until_; }
   std::vector<double> state() const override { return {}; }
   void restore(std::span<const double>) override {}
   std::string describe() const override { return "after " + std::to_string(until_) + " s"; }

@@ -11,7 +11,7 @@ namespace {
 
 class NeverConverges final : public StopCriterion {
  public:
-  bool check(const SpecimenState&) override { return false; }
+  bool check(const SpecimenState&, const Engine&) override { return false; }
   std::vector<double> state() const override { return {}; }
   void restore(std::span<const double>) override {}
   std::string describe() const override { return "never"; }
@@ -56,28 +56,32 @@ TEST(StageProgress, EtaToTheExpectedStopScalesWithTheTimeLeftToIt) {
 
 // docs/architecture.md's recipe "Add an engine", followed once: an engine of the test's own that
 // advances the specimen with drpack's own engine in blocks of 7 steps and counts them. A stage
-// hands every step to it, in blocks no longer than it asks, and lets it finish once; it asks for
-// the particles (advance rather than advance_walls_only) on the blocks that end on a sample or a
-// check, and on no other (no progress hook here).
+// hands every step to it, in blocks no longer than it asks, and lets it finish once; it never
+// asks for the particles (advance), and measures them (measure) after the blocks that end on a
+// sample or a check, and after no other (no progress hook here).
 class CountingEngine final : public Engine {
  public:
   void advance(SpecimenState& specimen, std::uint64_t steps) override {
     advance_walls_only(specimen, steps);
-    read_at.push_back(specimen.steps);
+    ++fetched;
   }
   void advance_walls_only(SpecimenState& specimen, std::uint64_t steps) override {
     EXPECT_LE(steps, max_steps_per_advance(specimen));
     own.advance(specimen, steps);
     advanced += steps;
   }
-  std::vector<std::uint64_t> read_at;  // the steps after which the particles were asked for
+  StateMeasures measure(const SpecimenState& specimen, const PackingSumsRequest& request) const override {
+    if (measured_at.empty() || measured_at.back() != specimen.steps) measured_at.push_back(specimen.steps);
+    return Engine::measure(specimen, request);
+  }
   std::uint64_t max_steps_per_advance(const SpecimenState&) const override { return 7; }
   std::string name() const override { return "counting"; }
   void store_history(SpecimenState& specimen) const override { own.store_history(specimen); }
   void finish(SpecimenState&) override { ++finished; }
   OwnEngine own;
   std::uint64_t advanced = 0;
-  int finished = 0;
+  int fetched = 0, finished = 0;
+  mutable std::vector<std::uint64_t> measured_at;  // the steps after which the particles were measured
 };
 
 TEST(StageEngine, EveryStepOfAStageGoesThroughItsEngine) {
@@ -90,16 +94,19 @@ TEST(StageEngine, EveryStepOfAStageGoesThroughItsEngine) {
   hooks.engine = engine;
   StageState state;
   const StageOutcome out = run_stage(
-      "fall", s, never, [](const SpecimenState& sys) { return std::vector<double>{sys.time}; },
+      "fall", s, never,
+      [&](const SpecimenState& sys) { return std::vector<double>{engine->measure(sys, {}).kinetic_energy}; },
       StageLimits{0.001, 1e-4, 1e-4}, hooks, state);
   EXPECT_EQ(engine->advanced, out.steps);
   EXPECT_EQ(s.steps, out.steps);
   EXPECT_GT(out.steps, 900u);
   EXPECT_EQ(engine->finished, 1);
-  // Samples and checks every 1e-4 s, 100 steps: the particles are read after those blocks only.
-  std::vector<std::uint64_t> expected;
+  EXPECT_EQ(engine->fetched, 0);
+  // Samples every 1e-4 s, 100 steps: the particles are measured after those blocks only (and at
+  // the stage's start).
+  std::vector<std::uint64_t> expected{0};
   for (std::uint64_t k = 100; k <= out.steps; k += 100) expected.push_back(k);
-  EXPECT_EQ(engine->read_at, expected);
+  EXPECT_EQ(engine->measured_at, expected);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ struct Bed {
   SpecimenState specimen = test::small_box_specimen();
   AnalysisSettings analysis = test::small_box_analysis();
   SteadyStateSettings settings;
+  OwnEngine engine;
   Bed() { settings.window = 0.01; }
   SteadyStateCriterion criterion() const {
     return {settings, test::small_box, std::nullopt, specimen.particles, analysis};
@@ -29,7 +30,7 @@ struct Bed {
       specimen.time = t;
       specimen.steps = 0;
       c.on_step(specimen);
-      any = c.check(specimen) || any;
+      any = c.check(specimen, engine) || any;
     }
     return any;
   }
