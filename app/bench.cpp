@@ -150,7 +150,6 @@ void run_bench(const BenchOptions& o) {
   // The peak resident set of the run itself, before the checks below count the contacts anew.
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);  // in KiB on Linux
-  const nlohmann::json measured = measures_where_they_are(*runner, s, box, sizes);
   const double rate = static_cast<double>(s.particles.size()) * o.steps / wall;
   nlohmann::json j = {{"particles", s.particles.size()},
                       {"steps", o.steps},
@@ -168,6 +167,7 @@ void run_bench(const BenchOptions& o) {
     j["drpack_share_of_advance"] = (advance - in_runs) / advance;  // drpack's work between LAMMPS's runs
   }
 #endif
+  j["measures_where_the_particles_are"] = measures_where_they_are(*runner, s, box, sizes);  // after the share
   if (const Wall* platen = o.platen_stress > 0.0 ? find_wall(s, platen_wall) : nullptr) {
     j["platen_stress_pa"] = platen->normal_stress();
     j["platen_height_m"] = -platen->offset;
@@ -184,7 +184,6 @@ void run_bench(const BenchOptions& o) {
   j["peak_resident_bytes_per_sphere"] = 1024.0 * static_cast<double>(usage.ru_maxrss) / s.particles.size();
   j["unbalanced_force_ratio"] = unbalanced_force_ratio(s);
   j["critical_time_step_s"] = critical_time_step(s);
-  j["measures_where_the_particles_are"] = measured;
   if (o.json)
     std::cout << j.dump() << "\n";
   else

@@ -20,8 +20,10 @@ std::vector<double> packing_sums(std::span<const Vec3> positions, std::span<cons
   const ImagedPacking p = with_lateral_images(positions, radii, request.cell, request.reach);
   sums.reserve(request.size());
   if (request.sphere) {
-    if (contacts.size() != positions.size()) throw SimulationError("the sphere's sums need every sphere's CN");
-    const SphereSums s = sphere_sums(p.positions, p.radii, p.spread<int>(contacts), request.measurement_sphere);
+    if (contacts.size() != positions.size())
+      throw SimulationError("the sphere's sums need every sphere's CN");
+    const SphereSums s =
+        sphere_sums(p.positions, p.radii, p.spread<int>(contacts), request.measurement_sphere);
     sums.insert(sums.end(), {s.solid, s.inside, s.cn});
   }
   if (request.core) {

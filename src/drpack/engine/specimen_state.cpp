@@ -6,24 +6,15 @@
 #include <fmt/format.h>
 
 #include "drpack/core/error.hpp"
+#include "drpack/engine/state_measures.hpp"
 
 namespace drpack {
 
-double kinetic_energy(const SpecimenState& s) {
-  const ParticleStore& p = s.particles;
-  double e = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    e += 0.5 * p.mass[i] * norm2(p.velocity[i]);
-    e += 0.5 / p.inv_inertia[i] * norm2(p.angular_velocity[i]);
-  }
-  return e;
-}
+// The sums a stage measures (state_measures.hpp), over the specimen's own particles.
+double kinetic_energy(const SpecimenState& s) { return measure_particles(s, {}).kinetic_energy; }
 
 double translational_kinetic_energy(const SpecimenState& s) {
-  const ParticleStore& p = s.particles;
-  double e = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) e += 0.5 * p.mass[i] * norm2(p.velocity[i]);
-  return e;
+  return measure_particles(s, {}).translational_kinetic_energy;
 }
 
 double potential_energy(const SpecimenState& s) {
@@ -34,13 +25,7 @@ double potential_energy(const SpecimenState& s) {
 }
 
 double unbalanced_force_ratio(const SpecimenState& s) {
-  const ParticleStore& p = s.particles;
-  double unbalanced = 0.0, weight = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    unbalanced += norm(p.force[i] + s.gravity * p.mass[i]);
-    weight += p.mass[i] * norm(s.gravity);
-  }
-  return weight > 0.0 ? unbalanced / weight : 0.0;
+  return measure_particles(s, {}).unbalanced_force_ratio;
 }
 
 double contact_time_step_limit(const SpecimenState& s, DashpotTiming wall_dashpot) {

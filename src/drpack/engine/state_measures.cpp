@@ -28,8 +28,7 @@ PartSums part_sums(const ParticlePart& p, const PackingSumsRequest& request) {
     cn = contact_counts(p.position, p.radius, request.cn_tolerance, p.contact_cell);
     cn.resize(p.owned);
   }
-  const std::vector<double> s =
-      packing_sums(p.position.first(p.owned), p.radius.first(p.owned), cn, request);
+  const std::vector<double> s = packing_sums(p.position.first(p.owned), p.radius.first(p.owned), cn, request);
   out.sums.insert(out.sums.end(), s.begin(), s.end());
   return out;
 }

@@ -72,20 +72,22 @@ TEST(PackingSums, TwoPartsAddUpToTheWholeInAPeriodicCell) {
 TEST(PackingSums, AWholePackingsSumsAreItsMeasures) {
   const SpecimenState s = test::small_box_specimen();
   const AnalysisSettings a = test::small_box_analysis();
-  const PackingSumsRequest request = sums_request(a, test::small_box, grain_sizes(s.particles.radius), true, 0.03);
+  const PackingSumsRequest request =
+      sums_request(a, test::small_box, grain_sizes(s.particles.radius), true, 0.03);
   const std::vector<int> cn =
       contact_counts(s.particles.position, s.particles.radius, request.cn_tolerance, request.cell);
   const std::vector<double> sums = packing_sums(s.particles.position, s.particles.radius, cn, request);
   const CoreMeasurement core = core_from_sums(sums, request);
-  const CoreMeasurement whole = measure_core(s.particles.position, s.particles.radius, {}, request.core_region,
-                                             request.layout);
+  const CoreMeasurement whole =
+      measure_core(s.particles.position, s.particles.radius, {}, request.core_region, request.layout);
   EXPECT_EQ(core.porosity.value, whole.porosity.value);
   EXPECT_EQ(core.block_porosity, whole.block_porosity);
   // A request without the sphere has no sphere to finish.
   PackingSumsRequest core_only = request;
   core_only.sphere = false;
-  EXPECT_THROW(sphere_from_sums(packing_sums(s.particles.position, s.particles.radius, {}, core_only), core_only),
-               SimulationError);
+  EXPECT_THROW(
+      sphere_from_sums(packing_sums(s.particles.position, s.particles.radius, {}, core_only), core_only),
+      SimulationError);
 }
 
 }  // namespace

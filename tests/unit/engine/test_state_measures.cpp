@@ -63,8 +63,9 @@ TEST(StateMeasures, TwoPartsWithGhostsMeasureAsTheWholeSpecimen) {
     for (int j = 0; j < 12; ++j)
       for (int k = 0; k < 6; ++k) {
         const double q = 1e-3 * (i + 12 * j + 144 * k);
-        const std::size_t n = s.particles.add({(i + 0.5) * 2.002e-3, (j + 0.5) * 2.002e-3, (k + 0.5) * 2.002e-3},
-                                              k % 2 ? 1.0e-3 : 0.999e-3, test::density, {q, -0.5 * q, 0.1});
+        const std::size_t n =
+            s.particles.add({(i + 0.5) * 2.002e-3, (j + 0.5) * 2.002e-3, (k + 0.5) * 2.002e-3},
+                            k % 2 ? 1.0e-3 : 0.999e-3, test::density, {q, -0.5 * q, 0.1});
         s.particles.angular_velocity[n] = {3.0 * q, 1.0, -q};
         s.particles.force[n] = {q * 1e-3, 2e-4, -1e-4 * q};
       }
@@ -82,7 +83,8 @@ TEST(StateMeasures, TwoPartsWithGhostsMeasureAsTheWholeSpecimen) {
                              weight_in_force, request);
     const PartSums right = sums_of(part_of(s.particles, s.gravity, split, false, weight_in_force), s.gravity,
                                    weight_in_force, request);
-    std::transform(total.sums.begin(), total.sums.end(), right.sums.begin(), total.sums.begin(), std::plus<>());
+    std::transform(total.sums.begin(), total.sums.end(), right.sums.begin(), total.sums.begin(),
+                   std::plus<>());
     total.top = std::max(total.top, right.top);
     const StateMeasures m = measures_from_sums(total, request);
     EXPECT_NEAR(m.kinetic_energy, whole.kinetic_energy, 1e-12 * whole.kinetic_energy);
@@ -96,11 +98,9 @@ TEST(StateMeasures, TwoPartsWithGhostsMeasureAsTheWholeSpecimen) {
     EXPECT_NEAR(m.sphere.porosity, whole.sphere.porosity, 1e-12);
     EXPECT_NEAR(m.core.porosity.value, whole.core.porosity.value, 1e-12);
   }
-  // And the whole specimen's are the stage's own measures of it.
-  EXPECT_NEAR(whole.kinetic_energy, kinetic_energy(s), 1e-12 * whole.kinetic_energy);
-  EXPECT_EQ(whole.translational_kinetic_energy, translational_kinetic_energy(s));
-  EXPECT_NEAR(whole.unbalanced_force_ratio, unbalanced_force_ratio(s), 1e-12 * whole.unbalanced_force_ratio);
-  EXPECT_EQ(whole.sphere.porosity, measure_primary(s.particles.position, s.particles.radius, a, test::small_box).porosity);
+  // And the whole specimen's are the analysis's own reading of it.
+  EXPECT_EQ(whole.sphere.porosity,
+            measure_primary(s.particles.position, s.particles.radius, a, test::small_box).porosity);
 }
 
 }  // namespace
