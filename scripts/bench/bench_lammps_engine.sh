@@ -3,8 +3,8 @@
 # settled full bed tiled 4 x 4 (`drpack bench --tile 4`; the seams where the walls were settle
 # while it runs, a deposition's last stage). drpack's engine on 1 and 2 threads, the LAMMPS
 # engine on 1 and 2 MPI ranks (mpirun), each in its own process, dt 1e-6 s, 2 000 warm-up steps
-# then STEPS timed, the LAMMPS engine in the blocks a stage runs it in (the state read back every
-# 256 steps). One JSON line per run; docs/PERFORMANCE.md has the table. Memory: the peak resident
+# then STEPS timed, the LAMMPS engine in the blocks a stage runs it in (the core's porosity
+# measured on every rank every 2 048 steps, as a stage's checks; the state gathered at the end). One JSON line per run; docs/PERFORMANCE.md has the table. Memory: the peak resident
 # set of drpack's process (rank 0), and LAMMPS's own per-rank figure from its log.
 # MODE (default settling) puts QVC's servo platen on the bed at 14 kPa (`--platen-kpa 14`) in the
 # other two, so that the LAMMPS engine runs a compaction's 64-step blocks and reports drpack's share
