@@ -358,7 +358,7 @@ StageResult Pipeline::compact_loose(double mu, bool smooth_walls) {
   };
   const auto run = [&](SpecimenState& s, const StageHooks& h, StageState& st) {
     CompactionSettings cs = config_.compaction;
-    const TimeRange expected = compaction_time(mu);
+    const TimeRange expected = compaction_time(mu, s.particles.size());
     cs.limits.expected_low = expected.low;
     cs.limits.expected_high = expected.high;
     return run_compaction(s, config_.box, cs, config_.analysis, h, st);

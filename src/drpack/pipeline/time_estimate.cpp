@@ -15,11 +15,19 @@ namespace drpack {
 namespace {
 
 // The ranges hold the stops measured on the reference cases (the reduced box, the periodic
-// cells, the full box: docs/PERFORMANCE.md, "What a run will cost: the estimate before it
-// starts"; unit/pipeline/test_time_estimate checks them). Settling after the fall:
-constexpr TimeRange settling{0.12, 0.18};
-// Under the platen, with friction and at mu_c = 0 (which creeps for longest):
+// cells, the full box with the paper's grading and with gradings A, B and C: docs/PERFORMANCE.md,
+// "What a run will cost: the estimate before it starts"; unit/pipeline/test_time_estimate checks
+// them). Settling after the fall:
+constexpr TimeRange settling{0.12, 0.20};
+// Under the platen, with friction and at mu_c = 0 (which creeps for longest), for a bed of up to
+// 2 000 spheres; a larger bed stops later, by (spheres / 2 000)^0.2 (fitted to the stops of 1 800
+// to 37 000 spheres): the core's error, against which the stop rule resolves the creep, shrinks
+// as the core holds more grains.
 constexpr TimeRange with_friction{0.09, 0.23}, frictionless{0.28, 0.80};
+double later_for_more_spheres(std::size_t spheres) {
+  return std::pow(std::max(1.0, static_cast<double>(spheres) / 2000.0), 0.2);
+}
+TimeRange scaled(const TimeRange& t, double factor) { return {t.low * factor, t.high * factor}; }
 constexpr TimeRange reequilibration{0.02, 0.05};
 constexpr double bulk_porosity_of_the_bed = 0.42;
 constexpr int target_compactions_low = 1, target_compactions_high = 3;
@@ -58,7 +66,7 @@ std::vector<std::vector<std::size_t>> plan_sweep_groups(const std::vector<double
   std::vector<std::size_t> order(mus.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   const auto expected = [&](std::size_t k) {
-    const TimeRange t = compaction_time(mus[k]);
+    const TimeRange t = compaction_time(mus[k], 0);  // only their order counts
     return t.low + t.high;
   };
   std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return expected(a) > expected(b); });
@@ -78,7 +86,9 @@ std::vector<std::vector<std::size_t>> plan_sweep_groups(const std::vector<double
   return plan;
 }
 
-TimeRange compaction_time(double friction) { return friction == 0.0 ? frictionless : with_friction; }
+TimeRange compaction_time(double friction, std::size_t spheres) {
+  return scaled(friction == 0.0 ? frictionless : with_friction, later_for_more_spheres(spheres));
+}
 
 RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_volume,
                          double highest_sphere_z, double time_step) {
@@ -87,7 +97,7 @@ RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_
   e.time_step = time_step;
   e.deposition = deposition_time(c, solid_volume, highest_sphere_z);
   for (double mu : c.calibration.frictions) {
-    const TimeRange t = compaction_time(mu);
+    const TimeRange t = compaction_time(mu, spheres);
     e.sweep += t;
     e.sweep_longest = {std::max(e.sweep_longest.low, t.low), std::max(e.sweep_longest.high, t.high)};
   }
@@ -95,7 +105,8 @@ RunEstimate estimate_run(const CaseConfig& c, std::size_t spheres, double solid_
   // On drpack's engine wall_time caps it by the threads it is given.
   e.parallel_runs = sweep_side_by_side(c, e.on_lammps ? run_lanes(c) : std::numeric_limits<int>::max());
   if (c.target.dr) {
-    e.target = {target_compactions_low * with_friction.low, target_compactions_high * with_friction.high};
+    const TimeRange one = scaled(with_friction, later_for_more_spheres(spheres));  // a target's mu_c > 0
+    e.target = {target_compactions_low * one.low, target_compactions_high * one.high};
     if (c.reequilibrate) e.target += reequilibration;
   }
   return e;

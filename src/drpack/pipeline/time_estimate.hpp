@@ -24,8 +24,9 @@ struct TimeRange {
 // The deposition: the fall of the highest sphere onto the bed it will form (its height from the
 // solid volume at a bulk porosity of 0.42), then the settling measured after it.
 TimeRange deposition_time(const CaseConfig& c, double solid_volume, double highest_sphere_z);
-// One compaction under the platen at friction mu (mu = 0 creeps for longest).
-TimeRange compaction_time(double friction);
+// One compaction of a bed of `spheres` under the platen at friction mu (mu = 0 creeps for
+// longest; a larger bed stops later).
+TimeRange compaction_time(double friction, std::size_t spheres);
 
 struct RunEstimate {
   std::size_t spheres = 0;

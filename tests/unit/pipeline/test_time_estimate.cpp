@@ -26,7 +26,7 @@ TEST(TimeEstimate, DepositionIsTheFallOntoTheBedThenTheSettling) {
   const double fall = (std::sqrt(v0 * v0 + 2 * g * drop) - v0) / g;  // 0.135 s
   const TimeRange t = deposition_of(c);
   EXPECT_NEAR(t.low, fall + 0.12, 1e-12);
-  EXPECT_NEAR(t.high, fall + 0.18, 1e-12);
+  EXPECT_NEAR(t.high, fall + 0.20, 1e-12);
 }
 
 TEST(TimeEstimate, RangesHoldTheStopsMeasuredOnTheReferenceCases) {
@@ -40,18 +40,38 @@ TEST(TimeEstimate, RangesHoldTheStopsMeasuredOnTheReferenceCases) {
     EXPECT_GE(t, deposition_of(shipped("quick.toml")).low);
     EXPECT_LE(t, deposition_of(shipped("quick.toml")).high);
   }
-  EXPECT_GE(0.286, deposition_of(shipped("paper.toml")).low);
-  EXPECT_LE(0.286, deposition_of(shipped("paper.toml")).high);
-  // Compactions: with friction 0.09-0.221 s; frictionless 0.281 (reduced box), 0.388-0.664
-  // (periodic cell), 0.673-0.794 s (full box).
-  for (double t : {0.09, 0.13, 0.21, 0.221}) {
-    EXPECT_GE(t, compaction_time(0.2).low);
-    EXPECT_LE(t, compaction_time(0.2).high);
+  // The full box: the paper's grading 0.286 s; grading C's 0.326 s (docs/data/paper/runs/
+  // full-C_stages/loose.json).
+  for (double t : {0.286, 0.326}) {
+    EXPECT_GE(t, deposition_of(shipped("paper.toml")).low);
+    EXPECT_LE(t, deposition_of(shipped("paper.toml")).high);
   }
-  for (double t : {0.281, 0.388, 0.417, 0.505, 0.664, 0.673, 0.794}) {
-    EXPECT_GE(t, compaction_time(0.0).low);
-    EXPECT_LE(t, compaction_time(0.0).high);
+  // Compactions, by the bed's spheres (docs/data/paper/runs/{u153,full-A,full-B}.json and
+  // full-C_stages/, the reduced box and the periodic cell in docs/RESULTS.md): with friction, then
+  // frictionless.
+  struct Stops {
+    std::size_t spheres;
+    std::vector<double> with_friction, frictionless;
+  };
+  const Stops measured[] = {
+      {1827, {0.09, 0.13, 0.21, 0.221}, {0.281}},                                  // the reduced box
+      {2635, {}, {0.388, 0.417, 0.505, 0.664}},                                    // the periodic cell
+      {14334, {0.142, 0.143, 0.159, 0.187, 0.201, 0.245}, {0.673, 0.768, 0.794}},  // the paper's
+      {21546, {0.257, 0.286, 0.293, 0.308, 0.32}, {0.859}},                        // grading B
+      {25623, {0.163, 0.185, 0.222, 0.278, 0.322}, {0.711}},                       // grading A
+      {37252, {0.295, 0.306, 0.333, 0.359, 0.378, 0.404}, {0.622}}};               // grading C
+  for (const Stops& m : measured) {
+    for (double t : m.with_friction) {
+      EXPECT_GE(t, compaction_time(0.2, m.spheres).low) << m.spheres;
+      EXPECT_LE(t, compaction_time(0.2, m.spheres).high) << m.spheres;
+    }
+    for (double t : m.frictionless) {
+      EXPECT_GE(t, compaction_time(0.0, m.spheres).low) << m.spheres;
+      EXPECT_LE(t, compaction_time(0.0, m.spheres).high) << m.spheres;
+    }
   }
+  // A range that says something: the stops of one bed with friction span 2.5 times at most.
+  EXPECT_LT(compaction_time(0.2, 37252).high, 2.6 * compaction_time(0.2, 37252).low);
 }
 
 TEST(TimeEstimate, WallTimeOfTheQuickCaseHoldsItsMeasuredRun) {
