@@ -270,8 +270,9 @@ def u153_repeat_committed():
           columns(["seed", "sphere_porosity", "sphere_cn", "dry_density_g_cm3", "particles", "wall_s"], runs))
 
 
-def results_text():
-    """The numbers only docs/RESULTS.md holds, read from its text at RESULTS_COMMIT."""
+def results_text(keep_u153=False):
+    """The numbers only docs/RESULTS.md holds, read from its text at RESULTS_COMMIT (but for the
+    U153 files, with `keep_u153`)."""
     text = git("show", f"{RESULTS_COMMIT}:docs/RESULTS.md")
     if not text:
         sys.exit(f"collect.py: cannot read docs/RESULTS.md at {RESULTS_COMMIT} (git show)")
@@ -297,8 +298,9 @@ def results_text():
     rows = [(d, n, cn, k, n2, n3) for (d, n, cn, k), n2, n3 in zip(seed1, s2, s3)]
     head = ["Figs. 4 and 5: the loose state's porosity and CN in spheres of 1.0 ... 7.5 d_max at (50, 50, 42.5) mm",
             f"{src} 'Full box (10 x 10 x 30 cm): the paper's case'", f"run: {RUN_U153_OLD}"]
-    write("u153_rev.dat", head, columns(["diameter_dmax", "seed1_porosity", "seed1_cn", "seed1_centres",
-                                         "seed2_porosity", "seed3_porosity"], rows))
+    if not keep_u153:
+        write("u153_rev.dat", head, columns(["diameter_dmax", "seed1_porosity", "seed1_cn", "seed1_centres",
+                                             "seed2_porosity", "seed3_porosity"], rows))
     # CN histograms (Fig. 6).
     h1 = numbers(find(r"Loose CN histogram \(4\.5 d_max sphere, CN 0\.\.12\): (.*?):").group(1))
     m = find(r"CN histograms \(CN 0\.\.12\) of seeds 2 and 3: (.*?) and (.*?)\. REV")
@@ -306,7 +308,8 @@ def results_text():
     width = max(len(h1), len(h2), len(h3))
     rows = [(k, *(int(h[k]) if k < len(h) else 0 for h in (h1, h2, h3))) for k in range(width)]
     head[0] = "Fig. 6: the loose state's CN histogram, particles with their centre in the 4.5 d_max sphere"
-    write("u153_cn_histogram.dat", head, columns(["cn", "seed1", "seed2", "seed3"], rows))
+    if not keep_u153:
+        write("u153_cn_histogram.dat", head, columns(["cn", "seed1", "seed2", "seed3"], rows))
     # CN against size (Fig. 7): the fits per seed.
     m = find(r"seed 1 A ([\d.]+), B ([\d.]+), R2 ([\d.]+); seed 2 ([\d.]+), ([\d.]+), ([\d.]+); "
              r"seed 3 ([\d.]+), ([\d.]+), ([\d.]+)\.")
@@ -314,7 +317,8 @@ def results_text():
     rows = [(1, *v[0:3]), (2, *v[3:6]), (3, *v[6:9])]
     head[0] = ("Fig. 7: CN against d/d_min in the loose state, the fit CN = A exp(B d/d_min) per seed "
                "(10 equal size classes, classes under 10 particles left out)")
-    write("u153_cn_size_fits.dat", head, columns(["seed", "A", "B", "r2"], rows))
+    if not keep_u153:
+        write("u153_cn_size_fits.dat", head, columns(["seed", "A", "B", "r2"], rows))
     # Scalars.
     vib = find(r"\| vibration table, 0\.64 mm, 60 Hz, 14 kPa \(riding dead weight\), to its stop rule \| "
                r"([\d.]+) \+- ([\d.]+) \(last second's cycle means: ([\d.]+) \+- ([\d.]+)\) \| ([\d.]+)")
@@ -433,13 +437,25 @@ def gradings_summary(s, name, src_lines, what):
           columns(["mu_c", "core_porosity", "core_se", "sphere_porosity", "core_cn"], sweep))
 
 
+def u153_from_a_run():
+    """The U153 files came from a run of scripts/paper/run.sh (its summary is committed, its stages'
+    files are not): the committed data would put older numbers in their place, so they are kept."""
+    if not (OUT / "runs" / "u153.json").exists():
+        return False
+    print("collect.py: the U153 files are kept as scripts/paper/run.sh's run wrote them (docs/data/paper/runs/"
+          "u153.json); only --runs with that run's folder rewrites them", file=sys.stderr)
+    return True
+
+
 def committed():
     paper_values()
     parameters()
-    path = "docs/data/vertex_closed_form/paper_summary.json"
-    u153_full(load(path), [source_line(path), f"run: {RUN_U153_FULL}"])
-    u153_repeat_committed()
-    results_text()
+    keep_u153 = u153_from_a_run()
+    if not keep_u153:
+        path = "docs/data/vertex_closed_form/paper_summary.json"
+        u153_full(load(path), [source_line(path), f"run: {RUN_U153_FULL}"])
+        u153_repeat_committed()
+    results_text(keep_u153)
     densest_committed()
     mu0_run_on_committed()
     gradings_committed()
