@@ -112,21 +112,25 @@ std::vector<std::size_t> slots_of(const ParticleStore& p) {
 void LammpsEngine::create_atoms(const SpecimenState& s) {
   const ParticleStore& p = s.particles;
   const std::size_t n = p.size();
-  std::vector<SphereRecord> spheres(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    SphereRecord& r = spheres[slot_[i]];
-    r.id = static_cast<int>(slot_[i] + 1);
+  std::vector<int> id(n), type(n, 1);
+  std::vector<double> x(3 * n), v(3 * n), w(3 * n), radius(n), mass(n);
+  for (std::size_t i = 0; i < n; ++i) {  // by id, as LAMMPS's scatter takes them
+    const std::size_t k = slot_[i];
+    id[k] = static_cast<int>(k + 1);
     const Vec3 xi = s.cell.wrap(p.position[i]);
     for (int a = 0; a < 3; ++a) {
-      r.x[a] = xi[a];
-      r.v[a] = p.velocity[i][a];
-      r.omega[a] = p.angular_velocity[i][a];
+      x[3 * k + a] = xi[a];
+      v[3 * k + a] = p.velocity[i][a];
+      w[3 * k + a] = p.angular_velocity[i][a];
     }
-    r.radius = p.radius[i];
-    r.mass = p.mass[i];
+    radius[k] = p.radius[i];
+    mass[k] = p.mass[i];
   }
-  if (const double held = lammps_->create_spheres(spheres); held != static_cast<double>(n))
+  if (const double held = lammps_->create_atoms(id, type, x, v); held != static_cast<double>(n))
     throw SimulationError(fmt::format("LAMMPS holds {} of the {} spheres after create_atoms", held, n));
+  lammps_->scatter("radius", 1, radius);
+  lammps_->scatter("rmass", 1, mass);
+  lammps_->scatter("omega", 3, w);
 }
 
 void LammpsEngine::start(const SpecimenState& s) {

@@ -4,17 +4,13 @@
 #include <lammps/library.h>
 #include <mpi.h>
 
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <iterator>
 #include <limits>
 #include <thread>
 #include <type_traits>
-#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -27,7 +23,8 @@ namespace {
 enum Op : int {
   open_op = 1,
   command_op,
-  create_spheres_op,
+  create_atoms_op,
+  scatter_op,
   gather_op,
   compute_global_op,
   measure_op,
@@ -98,68 +95,15 @@ void do_command(void* lmp, std::string line) {
   share(line);
   lammps_command(lmp, line.c_str());
 }
-// Rank 0 sends each rank the spheres in its sub-domain, widened by a hair so that a sphere on a
-// face reaches both sides; LAMMPS creates each atom only on the rank that owns it
-// (lammps_create_atoms), which then sets its radius, mass and spin.
-void do_create_spheres(void* lmp, const std::vector<SphereRecord>& all) {
-  const int ranks = link_size();
-  double bounds[6];
-  const auto* lo = static_cast<double*>(lammps_extract_global(lmp, "sublo"));
-  const auto* hi = static_cast<double*>(lammps_extract_global(lmp, "subhi"));
-  for (int a = 0; a < 3; ++a) bounds[a] = lo[a], bounds[3 + a] = hi[a];
-  std::vector<double> every(6 * static_cast<std::size_t>(ranks));
-  std::vector<SphereRecord> sorted;  // rank 0: by rank
-  std::vector<int> bytes(static_cast<std::size_t>(ranks)), offsets(bytes.size());
-  if (ranks > 1)
-    MPI_Gather(bounds, 6, MPI_DOUBLE, every.data(), 6, MPI_DOUBLE, 0, link_comm);
-  else
-    std::copy(bounds, bounds + 6, every.begin());
-  if (link_rank() == 0)
-    for (int r = 0; r < ranks; ++r) {
-      const double* b = &every[6 * static_cast<std::size_t>(r)];
-      const auto near = [&](const SphereRecord& p) {
-        for (int a = 0; a < 3; ++a) {
-          const double hair = 1e-9 * (std::abs(b[a]) + std::abs(b[3 + a]) + 1.0);
-          if (p.x[a] < b[a] - hair || p.x[a] > b[3 + a] + hair) return false;
-        }
-        return true;
-      };
-      const std::size_t first = sorted.size();
-      std::copy_if(all.begin(), all.end(), std::back_inserter(sorted), near);
-      offsets[r] = static_cast<int>(first * sizeof(SphereRecord));
-      bytes[r] = static_cast<int>((sorted.size() - first) * sizeof(SphereRecord));
-    }
-  int mine_bytes = bytes[0];
-  if (ranks > 1) MPI_Scatter(bytes.data(), 1, MPI_INT, &mine_bytes, 1, MPI_INT, 0, link_comm);
-  std::vector<SphereRecord> mine(static_cast<std::size_t>(mine_bytes) / sizeof(SphereRecord));
-  if (ranks > 1)
-    MPI_Scatterv(sorted.data(), bytes.data(), offsets.data(), MPI_BYTE, mine.data(), mine_bytes, MPI_BYTE, 0,
-                 link_comm);
-  else
-    mine = std::move(sorted);
-  const std::size_t n = mine.size();
-  std::vector<int> id(n), type(n, 1);
-  std::vector<double> x(3 * n), v(3 * n);
-  std::unordered_map<int, std::size_t> record_of;
-  for (std::size_t k = 0; k < n; ++k) {
-    id[k] = mine[k].id;
-    record_of[id[k]] = k;
-    std::copy(mine[k].x, mine[k].x + 3, &x[3 * k]);
-    std::copy(mine[k].v, mine[k].v + 3, &v[3 * k]);
-  }
-  const int before = *static_cast<int*>(lammps_extract_global(lmp, "nlocal"));
-  lammps_create_atoms(lmp, static_cast<int>(n), id.data(), type.data(), x.data(), v.data(), nullptr, 0);
-  const int nlocal = *static_cast<int*>(lammps_extract_global(lmp, "nlocal"));
-  const int* tag = static_cast<int*>(lammps_extract_atom(lmp, "id"));
-  auto* radius = static_cast<double*>(lammps_extract_atom(lmp, "radius"));
-  auto* rmass = static_cast<double*>(lammps_extract_atom(lmp, "rmass"));
-  auto** omega = static_cast<double**>(lammps_extract_atom(lmp, "omega"));
-  for (int i = before; i < nlocal; ++i) {
-    const SphereRecord& p = mine[record_of.at(tag[i])];
-    radius[i] = p.radius;
-    rmass[i] = p.mass;
-    std::copy(p.omega, p.omega + 3, omega[i]);
-  }
+void do_create_atoms(void* lmp, std::vector<int> id, std::vector<int> type, std::vector<double> x,
+                     std::vector<double> v) {
+  share(id), share(type), share(x), share(v);
+  lammps_create_atoms(lmp, static_cast<int>(id.size()), id.data(), type.data(), x.data(), v.data(), nullptr,
+                      0);
+}
+void do_scatter(void* lmp, std::string name, int count, std::vector<double> data) {
+  share(name), share(count), share(data);
+  lammps_scatter_atoms(lmp, name.data(), 1, count, data.data());
 }
 // Each rank sends its own atoms' ids and values to rank 0 alone, which places them by id
 // (lammps_gather_atoms instead sums a whole copy over every rank: N values on each of them).
@@ -289,10 +233,16 @@ void LammpsLink::command(const std::string& line) {
   }
 }
 
-double LammpsLink::create_spheres(const std::vector<SphereRecord>& spheres) {
-  announce(create_spheres_op);
-  do_create_spheres(lmp_, spheres);
+double LammpsLink::create_atoms(const std::vector<int>& id, const std::vector<int>& type,
+                                const std::vector<double>& x, const std::vector<double>& v) {
+  announce(create_atoms_op);
+  do_create_atoms(lmp_, id, type, x, v);
   return lammps_get_natoms(lmp_);
+}
+
+void LammpsLink::scatter(const std::string& name, int count, const std::vector<double>& data) {
+  announce(scatter_op);
+  do_scatter(lmp_, name, count, data);
 }
 
 void LammpsLink::gather(const std::string& name, int count, std::vector<double>& data) {
@@ -400,8 +350,11 @@ void serve(const GroupWork& work) {
       case command_op:
         do_command(lmp, {});
         break;
-      case create_spheres_op:
-        do_create_spheres(lmp, {});
+      case create_atoms_op:
+        do_create_atoms(lmp, {}, {}, {}, {});
+        break;
+      case scatter_op:
+        do_scatter(lmp, {}, 0, {});
         break;
       case gather_op:
         do_gather(lmp, {}, 0, scratch);

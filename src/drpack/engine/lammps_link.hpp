@@ -14,13 +14,6 @@
 
 namespace drpack {
 
-// One sphere as LAMMPS is given it (plain numbers, sent between ranks as bytes).
-struct SphereRecord {
-  int id = 0;  // 1..n
-  double x[3] = {}, v[3] = {}, omega[3] = {};
-  double radius = 0.0, mass = 0.0;
-};
-
 class LammpsLink {
  public:
   // Opens LAMMPS on every rank; `log_path` is LAMMPS's log (written by its rank 0).
@@ -32,12 +25,14 @@ class LammpsLink {
   // One input line. A LAMMPS built without exceptions (Debian's) ends the process on an error,
   // after writing it to the log; one built with them makes this throw SimulationError.
   void command(const std::string& line);
-  // The spheres as atoms of type 1. Each rank is sent only the spheres in its sub-domain (and
-  // those within a hair of it, which LAMMPS gives to one rank alone), so no rank but 0 holds all of
-  // them. Returns the number of atoms LAMMPS holds afterwards.
-  double create_spheres(const std::vector<SphereRecord>& spheres);
-  // A per-atom property of `count` doubles per atom, by atom id (atom_modify map array): the
-  // gather brings each rank's atoms to rank 0 alone (no rank but 0 holds all of them).
+  // Atoms `id[i]` (1..n) of type `type[i]`; x and v hold 3 values per atom. Returns the number
+  // LAMMPS holds afterwards.
+  double create_atoms(const std::vector<int>& id, const std::vector<int>& type, const std::vector<double>& x,
+                      const std::vector<double>& v);
+  // A per-atom property of `count` doubles per atom, by atom id (atom_modify map array). The
+  // scatter sends the whole of it to every rank; the gather brings each rank's atoms to rank 0
+  // alone (no rank but 0 holds all of them).
+  void scatter(const std::string& name, int count, const std::vector<double>& data);
   void gather(const std::string& name, int count, std::vector<double>& data);
 
   // Every rank takes the sums of its own atoms (with its ghosts for their contacts: they reach
