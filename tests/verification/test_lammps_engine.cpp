@@ -15,6 +15,7 @@
 #include <cmath>
 #include <memory>
 
+#include "drpack/core/error.hpp"
 #include "drpack/core/units.hpp"
 #include "drpack/engine/engine.hpp"
 #include "support/builders.hpp"
@@ -108,6 +109,34 @@ TEST_P(BothEngines, EverySphereKeepsItsIdentityWhateverItsPlaceInTheStore) {
     const Vec3 expected = start[k] + speed[k] * 1.0e-3;
     EXPECT_NEAR(norm(s.particles.position[i] - expected), 0.0, 1e-12) << "sphere " << k;
     EXPECT_NEAR(norm(s.particles.velocity[i] - speed[k]), 0.0, 1e-12) << "sphere " << k;
+  }
+}
+
+// The sphere's CN counts contacts within a tolerance. On the LAMMPS engine each rank sees the
+// spheres of the others only as far as the neighbour skin beyond a contact, so a tolerance wider
+// than the skin is refused there, by its key, once the particles are LAMMPS's; drpack's engine
+// measures it.
+TEST_P(BothEngines, ACnToleranceWiderThanTheSkinIsRefusedWhereRanksCannotSeeThatFar) {
+  SpecimenState s;
+  s.gravity = {};
+  s.particles.add({0.0, 0.0, 0.0}, 1.0e-3, test::density);
+  s.particles.add({2.1e-3, 0.0, 0.0}, 1.0e-3, test::density);
+  set_time_step(s, 1.0e-6, DashpotTiming::centred);
+  engine_->advance_walls_only(s, 10);
+  PackingSumsRequest request;
+  request.sphere = true;
+  request.reach = 2.0e-3;
+  request.measurement_sphere = {{1.0e-3, 0.0, 0.0}, 5.0e-3};
+  request.cn_tolerance = 2.0 * s.skin;  // the pair's gap, 0.1 mm, is within it
+  if (GetParam() == EngineKind::lammps) {
+    try {
+      engine_->measure(s, request);
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "measurement.cn_tolerance_dmin") << e.what();
+    }
+  } else {
+    EXPECT_EQ(engine_->measure(s, request).sphere.coordination_number, 1.0);
   }
 }
 

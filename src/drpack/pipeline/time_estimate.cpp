@@ -20,9 +20,9 @@ namespace {
 // them). Settling after the fall:
 constexpr TimeRange settling{0.12, 0.20};
 // Under the platen, with friction and at mu_c = 0 (which creeps for longest), for a bed of up to
-// 2 000 spheres; a larger bed stops later, by (spheres / 2 000)^0.2 (fitted to the stops of 1 800
-// to 37 000 spheres): the core's error, against which the stop rule resolves the creep, shrinks
-// as the core holds more grains.
+// 2 000 spheres; a larger bed stops later, by (spheres / 2 000)^0.2 (the power chosen so that the
+// ranges hold the stops of 1 800 to 37 000 spheres): the core's error, against which the stop rule
+// resolves the creep, shrinks as the core holds more grains.
 constexpr TimeRange with_friction{0.09, 0.23}, frictionless{0.28, 0.80};
 double later_for_more_spheres(std::size_t spheres) {
   return std::pow(std::max(1.0, static_cast<double>(spheres) / 2000.0), 0.2);
