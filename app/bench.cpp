@@ -120,17 +120,13 @@ void run_bench(const BenchOptions& o) {
   const std::shared_ptr<Engine> runner =
       make_engine(kind, (std::filesystem::temp_directory_path() / "drpack-bench-lammps.log").string());
   // As a stage runs it: in blocks, the walls read back after each, the core's porosity measured
-  // every 2 048 steps (a stage's checks, 2 ms apart, at about this bed's step), the particles
-  // fetched at the end.
+  // every 2 048 steps (a stage's checks, 2 ms apart, at about this bed's step); the measured run
+  // ends as a stage does (finish: the particles back in the specimen).
   const GrainSizes sizes = grain_sizes(s.particles.radius);
   const auto run = [&](std::uint64_t steps) {
     for (std::uint64_t done = 0; done < steps;) {
       const std::uint64_t n = std::min(steps - done, runner->max_steps_per_advance(s));
       done += n;
-      if (done == steps) {
-        runner->advance(s, n);
-        continue;
-      }
       runner->advance_walls_only(s, n);
       if (done % 2048 < n) measure_stage(*runner, s, AnalysisSettings{}, box, sizes, false);
     }
@@ -147,6 +143,7 @@ void run_bench(const BenchOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   run(static_cast<std::uint64_t>(o.steps));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  runner->finish(s);  // outside the rate, as the rates before it were taken; inside drpack's share
   // The peak resident set of the run itself, before the checks below count the contacts anew.
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);  // in KiB on Linux

@@ -9,6 +9,7 @@
 //   tangential spring, friction and the spin LAMMPS integrates).
 // - Free spheres stored out of their id order each follow their own line (LAMMPS's atoms are
 //   drpack's particles by id).
+// - A stage's end brings back the state a checkpoint brings (LAMMPS closes before rank 0 takes it).
 // Skipped in a build without LAMMPS.
 #include <gtest/gtest.h>
 
@@ -138,6 +139,41 @@ TEST_P(BothEngines, ACnToleranceWiderThanTheSkinIsRefusedWhereRanksCannotSeeThat
   } else {
     EXPECT_EQ(engine_->measure(s, request).sphere.coordination_number, 1.0);
   }
+}
+
+// While LAMMPS holds the particles, the specimen keeps only what does not move (radii, masses,
+// ids), so that rank 0 never holds the whole state beside its share of LAMMPS; a checkpoint brings
+// the state back with LAMMPS open, and a stage's end, which closes LAMMPS first, brings back the
+// same state. Eight spheres in a row on the floor of a box, sliding along y
+// in turn, run for 2 ms.
+TEST_P(BothEngines, AStagesEndBringsBackTheStateACheckpointDoes) {
+  SpecimenState s = test::table1_box(0.02, 0.004, 0.01, 0.5);
+  const double r = 1.0e-3;
+  for (int k = 0; k < 8; ++k)
+    s.particles.add({0.0015 + (2.0 * r - 1.0e-9) * k, 0.002, r - 1.0e-10}, r, test::density,
+                    {0.0, k % 2 ? 1.0e-3 : -1.0e-3, 0.0});
+  set_time_step(s, 2.0e-7, DashpotTiming::lagged);
+  engine_->advance_walls_only(s, 10000);
+  if (GetParam() == EngineKind::lammps) {
+    EXPECT_TRUE(s.particles.position.empty() && s.particles.velocity.empty() && s.particles.force.empty());
+    EXPECT_TRUE(s.contacts.pairs.empty() && s.contacts.position_at_build.empty());
+    EXPECT_EQ(s.particles.radius.size(), 8u);
+    EXPECT_EQ(s.particles.mass.size(), 8u);
+  }
+  engine_->store_history(s);
+  const ParticleStore checkpointed = s.particles;
+  ASSERT_EQ(checkpointed.position.size(), 8u);
+  engine_->advance_walls_only(s, 0);
+  engine_->finish(s);
+  ASSERT_EQ(s.particles.position.size(), 8u);
+  for (std::size_t i = 0; i < 8; ++i) {
+    EXPECT_EQ(norm(s.particles.position[i] - checkpointed.position[i]), 0.0) << i;
+    EXPECT_EQ(norm(s.particles.velocity[i] - checkpointed.velocity[i]), 0.0) << i;
+    EXPECT_EQ(norm(s.particles.angular_velocity[i] - checkpointed.angular_velocity[i]), 0.0) << i;
+  }
+  EXPECT_EQ(s.particles.force.size(), 8u);                // drpack's, from the contacts where they stand
+  EXPECT_GT(norm(s.particles.angular_velocity[1]), 0.0);  // the floor's friction spins them
+  EXPECT_GT(s.walls[4].contacts, 0);                      // the floor's load, read before LAMMPS closed
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, BothEngines, ::testing::Values(EngineKind::drpack, EngineKind::lammps),

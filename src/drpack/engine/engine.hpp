@@ -36,7 +36,9 @@ class Engine {
   // The same, for a caller that reads only the moving walls (their loads, offsets), the clock and
   // measure() until its next advance(): an engine whose particles live elsewhere (LAMMPS's ranks)
   // may leave the specimen's particles and its fixed walls' loads as they were until then, or
-  // until store_history() or finish(). The stage loop advances so.
+  // until store_history() or finish(), or leave the particles' moving fields (positions,
+  // velocities, spins, forces, torques) and the contact history empty, keeping the radii, masses
+  // and ids. The stage loop advances so.
   virtual void advance_walls_only(SpecimenState& specimen, std::uint64_t steps) { advance(specimen, steps); }
   // The particles' energies, unbalanced force, bed height and the request's packing sums, where
   // the particles are: by default over the specimen's own.

@@ -89,8 +89,8 @@ std::string region_of(const Wall& w, int k, const std::array<Extent, 3>& domain)
 LammpsEngine::LammpsEngine(std::string log_path) : log_path_(std::move(log_path)) {}
 
 std::string LammpsEngine::name() const {
-  if (!lammps_) return "lammps";
-  return fmt::format("lammps, {} MPI rank{}", lammps_->ranks(), lammps_->ranks() == 1 ? "" : "s");
+  if (ranks_ == 0) return "lammps";
+  return fmt::format("lammps, {} MPI rank{}", ranks_, ranks_ == 1 ? "" : "s");
 }
 
 std::uint64_t LammpsEngine::max_steps_per_advance(const SpecimenState& specimen) const {
@@ -133,11 +133,13 @@ void LammpsEngine::create_atoms(const SpecimenState& s) {
   lammps_->scatter("omega", 3, w);
 }
 
-void LammpsEngine::start(const SpecimenState& s) {
+void LammpsEngine::start(SpecimenState& s) {
   check_engine_runs(EngineKind::lammps, s.particle_law.params(), "material.particle");
   for (const Wall& w : s.walls) check_engine_runs(EngineKind::lammps, w.law.params(), "material.wall");
   slot_ = slots_of(s.particles);
   lammps_ = std::make_unique<LammpsLink>(log_path_);
+  ranks_ = lammps_->ranks();
+  runs_ = step_ = 0;  // a new instance (after finish(), the bench starts one)
   const auto command = [&](const std::string& line) { lammps_->command(line); };
   const auto domain = domain_of(s);
   const PeriodicCell& cell = s.cell;
@@ -153,6 +155,7 @@ void LammpsEngine::start(const SpecimenState& s) {
                       domain[0].lo, domain[0].hi, domain[1].lo, domain[1].hi, domain[2].lo, domain[2].hi));
   command("create_box 1 domain");
   create_atoms(s);
+  release(s);  // before LAMMPS's first run builds its lists: rank 0 never holds both
   command(fmt::format("neighbor {:.17g} bin", s.skin));
   command("neigh_modify delay 0");
   command("pair_style granular");
@@ -228,6 +231,19 @@ std::vector<Wall> LammpsEngine::move_walls(const SpecimenState& s, std::uint64_t
   return then;
 }
 
+// The fields that change as the spheres move; the rest (radii, masses, ids) stays in the specimen.
+void release_moving_fields(ParticleStore& p) {
+  for (std::vector<Vec3>* field : {&p.position, &p.velocity, &p.angular_velocity, &p.force, &p.torque})
+    std::vector<Vec3>().swap(*field);
+}
+
+void LammpsEngine::release(SpecimenState& s) const {
+  if (s.particles.position.empty()) return;
+  particles_stale_ = true;
+  release_moving_fields(s.particles);
+  s.contacts = {};  // not LAMMPS's: it starts without springs, and finish() builds drpack's lists anew
+}
+
 void LammpsEngine::gather(SpecimenState& s) const {
   if (!particles_stale_) return;
   particles_stale_ = false;
@@ -235,17 +251,24 @@ void LammpsEngine::gather(SpecimenState& s) const {
   ParticleStore& p = s.particles;
   const auto read = [&](const char* name, std::vector<Vec3>& into) {
     lammps_->gather(name, 3, buffer_);  // by atom id
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const std::size_t k = slot_[i];
-      into[i] = {buffer_[3 * k], buffer_[3 * k + 1], buffer_[3 * k + 2]};
-    }
+    place_by_id(buffer_, into);
   };
   read("x", p.position);
   read("v", p.velocity);
   read("omega", p.angular_velocity);
   read("f", p.force);
+  read("torque", p.torque);
+  std::vector<double>().swap(buffer_);
   for (std::size_t i = 0; i < p.size(); ++i)
     p.force[i] -= s.gravity * p.mass[i];  // contacts only, as drpack's
+}
+
+void LammpsEngine::place_by_id(const std::vector<double>& by_id, std::vector<Vec3>& into) const {
+  into.resize(slot_.size());
+  for (std::size_t i = 0; i < slot_.size(); ++i) {
+    const std::size_t k = slot_[i];
+    into[i] = {by_id[3 * k], by_id[3 * k + 1], by_id[3 * k + 2]};
+  }
 }
 
 // A moving wall must not run far into a sphere it has not touched yet: drpack's engine sees the
@@ -335,15 +358,36 @@ void LammpsEngine::run_block(SpecimenState& s, std::uint64_t steps) {
   if (moving) read_mean_loads(s);
 }
 
-void LammpsEngine::store_history(SpecimenState& s) const {
-  gather(s);
+// The specimen's history is its lists where it stands, none carried (lammps_engine.hpp).
+void history_from_here(SpecimenState& s) {
   s.contacts = {};
   s.contacts.position_at_build = s.particles.position;
   for (const Wall& w : s.walls) s.contacts.wall_offset_at_build.push_back(w.offset);
 }
 
+void LammpsEngine::store_history(SpecimenState& s) const {
+  gather(s);
+  history_from_here(s);
+}
+
+// LAMMPS closes before the state comes back to rank 0, so that rank 0 never holds the whole state
+// beside its share of LAMMPS (issue #32). The forces are drpack's, computed below.
 void LammpsEngine::finish(SpecimenState& s) {
-  store_history(s);
+  if (lammps_ && particles_stale_) {
+    const auto t0 = Clock::now();
+    read_wall_loads(s, WallsRead::fixed);
+    ParticleStore& p = s.particles;
+    std::vector<Vec3>* into[] = {&p.position, &p.velocity, &p.angular_velocity};
+    lammps_->close_and_gather({"x", "v", "omega"}, [&](std::size_t k, const std::vector<double>& by_id) {
+      place_by_id(by_id, *into[k]);
+    });
+    p.force.assign(p.size(), Vec3{});
+    p.torque.assign(p.size(), Vec3{});
+    particles_stale_ = false;
+    advance_seconds_ += seconds_since(t0);
+  }
+  lammps_.reset();
+  history_from_here(s);
   OwnEngine drpack_engine(DashpotTiming::lagged);
   drpack_engine.compute_forces(s);
   drpack_engine.store_history(s);
@@ -378,6 +422,7 @@ void LammpsEngine::advance_walls_only(SpecimenState& s, std::uint64_t steps) {
     start(s);
     if (moving) controller_loads(s);
   }
+  release(s);  // after a checkpoint or advance() brought the particles back
   while (steps > 0) {
     std::uint64_t block = steps;
     if (moving) {

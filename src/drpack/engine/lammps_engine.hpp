@@ -70,21 +70,27 @@ class LammpsEngine final : public Engine {
   double lammps_run_seconds() const { return run_seconds_; }
 
  private:
-  void start(const SpecimenState& specimen);
+  void start(SpecimenState& specimen);
   void create_atoms(const SpecimenState& specimen);
   // Sets each moving wall's region path for the next `steps` and returns where the walls end.
   std::vector<Wall> move_walls(const SpecimenState& specimen, std::uint64_t steps);
+  // While LAMMPS holds the particles, the specimen keeps their radii, masses and ids alone (and
+  // no contact history): rank 0 does not hold the whole state beside its share of LAMMPS.
+  void release(SpecimenState& specimen) const;
   // Brings the particles back from LAMMPS when a block has run since the last time.
   void gather(SpecimenState& specimen) const;
+  // `by_id`'s 3 values per atom, in the specimen's order.
+  void place_by_id(const std::vector<double>& by_id, std::vector<Vec3>& into) const;
   std::uint64_t steps_before_new_contact(const SpecimenState& specimen, std::uint64_t steps) const;
   void run_block(SpecimenState& specimen, std::uint64_t steps);
 
   std::string log_path_;
-  std::vector<std::size_t> slot_;  // particle i is LAMMPS's atom slot_[i] + 1 (its stable id)
-  std::unique_ptr<LammpsLink> lammps_;
-  std::uint64_t runs_ = 0;            // LAMMPS run commands so far: the first (start()'s run 0) sets up
-  std::vector<double> start_offset_;  // each wall's offset when its region was defined
-  std::uint64_t step_ = 0;            // LAMMPS's step count (it starts each stage at 0)
+  std::vector<std::size_t> slot_;       // particle i is LAMMPS's atom slot_[i] + 1 (its stable id)
+  std::unique_ptr<LammpsLink> lammps_;  // from the first advance() to finish()
+  int ranks_ = 0;                       // LAMMPS's, once started
+  std::uint64_t runs_ = 0;              // LAMMPS run commands so far: the first (start()'s run 0) sets up
+  std::vector<double> start_offset_;    // each wall's offset when its region was defined
+  std::uint64_t step_ = 0;              // LAMMPS's step count (it starts each stage at 0)
   std::vector<std::uint64_t> touching_steps_;  // of each wall: steps since its contacts began
   // Each moving wall's loads for its controller (the force as the class comment says), and
   // that force alone.

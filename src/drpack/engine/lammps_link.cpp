@@ -29,6 +29,7 @@ enum Op : int {
   compute_global_op,
   measure_op,
   close_op,
+  close_and_gather_op,
   groups_op,
   release_op
 };
@@ -105,20 +106,11 @@ void do_scatter(void* lmp, std::string name, int count, std::vector<double> data
   share(name), share(count), share(data);
   lammps_scatter_atoms(lmp, name.data(), 1, count, data.data());
 }
-// Each rank sends its own atoms' ids and values to rank 0 alone, which places them by id
-// (lammps_gather_atoms instead sums a whole copy over every rank: N values on each of them).
-void do_gather(void* lmp, std::string name, int count, std::vector<double>& data) {
-  share(name), share(count);
-  if (lammps_extract_setting(lmp, "tagint") != 4)
-    throw SimulationError("the LAMMPS engine needs a LAMMPS whose atom ids are 32-bit (tagint int)");
-  const int nlocal = *static_cast<int*>(lammps_extract_global(lmp, "nlocal"));
-  const int* id = static_cast<int*>(lammps_extract_atom(lmp, "id"));
-  void* values = lammps_extract_atom(lmp, name.c_str());
-  if (!values) throw SimulationError(fmt::format("LAMMPS has no per-atom {}", name));
-  // A per-atom vector is a double*, an array a double** whose rows are one contiguous block.
-  const double* local = nlocal == 0  ? nullptr
-                        : count == 1 ? static_cast<double*>(values)
-                                     : static_cast<double**>(values)[0];
+// Each rank sends its own atoms' ids and values (`count` per atom) to rank 0 alone, which places
+// them by id (lammps_gather_atoms instead sums a whole copy over every rank: N values on each of
+// them).
+void gather_by_id(const int* id, int nlocal, const double* local, int count, std::size_t natoms,
+                  std::vector<double>& data) {
   const int ranks = link_size();
   std::vector<int> counts(static_cast<std::size_t>(ranks)), offsets(counts.size());
   if (ranks > 1)
@@ -144,13 +136,58 @@ void do_gather(void* lmp, std::string name, int count, std::vector<double>& data
     received.assign(local, local + static_cast<std::size_t>(nlocal) * count);
   }
   if (!root) return;
-  const auto n = static_cast<std::size_t>(lammps_get_natoms(lmp));
-  if (ids.size() != n)
-    throw SimulationError(fmt::format("LAMMPS's ranks hold {} of its {} atoms", ids.size(), n));
-  data.resize(n * count);
+  if (ids.size() != natoms)
+    throw SimulationError(fmt::format("LAMMPS's ranks hold {} of its {} atoms", ids.size(), natoms));
+  data.resize(natoms * count);
   for (std::size_t k = 0; k < ids.size(); ++k)
     for (int c = 0; c < count; ++c)
       data[static_cast<std::size_t>(ids[k] - 1) * count + c] = received[k * count + c];
+}
+
+int local_atoms(void* lmp) {
+  if (lammps_extract_setting(lmp, "tagint") != 4)
+    throw SimulationError("the LAMMPS engine needs a LAMMPS whose atom ids are 32-bit (tagint int)");
+  return *static_cast<int*>(lammps_extract_global(lmp, "nlocal"));
+}
+
+// A per-atom vector is a double*, an array a double** whose rows are one contiguous block.
+const double* local_values(void* lmp, const std::string& name, int count, int nlocal) {
+  void* values = lammps_extract_atom(lmp, name.c_str());
+  if (!values) throw SimulationError(fmt::format("LAMMPS has no per-atom {}", name));
+  return nlocal == 0 ? nullptr : count == 1 ? static_cast<double*>(values) : static_cast<double**>(values)[0];
+}
+
+void do_gather(void* lmp, std::string name, int count, std::vector<double>& data) {
+  share(name), share(count);
+  const int nlocal = local_atoms(lmp);
+  const int* id = static_cast<int*>(lammps_extract_atom(lmp, "id"));
+  gather_by_id(id, nlocal, local_values(lmp, name, count, nlocal), count,
+               static_cast<std::size_t>(lammps_get_natoms(lmp)), data);
+}
+
+// Every rank keeps its own atoms' arrays (3 values per atom each) and closes LAMMPS, so that rank
+// 0 receives them without LAMMPS's memory beside them; then they come to rank 0 one at a time.
+void do_close_and_gather(void* lmp, std::vector<std::string> names, const AtomArrayPlacer& place) {
+  int n = static_cast<int>(names.size());
+  share(n);
+  names.resize(static_cast<std::size_t>(n));
+  for (std::string& name : names) share(name);
+  const int nlocal = local_atoms(lmp);
+  const auto* id_of = static_cast<int*>(lammps_extract_atom(lmp, "id"));
+  const std::vector<int> id(id_of, id_of + nlocal);
+  std::vector<std::vector<double>> kept;
+  for (const std::string& name : names) {
+    const double* values = local_values(lmp, name, 3, nlocal);
+    kept.emplace_back(values, values + 3 * static_cast<std::size_t>(nlocal));
+  }
+  const auto natoms = static_cast<std::size_t>(lammps_get_natoms(lmp));
+  lammps_close(lmp);
+  std::vector<double> data;
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    gather_by_id(id.data(), nlocal, kept[k].data(), 3, natoms, data);
+    std::vector<double>().swap(kept[k]);
+    if (link_rank() == 0) place(k, data);
+  }
 }
 
 // LAMMPS computes the values on every rank if they are not current; the pointer is LAMMPS's own.
@@ -219,8 +256,15 @@ LammpsLink::LammpsLink(const std::string& log_path) : log_path_(log_path) {
 }
 
 LammpsLink::~LammpsLink() {
+  if (!lmp_) return;
   announce(close_op);
   lammps_close(lmp_);
+}
+
+void LammpsLink::close_and_gather(const std::vector<std::string>& names, const AtomArrayPlacer& place) {
+  announce(close_and_gather_op);
+  do_close_and_gather(lmp_, names, place);
+  lmp_ = nullptr;
 }
 
 void LammpsLink::command(const std::string& line) {
@@ -367,6 +411,9 @@ void serve(const GroupWork& work) {
         break;
       case close_op:
         lammps_close(lmp), lmp = nullptr;
+        break;
+      case close_and_gather_op:
+        do_close_and_gather(lmp, {}, {}), lmp = nullptr;
         break;
       case groups_op:
         run_share(0, {}, work);

@@ -6,6 +6,8 @@
 // protocols measure between blocks, every rank measures on its own atoms (measure). While the
 // ranks run in groups (rank_groups.hpp), each group's first rank is its group's rank 0.
 // Built only with the LAMMPS engine.
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,10 @@
 #include "drpack/engine/state_measures.hpp"
 
 namespace drpack {
+
+// Receives, on rank 0, the array `k` of close_and_gather's list: 3 values per atom, atom id a's at
+// 3 (a - 1).
+using AtomArrayPlacer = std::function<void(std::size_t k, const std::vector<double>& by_id)>;
 
 class LammpsLink {
  public:
@@ -34,6 +40,11 @@ class LammpsLink {
   // alone (no rank but 0 holds all of them).
   void scatter(const std::string& name, int count, const std::vector<double>& data);
   void gather(const std::string& name, int count, std::vector<double>& data);
+  // Closes LAMMPS on every rank, each first keeping its own atoms' per-atom arrays `names` (3
+  // values per atom each); then they come to rank 0 by atom id, one at a time, each handed to
+  // `place` there. Rank 0 thus holds the whole state without LAMMPS's memory beside it. No call
+  // but the destructor may follow.
+  void close_and_gather(const std::vector<std::string>& names, const AtomArrayPlacer& place);
 
   // Every rank takes the sums of its own atoms (with its ghosts for their contacts: they reach
   // the neighbour skin beyond a contact, so `request.cn_tolerance` must not exceed it), and rank 0

@@ -188,7 +188,7 @@ std::string_view checked_payload(const std::string& bytes, const std::string& pa
 }
 
 // The whole file, as write_checkpoint writes it.
-void write_state(std::ostream& out, const Checkpoint& c) {
+void write_state(std::ostream& out, const CheckpointView& c) {
   StateWriter w(out);
   w.bytes(magic, sizeof magic);
   w.str(c.stage);
@@ -221,16 +221,22 @@ void write_state(std::ostream& out, const Checkpoint& c) {
   w.finish();
 }
 
+CheckpointView view_of(const Checkpoint& c) {
+  return {c.stage, c.inputs_hash, c.finished, c.wall_seconds, c.specimen, c.stage_state};
+}
+
 }  // namespace
 
-void write_checkpoint(const std::string& path, const Checkpoint& c) {
+void write_checkpoint(const std::string& path, const CheckpointView& c) {
   write_atomically(
       path, [&](std::ostream& out) { write_state(out, c); }, true);
 }
 
+void write_checkpoint(const std::string& path, const Checkpoint& c) { write_checkpoint(path, view_of(c)); }
+
 std::string checkpoint_bytes(const Checkpoint& c) {
   std::ostringstream out(std::ios::binary);
-  write_state(out, c);
+  write_state(out, view_of(c));
   return out.str();
 }
 

@@ -22,6 +22,18 @@ struct Checkpoint {
   StageState stage_state;
 };
 
+// The same, by reference: what a stage's checkpoint writes without copying its specimen (a copy
+// would double the memory a large bed's checkpoint needs).
+struct CheckpointView {
+  const std::string& stage;
+  const std::string& inputs_hash;
+  bool finished;
+  double wall_seconds;
+  const SpecimenState& specimen;
+  const StageState& stage_state;
+};
+
+void write_checkpoint(const std::string& path, const CheckpointView& c);
 void write_checkpoint(const std::string& path, const Checkpoint& c);
 Checkpoint read_checkpoint(const std::string& path);
 // The same bytes in memory, for a state sent to another process; `source` names it in errors.

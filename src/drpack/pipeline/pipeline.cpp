@@ -234,7 +234,7 @@ StageResult Pipeline::compute_stage(const StageSpec& spec, const std::string& ha
   hooks.progress = progress_ ? progress_ : progress_printer(name);
   hooks.progress_every_wall_seconds = progress_ ? progress_every_ : progress_interval_seconds();
   hooks.checkpoint = [&](const SpecimenState& s, const StageState& st) {
-    write_checkpoint(ckpt_path, {name, hash, false, elapsed(), s, st});
+    write_checkpoint(ckpt_path, CheckpointView{name, hash, false, elapsed(), s, st});
   };
   hooks.checkpoint_every_wall_seconds = config_.output.checkpoint_interval;
   StageOutcome outcome;
