@@ -78,7 +78,7 @@ nlohmann::json measures_where_they_are(Engine& engine, SpecimenState& s, const C
   const PackingSumsRequest request =
       sums_request(centred, box, sizes, true, platen ? *platen : bed - sizes.d_max);
   const StateMeasures there = engine.measure(s, request);
-  engine.advance(s, 0);  // the particles, back in the specimen
+  engine.finish(s);  // the particles back in the specimen as a stage ends: LAMMPS closed
   const StateMeasures here = measure_particles(s, request);
   double worst = 0.0;
   for (const auto& [a, b] : {std::pair{there.kinetic_energy, here.kinetic_energy},

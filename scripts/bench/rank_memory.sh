@@ -7,16 +7,18 @@
 # temporary prints of scripts/bench/memory_trace.patch (`git apply` it, rebuild, run this, revert):
 # they print VmHWM and VmRSS to stderr, kept in DIR/ranksN.err.
 #   scripts/bench/rank_memory.sh [STEPS] [DIR]     (about 7 minutes; the machine otherwise idle)
+# TILE=2 takes a quarter of the bed (57 336 spheres): two sizes give the memory per sphere added
+# (the slope), apart from what a process holds whatever the bed (libraries, MPI).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-steps=${1:-1000} dir=${2:-$(mktemp -d)}
+steps=${1:-1000} dir=${2:-$(mktemp -d)} tile=${TILE:-4}
 bin=${DRPACK:-build/drpack}
 root=()
 [ "$(id -u)" -eq 0 ] && root=(--allow-run-as-root)
 mkdir -p "$dir"
 for ranks in 1 2; do
   OMP_NUM_THREADS=1 mpirun "${root[@]}" --oversubscribe -np "$ranks" "$bin" bench \
-    --packing bench/data/u153_full_compacted.csv --tile 4 --steps "$steps" --json --platen-kpa 14 \
+    --packing bench/data/u153_full_compacted.csv --tile "$tile" --steps "$steps" --json --platen-kpa 14 \
     --engine lammps >"$dir/ranks$ranks.json" 2>"$dir/ranks$ranks.err" &
   launcher=$!
   declare -A peak=()
