@@ -118,8 +118,21 @@ void bind_progress(py::module_& m) {
       });
 }
 
+// A field of the stage's state, read from its file (StageResult::state) the first time a Python
+// object asks, then kept with that object, so that its arrays are views on one copy.
+template <class Field>
+py::array state_view(py::object self, Field ParticleStore::*field) {
+  if (!py::hasattr(self, "_state")) {
+    auto* state = new Checkpoint(self.cast<const StageResult&>().state());
+    self.attr("_state") = py::capsule(state, [](void* p) { delete static_cast<Checkpoint*>(p); });
+  }
+  const py::capsule owner = self.attr("_state");
+  return view(static_cast<Checkpoint*>(owner)->specimen.particles.*field, owner);
+}
+
 void bind_stage_result(py::module_& m) {
-  py::class_<StageResult>(m, "StageResult", "One finished stage: its folder, measures and state")
+  py::class_<StageResult>(m, "StageResult", "One finished stage: its folder, measures and state",
+                          py::dynamic_attr())
       .def_readonly("dir", &StageResult::dir)
       .def_readonly("hash", &StageResult::hash, "of its inputs: the stage cache's key")
       .def_property_readonly(
@@ -139,17 +152,11 @@ void bind_stage_result(py::module_& m) {
           },
           "its result.json, as a dict")
       .def_property_readonly(
-          "positions",
-          [](py::object self) {
-            return view(self.cast<const StageResult&>().state->specimen.particles.position, self);
-          },
-          "N x 3, m (a view on the state)")
+          "positions", [](py::object self) { return state_view(self, &ParticleStore::position); },
+          "N x 3, m (a view on the state, read from its file once)")
       .def_property_readonly(
-          "radii",
-          [](py::object self) {
-            return view(self.cast<const StageResult&>().state->specimen.particles.radius, self);
-          },
-          "N, m (a view on the state)")
+          "radii", [](py::object self) { return state_view(self, &ParticleStore::radius); },
+          "N, m (a view on the state, read from its file once)")
       .def("__repr__", [](const StageResult& r) {
         return "<drpack.StageResult " + r.dir + ": n = " + std::to_string(r.porosity.value) + ">";
       });

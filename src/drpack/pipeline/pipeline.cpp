@@ -142,6 +142,8 @@ PackingAnalysis Pipeline::analyse(const SpecimenState& s, std::optional<BlockLay
   return a;
 }
 
+Checkpoint StageResult::state() const { return read_checkpoint(dir + "/state.drpk"); }
+
 void Pipeline::read_measures(StageResult& r) const {
   const PackingAnalysis& a = r.record.analysis;
   switch (config_.porosity_measure) {
@@ -178,18 +180,18 @@ std::optional<StageResult> Pipeline::reuse(const std::string& name, const std::s
   if (!done || !done->finished || done->inputs_hash != hash) return std::nullopt;
   std::optional<StageRecord> record = try_read_record(dir + "/result.json", hash);
   if (!record) return std::nullopt;
-  StageResult r{dir, hash, std::make_shared<const Checkpoint>(std::move(*done)), std::move(*record), {}, 0.0};
+  StageResult r{dir, hash, std::move(*record), {}, 0.0};
   if (r.record.analysis_key != analysis_key()) {
     spdlog::info("{}: analysing {} again (the measurement settings or drpack's analysis changed)", name,
                  dir_rel);
-    r.record.analysis = analyse(r.state->specimen, layout, dir);
+    r.record.analysis = analyse(done->specimen, layout, dir);
     r.record.analysis_key = analysis_key();
     read_measures(r);
     write_stage_record(dir + "/result.json", r.record, analysis_context());
   } else {
     spdlog::info("{}: reusing {} (inputs unchanged)", name, dir_rel);
   }
-  if (!readable(dir + "/series.csv")) write_series_csv(dir + "/series.csv", r.state->stage_state.series);
+  if (!readable(dir + "/series.csv")) write_series_csv(dir + "/series.csv", done->stage_state.series);
   read_measures(r);
   return r;
 }
@@ -211,7 +213,7 @@ StageResult Pipeline::compute_stage(const StageSpec& spec, const std::string& ha
   const std::string& name = spec.name;
   const std::string dir = out_ + "/" + spec.dir;
   const std::string state_path = dir + "/state.drpk", ckpt_path = dir + "/checkpoint.drpk";
-  StageResult r{dir, hash, {}, {}, {}, 0.0};
+  StageResult r{dir, hash, {}, {}, 0.0};
   SpecimenState specimen;
   StageState state;
   double prior_wall = 0.0;
@@ -270,10 +272,8 @@ StageResult Pipeline::compute_stage(const StageSpec& spec, const std::string& ha
                outcome.converged ? "converged" : "stopped at max_time", outcome.time, elapsed(),
                r.porosity.value, r.porosity.standard_error, r.cn);
   write_series_csv(dir + "/series.csv", state.series);
-  r.state = std::make_shared<const Checkpoint>(
-      Checkpoint{name, hash, true, elapsed(), std::move(specimen), std::move(state)});
   // The state first: a result.json is only ever beside the state it describes.
-  write_checkpoint(state_path, *r.state);
+  write_checkpoint(state_path, CheckpointView{name, hash, true, elapsed(), specimen, state});
   write_stage_record(dir + "/result.json", r.record, analysis_context());
   fs::remove(ckpt_path);
   return r;
@@ -350,7 +350,7 @@ StageResult Pipeline::compact_loose(double mu, bool smooth_walls) {
   const StageResult base = loose();
   const int threads = omp_in_parallel() ? 1 : omp_get_max_threads();
   const auto prepare = [&] {
-    SpecimenState s = base.state->specimen;
+    SpecimenState s = base.state().specimen;
     place_platen(s, config_.box);
     set_particle_friction(s, mu);
     if (smooth_walls) set_wall_friction(s, 0.0);
@@ -434,16 +434,11 @@ CaseSource source_of(const json& j) {
   return {j.at("text"), j.at("name"), j.at("base_dir"), j.at("overrides").get<CaseOverrides>()};
 }
 
-// The messages between ranks are CBOR (JSON with binary fields: the states' bytes).
+// The messages between ranks are CBOR: the case, the plan and the stages' records. The states
+// stay in their files, which the group that ran a stage wrote in the shared output folder.
 std::string cbor_of(const json& j) {
   const std::vector<std::uint8_t> bytes = json::to_cbor(j);
   return {bytes.begin(), bytes.end()};
-}
-
-json::binary_t binary_of(const std::string& bytes) { return json::binary_t({bytes.begin(), bytes.end()}); }
-std::string bytes_of(const json& j) {
-  const auto& b = j.get_binary();
-  return {b.begin(), b.end()};
 }
 
 }  // namespace
@@ -452,15 +447,12 @@ json Pipeline::result_json(const std::string& key, const StageResult& r) const {
   return {{"key", key},
           {"dir", r.dir},
           {"hash", r.hash},
-          {"record", stage_record_json(r.record, analysis_context())},
-          {"state", binary_of(checkpoint_bytes(*r.state))}};
+          {"record", stage_record_json(r.record, analysis_context())}};
 }
 
 std::pair<std::string, StageResult> Pipeline::result_of(const json& j) const {
   const std::string dir = j.at("dir");
-  StageResult r{dir, j.at("hash"), {}, stage_record_of(j.at("record"), dir + "/result.json"), {}, 0.0};
-  r.state =
-      std::make_shared<const Checkpoint>(checkpoint_of_bytes(bytes_of(j.at("state")), dir + "/state.drpk"));
+  StageResult r{dir, j.at("hash"), stage_record_of(j.at("record"), dir + "/result.json"), {}, 0.0};
   read_measures(r);
   return {j.at("key"), std::move(r)};
 }
@@ -567,7 +559,7 @@ StageResult Pipeline::target(double dr) {
 
 StageResult Pipeline::reequilibrate(const StageResult& tgt) {
   const auto prepare = [&] {
-    SpecimenState s = tgt.state->specimen;
+    SpecimenState s = tgt.state().specimen;
     set_particle_friction(s, config_.material.particle_particle.friction);
     s.time = 0.0;
     s.steps = 0;
@@ -611,7 +603,7 @@ StageResult Pipeline::vibrate_from(const StageResult& base, const char* name, co
                                      config_.resolved["compaction"]};
   inputs.insert(inputs.end(), more_inputs.begin(), more_inputs.end());
   const auto prepare = [&] {
-    SpecimenState s = base.state->specimen;
+    SpecimenState s = base.state().specimen;
     place_platen(s, config_.box);
     set_particle_friction(s, friction);  // QVC's state left it at mu_c
     return s;
@@ -623,7 +615,8 @@ StageResult Pipeline::vibrate_from(const StageResult& base, const char* name, co
 }
 
 void Pipeline::export_specimen(const StageResult& s, const std::string& basename) const {
-  const SpecimenState& sys = s.state->specimen;
+  const Checkpoint state = s.state();
+  const SpecimenState& sys = state.specimen;
   const double gap = config_.analysis.cn_tolerance_dmin * 2.0 * sys.particles.min_radius();
   const SpecimenData d{sys.particles.position,
                        sys.particles.radius,

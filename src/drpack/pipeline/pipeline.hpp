@@ -21,16 +21,17 @@
 namespace drpack {
 
 struct StageResult {
-  std::string dir;   // where its files are
-  std::string hash;  // of its inputs
-  // The finished state, shared: the run keeps every stage's result in memory (Pipeline), and a
-  // copy of a result costs no copy of its spheres.
-  std::shared_ptr<const Checkpoint> state;
+  std::string dir;            // where its files are
+  std::string hash;           // of its inputs
   StageRecord record;         // analysis + outcome, as in result.json
   PorosityEstimate porosity;  // on the measure Dr is taken from (measurement.dr_from)
   double cn = 0;              // on the same measure
   // Its blocks pair the states of one loose bed.
   const CoreMeasurement& core() const { return record.analysis.core; }
+  // The finished state, read from its file (dir/state.drpk) each time it is asked for: the run
+  // keeps every stage's result in memory (Pipeline), but none of their spheres, which at 10^7
+  // spheres are several GB a state (issue #32). A group of ranks that ran a stage wrote it there.
+  Checkpoint state() const;
 };
 
 // Bumped whenever a change of the engine or a protocol changes any stage's state: part of every
@@ -97,7 +98,8 @@ class Pipeline {
   // The stage run here and now (resumed from its checkpoint when there is one), its files written.
   StageResult compute_stage(const StageSpec& spec, const std::string& hash);
   // The sweep on the LAMMPS engine in `groups` groups of MPI ranks: rank 0 sends each group's
-  // first rank the loose state and its share of the frictions, and takes every result back.
+  // first rank the loose stage's record and its share of the frictions, and takes every result's
+  // record back; the states are read from their files.
   std::vector<StageResult> sweep_in_rank_groups(int groups);
   friend std::string sweep_share(int group, const std::string& payload);
   // Runs `plan`'s share for `group`; the reply carries each result, or the error that stopped it.
@@ -137,7 +139,8 @@ class Pipeline {
   double target_resolution_ = 0.0;  // one compaction's Dr standard error, from the sweep
   // Every stage this run has finished or reused, by folder: a stage asked for again (the loose
   // state by every compaction, the sweep by the target, the target's best iteration) comes from
-  // here, never read back from the disk it was written to. The sweep's threads share it.
+  // here, its record without a second look at the disk, its state from its file when a stage
+  // starts from it (StageResult::state). The sweep's threads share it.
   std::map<std::string, StageResult> finished_;
   std::mutex finished_mutex_;
   std::function<void(const StageProgress&)> progress_;  // empty: the progress line on stderr

@@ -45,7 +45,7 @@ StateSummary Pipeline::state_summary(const StageResult& r) const {
   s.sphere_dry_density_g_cm3 = dry_density(a.primary.porosity, rho) / units::g_per_cm3;
   s.converged = r.record.converged;
   s.simulated_time = r.record.simulated_time;
-  s.stresses = measure_specimen_stresses(r.state->specimen, config_.box, a.top);
+  s.stresses = measure_specimen_stresses(r.state().specimen, config_.box, a.top);
   return s;
 }
 
@@ -127,7 +127,7 @@ void Pipeline::summarize_target(RunSummary& summary, const StageResult& lo, cons
   ts.specimen = state_summary(t);
   summary.wall_seconds["target_iterations"] = wall;
   export_specimen(t, "target");
-  write_checkpoint(out_ + "/" + layout::target + "/state.drpk", *t.state);
+  write_checkpoint(out_ + "/" + layout::target + "/state.drpk", t.state());
   if (config_.reequilibrate) {
     const StageResult re = reequilibrate(t);
     ts.reequilibrated = state_summary(re);
@@ -149,8 +149,7 @@ void Pipeline::summarize_repeatability(RunSummary& summary) {
     const double rho = dry_density(r.core().porosity.value, config_.material.density) / units::g_per_cm3;
     lo = std::min(lo, rho);
     hi = std::max(hi, rho);
-    rep.runs.push_back(
-        {seed, r.porosity, r.cn, rho, r.state->specimen.particles.size(), r.record.wall_seconds});
+    rep.runs.push_back({seed, r.porosity, r.cn, rho, r.record.particles, r.record.wall_seconds});
   }
   rep.max_dry_density_difference_g_cm3 = hi - lo;
   rep.within_limit = hi - lo <= rep.limit_g_cm3;
@@ -161,7 +160,7 @@ void Pipeline::run_all() {
   estimate_whole_run_ = true;
   RunSummary summary = summary_header();
   const StageResult lo = loose();
-  summary.particles = lo.state->specimen.particles.size();
+  summary.particles = lo.record.particles;
   summary.engine = lo.record.engine;
   summary.loose = state_summary(lo);
   summary.core_margin_mm = lo.core().region.lo.x / units::mm;

@@ -74,7 +74,7 @@ TEST(NewStage, RunsThroughThePipelineAndIsKeptAndReused) {
   fs::remove_all(out);
   const CaseConfig c = parse_case(case_text, "fall.toml", DRPACK_SOURCE_DIR);
   int prepared = 0;
-  std::shared_ptr<const Checkpoint> first_state;
+  std::vector<Vec3> first_positions;
   {
     Pipeline p(c, case_text, out);
     const StageResult r = p.stage(fall_spec(c, prepared, 1));
@@ -89,16 +89,17 @@ TEST(NewStage, RunsThroughThePipelineAndIsKeptAndReused) {
     std::string header;
     std::getline(series, header);
     EXPECT_EQ(header, "time,kinetic_energy");
-    // Asked again in the same run: from memory, the very same state.
-    EXPECT_EQ(p.stage(fall_spec(c, prepared, 1)).state, r.state);
+    // Asked again in the same run: from memory, not prepared again; its state from its file.
+    EXPECT_EQ(p.stage(fall_spec(c, prepared, 1)).record.simulated_time, r.record.simulated_time);
     EXPECT_EQ(prepared, 1);
-    first_state = r.state;
+    first_positions = r.state().specimen.particles.position;
+    EXPECT_EQ(first_positions.size(), r.record.particles);
   }
   {
     Pipeline p(c, case_text, out);  // a later run: from disk, not run again
     const StageResult again = p.stage(fall_spec(c, prepared, 1));
     EXPECT_EQ(prepared, 1);
-    EXPECT_EQ(again.state->specimen.particles.position, first_state->specimen.particles.position);
+    EXPECT_EQ(again.state().specimen.particles.position, first_positions);
     // Other inputs: run again, over the same folder.
     p.stage(fall_spec(c, prepared, 2));
     EXPECT_EQ(prepared, 2);
