@@ -65,7 +65,8 @@ ParticleStore load(const std::string& path, int tile, Container& box) {
 }
 
 // That what the engine measures where its particles are (on LAMMPS, each rank over its own atoms
-// and its ghosts) is what the same state gives once gathered, after one more step: the largest
+// and its ghosts) is what the same state gives once gathered, after one more step (on LAMMPS in a
+// new instance, the run having ended as a stage does): the largest
 // relative difference over the energies, the unbalanced force, the bed's height and a centred
 // sphere's and the core's readings, with the sphere's CN both ways.
 nlohmann::json measures_where_they_are(Engine& engine, SpecimenState& s, const Container& box,
@@ -78,7 +79,7 @@ nlohmann::json measures_where_they_are(Engine& engine, SpecimenState& s, const C
   const PackingSumsRequest request =
       sums_request(centred, box, sizes, true, platen ? *platen : bed - sizes.d_max);
   const StateMeasures there = engine.measure(s, request);
-  engine.finish(s);  // the particles back in the specimen as a stage ends: LAMMPS closed
+  engine.advance(s, 0);  // the particles, back in the specimen with LAMMPS's forces
   const StateMeasures here = measure_particles(s, request);
   double worst = 0.0;
   for (const auto& [a, b] : {std::pair{there.kinetic_energy, here.kinetic_energy},

@@ -9,7 +9,8 @@
 //   tangential spring, friction and the spin LAMMPS integrates).
 // - Free spheres stored out of their id order each follow their own line (LAMMPS's atoms are
 //   drpack's particles by id).
-// - A stage's end brings back the state a checkpoint brings (LAMMPS closes before rank 0 takes it).
+// - A stage's end brings back the state a checkpoint brings (LAMMPS closes before rank 0 takes it),
+//   and spheres sent to LAMMPS in chunks run as spheres sent at once.
 // Skipped in a build without LAMMPS.
 #include <gtest/gtest.h>
 
@@ -19,6 +20,9 @@
 #include "drpack/core/error.hpp"
 #include "drpack/core/units.hpp"
 #include "drpack/engine/engine.hpp"
+#ifdef DRPACK_HAVE_LAMMPS
+#include "drpack/engine/lammps_engine.hpp"
+#endif
 #include "support/builders.hpp"
 
 namespace drpack {
@@ -146,13 +150,18 @@ TEST_P(BothEngines, ACnToleranceWiderThanTheSkinIsRefusedWhereRanksCannotSeeThat
 // the state back with LAMMPS open, and a stage's end, which closes LAMMPS first, brings back the
 // same state. Eight spheres in a row on the floor of a box, sliding along y
 // in turn, run for 2 ms.
-TEST_P(BothEngines, AStagesEndBringsBackTheStateACheckpointDoes) {
+SpecimenState sliding_row() {
   SpecimenState s = test::table1_box(0.02, 0.004, 0.01, 0.5);
   const double r = 1.0e-3;
   for (int k = 0; k < 8; ++k)
     s.particles.add({0.0015 + (2.0 * r - 1.0e-9) * k, 0.002, r - 1.0e-10}, r, test::density,
                     {0.0, k % 2 ? 1.0e-3 : -1.0e-3, 0.0});
   set_time_step(s, 2.0e-7, DashpotTiming::lagged);
+  return s;
+}
+
+TEST_P(BothEngines, AStagesEndBringsBackTheStateACheckpointDoes) {
+  SpecimenState s = sliding_row();
   engine_->advance_walls_only(s, 10000);
   if (GetParam() == EngineKind::lammps) {
     EXPECT_TRUE(s.particles.position.empty() && s.particles.velocity.empty() && s.particles.force.empty());
@@ -175,6 +184,23 @@ TEST_P(BothEngines, AStagesEndBringsBackTheStateACheckpointDoes) {
   EXPECT_GT(norm(s.particles.angular_velocity[1]), 0.0);  // the floor's friction spins them
   EXPECT_GT(s.walls[4].contacts, 0);                      // the floor's load, read before LAMMPS closed
 }
+
+#ifdef DRPACK_HAVE_LAMMPS
+// At a stage's start the spheres go to LAMMPS in chunks, so that no rank holds more than one
+// chunk's lists: in chunks of 3, the row above runs bitwise as it does sent at once.
+TEST(LammpsEngineChunks, SpheresSentInChunksRunAsSpheresSentAtOnce) {
+  LammpsEngine at_once(::testing::TempDir() + "/drpack-chunks-1.log"),
+      in_threes(::testing::TempDir() + "/drpack-chunks-3.log", 3);
+  SpecimenState a = sliding_row(), b = sliding_row();
+  at_once.advance(a, 2000);
+  in_threes.advance(b, 2000);
+  for (std::size_t i = 0; i < 8; ++i) {
+    EXPECT_EQ(norm(a.particles.position[i] - b.particles.position[i]), 0.0) << i;
+    EXPECT_EQ(norm(a.particles.angular_velocity[i] - b.particles.angular_velocity[i]), 0.0) << i;
+  }
+  EXPECT_GT(norm(b.particles.angular_velocity[1]), 0.0);
+}
+#endif
 
 INSTANTIATE_TEST_SUITE_P(Engines, BothEngines, ::testing::Values(EngineKind::drpack, EngineKind::lammps),
                          [](const auto& info) {

@@ -86,7 +86,8 @@ std::string region_of(const Wall& w, int k, const std::array<Extent, 3>& domain)
 
 }  // namespace
 
-LammpsEngine::LammpsEngine(std::string log_path) : log_path_(std::move(log_path)) {}
+LammpsEngine::LammpsEngine(std::string log_path, std::size_t atoms_per_chunk)
+    : log_path_(std::move(log_path)), atoms_per_chunk_(std::max<std::size_t>(1, atoms_per_chunk)) {}
 
 std::string LammpsEngine::name() const {
   if (ranks_ == 0) return "lammps";
@@ -109,28 +110,35 @@ std::vector<std::size_t> slots_of(const ParticleStore& p) {
   return slot;
 }
 
+// The spheres go to LAMMPS in chunks: every rank receives each chunk and keeps the atoms in its
+// sub-domain, so that no rank, rank 0 included, holds more than one chunk's lists at a time (the
+// whole list on every rank was about 100 bytes per sphere of the bed on each: 1 GB at 10^7).
 void LammpsEngine::create_atoms(const SpecimenState& s) {
   const ParticleStore& p = s.particles;
-  const std::size_t n = p.size();
-  std::vector<int> id(n), type(n, 1);
-  std::vector<double> x(3 * n), v(3 * n), w(3 * n), radius(n), mass(n);
-  for (std::size_t i = 0; i < n; ++i) {  // by id, as LAMMPS's scatter takes them
-    const std::size_t k = slot_[i];
-    id[k] = static_cast<int>(k + 1);
-    const Vec3 xi = s.cell.wrap(p.position[i]);
-    for (int a = 0; a < 3; ++a) {
-      x[3 * k + a] = xi[a];
-      v[3 * k + a] = p.velocity[i][a];
-      w[3 * k + a] = p.angular_velocity[i][a];
+  for (std::size_t first = 0; first < p.size(); first += atoms_per_chunk_) {
+    const std::size_t n = std::min(atoms_per_chunk_, p.size() - first);
+    std::vector<int> id(n), type(n, 1);
+    std::vector<double> x(3 * n), v(3 * n), w(3 * n), radius(n), mass(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = first + k;
+      id[k] = static_cast<int>(slot_[i] + 1);
+      const Vec3 xi = s.cell.wrap(p.position[i]);
+      for (int a = 0; a < 3; ++a) {
+        x[3 * k + a] = xi[a];
+        v[3 * k + a] = p.velocity[i][a];
+        w[3 * k + a] = p.angular_velocity[i][a];
+      }
+      radius[k] = p.radius[i];
+      mass[k] = p.mass[i];
     }
-    radius[k] = p.radius[i];
-    mass[k] = p.mass[i];
+    const double held = lammps_->create_atoms(id, type, x, v);
+    if (held != static_cast<double>(first + n))
+      throw SimulationError(
+          fmt::format("LAMMPS holds {} of the first {} spheres after create_atoms", held, first + n));
+    lammps_->scatter("radius", 1, id, radius);
+    lammps_->scatter("rmass", 1, id, mass);
+    lammps_->scatter("omega", 3, id, w);
   }
-  if (const double held = lammps_->create_atoms(id, type, x, v); held != static_cast<double>(n))
-    throw SimulationError(fmt::format("LAMMPS holds {} of the {} spheres after create_atoms", held, n));
-  lammps_->scatter("radius", 1, radius);
-  lammps_->scatter("rmass", 1, mass);
-  lammps_->scatter("omega", 3, w);
 }
 
 void LammpsEngine::start(SpecimenState& s) {

@@ -24,15 +24,18 @@
 // After each block drpack reads each moving wall's load (contacts, force, response) as LAMMPS's
 // sums over its ranks (read_wall_loads). A stage's samples, checks and progress lines read the
 // particles' sums (measure: each rank over its own atoms, added on rank 0), so nothing is gathered
-// during a stage; positions, velocities, spins and forces, and the fixed walls' loads, come back
-// to rank 0 only for a checkpoint, at the stage's end (store_history, finish) and on advance(), so
-// that analysis reads the same SpecimenState either engine leaves.
+// during a stage. While LAMMPS holds the particles, the specimen keeps their radii, masses and ids
+// alone (release): rank 0 never holds the whole state beside its share of LAMMPS. Positions,
+// velocities, spins and forces, and the fixed walls' loads, come back to rank 0 for a checkpoint
+// and on advance() (store_history, gather), and at the stage's end after LAMMPS has closed
+// (finish), so that analysis reads the same SpecimenState either engine leaves.
 // Not carried: the tangential springs. LAMMPS starts each stage with none, and the specimen it
 // leaves has none, so a resumed or following stage starts from its contacts' normal forces only
 // (LAMMPS 29 Sep 2021 crashed reading back its own restarts of pair granular's history: tried and
 // taken out, docs/lammps.md).
 // Under mpirun only rank 0 runs this; the other ranks serve its LAMMPS calls, and measure their own
 // atoms for it (lammps_link.hpp).
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,7 +47,8 @@ namespace drpack {
 
 class LammpsEngine final : public Engine {
  public:
-  explicit LammpsEngine(std::string log_path);
+  // `atoms_per_chunk`: how many spheres LAMMPS receives at a time at a stage's start (create_atoms).
+  explicit LammpsEngine(std::string log_path, std::size_t atoms_per_chunk = std::size_t{1} << 16);
   LammpsEngine(const LammpsEngine&) = delete;
   LammpsEngine& operator=(const LammpsEngine&) = delete;
 
@@ -85,6 +89,7 @@ class LammpsEngine final : public Engine {
   void run_block(SpecimenState& specimen, std::uint64_t steps);
 
   std::string log_path_;
+  std::size_t atoms_per_chunk_;
   std::vector<std::size_t> slot_;       // particle i is LAMMPS's atom slot_[i] + 1 (its stable id)
   std::unique_ptr<LammpsLink> lammps_;  // from the first advance() to finish()
   int ranks_ = 0;                       // LAMMPS's, once started

@@ -102,9 +102,10 @@ void do_create_atoms(void* lmp, std::vector<int> id, std::vector<int> type, std:
   lammps_create_atoms(lmp, static_cast<int>(id.size()), id.data(), type.data(), x.data(), v.data(), nullptr,
                       0);
 }
-void do_scatter(void* lmp, std::string name, int count, std::vector<double> data) {
-  share(name), share(count), share(data);
-  lammps_scatter_atoms(lmp, name.data(), 1, count, data.data());
+void do_scatter(void* lmp, std::string name, int count, std::vector<int> id, std::vector<double> data) {
+  share(name), share(count), share(id), share(data);
+  lammps_scatter_atoms_subset(lmp, name.data(), 1, count, static_cast<int>(id.size()), id.data(),
+                              data.data());
 }
 // Each rank sends its own atoms' ids and values (`count` per atom) to rank 0 alone, which places
 // them by id (lammps_gather_atoms instead sums a whole copy over every rank: N values on each of
@@ -284,9 +285,10 @@ double LammpsLink::create_atoms(const std::vector<int>& id, const std::vector<in
   return lammps_get_natoms(lmp_);
 }
 
-void LammpsLink::scatter(const std::string& name, int count, const std::vector<double>& data) {
+void LammpsLink::scatter(const std::string& name, int count, const std::vector<int>& id,
+                         const std::vector<double>& data) {
   announce(scatter_op);
-  do_scatter(lmp_, name, count, data);
+  do_scatter(lmp_, name, count, id, data);
 }
 
 void LammpsLink::gather(const std::string& name, int count, std::vector<double>& data) {
@@ -398,7 +400,7 @@ void serve(const GroupWork& work) {
         do_create_atoms(lmp, {}, {}, {}, {});
         break;
       case scatter_op:
-        do_scatter(lmp, {}, 0, {});
+        do_scatter(lmp, {}, 0, {}, {});
         break;
       case gather_op:
         do_gather(lmp, {}, 0, scratch);

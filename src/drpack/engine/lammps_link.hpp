@@ -31,14 +31,16 @@ class LammpsLink {
   // One input line. A LAMMPS built without exceptions (Debian's) ends the process on an error,
   // after writing it to the log; one built with them makes this throw SimulationError.
   void command(const std::string& line);
-  // Atoms `id[i]` (1..n) of type `type[i]`; x and v hold 3 values per atom. Returns the number
-  // LAMMPS holds afterwards.
+  // Atoms `id[i]` (from 1) of type `type[i]`; x and v hold 3 values per atom. Every rank receives
+  // them all and keeps those in its sub-domain. Returns the number LAMMPS holds afterwards.
   double create_atoms(const std::vector<int>& id, const std::vector<int>& type, const std::vector<double>& x,
                       const std::vector<double>& v);
-  // A per-atom property of `count` doubles per atom, by atom id (atom_modify map array). The
-  // scatter sends the whole of it to every rank; the gather brings each rank's atoms to rank 0
-  // alone (no rank but 0 holds all of them).
-  void scatter(const std::string& name, int count, const std::vector<double>& data);
+  // A per-atom property of `count` doubles per atom (atom_modify map array). The scatter sets it
+  // for the atoms `id` (data: `count` values for each), sent to every rank, each setting its own;
+  // the gather brings every atom's, by id, from each rank's own atoms to rank 0 alone (no rank but
+  // 0 holds all of them).
+  void scatter(const std::string& name, int count, const std::vector<int>& id,
+               const std::vector<double>& data);
   void gather(const std::string& name, int count, std::vector<double>& data);
   // Closes LAMMPS on every rank, each first keeping its own atoms' per-atom arrays `names` (3
   // values per atom each); then they come to rank 0 by atom id, one at a time, each handed to
