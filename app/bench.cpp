@@ -165,12 +165,13 @@ void run_bench(const BenchOptions& o) {
     j["drpack_share_of_advance"] = (advance - in_runs) / advance;  // drpack's work between LAMMPS's runs
   }
 #endif
-  j["measures_where_the_particles_are"] = measures_where_they_are(*runner, s, box, sizes);  // after the share
+  // The platen as the measured run left it (the check below starts LAMMPS again, without springs).
   if (const Wall* platen = o.platen_stress > 0.0 ? find_wall(s, platen_wall) : nullptr) {
     j["platen_stress_pa"] = platen->normal_stress();
     j["platen_height_m"] = -platen->offset;
     j["bed_height_m"] = bed_height(s.particles.position, s.particles.radius);
   }
+  j["measures_where_the_particles_are"] = measures_where_they_are(*runner, s, box, sizes);  // after the share
   if (own) {
     j["neighbor_pairs"] = own->neighbor_pairs();
     j["neighbor_rebuilds"] = own->neighbor_rebuilds() - rebuilds0;
