@@ -101,33 +101,28 @@ void check_overlap(const CaseConfig& c) {
   }
 }
 
-// The spheres' states must fit in memory. The run keeps every finished stage's state (the loose
-// states, the sweep, the target's iterations, the re-equilibrated, the vibrated and the other
-// densest state: Pipeline's finished_), and the stages running side by side in the sweep hold
-// one more each. A state costs about 400 bytes per sphere on drpack's engine; a running stage on
-// the LAMMPS engine about 1 800 on its first rank (its mirror and LAMMPS's own atoms). Both come
-// from peak resident sets measured (docs/PERFORMANCE.md, "Scaling from 2k to 1M spheres" and "The
-// LAMMPS engine against drpack's on 229 344 spheres").
+// The spheres' states must fit in memory. The run keeps no finished stage's spheres (each is read
+// from its file when a stage starts from it, or the summary reads it: StageResult::state), so it
+// holds the stages running side by side in the sweep and one state read back. A running stage
+// costs about 400 bytes per sphere on drpack's engine and about 1 800 on the LAMMPS engine's first
+// rank on one rank (LAMMPS's atoms and lists); a state read back about 400. All come from peak
+// resident sets measured (docs/PERFORMANCE.md, "Scaling from 2k to 1M spheres" and "Rank 0 lets go
+// of the particles while LAMMPS holds them").
 void check_memory(const CaseConfig& c) {
   const double running = c.engine.backend == EngineKind::lammps ? 1800.0 : 400.0, kept = 400.0;
   const int side_by_side =
       std::min<int>(c.calibration.parallel_runs, static_cast<int>(c.calibration.frictions.size()));
-  const bool target = c.target.dr.has_value();
-  const int finished = 1 + static_cast<int>(c.repeat_seeds.size()) +
-                       static_cast<int>(c.calibration.frictions.size()) +
-                       (target ? c.target.max_iterations : 0) + (target && c.reequilibrate ? 1 : 0) +
-                       (c.vibration_enabled ? 1 : 0) + (c.densest == DensestMethod::qvc_smooth_walls ? 1 : 0);
   const double spheres = expected_sphere_count(c);
-  const double needed = spheres * (kept * finished + running * side_by_side);
+  const double needed = spheres * (kept + running * side_by_side);
   const double memory =
       static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
   if (memory > 0.0 && needed > memory)
     throw InputError(
         "container, grading, calibration.parallel_runs",
-        fmt::format("about {:.3g} spheres, {} states kept and {} running side by side in the sweep, need "
-                    "about {:.1f} GiB, more than this machine's {:.1f} GiB: use a smaller container, a "
-                    "coarser grading or fewer calibration.parallel_runs",
-                    spheres, finished, side_by_side, needed / (1 << 30), memory / (1 << 30)));
+        fmt::format("about {:.3g} spheres, {} stage(s) running side by side in the sweep and one state read "
+                    "back, need about {:.1f} GiB, more than this machine's {:.1f} GiB: use a smaller "
+                    "container, a coarser grading or fewer calibration.parallel_runs",
+                    spheres, side_by_side, needed / (1 << 30), memory / (1 << 30)));
 }
 
 }  // namespace
