@@ -23,7 +23,7 @@ long_runs="SlidingToRolling.*:RollingResistance.RollingSphere*:HertzMindlin.Stat
 # The LAMMPS engine's tests (where it is built) run with leak checking off: Open MPI, hwloc and
 # LAMMPS keep their start-up allocations to the end (about 120 kB in 3 000 blocks), which LSan
 # reports as leaks of theirs. ASan's and UBSan's other checks stay on for them.
-lammps_runs="Engines/*lammps"
+lammps_runs="Engines/*lammps:LammpsEngineChunks.*"
 # The verification tier in two halves side by side, one thread each (gtest's sharding): 69 s in
 # one process, most of it single-sphere integrations that one thread runs as fast as two.
 shard() {
