@@ -72,15 +72,11 @@ ParticleStore load(const std::string& path, int tile, Container& box) {
 nlohmann::json measures_where_they_are(Engine& engine, SpecimenState& s, const Container& box,
                                        GrainSizes sizes) {
   engine.advance_walls_only(s, 1);
-  const double bed = engine.measure(s, {}).bed_height;
   AnalysisSettings centred;
-  centred.sphere_centre = {0.5 * box.lx, 0.5 * box.ly, 0.5 * bed};
-  const std::optional<double> platen = platen_height(s);
-  const PackingSumsRequest request =
-      sums_request(centred, box, sizes, true, platen ? *platen : bed - sizes.d_max);
-  const StateMeasures there = engine.measure(s, request);
+  centred.sphere_centre = {0.5 * box.lx, 0.5 * box.ly, 0.5 * engine.measure(s, {}).bed_height};
+  const StateMeasures there = measure_stage(engine, s, centred, box, sizes, true);
   engine.advance(s, 0);  // the particles, back in the specimen with LAMMPS's forces
-  const StateMeasures here = measure_particles(s, request);
+  const StateMeasures here = measure_stage(engine, s, centred, box, sizes, true);  // over the specimen's
   double worst = 0.0;
   for (const auto& [a, b] : {std::pair{there.kinetic_energy, here.kinetic_energy},
                              {there.translational_kinetic_energy, here.translational_kinetic_energy},

@@ -29,8 +29,8 @@ Box3 core_region(const Container& box, double top, double margin) {
 }
 
 double free_surface_level(std::span<const Vec3> positions, std::span<const double> radii) {
-  const double d_max = 2.0 * *std::max_element(radii.begin(), radii.end());
-  return bed_height(positions, radii) - d_max;
+  return free_surface_level(bed_height(positions, radii),
+                            2.0 * *std::max_element(radii.begin(), radii.end()));
 }
 
 namespace {

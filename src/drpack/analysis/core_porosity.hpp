@@ -30,6 +30,8 @@ Box3 core_region(const Container& box, double top, double margin);
 // The level of a free surface: the highest sphere top less one d_max, since a loose surface is
 // rough by about one grain (the top layer's porosity profile rises over that height).
 double free_surface_level(std::span<const Vec3> positions, std::span<const double> radii);
+// The same from the bed's height (its highest sphere top), where that was measured apart.
+inline double free_surface_level(double bed_height, double d_max) { return bed_height - d_max; }
 
 struct CoreMeasurement {
   Box3 region;

@@ -26,7 +26,7 @@ std::optional<double> platen_height(const SpecimenState& specimen) {
 StateMeasures measure_stage(const Engine& engine, const SpecimenState& s, const AnalysisSettings& analysis,
                             const Container& box, GrainSizes sizes, bool sphere) {
   std::optional<double> top = platen_height(s);
-  if (!top) top = engine.measure(s, {}).bed_height - sizes.d_max;
+  if (!top) top = free_surface_level(engine.measure(s, {}).bed_height, sizes.d_max);
   return engine.measure(s, sums_request(analysis, box, sizes, sphere, top));
 }
 
